@@ -1,0 +1,131 @@
+// Planar model right-hand side and event functions: see planar_dynamics.h.
+#include "analytic/planar_dynamics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sideswipe::analytic {
+
+PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry)
+    : axle_model_{AxleModel::FromVehicle(scenario.bullet, scenario.tires.mu),
+                  AxleModel::FromVehicle(scenario.target, scenario.tires.mu)},
+      geometry_(geometry),
+      friction_(scenario.contact.mu_slide),
+      force_law_(MakeForceLaw(scenario.contact.law)) {}
+
+void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
+                             const ContactKinematics& kin, double normal_N, double tangent_N,
+                             std::array<AxleResponse, 2>& out) const {
+  const ContactPairGeometry& g = geometry_;
+  // Target: force (tangent, sigma*normal) at P = (p_x, P_y); Mz = px*Fy - py*Fx.
+  BodyWrench on_target;
+  on_target.fx_N = tangent_N;
+  on_target.fy_N = g.sigma * normal_N;
+  on_target.mz_Nm = kin.p_x_m * on_target.fy_N - kin.contact_point_y_m * on_target.fx_N;
+  // Bullet: -R(theta)^T (Fx, Fy) at the corner (paper eq. 3 read as Newton's third law).
+  BodyWrench on_bullet;
+  TargetToBulletForce(kin.cos_theta, kin.sin_theta, on_target.fx_N, on_target.fy_N,
+                      on_bullet.fx_N, on_bullet.fy_N);
+  on_bullet.mz_Nm = g.corner_x_m * on_bullet.fy_N - g.corner_y_m * on_bullet.fx_N;
+  out[0] = SolveAxleForces(axle_model_[0], mode.axle[0][0], mode.axle[0][1], on_bullet,
+                           state[3], state[5]);
+  out[1] = SolveAxleForces(axle_model_[1], mode.axle[1][0], mode.axle[1][1], on_target,
+                           state[9], state[11]);
+}
+
+PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const PlanarMode& mode) const {
+  PlanarEvaluation e;
+  const PlanarBodyState bullet = Body(state, 0);
+  const PlanarBodyState target = Body(state, 1);
+  const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
+  e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
+  const bool active = IsActive(mode.contact);
+  if (active || mode.contact == ContactMode::kOpen) {
+    e.raw_normal_N = force_law_->Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps);
+  }
+  if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
+
+  switch (mode.contact) {
+    case ContactMode::kSlidePositive:
+      e.tangent_N = friction_.SlidingForce_N(e.normal_N, +1);
+      break;
+    case ContactMode::kSlideNegative:
+      e.tangent_N = friction_.SlidingForce_N(e.normal_N, -1);
+      break;
+    case ContactMode::kStuck: {
+      // The response is affine in the tangential force: find the force that makes dv_t/dt = 0.
+      std::array<AxleResponse, 2> r0, r1;
+      Respond(state, mode, e.kin, e.normal_N, 0.0, r0);
+      Respond(state, mode, e.kin, e.normal_N, 1.0, r1);
+      auto rate = [&](const std::array<AxleResponse, 2>& r) {
+        return TangentialSlipRate(geometry_, e.kin, bullet, target,
+                                  {r[0].ax_mps2, r[0].ay_mps2, r[0].r_dot_radps2},
+                                  {r[1].ax_mps2, r[1].ay_mps2, r[1].r_dot_radps2});
+      };
+      const double rate0 = rate(r0);
+      const double slope = rate(r1) - rate0;
+      e.tangent_N = slope != 0.0 ? -rate0 / slope : 0.0;
+      break;
+    }
+    case ContactMode::kOpen:
+    case ContactMode::kEnded:
+      break;
+  }
+  Respond(state, mode, e.kin, e.normal_N, e.tangent_N, e.vehicle);
+
+  for (int v = 0; v < 2; ++v) {
+    const int o = 6 * v;
+    const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
+    const double c = v == 0 ? trig.cos_bullet : trig.cos_target;
+    const double s = v == 0 ? trig.sin_bullet : trig.sin_target;
+    const AxleResponse& resp = e.vehicle[v];
+    e.derivative[o + 0] = c * u - s * vl;
+    e.derivative[o + 1] = s * u + c * vl;
+    e.derivative[o + 2] = r;
+    e.derivative[o + 3] = resp.ax_mps2 + vl * r;
+    e.derivative[o + 4] = resp.v_dot_mps2;
+    e.derivative[o + 5] = resp.r_dot_radps2;
+    const AxleModel& am = axle_model_[v];
+    const double axle_velocity[2] = {vl + r * am.a_m, vl - r * am.b_m};
+    const double axle_force[2] = {resp.front_force_N, resp.rear_force_N};
+    const double axle_limit[2] = {am.front_limit_N, am.rear_limit_N};
+    for (int a = 0; a < 2; ++a) {
+      double& g = e.event[2 * v + a];
+      if (am.TiresOff()) {
+        g = 1.0;
+      } else if (mode.axle[v][a] == AxleMode::kGrip) {
+        g = axle_limit[a] - std::abs(axle_force[a]);
+      } else {
+        g = -SlipSign(mode.axle[v][a]) * axle_velocity[a];
+      }
+    }
+  }
+
+  switch (mode.contact) {
+    case ContactMode::kSlidePositive:
+      e.event[kFriction] = e.kin.tangential_slip_mps;
+      break;
+    case ContactMode::kSlideNegative:
+      e.event[kFriction] = -e.kin.tangential_slip_mps;
+      break;
+    case ContactMode::kStuck:
+      e.event[kFriction] = friction_.StickMargin_N(e.normal_N, e.tangent_N);
+      break;
+    default:
+      e.event[kFriction] = 1.0;
+  }
+  if (active) {
+    e.event[kActivation] = e.raw_normal_N;
+  } else if (mode.contact == ContactMode::kOpen) {
+    e.event[kActivation] = e.kin.overlap_m > 0.0 ? -e.raw_normal_N : -e.kin.overlap_m;
+  } else {
+    e.event[kActivation] = 1.0;
+  }
+  e.event[kSideEnds] = mode.contact == ContactMode::kEnded
+                           ? 1.0
+                           : std::min(geometry_.side_front_x_m - e.kin.p_x_m,
+                                      e.kin.p_x_m - geometry_.side_rear_x_m);
+  return e;
+}
+
+}  // namespace sideswipe::analytic

@@ -1,0 +1,400 @@
+// The planar model's run: adaptive Dormand-Prince steps in one discrete mode at a time; after each
+// accepted step the event functions of planar_dynamics are checked for a sign change, the earliest
+// root is located on the dense output (Illinois regula falsi), the step is cut there, the mode
+// switches (and is made consistent: a gripping axle that would need more than its limit slips, a
+// stuck contact that would need more than mu_slide*F_n slides) and integration restarts. The
+// recorded time history is sampled from the dense output at the output rate.
+#include "analytic/planar_model.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "analytic/dormand_prince.h"
+#include "analytic/impact_setup.h"
+#include "analytic/planar_dynamics.h"
+#include "core/errors.h"
+
+namespace sideswipe::analytic {
+namespace {
+
+using Integrator = DormandPrince<kStateSize>;
+
+constexpr double kRootTimeTolerance_s = 1e-10;  // event location accuracy in time
+constexpr int kMaxModeIterations = 12;          // consistency passes after an event
+constexpr double kRestSpeed_mps = 1e-6;         // "at rest" for the end condition
+
+const char* kVehicleName[2] = {"bullet", "target"};
+const char* kAxleName[2] = {"front", "rear"};
+
+/// Wraps the dynamics as f(t, y) for the integrator, in a fixed mode.
+struct ModeRhs {
+  const PlanarDynamics* dynamics;
+  const PlanarMode* mode;
+  PlanarEvaluation last;
+  PlanarState operator()(double, const PlanarState& y) {
+    last = dynamics->Evaluate(y, *mode);
+    return last.derivative;
+  }
+};
+
+core::AxleState ToAxleState(AxleMode m) {
+  return m == AxleMode::kGrip ? core::AxleState::kGrip : core::AxleState::kSlip;
+}
+
+core::ContactState ToContactState(ContactMode m) {
+  switch (m) {
+    case ContactMode::kSlidePositive:
+    case ContactMode::kSlideNegative:
+      return core::ContactState::kSliding;
+    case ContactMode::kStuck:
+      return core::ContactState::kStuck;
+    default:
+      return core::ContactState::kOpen;
+  }
+}
+
+class PlanarRun {
+ public:
+  PlanarRun(const core::Scenario& scenario, const ImpactSetup& setup, const PlanarOptions& options,
+            core::Trajectory& out)
+      : sc_(scenario), options_(options), dyn_(scenario, setup.geometry), traj_(out) {
+    traj_.samples.clear();
+    traj_.events.clear();
+    traj_.key = core::KeyInstants{};
+    for (int v = 0; v < 2; ++v) {
+      const PlanarBodyState& b = v == 0 ? setup.bullet : setup.target;
+      y_.segment<6>(6 * v) << b.x_m, b.y_m, b.psi_rad, b.u_mps, b.v_mps, b.r_radps;
+      v0_[v][0] = std::cos(b.psi_rad) * b.u_mps - std::sin(b.psi_rad) * b.v_mps;
+      v0_[v][1] = std::sin(b.psi_rad) * b.u_mps + std::cos(b.psi_rad) * b.v_mps;
+    }
+    const ContactKinematics kin = ComputeContactKinematics(setup.geometry, setup.bullet,
+                                                           setup.target);
+    mode_.contact = kin.tangential_slip_mps > 0.0   ? ContactMode::kSlidePositive
+                    : kin.tangential_slip_mps < 0.0 ? ContactMode::kSlideNegative
+                                                    : ContactMode::kStuck;
+    Resolve();
+    traj_.model = "spring";
+    traj_.sample_hz = sc_.solver.output_hz;
+    traj_.has_forces = options_.record_forces;
+    traj_.samples.reserve(
+        static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) + 2);
+    traj_.key.min_position_m = traj_.key.max_position_m = kin.p_x_m;
+  }
+
+  void Run() {
+    const core::SolverParams& sp = sc_.solver;
+    double t = 0.0;
+    PlanarEvaluation e0 = dyn_.Evaluate(y_, mode_);
+    double h = std::min(1e-3, sp.max_step_s);
+    Record(0.0, y_, e0.derivative, &e0);
+    next_sample_ = 1;
+    Integrator::Step step;
+    ModeRhs rhs{&dyn_, &mode_, {}};
+    traj_.key.end_reason = "end time reached";
+    while (true) {
+      if (traj_.key.steps >= sp.max_steps) {
+        traj_.key.hit_step_limit = true;
+        traj_.key.end_reason = "step limit reached";
+        break;
+      }
+      if (t >= sp.end_time_s * (1.0 - 1e-12)) break;
+      h = std::min({h, sp.max_step_s, sp.end_time_s - t});
+      Integrator::Attempt(rhs, t, y_, e0.derivative, h, sp.rel_tolerance, sp.abs_tolerance, step);
+      if (!(step.error_norm <= 1.0)) {
+        if (!std::isfinite(step.error_norm)) CheckFinite(t, step.y1);
+        h = Integrator::NextStep(h, step.error_norm);
+        if (h < 1e-14) {
+          throw core::ModelError("planar model: step size underflow at t = " + std::to_string(t) +
+                                 " s");
+        }
+        continue;
+      }
+      ++traj_.key.steps;
+      CheckFinite(t + h, step.y1);
+      const PlanarEvaluation e1 = rhs.last;  // stage 7 is evaluated at (t + h, y1)
+      int first = -1;
+      double t_event = t + h;
+      for (int i = 0; i < kEventCount; ++i) {
+        if (e0.event[i] > 0.0 && e1.event[i] <= 0.0) {
+          const double root = LocateRoot(step, i, e0.event[i], e1.event[i]);
+          if (first < 0 || root < t_event) {
+            first = i;
+            t_event = root;
+          }
+        }
+      }
+      h = Integrator::NextStep(h, step.error_norm);
+      if (first < 0) {
+        t = step.t0_s + step.h_s;
+        EmitSamples(step, t);
+        y_ = step.y1;
+        e0 = e1;
+        Track(t, e0);
+      } else {
+        EmitSamples(step, t_event);
+        t = t_event;
+        y_ = Integrator::Dense(step, t);
+        const PlanarEvaluation before = dyn_.Evaluate(y_, mode_);
+        // Events that fall on the same instant (within the location tolerance) switch together.
+        for (int i = 0; i < kEventCount; ++i) {
+          if (i == first || (e0.event[i] > 0.0 && before.event[i] <= 0.0)) {
+            Transition(t, i, before);
+          }
+        }
+        Resolve();
+        if (stick_pending_ && mode_.contact == ContactMode::kStuck &&
+            !traj_.key.reached_common_velocity) {
+          traj_.key.reached_common_velocity = true;
+          traj_.key.common_velocity_t_s = t;
+          traj_.key.bullet_delta_v_common_mps = DeltaV(0);
+          traj_.key.target_delta_v_common_mps = DeltaV(1);
+        }
+        stick_pending_ = false;
+        e0 = dyn_.Evaluate(y_, mode_);
+        Track(t, e0);
+        h = std::max(h, 1e-6);
+      }
+      if (traj_.key.separated && !IsActive(mode_.contact) && t - traj_.key.separation_t_s >= sp.separation_hold_s) {
+        traj_.key.end_reason = "vehicles stayed apart for the separation hold time";
+        break;
+      }
+      if (!IsActive(mode_.contact) && AtRest()) {
+        traj_.key.end_reason = "both vehicles at rest";
+        break;
+      }
+    }
+    traj_.key.peak_normal_force_N = peak_normal_N_;
+    traj_.key.peak_overlap_m = peak_overlap_m_;
+  }
+
+ private:
+  bool AtRest() const {
+    for (int v = 0; v < 2; ++v) {
+      if (std::hypot(y_[6 * v + 3], y_[6 * v + 4]) > kRestSpeed_mps) return false;
+    }
+    return true;
+  }
+
+  void CheckFinite(double t, const PlanarState& y) const {
+    static const char* kNames[6] = {"x", "y", "heading", "forward speed u", "lateral speed v",
+                                    "yaw rate"};
+    for (int i = 0; i < kStateSize; ++i) {
+      if (!std::isfinite(y[i])) {
+        std::ostringstream msg;
+        msg << "planar model: the " << kVehicleName[i / 6] << " " << kNames[i % 6]
+            << " became non-finite near t = " << t << " s";
+        throw core::ModelError(msg.str());
+      }
+    }
+  }
+
+  double EventValue(const Integrator::Step& step, int index, double t) const {
+    return dyn_.Evaluate(Integrator::Dense(step, t), mode_).event[index];
+  }
+
+  /// Illinois regula falsi on [t0, t1] with g(t0) > 0 >= g(t1); returns a time where g <= 0.
+  double LocateRoot(const Integrator::Step& step, int index, double g0, double g1) const {
+    double a = step.t0_s, b = step.t0_s + step.h_s;
+    double ga = g0, gb = g1;
+    int side = 0;
+    for (int it = 0; it < 100 && b - a > kRootTimeTolerance_s; ++it) {
+      double c = (a * gb - b * ga) / (gb - ga);
+      if (!(c > a && c < b)) c = 0.5 * (a + b);
+      const double gc = EventValue(step, index, c);
+      if (gc > 0.0) {
+        a = c;
+        ga = gc;
+        if (side == -1) gb *= 0.5;
+        side = -1;
+      } else {
+        b = c;
+        gb = gc;
+        if (side == 1) ga *= 0.5;
+        side = 1;
+      }
+    }
+    return b;
+  }
+
+  void AddEvent(double t, const std::string& what) { traj_.events.push_back({t, what}); }
+
+  /// Applies the mode change that event `index` calls for at time t.
+  void Transition(double t, int index, const PlanarEvaluation& e) {
+    if (index < 4) {
+      const int v = index / 2, a = index % 2;
+      AxleMode& m = mode_.axle[v][a];
+      if (m == AxleMode::kGrip) {
+        const double force = a == 0 ? e.vehicle[v].front_force_N : e.vehicle[v].rear_force_N;
+        m = force >= 0.0 ? AxleMode::kSlipPositive : AxleMode::kSlipNegative;
+        AddEvent(t, std::string(kVehicleName[v]) + " " + kAxleName[a] + " axle slips");
+      } else {
+        m = AxleMode::kGrip;
+        AddEvent(t, std::string(kVehicleName[v]) + " " + kAxleName[a] + " axle grips");
+      }
+      return;
+    }
+    if (index == kFriction) {
+      if (mode_.contact == ContactMode::kStuck) {
+        // Unloading to zero overlap at the moment of release opens the contact (model.md).
+        if (e.event[kActivation] <= 0.0) return;
+        mode_.contact = StickSlipFriction::ReleaseDirection(e.tangent_N) > 0
+                            ? ContactMode::kSlidePositive
+                            : ContactMode::kSlideNegative;
+        AddEvent(t, "contact releases into sliding");
+      } else if (IsActive(mode_.contact)) {
+        mode_.contact = ContactMode::kStuck;
+        AddEvent(t, "contact sticks");
+        stick_pending_ = true;
+      }
+      return;
+    }
+    if (index == kActivation) {
+      if (IsActive(mode_.contact)) {
+        mode_.contact = ContactMode::kOpen;
+        traj_.key.separated = true;
+        traj_.key.separation_t_s = t;
+        traj_.key.separation_reason = "overlap closed";
+        AddEvent(t, "vehicles separate");
+      } else if (mode_.contact == ContactMode::kOpen) {
+        mode_.contact = e.kin.tangential_slip_mps >= 0.0 ? ContactMode::kSlidePositive
+                                                          : ContactMode::kSlideNegative;
+        traj_.key.separated = false;
+        AddEvent(t, "contact closes again");
+      }
+      return;
+    }
+    if (index == kSideEnds && mode_.contact != ContactMode::kEnded) {
+      if (IsActive(mode_.contact) || !traj_.key.separated) {
+        traj_.key.separated = true;
+        traj_.key.separation_t_s = t;
+        traj_.key.separation_reason = "corner passed the end of the side";
+      }
+      mode_.contact = ContactMode::kEnded;
+      AddEvent(t, "corner passes the end of the target's side");
+    }
+  }
+
+  /// Makes the mode consistent with the forces it implies (Table 1 limits, Coulomb stick limit).
+  void Resolve() {
+    for (int pass = 0; pass < kMaxModeIterations; ++pass) {
+      const PlanarEvaluation e = dyn_.Evaluate(y_, mode_);
+      bool changed = false;
+      for (int v = 0; v < 2; ++v) {
+        const AxleModel& am = dyn_.axle_model(v);
+        if (am.TiresOff()) continue;
+        const double force[2] = {e.vehicle[v].front_force_N, e.vehicle[v].rear_force_N};
+        const double limit[2] = {am.front_limit_N, am.rear_limit_N};
+        for (int a = 0; a < 2; ++a) {
+          if (mode_.axle[v][a] == AxleMode::kGrip && std::abs(force[a]) > limit[a]) {
+            mode_.axle[v][a] = force[a] >= 0.0 ? AxleMode::kSlipPositive : AxleMode::kSlipNegative;
+            changed = true;
+          }
+        }
+      }
+      if (mode_.contact == ContactMode::kStuck && e.event[kFriction] < 0.0) {
+        mode_.contact = StickSlipFriction::ReleaseDirection(e.tangent_N) > 0
+                            ? ContactMode::kSlidePositive
+                            : ContactMode::kSlideNegative;
+        changed = true;
+      }
+      if (!changed) return;
+    }
+  }
+
+  double DeltaV(int v) const {
+    const double psi = y_[6 * v + 2], u = y_[6 * v + 3], vl = y_[6 * v + 4];
+    const double vx = std::cos(psi) * u - std::sin(psi) * vl;
+    const double vy = std::sin(psi) * u + std::cos(psi) * vl;
+    return std::hypot(vx - v0_[v][0], vy - v0_[v][1]);
+  }
+
+  void Track(double, const PlanarEvaluation& e) {
+    if (!IsActive(mode_.contact)) return;
+    traj_.key.min_position_m = std::min(traj_.key.min_position_m, e.kin.p_x_m);
+    traj_.key.max_position_m = std::max(traj_.key.max_position_m, e.kin.p_x_m);
+    peak_normal_N_ = std::max(peak_normal_N_, e.normal_N);
+    peak_overlap_m_ = std::max(peak_overlap_m_, e.kin.overlap_m);
+  }
+
+  /// Records the samples whose times fall in (step start, t_until].
+  void EmitSamples(const Integrator::Step& step, double t_until) {
+    const double dt = 1.0 / sc_.solver.output_hz;
+    while (true) {
+      const double ts = next_sample_ * dt;
+      if (ts > t_until + 1e-12) return;
+      if (options_.record_forces) {
+        const PlanarState y = Integrator::Dense(step, ts);
+        const PlanarEvaluation e = dyn_.Evaluate(y, mode_);
+        Record(ts, y, e.derivative, &e);
+      } else {
+        PlanarState y, dydt;
+        Integrator::DenseWithDerivative(step, ts, y, dydt);
+        Record(ts, y, dydt, nullptr);
+      }
+      ++next_sample_;
+    }
+  }
+
+  /// Records one sample from the state and its derivative; forces come from `e` when given.
+  void Record(double t, const PlanarState& y, const PlanarState& dydt, const PlanarEvaluation* e) {
+    core::Sample& s = traj_.samples.emplace_back();
+    s.t_s = t;
+    for (int v = 0; v < 2; ++v) {
+      core::VehicleSample& vs = v == 0 ? s.bullet : s.target;
+      const int o = 6 * v;
+      vs.x_m = y[o];
+      vs.y_m = y[o + 1];
+      vs.psi_rad = y[o + 2];
+      vs.u_mps = y[o + 3];
+      vs.v_mps = y[o + 4];
+      vs.r_radps = y[o + 5];
+      vs.ax_mps2 = dydt[o + 3] - vs.v_mps * vs.r_radps;
+      vs.ay_mps2 = dydt[o + 4] + vs.u_mps * vs.r_radps;
+      vs.yaw_accel_radps2 = dydt[o + 5];
+      vs.front_axle = ToAxleState(mode_.axle[v][0]);
+      vs.rear_axle = ToAxleState(mode_.axle[v][1]);
+      if (e) {
+        vs.front_axle_force_N = e->vehicle[v].front_force_N;
+        vs.rear_axle_force_N = e->vehicle[v].rear_force_N;
+      }
+    }
+    s.contact.state = ToContactState(mode_.contact);
+    if (e) {
+      s.contact.overlap_m = e->kin.overlap_m;
+      s.contact.normal_force_N = e->normal_N;
+      s.contact.tangent_force_N = e->tangent_N;
+      s.contact.position_m = e->kin.p_x_m;
+    }
+  }
+
+  const core::Scenario& sc_;
+  PlanarOptions options_;
+  PlanarDynamics dyn_;
+  PlanarState y_;
+  PlanarMode mode_;
+  double v0_[2][2] = {{0, 0}, {0, 0}};  // starting inertial velocities [m/s]
+  core::Trajectory& traj_;
+  long next_sample_ = 0;
+  bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass
+  double peak_normal_N_ = 0.0;
+  double peak_overlap_m_ = 0.0;
+};
+
+}  // namespace
+
+void SimulatePlanarInto(const core::Scenario& scenario, const PlanarOptions& options,
+                        core::Trajectory& out) {
+  const ImpactSetup setup = PlaceVehicles(scenario);
+  PlanarRun run(scenario, setup, options, out);
+  run.Run();
+}
+
+core::Trajectory SimulatePlanar(const core::Scenario& scenario, const PlanarOptions& options) {
+  core::Trajectory out;
+  SimulatePlanarInto(scenario, options, out);
+  return out;
+}
+
+}  // namespace sideswipe::analytic

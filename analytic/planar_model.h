@@ -1,0 +1,32 @@
+// The paper's planar sideswipe model (SAE 2004, "Analytical Model for Investigating Low-Speed
+// Sideswipe Collisions", Methods; conventions fixed by spec/model.md): two rigid vehicles on Coulomb
+// lateral tires (Table 1), a force-deflection law for the lateral contact force (eq. 1) and
+// stick-slip Coulomb friction for the longitudinal one (eq. 2), integrated by an adaptive
+// Dormand-Prince 5(4) scheme whose events (tire slip start and stop, stick, release, separation)
+// are located on its dense output.
+#pragma once
+
+#include "core/scenario.h"
+#include "core/trajectory.h"
+
+namespace sideswipe::analytic {
+
+/// What a run records beyond the kinematics.
+struct PlanarOptions {
+  /// Record forces, overlap and contact position at every sample (for time-history files and
+  /// renders). Studies that need only the summary turn it off: the samples then carry poses,
+  /// velocities and accelerations (from the dense output) and the run is several times faster.
+  bool record_forces = true;
+};
+
+/// Runs the planar model on `scenario` from first contact to the end condition of model.md and
+/// returns the recorded trajectory. Throws core::InputError when the configuration cannot produce
+/// a contact, core::ModelError when the state becomes non-finite.
+core::Trajectory SimulatePlanar(const core::Scenario& scenario, const PlanarOptions& options = {});
+
+/// The same run written into `out`, whose sample storage is reused: studies that run thousands of
+/// simulations keep one trajectory per thread and avoid a megabyte of fresh memory per run.
+void SimulatePlanarInto(const core::Scenario& scenario, const PlanarOptions& options,
+                        core::Trajectory& out);
+
+}  // namespace sideswipe::analytic

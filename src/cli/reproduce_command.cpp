@@ -1,0 +1,66 @@
+// The reproduce subcommand (see reproduce_command.h). All scenes are loaded and validated first,
+// so a bad file stops the command before any output is written.
+#include "cli/reproduce_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/reproduce_report.h"
+#include "cli/scene_run.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/scenario_loader.h"
+
+namespace sideswipe::cli {
+
+int RunReproduce(const ReproduceOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path tests_dir = fs::path(options.data_dir) / "tests";
+  std::error_code ec;
+  if (!fs::is_directory(tests_dir, ec)) {
+    throw core::InputError("--data " + options.data_dir, "\"" + options.data_dir + "\"",
+                           "a data folder with a tests/ folder of scene files");
+  }
+  std::vector<fs::path> scene_files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(tests_dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".toml") {
+      scene_files.push_back(entry.path());
+    }
+  }
+  std::sort(scene_files.begin(), scene_files.end());
+  if (scene_files.empty()) {
+    throw core::InputError(tests_dir.string() + ": no scene files (*.toml)");
+  }
+  std::vector<core::Scenario> scenarios;
+  for (const fs::path& file : scene_files) {
+    scenarios.push_back(core::LoadScenario(file.string(), options.sets));
+  }
+
+  ReproduceResults results;
+  results.version = Version();
+  results.data_dir = options.data_dir;
+  const fs::path out(options.out_dir);
+  fs::create_directories(out, ec);
+  if (ec) throw core::InputError(out.string() + ": cannot create folder (" + ec.message() + ")");
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const core::Scenario& scenario = scenarios[i];
+    std::cerr << "[" << i + 1 << "/" << scenarios.size() << "] " << scenario.id << " ("
+              << scene_files[i].string() << ")\n";
+    try {
+      SceneRun run = RunScene(scenario, "spring");
+      WriteRunOutputs(out / scenario.id, run);
+      results.runs.push_back(std::move(run));
+    } catch (const core::ModelError& e) {
+      std::cerr << "  " << scenario.id << " failed: " << e.what() << "\n";
+      results.failures.emplace_back(scenario.id, e.what());
+    }
+  }
+  core::WriteFileAtomically(out / "REPORT.md", BuildReport(results));
+  core::WriteFileAtomically(out / "summary_table.csv", SummaryTableCsv(results));
+  std::cerr << "wrote " << (out / "REPORT.md").string() << ", "
+            << (out / "summary_table.csv").string() << "\n";
+  return results.failures.empty() ? 0 : 3;
+}
+
+}  // namespace sideswipe::cli

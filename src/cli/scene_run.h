@@ -1,0 +1,39 @@
+// One run of one scene: model selection, simulation, summary and the files every run writes
+// (timeseries.csv, summary.json), shared by the simulate and reproduce subcommands.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/scenario.h"
+#include "core/trajectory.h"
+#include "core/trajectory_summary.h"
+
+namespace sideswipe::cli {
+
+/// The rig's version string, recorded in every output's provenance.
+std::string Version();
+
+/// Everything one run produced.
+struct SceneRun {
+  core::Scenario scenario;
+  core::Trajectory trajectory;
+  core::Summary summary;
+};
+
+/// Throws InputError unless `model` names a model this build can run ("spring" for now).
+void CheckModelName(const std::string& model);
+
+/// Simulates `scenario` with `model` and summarizes the result.
+SceneRun RunScene(const core::Scenario& scenario, const std::string& model);
+
+/// Writes `dir`/timeseries.csv and `dir`/summary.json (creating `dir`).
+void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run);
+
+/// A few lines for a human: peaks in g, delta-V in km/h, times, lengths, measured beside them.
+std::string HumanSummary(const SceneRun& run);
+
+/// printf-style formatting into a std::string.
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+}  // namespace sideswipe::cli

@@ -1,0 +1,27 @@
+// The simulate subcommand (see simulate_command.h). Everything is validated (scene, overrides,
+// model name) before any output folder or file is created.
+#include "cli/simulate_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "cli/scene_run.h"
+#include "core/scenario_loader.h"
+
+namespace sideswipe::cli {
+
+int RunSimulate(const SimulateOptions& options) {
+  const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
+  CheckModelName(options.model);
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("out") / scenario.id
+                              : std::filesystem::path(options.out_dir);
+  const SceneRun run = RunScene(scenario, options.model);
+  WriteRunOutputs(dir, run);
+  std::cout << HumanSummary(run);
+  std::cout << "wrote " << (dir / "timeseries.csv").string() << ", "
+            << (dir / "summary.json").string() << "\n";
+  return 0;
+}
+
+}  // namespace sideswipe::cli

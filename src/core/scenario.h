@@ -1,0 +1,96 @@
+// The immutable description of one sideswipe: two vehicles, the impact configuration, the contact
+// and tire parameters, the measured values to compare with and the solver settings. Filled by
+// scenario_loader from a scene TOML file; SI units inside.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/vehicle.h"
+
+namespace sideswipe::core {
+
+enum class StruckSide { kLeft, kRight };
+enum class StrikingEnd { kFront, kRear };
+
+/// The impact configuration at first contact (t = 0), model.md "Start, end, integration".
+struct ImpactConfig {
+  StruckSide struck_side = StruckSide::kLeft;   ///< Side of the target that is struck.
+  StrikingEnd bullet_corner = StrikingEnd::kFront;  ///< Bullet's front or rear corner strikes.
+  double contact_point_x_m = 0.0;   ///< Target-frame x of the initial contact point [m].
+  double approach_angle_rad = 0.0;  ///< Angle of the bullet's travel to the target's +x [rad], (0, pi).
+  double approach_speed_mps = 0.0;  ///< Bullet ground speed [m/s], > 0.
+  double target_speed_mps = 0.0;    ///< Target forward speed at t = 0 [m/s] (0: at rest).
+};
+
+/// Normal force-deflection law of the lumped lateral contact stiffness (paper eq. 1, eq. 9).
+struct ForceLawSpec {
+  enum class Kind { kLinear, kQuadratic, kSpringDashpot, kTabulated };
+  Kind kind = Kind::kLinear;
+  double stiffness_N_per_m = 0.0;        ///< k of the linear and spring-dashpot laws [N/m].
+  double quadratic_N_per_m2 = 0.0;       ///< k2 of F = k1*d + k2*d^2 [N/m^2] (k1 = stiffness).
+  double damping_N_s_per_m = 0.0;        ///< c of F = k*d + c*dd/dt [N s/m].
+  std::vector<std::pair<double, double>> table_m_N;  ///< (deflection [m], force [N]) points.
+};
+
+struct ContactParams {
+  ForceLawSpec law;
+  double mu_slide = 0.5;  ///< Inter-vehicle sliding friction coefficient [-] (paper eq. 2).
+};
+
+struct TireParams {
+  double mu = 0.6;  ///< Tire-ground friction coefficient [-] (paper eq. 4; 0 turns tires off).
+};
+
+/// Measured values of a staged test, each optional (paper Table 3, Table 4).
+struct MeasuredValues {
+  std::optional<double> damage_length_m;   ///< Damage length on the target [m].
+  std::optional<double> patch_width_m;     ///< Contact-patch width on the bullet bumper [m].
+  std::optional<double> duration_s;        ///< Pulse duration, Table 3 dt [s].
+  std::optional<double> peak_ax_g;         ///< Peak target a_x [g].
+  std::optional<double> peak_ay_g;         ///< Peak target a_y [g], signed.
+  std::optional<double> delta_v_mps;       ///< Target delta-V [m/s].
+  std::optional<double> bullet_fx_N;       ///< Table 4 peak bumper force on the bullet, x [N].
+  std::optional<double> bullet_fy_N;       ///< Table 4, bullet y [N].
+  std::optional<double> target_fx_N;       ///< Table 4, target x [N].
+  std::optional<double> target_fy_N;       ///< Table 4, target y [N].
+  std::optional<double> crush_depth_m;     ///< Residual crush depth on the target [m].
+
+  /// Inter-vehicular sliding distance = damage length - patch width [m], when both are known.
+  std::optional<double> SlidingDistance_m() const {
+    if (!damage_length_m || !patch_width_m) return std::nullopt;
+    return *damage_length_m - *patch_width_m;
+  }
+};
+
+struct SolverParams {
+  double end_time_s = 6.0;          ///< Largest simulated time after first contact [s].
+  double rel_tolerance = 1e-7;      ///< Relative local error tolerance of the adaptive integrator [-].
+  double abs_tolerance = 1e-9;      ///< Absolute local error tolerance [state units].
+  double max_step_s = 0.02;         ///< Largest integration step [s].
+  double output_hz = 1000.0;        ///< Sampling rate of the recorded time history [Hz].
+  double filter_hz = 40.0;          ///< Cut-off of the zero-phase Butterworth filter [Hz].
+  double separation_hold_s = 0.3;   ///< Run ends this long after separation [s].
+  int max_steps = 200000;           ///< Step limit; reaching it is reported in the summary.
+};
+
+struct Scenario {
+  std::string id;           ///< Short name, e.g. "O3".
+  std::string title;        ///< Free text.
+  std::string source_file;  ///< Scene file path.
+  VehicleParams bullet;
+  VehicleParams target;
+  /// Offset of the bullet's striking corner [m]: (outward along x, outboard along y), e.g. the
+  /// M-series instrumented corner (0.20, 0.20).
+  std::array<double, 2> bullet_corner_offset_m{0.0, 0.0};
+  ImpactConfig impact;
+  ContactParams contact;
+  TireParams tires;
+  MeasuredValues measured;
+  SolverParams solver;
+};
+
+}  // namespace sideswipe::core

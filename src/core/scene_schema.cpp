@@ -1,0 +1,198 @@
+// The scene-format key table (see scene_schema.h). Value status (paper/spec/estimate) lives in the
+// data files; this table holds only names, units, types and ranges.
+#include "core/scene_schema.h"
+
+#include <array>
+#include <numbers>
+#include <sstream>
+
+namespace sideswipe::core {
+namespace {
+
+using units::QuantityKind;
+using QK = QuantityKind;
+using VT = ValueType;
+
+constexpr double kPi = std::numbers::pi;
+
+// clang-format off
+const KeySpec kSchema[] = {
+  // Top level.
+  {.section = "", .base = "id", .type = VT::kString, .required = true, .doc = "short test name"},
+  {.section = "", .base = "title", .type = VT::kString, .doc = "free text"},
+
+  // Vehicle files, and per-test overrides in [bullet] / [target].
+  {.section = "vehicle", .base = "name", .type = VT::kString, .required = true},
+  {.section = "vehicle", .base = "mass", .kind = QK::kMass, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "yaw_inertia", .kind = QK::kInertia, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "length", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "width", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "height", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "wheelbase", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "cg_to_front_axle", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive, .group = "cg_position"},
+  {.section = "vehicle", .base = "front_weight_fraction", .required = true, .range = Range::kOpen,
+   .lo = 0.0, .hi = 1.0, .group = "cg_position", .doc = "a = wheelbase * (1 - fraction)"},
+  {.section = "vehicle", .base = "front_overhang", .kind = QK::kLength, .required = true,
+   .range = Range::kNonNegative},
+  {.section = "vehicle", .base = "track_front", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "track_rear", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "cg_height", .kind = QK::kLength, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "roll_inertia", .kind = QK::kInertia, .required = true,
+   .range = Range::kPositive},
+  {.section = "vehicle", .base = "pitch_inertia", .kind = QK::kInertia, .required = true,
+   .range = Range::kPositive},
+
+  // [bullet] and [target].
+  {.section = "bullet", .base = "vehicle", .type = VT::kString, .required = true,
+   .doc = "vehicle file, relative to the scene file"},
+  {.section = "bullet", .base = "corner_offset", .kind = QK::kLength, .type = VT::kNumberArray,
+   .array_size = 2, .doc = "striking-corner offset (outward, outboard)"},
+  {.section = "target", .base = "vehicle", .type = VT::kString, .required = true,
+   .doc = "vehicle file, relative to the scene file"},
+
+  // [impact].
+  {.section = "impact", .base = "struck_side", .type = VT::kString, .required = true,
+   .choices = "left|right"},
+  {.section = "impact", .base = "bullet_corner", .type = VT::kString, .choices = "front|rear"},
+  {.section = "impact", .base = "contact_point_x", .kind = QK::kLength, .required = true,
+   .doc = "target-frame x of the initial contact point (CG = 0, forward +)"},
+  {.section = "impact", .base = "approach_angle", .kind = QK::kAngle, .required = true,
+   .range = Range::kOpen, .lo = 0.0, .hi = kPi},
+  {.section = "impact", .base = "approach_speed", .kind = QK::kSpeed, .required = true,
+   .range = Range::kPositive},
+  {.section = "impact", .base = "target_speed", .kind = QK::kSpeed},
+
+  // [contact].
+  {.section = "contact", .base = "law", .type = VT::kString,
+   .choices = "linear|quadratic|spring_dashpot|tabulated"},
+  {.section = "contact", .base = "stiffness", .kind = QK::kStiffness, .range = Range::kPositive},
+  {.section = "contact", .base = "quadratic", .kind = QK::kQuadraticStiffness,
+   .range = Range::kNonNegative},
+  {.section = "contact", .base = "damping", .kind = QK::kDamping, .range = Range::kNonNegative},
+  {.section = "contact", .base = "table_deflection", .kind = QK::kLength,
+   .type = VT::kNumberArray, .range = Range::kNonNegative},
+  {.section = "contact", .base = "table_force", .kind = QK::kForce, .type = VT::kNumberArray,
+   .range = Range::kNonNegative},
+  {.section = "contact", .base = "mu_slide", .range = Range::kClosed, .lo = 0.0, .hi = 2.0},
+
+  // [tires].
+  {.section = "tires", .base = "mu", .range = Range::kClosed, .lo = 0.0, .hi = 2.0},
+
+  // [measured]: every value optional.
+  {.section = "measured", .base = "damage_length", .kind = QK::kLength,
+   .range = Range::kNonNegative},
+  {.section = "measured", .base = "patch_width", .kind = QK::kLength,
+   .range = Range::kNonNegative},
+  {.section = "measured", .base = "duration", .kind = QK::kTime, .range = Range::kPositive},
+  {.section = "measured", .base = "peak_ax", .kind = QK::kAcceleration},
+  {.section = "measured", .base = "peak_ay", .kind = QK::kAcceleration},
+  {.section = "measured", .base = "delta_v", .kind = QK::kSpeed, .range = Range::kNonNegative},
+  {.section = "measured", .base = "bullet_fx", .kind = QK::kForce},
+  {.section = "measured", .base = "bullet_fy", .kind = QK::kForce},
+  {.section = "measured", .base = "target_fx", .kind = QK::kForce},
+  {.section = "measured", .base = "target_fy", .kind = QK::kForce},
+  {.section = "measured", .base = "crush_depth", .kind = QK::kLength,
+   .range = Range::kNonNegative},
+
+  // [solver].
+  {.section = "solver", .base = "end_time", .kind = QK::kTime, .range = Range::kPositive},
+  {.section = "solver", .base = "rel_tolerance", .range = Range::kPositive},
+  {.section = "solver", .base = "abs_tolerance", .range = Range::kPositive},
+  {.section = "solver", .base = "max_step", .kind = QK::kTime, .range = Range::kPositive},
+  {.section = "solver", .base = "output", .kind = QK::kFrequency, .range = Range::kPositive},
+  {.section = "solver", .base = "filter", .kind = QK::kFrequency, .range = Range::kPositive},
+  {.section = "solver", .base = "separation_hold", .kind = QK::kTime,
+   .range = Range::kNonNegative},
+  {.section = "solver", .base = "max_steps", .type = VT::kInteger, .range = Range::kPositive},
+};
+// clang-format on
+
+constexpr std::array<std::string_view, 7> kSections{"bullet", "target", "impact", "contact",
+                                                    "tires",  "measured", "solver"};
+constexpr std::array<std::string_view, 4> kReserved{"scene3d", "smac", "effects", "uncertainty"};
+
+bool InSection(const KeySpec& spec, std::string_view section) {
+  if (spec.section == section) return true;
+  return spec.section == "vehicle" && (section == "bullet" || section == "target");
+}
+
+std::string FormatBound(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::span<const KeySpec> SceneSchema() { return kSchema; }
+std::span<const std::string_view> SceneSections() { return kSections; }
+std::span<const std::string_view> ReservedSections() { return kReserved; }
+
+KeyMatch MatchKey(std::string_view section, std::string_view key) {
+  KeyMatch match;
+  // Exact names: dimensionless numbers, strings, integers.
+  for (const KeySpec& spec : kSchema) {
+    if (InSection(spec, section) && spec.kind == QuantityKind::kDimensionless && spec.base == key) {
+      match.spec = &spec;
+      return match;
+    }
+  }
+  // `<base>_<unit>`: the longest base that prefixes the key.
+  for (const KeySpec& spec : kSchema) {
+    if (!InSection(spec, section) || spec.kind == QuantityKind::kDimensionless) continue;
+    if (key.size() <= spec.base.size() + 1 || !key.starts_with(spec.base) ||
+        key[spec.base.size()] != '_') {
+      continue;
+    }
+    if (match.spec != nullptr && match.spec->base.size() >= spec.base.size()) continue;
+    match.spec = &spec;
+    match.suffix = std::string(key.substr(spec.base.size() + 1));
+  }
+  if (match.spec != nullptr) {
+    match.unknown_unit = !units::ToSiFactor(match.spec->kind, match.suffix).has_value();
+  }
+  return match;
+}
+
+std::string ExpectedRange(const KeySpec& spec, std::string_view suffix) {
+  const std::string kind(units::KindName(spec.kind));
+  const std::string article = (kind.front() == 'a' || kind.front() == 'i') ? "an " : "a ";
+  const std::string unit = suffix.empty() ? "" : " " + std::string(suffix);
+  auto bound = [&](double si) {
+    return FormatBound(suffix.empty() ? si : units::FromSi(si, spec.kind, suffix));
+  };
+  switch (spec.range) {
+    case Range::kAny: return "a finite " + kind;
+    case Range::kPositive: return "a positive " + kind;
+    case Range::kNonNegative: return "a non-negative " + kind;
+    case Range::kOpen: return article + kind + " in (" + bound(spec.lo) + ", " + bound(spec.hi) +
+                              ")" + unit;
+    case Range::kClosed: return article + kind + " in [" + bound(spec.lo) + ", " + bound(spec.hi) +
+                                "]" + unit;
+  }
+  return "a valid " + kind;
+}
+
+std::string KeyList(std::string_view section) {
+  std::string list;
+  for (const KeySpec& spec : kSchema) {
+    if (!InSection(spec, section)) continue;
+    if (!list.empty()) list += ", ";
+    list += spec.base;
+    if (spec.kind != QuantityKind::kDimensionless) list += "_<unit>";
+  }
+  return list;
+}
+
+}  // namespace sideswipe::core

@@ -1,0 +1,253 @@
+// CSV and JSON writers of recorded results (see trajectory_io.h).
+// CSV units: positions m, angles deg, velocities km/h, yaw rate deg/s, accelerations g, yaw
+// acceleration deg/s^2, forces N; axle slip 1/0; contact state 0 open, 1 sliding, 2 stuck.
+#include "core/trajectory_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "core/atomic_file.h"
+#include "core/units.h"
+
+namespace sideswipe::core {
+namespace {
+
+using nlohmann::json;
+using units::kDeg_rad;
+using units::kG_mps2;
+using units::kKph_mps;
+
+constexpr const char* kVehicleColumns[] = {
+    "x_m",          "y_m",           "psi_deg",     "vx_kph",
+    "vy_kph",       "yaw_rate_dps",  "ax_g",        "ay_g",
+    "yaw_accel_dps2", "front_axle_force_N", "rear_axle_force_N", "front_axle_slip_bool",
+    "rear_axle_slip_bool", "roll_deg", "pitch_deg",  "heave_m"};
+constexpr const char* kContactColumns[] = {"contact_overlap_m", "contact_fn_N",
+                                           "contact_ft_N",      "contact_s_m",
+                                           "contact_state_enum", "contact_height_m",
+                                           "contact_max_crush_m"};
+
+void AppendNumber(std::string& line, double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, ",%.10g", value);
+  line += buffer;
+}
+
+void AppendVehicle(std::string& line, const VehicleSample& v) {
+  AppendNumber(line, v.x_m);
+  AppendNumber(line, v.y_m);
+  AppendNumber(line, v.psi_rad / kDeg_rad);
+  AppendNumber(line, v.u_mps / kKph_mps);
+  AppendNumber(line, v.v_mps / kKph_mps);
+  AppendNumber(line, v.r_radps / kDeg_rad);
+  AppendNumber(line, v.ax_mps2 / kG_mps2);
+  AppendNumber(line, v.ay_mps2 / kG_mps2);
+  AppendNumber(line, v.yaw_accel_radps2 / kDeg_rad);
+  AppendNumber(line, v.front_axle_force_N);
+  AppendNumber(line, v.rear_axle_force_N);
+  AppendNumber(line, v.front_axle == AxleState::kSlip ? 1.0 : 0.0);
+  AppendNumber(line, v.rear_axle == AxleState::kSlip ? 1.0 : 0.0);
+  AppendNumber(line, v.roll_rad / kDeg_rad);
+  AppendNumber(line, v.pitch_rad / kDeg_rad);
+  AppendNumber(line, v.heave_m);
+}
+
+/// A number, or null when it is not finite (JSON has no NaN).
+json Number(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+json Optional(const std::optional<double>& value, double scale = 1.0) {
+  return value ? Number(*value / scale) : json(nullptr);
+}
+
+json VehicleJson(const VehicleParams& v) {
+  return {{"name", v.name},
+          {"source_file", v.source_file},
+          {"mass_kg", v.mass_kg},
+          {"yaw_inertia_kgm2", v.yaw_inertia_kgm2},
+          {"length_m", v.length_m},
+          {"width_m", v.width_m},
+          {"height_m", v.height_m},
+          {"wheelbase_m", v.wheelbase_m},
+          {"cg_to_front_axle_m", v.cg_to_front_axle_m},
+          {"cg_to_rear_axle_m", v.CgToRearAxle_m()},
+          {"front_overhang_m", v.front_overhang_m},
+          {"rear_overhang_m", v.RearOverhang_m()},
+          {"track_front_m", v.track_front_m},
+          {"track_rear_m", v.track_rear_m},
+          {"cg_height_m", v.cg_height_m},
+          {"roll_inertia_kgm2", v.roll_inertia_kgm2},
+          {"pitch_inertia_kgm2", v.pitch_inertia_kgm2}};
+}
+
+const char* LawName(ForceLawSpec::Kind kind) {
+  switch (kind) {
+    case ForceLawSpec::Kind::kLinear: return "linear";
+    case ForceLawSpec::Kind::kQuadratic: return "quadratic";
+    case ForceLawSpec::Kind::kSpringDashpot: return "spring_dashpot";
+    case ForceLawSpec::Kind::kTabulated: return "tabulated";
+  }
+  return "unknown";
+}
+
+json ScenarioJson(const Scenario& s) {
+  json deflection = json::array();
+  json force = json::array();
+  for (const auto& [d_m, f_N] : s.contact.law.table_m_N) {
+    deflection.push_back(d_m);
+    force.push_back(f_N);
+  }
+  const MeasuredValues& m = s.measured;
+  return {
+      {"id", s.id},
+      {"title", s.title},
+      {"source_file", s.source_file},
+      {"bullet", VehicleJson(s.bullet)},
+      {"target", VehicleJson(s.target)},
+      {"bullet_corner_offset_m", {s.bullet_corner_offset_m[0], s.bullet_corner_offset_m[1]}},
+      {"impact",
+       {{"struck_side", s.impact.struck_side == StruckSide::kLeft ? "left" : "right"},
+        {"bullet_corner", s.impact.bullet_corner == StrikingEnd::kFront ? "front" : "rear"},
+        {"contact_point_x_m", s.impact.contact_point_x_m},
+        {"approach_angle_rad", s.impact.approach_angle_rad},
+        {"approach_speed_mps", s.impact.approach_speed_mps},
+        {"target_speed_mps", s.impact.target_speed_mps}}},
+      {"contact",
+       {{"law", LawName(s.contact.law.kind)},
+        {"stiffness_N_per_m", s.contact.law.stiffness_N_per_m},
+        {"quadratic_N_per_m2", s.contact.law.quadratic_N_per_m2},
+        {"damping_N_s_per_m", s.contact.law.damping_N_s_per_m},
+        {"table_deflection_m", deflection},
+        {"table_force_N", force},
+        {"mu_slide", s.contact.mu_slide}}},
+      {"tires", {{"mu", s.tires.mu}}},
+      {"measured",
+       {{"damage_length_m", Optional(m.damage_length_m)},
+        {"patch_width_m", Optional(m.patch_width_m)},
+        {"duration_s", Optional(m.duration_s)},
+        {"peak_ax_g", Optional(m.peak_ax_g)},
+        {"peak_ay_g", Optional(m.peak_ay_g)},
+        {"delta_v_mps", Optional(m.delta_v_mps)},
+        {"bullet_fx_N", Optional(m.bullet_fx_N)},
+        {"bullet_fy_N", Optional(m.bullet_fy_N)},
+        {"target_fx_N", Optional(m.target_fx_N)},
+        {"target_fy_N", Optional(m.target_fy_N)},
+        {"crush_depth_m", Optional(m.crush_depth_m)}}},
+      {"solver",
+       {{"end_time_s", s.solver.end_time_s},
+        {"rel_tolerance", s.solver.rel_tolerance},
+        {"abs_tolerance", s.solver.abs_tolerance},
+        {"max_step_s", s.solver.max_step_s},
+        {"output_hz", s.solver.output_hz},
+        {"filter_hz", s.solver.filter_hz},
+        {"separation_hold_s", s.solver.separation_hold_s},
+        {"max_steps", s.solver.max_steps}}}};
+}
+
+json VehicleSummaryJson(const VehicleSummary& v) {
+  return {{"peak_ax_g", Number(v.peak_ax_mps2 / kG_mps2)},
+          {"peak_ay_g", Number(v.peak_ay_mps2 / kG_mps2)},
+          {"peak_ay_opposite_g", Number(v.peak_ay_opposite_mps2 / kG_mps2)},
+          {"peak_ax_raw_g", Number(v.peak_ax_raw_mps2 / kG_mps2)},
+          {"peak_ay_raw_g", Number(v.peak_ay_raw_mps2 / kG_mps2)},
+          {"peak_yaw_rate_dps", Number(v.peak_yaw_rate_radps / kDeg_rad)},
+          {"delta_v_kph", Number(v.delta_v_mps / kKph_mps)},
+          {"delta_v_end_kph", Number(v.delta_v_end_mps / kKph_mps)},
+          {"delta_v_peak_kph", Number(v.delta_v_peak_mps / kKph_mps)},
+          {"final_x_m", Number(v.final_x_m)},
+          {"final_y_m", Number(v.final_y_m)},
+          {"final_psi_deg", Number(v.final_psi_rad / kDeg_rad)},
+          {"final_speed_kph", Number(v.final_speed_mps / kKph_mps)}};
+}
+
+}  // namespace
+
+std::string TimeseriesCsvHeader() {
+  std::string header = "t_s";
+  for (const char* prefix : {"bullet_", "target_"}) {
+    for (const char* column : kVehicleColumns) header += std::string(",") + prefix + column;
+  }
+  for (const char* column : kContactColumns) header += std::string(",") + column;
+  return header;
+}
+
+void WriteTimeseriesCsv(const std::filesystem::path& path, const Trajectory& trajectory) {
+  WriteFileAtomically(path, [&](std::ostream& out) {
+    out << "# sideswipe time history, model " << trajectory.model << ", " << trajectory.sample_hz
+        << " Hz, accelerations unfiltered (CG, body frame)\n"
+        << "# axle *_slip_bool: 1 slipping, 0 gripping; contact_state_enum: 0 open, 1 sliding, "
+           "2 stuck; contact forces on the target (fn into its side, ft along its +x)\n"
+        << TimeseriesCsvHeader() << "\n";
+    std::string line;
+    for (const Sample& s : trajectory.samples) {
+      char t[32];
+      std::snprintf(t, sizeof t, "%.10g", s.t_s);
+      line = t;
+      AppendVehicle(line, s.bullet);
+      AppendVehicle(line, s.target);
+      AppendNumber(line, s.contact.overlap_m);
+      AppendNumber(line, s.contact.normal_force_N);
+      AppendNumber(line, s.contact.tangent_force_N);
+      AppendNumber(line, s.contact.position_m);
+      AppendNumber(line, static_cast<double>(static_cast<int>(s.contact.state)));
+      AppendNumber(line, s.contact.height_m);
+      AppendNumber(line, s.contact.max_crush_m);
+      line += '\n';
+      out << line;
+    }
+  });
+}
+
+std::string ResolvedScenarioJson(const Scenario& scenario) {
+  return ScenarioJson(scenario).dump(2);
+}
+
+std::string SummaryJson(const Summary& summary, const Scenario& scenario,
+                        const Trajectory& trajectory, const std::string& version) {
+  const ContactSummary& c = summary.contact;
+  json events = json::array();
+  for (const Event& e : trajectory.events) events.push_back({{"t_s", e.t_s}, {"what", e.what}});
+  const MeasuredValues& m = scenario.measured;
+  const json doc = {
+      {"id", scenario.id},
+      {"model", trajectory.model},
+      {"target", VehicleSummaryJson(summary.target)},
+      {"bullet", VehicleSummaryJson(summary.bullet)},
+      {"contact",
+       {{"reached_common_velocity", c.reached_common_velocity},
+        {"time_to_common_velocity_s", Number(c.time_to_common_velocity_s)},
+        {"separated", c.separated},
+        {"separation_reason", trajectory.key.separation_reason},
+        {"duration_s", Number(c.duration_s)},
+        {"sliding_distance_m", Number(c.sliding_distance_m)},
+        {"damage_length_m", Number(c.damage_length_m)},
+        {"patch_width_m", Number(c.patch_width_m)},
+        {"patch_width_source", m.patch_width_m ? "measured" : "default 0.15 m"},
+        {"peak_normal_force_N", Number(c.peak_normal_force_N)},
+        {"peak_overlap_m", Number(c.peak_overlap_m)},
+        {"max_crush_m", Number(c.max_crush_m)}}},
+      {"measured",
+       {{"target_peak_ax_g", Optional(m.peak_ax_g)},
+        {"target_peak_ay_g", Optional(m.peak_ay_g)},
+        {"target_delta_v_kph", Optional(m.delta_v_mps, kKph_mps)},
+        {"duration_s", Optional(m.duration_s)},
+        {"damage_length_m", Optional(m.damage_length_m)},
+        {"sliding_distance_m", Optional(m.SlidingDistance_m())}}},
+      {"end_time_s", Number(summary.end_time_s)},
+      {"end_reason", summary.end_reason},
+      {"hit_step_limit", summary.hit_step_limit},
+      {"steps", trajectory.key.steps},
+      {"events", events},
+      {"provenance",
+       {{"version", version}, {"model", trajectory.model}, {"scene", ScenarioJson(scenario)}}}};
+  return doc.dump(2) + "\n";
+}
+
+void WriteSummaryJson(const std::filesystem::path& path, const Summary& summary,
+                      const Scenario& scenario, const Trajectory& trajectory,
+                      const std::string& version) {
+  WriteFileAtomically(path, SummaryJson(summary, scenario, trajectory, version));
+}
+
+}  // namespace sideswipe::core

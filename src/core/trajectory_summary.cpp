@@ -1,0 +1,139 @@
+// Summary of a recorded trajectory (model.md "Outputs"; see trajectory_summary.h).
+// Filtering: a_x and a_y of each vehicle, with 0.1 s of zero acceleration prepended (the vehicles
+// coast before first contact, so the filter sees the pulse start from rest as the test data did),
+// run through the zero-phase 2nd-order Butterworth low-pass at solver.filter_hz, then trimmed back.
+// Lateral peaks: the target's peak a_y is the largest in the direction of the contact's push
+// (+ for a strike on its left side, - on its right); the bullet is pushed the other way in its own
+// frame, so its push sign is the opposite. The largest of the other sign is reported beside it.
+// delta-V: |V(t) - V(0)| of the inertial CG velocity V = R(psi) (u, v).
+#include "core/trajectory_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "core/butterworth_filter.h"
+#include "core/errors.h"
+
+namespace sideswipe::core {
+namespace {
+
+/// Zero acceleration prepended before t = 0 for the filter [s].
+constexpr double kPreContactPad_s = 0.1;
+/// Patch width used for the damage length when the scene gives none [m] (mid of 0.10-0.20 m).
+constexpr double kDefaultPatchWidth_m = 0.15;
+
+/// Signed sample of largest magnitude (0 for an empty signal).
+double SignedPeak(const std::vector<double>& x) {
+  double peak = 0.0;
+  for (double v : x) {
+    if (std::abs(v) > std::abs(peak)) peak = v;
+  }
+  return peak;
+}
+
+/// Largest sample with the sign of `sign` (+1 or -1), signed; 0 when there is none.
+double PeakWithSign(const std::vector<double>& x, double sign) {
+  double peak = 0.0;
+  for (double v : x) {
+    if (v * sign > peak * sign) peak = v;
+  }
+  return peak;
+}
+
+std::vector<double> Filtered(const std::vector<double>& x, double cutoff_hz, double sample_hz) {
+  const auto pad = static_cast<std::size_t>(std::lround(kPreContactPad_s * sample_hz));
+  std::vector<double> padded(pad, 0.0);
+  padded.insert(padded.end(), x.begin(), x.end());
+  const std::vector<double> y = LowPassZeroPhase(padded, cutoff_hz, sample_hz);
+  return std::vector<double>(y.begin() + static_cast<std::ptrdiff_t>(pad), y.end());
+}
+
+/// Inertial CG velocity (X, Y) of a vehicle sample [m/s].
+std::array<double, 2> InertialVelocity(const VehicleSample& s) {
+  const double c = std::cos(s.psi_rad);
+  const double sn = std::sin(s.psi_rad);
+  return {c * s.u_mps - sn * s.v_mps, sn * s.u_mps + c * s.v_mps};
+}
+
+VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
+                                const std::function<const VehicleSample&(const Sample&)>& pick,
+                                double push_sign, double filter_hz,
+                                bool reached_common_velocity, double delta_v_common_mps) {
+  const std::vector<Sample>& samples = trajectory.samples;
+  std::vector<double> ax, ay, r;
+  ax.reserve(samples.size());
+  ay.reserve(samples.size());
+  r.reserve(samples.size());
+  const std::array<double, 2> v0 = InertialVelocity(pick(samples.front()));
+  VehicleSummary summary;
+  for (const Sample& sample : samples) {
+    const VehicleSample& s = pick(sample);
+    ax.push_back(s.ax_mps2);
+    ay.push_back(s.ay_mps2);
+    r.push_back(s.r_radps);
+    const std::array<double, 2> v = InertialVelocity(s);
+    const double dv = std::hypot(v[0] - v0[0], v[1] - v0[1]);
+    summary.delta_v_peak_mps = std::max(summary.delta_v_peak_mps, dv);
+    summary.delta_v_end_mps = dv;
+  }
+  summary.peak_ax_raw_mps2 = SignedPeak(ax);
+  summary.peak_ay_raw_mps2 = PeakWithSign(ay, push_sign);
+  const std::vector<double> ax_f = Filtered(ax, filter_hz, trajectory.sample_hz);
+  const std::vector<double> ay_f = Filtered(ay, filter_hz, trajectory.sample_hz);
+  summary.peak_ax_mps2 = SignedPeak(ax_f);
+  summary.peak_ay_mps2 = PeakWithSign(ay_f, push_sign);
+  summary.peak_ay_opposite_mps2 = PeakWithSign(ay_f, -push_sign);
+  summary.peak_yaw_rate_radps = SignedPeak(r);
+  summary.delta_v_mps = reached_common_velocity ? delta_v_common_mps : summary.delta_v_end_mps;
+  const VehicleSample& last = pick(samples.back());
+  summary.final_x_m = last.x_m;
+  summary.final_y_m = last.y_m;
+  summary.final_psi_rad = last.psi_rad;
+  summary.final_speed_mps = std::hypot(last.u_mps, last.v_mps);
+  return summary;
+}
+
+}  // namespace
+
+Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
+  if (trajectory.samples.empty()) {
+    throw ModelError("Summarize: the " + trajectory.model + " trajectory has no samples");
+  }
+  if (!(trajectory.sample_hz > 2.0 * scenario.solver.filter_hz)) {
+    throw ModelError("Summarize: sample rate " + std::to_string(trajectory.sample_hz) +
+                     " Hz is not above twice the filter cut-off " +
+                     std::to_string(scenario.solver.filter_hz) + " Hz");
+  }
+  const KeyInstants& key = trajectory.key;
+  const double target_push = scenario.impact.struck_side == StruckSide::kLeft ? 1.0 : -1.0;
+  Summary summary;
+  summary.target = SummarizeVehicle(
+      trajectory, [](const Sample& s) -> const VehicleSample& { return s.target; }, target_push,
+      scenario.solver.filter_hz, key.reached_common_velocity, key.target_delta_v_common_mps);
+  summary.bullet = SummarizeVehicle(
+      trajectory, [](const Sample& s) -> const VehicleSample& { return s.bullet; }, -target_push,
+      scenario.solver.filter_hz, key.reached_common_velocity, key.bullet_delta_v_common_mps);
+
+  const double last_t_s = trajectory.samples.back().t_s;
+  ContactSummary& c = summary.contact;
+  c.reached_common_velocity = key.reached_common_velocity;
+  c.time_to_common_velocity_s = key.reached_common_velocity ? key.common_velocity_t_s : last_t_s;
+  c.separated = key.separated;
+  c.duration_s = key.separated ? key.separation_t_s : last_t_s;
+  c.sliding_distance_m = key.max_position_m - key.min_position_m;
+  c.patch_width_m = scenario.measured.patch_width_m.value_or(kDefaultPatchWidth_m);
+  c.damage_length_m = c.sliding_distance_m + c.patch_width_m;
+  c.peak_normal_force_N = key.peak_normal_force_N;
+  c.peak_overlap_m = key.peak_overlap_m;
+  for (const Sample& s : trajectory.samples) {
+    c.max_crush_m = std::max(c.max_crush_m, s.contact.max_crush_m);
+  }
+  summary.end_time_s = last_t_s;
+  summary.end_reason = key.end_reason;
+  summary.hit_step_limit = key.hit_step_limit;
+  return summary;
+}
+
+}  // namespace sideswipe::core
