@@ -85,6 +85,18 @@ sideswipe_add_library(core src/core Eigen3::Eigen)
 target_link_libraries(sideswipe_core PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 sideswipe_add_library(analytic analytic sideswipe_core)
+# Later folders (architecture.md): each is built once it holds a .cpp file.
+sideswipe_add_library(scenes scenes sideswipe_analytic PkgConfig::BULLET)
+sideswipe_add_library(render render sideswipe_core PkgConfig::OSMESA PNG::PNG)
+set(_studies_deps sideswipe_analytic NLopt::nlopt)
+if(TARGET sideswipe_scenes)
+  list(APPEND _studies_deps sideswipe_scenes)
+endif()
+sideswipe_add_library(studies src/studies ${_studies_deps})
+sideswipe_add_library(diagnose src/diagnose sideswipe_analytic NLopt::nlopt)
+if(TARGET sideswipe_diagnose AND TARGET sideswipe_studies)
+  target_link_libraries(sideswipe_diagnose PUBLIC sideswipe_studies)
+endif()
 
 # --- The `sideswipe` executable (needs the planar model). --------------------------------------
 file(GLOB SIDESWIPE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -140,7 +152,8 @@ if(SIDESWIPE_BUILD_TESTS)
         set(_exe tests_${_folder}_slow)
       endif()
       add_executable(${_exe} ${_${_kind}})
-      target_link_libraries(${_exe} PRIVATE ${SIDESWIPE_LIBRARIES} GTest::gtest GTest::gtest_main)
+      target_link_libraries(${_exe} PRIVATE ${SIDESWIPE_LIBRARIES} GTest::gtest GTest::gtest_main
+                            nlohmann_json::nlohmann_json)
       target_compile_definitions(${_exe} PRIVATE
                                  SIDESWIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       if(TARGET sideswipe)
@@ -162,5 +175,24 @@ if(SIDESWIPE_BUILD_BENCH)
     add_executable(bench_${_name} ${_bench})
     target_link_libraries(bench_${_name} PRIVATE ${SIDESWIPE_LIBRARIES}
                           benchmark::benchmark benchmark::benchmark_main)
+  endforeach()
+endif()
+
+# --- Fuzzers (issue "Hardening"): libFuzzer targets, fuzz/*_fuzz.cpp, built with clang. -----------
+# Configure with the `fuzz` preset (clang, ASan + UBSan, libFuzzer instrumentation of our code).
+option(SIDESWIPE_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(SIDESWIPE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "sideswipe: SIDESWIPE_BUILD_FUZZ needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  target_compile_options(sideswipe_options INTERFACE -fsanitize=fuzzer-no-link)
+  file(GLOB _fuzzers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
+  foreach(_fuzzer ${_fuzzers})
+    get_filename_component(_name ${_fuzzer} NAME_WE)
+    add_executable(${_name} ${_fuzzer})
+    target_link_libraries(${_name} PRIVATE ${SIDESWIPE_LIBRARIES})
+    target_compile_options(${_name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${_name} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${_name} PRIVATE SIDESWIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()

@@ -6,12 +6,19 @@
 
 namespace sideswipe::analytic {
 
-PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry)
+PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
+                               ContactModel model)
     : axle_model_{AxleModel::FromVehicle(scenario.bullet, scenario.tires.mu),
                   AxleModel::FromVehicle(scenario.target, scenario.tires.mu)},
       geometry_(geometry),
       friction_(scenario.contact.mu_slide),
-      force_law_(MakeForceLaw(scenario.contact.law)) {}
+      force_law_(MakeForceLaw(scenario.contact.law)) {
+  if (model == ContactModel::kSmac) smac_ = std::make_unique<SmacContact>(scenario, geometry);
+}
+
+void PlanarDynamics::CommitStep(const PlanarState& state) {
+  if (smac_) smac_->Commit(Body(state, 0), Body(state, 1));
+}
 
 void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
                              const ContactKinematics& kin, double normal_N, double tangent_N,
@@ -24,16 +31,23 @@ void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
   on_target.mz_Nm = kin.p_x_m * on_target.fy_N - kin.contact_point_y_m * on_target.fx_N;
   // Bullet: -R(theta)^T (Fx, Fy) at the corner (paper eq. 3 read as Newton's third law).
   BodyWrench on_bullet;
-  TargetToBulletForce(kin.cos_theta, kin.sin_theta, on_target.fx_N, on_target.fy_N,
-                      on_bullet.fx_N, on_bullet.fy_N);
+  TargetToBulletForce(kin.cos_theta, kin.sin_theta, on_target.fx_N, on_target.fy_N, on_bullet.fx_N,
+                      on_bullet.fy_N);
   on_bullet.mz_Nm = g.corner_x_m * on_bullet.fy_N - g.corner_y_m * on_bullet.fx_N;
-  out[0] = SolveAxleForces(axle_model_[0], mode.axle[0][0], mode.axle[0][1], on_bullet,
-                           state[3], state[5]);
-  out[1] = SolveAxleForces(axle_model_[1], mode.axle[1][0], mode.axle[1][1], on_target,
-                           state[9], state[11]);
+  RespondToWrenches(state, mode, on_bullet, on_target, out);
+}
+
+void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
+                                       const BodyWrench& on_bullet, const BodyWrench& on_target,
+                                       std::array<AxleResponse, 2>& out) const {
+  out[0] = SolveAxleForces(axle_model_[0], mode.axle[0][0], mode.axle[0][1], on_bullet, state[3],
+                           state[5]);
+  out[1] = SolveAxleForces(axle_model_[1], mode.axle[1][0], mode.axle[1][1], on_target, state[9],
+                           state[11]);
 }
 
 PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const PlanarMode& mode) const {
+  if (smac_) return EvaluateSmac(state, mode);
   PlanarEvaluation e;
   const PlanarBodyState bullet = Body(state, 0);
   const PlanarBodyState target = Body(state, 1);
@@ -72,7 +86,39 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       break;
   }
   Respond(state, mode, e.kin, e.normal_N, e.tangent_N, e.vehicle);
+  e.contact_position_m = e.kin.p_x_m;
+  e.contact_overlap_m = e.kin.overlap_m;
+  FinishVehicles(state, mode, trig, e);
 
+  switch (mode.contact) {
+    case ContactMode::kSlidePositive:
+      e.event[kFriction] = e.kin.tangential_slip_mps;
+      break;
+    case ContactMode::kSlideNegative:
+      e.event[kFriction] = -e.kin.tangential_slip_mps;
+      break;
+    case ContactMode::kStuck:
+      e.event[kFriction] = friction_.StickMargin_N(e.normal_N, e.tangent_N);
+      break;
+    default:
+      e.event[kFriction] = 1.0;
+  }
+  if (active) {
+    e.event[kActivation] = e.raw_normal_N;
+  } else if (mode.contact == ContactMode::kOpen) {
+    e.event[kActivation] = e.kin.overlap_m > 0.0 ? -e.raw_normal_N : -e.kin.overlap_m;
+  } else {
+    e.event[kActivation] = 1.0;
+  }
+  e.event[kSideEnds] =
+      mode.contact == ContactMode::kEnded
+          ? 1.0
+          : std::min(geometry_.side_front_x_m - e.kin.p_x_m, e.kin.p_x_m - geometry_.side_rear_x_m);
+  return e;
+}
+
+void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& mode,
+                                    const HeadingTrig& trig, PlanarEvaluation& e) const {
   for (int v = 0; v < 2; ++v) {
     const int o = 6 * v;
     const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
@@ -100,31 +146,53 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       }
     }
   }
+}
 
+PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
+                                              const PlanarMode& mode) const {
+  PlanarEvaluation e;
+  const PlanarBodyState bullet = Body(state, 0);
+  const PlanarBodyState target = Body(state, 1);
+  const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
+  e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
+  const bool active = IsActive(mode.contact);
+  SmacForces f;
+  if (active || mode.contact == ContactMode::kOpen) f = smac_->Evaluate(bullet, target, trig);
+  BodyWrench on_bullet, on_target;
+  if (active) {
+    on_bullet = f.on_bullet;
+    on_target = f.on_target;
+    e.normal_N = f.normal_N;
+    e.tangent_N = f.tangent_N;
+    e.raw_normal_N = f.normal_N;
+  }
+  e.contact_position_m = f.loaded_rays > 0 ? f.position_m : e.kin.p_x_m;
+  e.contact_overlap_m = f.max_overlap_m;
+  RespondToWrenches(state, mode, on_bullet, on_target, e.vehicle);
+  FinishVehicles(state, mode, trig, e);
+
+  // Sliding speed at the interface (before any ray loads: the striking corner's).
+  const double slip = f.loaded_rays > 0 ? f.slip_mps : e.kin.tangential_slip_mps;
+  const double zetav = smac_->params().zetav_mps;
   switch (mode.contact) {
     case ContactMode::kSlidePositive:
-      e.event[kFriction] = e.kin.tangential_slip_mps;
-      break;
     case ContactMode::kSlideNegative:
-      e.event[kFriction] = -e.kin.tangential_slip_mps;
+      e.event[kFriction] = std::abs(slip) - zetav;
       break;
     case ContactMode::kStuck:
-      e.event[kFriction] = friction_.StickMargin_N(e.normal_N, e.tangent_N);
+      e.event[kFriction] = zetav - std::abs(slip);
       break;
     default:
       e.event[kFriction] = 1.0;
   }
   if (active) {
-    e.event[kActivation] = e.raw_normal_N;
+    e.event[kActivation] = f.has_measure ? f.activation_m : -1.0;
   } else if (mode.contact == ContactMode::kOpen) {
-    e.event[kActivation] = e.kin.overlap_m > 0.0 ? -e.raw_normal_N : -e.kin.overlap_m;
+    e.event[kActivation] = f.has_measure ? -f.activation_m : 1.0;
   } else {
     e.event[kActivation] = 1.0;
   }
-  e.event[kSideEnds] = mode.contact == ContactMode::kEnded
-                           ? 1.0
-                           : std::min(geometry_.side_front_x_m - e.kin.p_x_m,
-                                      e.kin.p_x_m - geometry_.side_rear_x_m);
+  e.event[kSideEnds] = 1.0;  // the rays follow the outlines round the side's ends
   return e;
 }
 

@@ -4,6 +4,9 @@
 // switches (and is made consistent: a gripping axle that would need more than its limit slips, a
 // stuck contact that would need more than mu_slide*F_n slides) and integration restarts. The
 // recorded time history is sampled from the dense output at the output rate.
+// Crush model: after every accepted step (and at every located event) the crush memory is
+// committed (PlanarDynamics::CommitStep) and the step is limited to the collision step while in
+// contact (EDSMAC's DTCOLL); the crush profiles are copied into the trajectory at the end.
 #include "analytic/planar_model.h"
 
 #include <cmath>
@@ -59,7 +62,10 @@ class PlanarRun {
  public:
   PlanarRun(const core::Scenario& scenario, const ImpactSetup& setup, const PlanarOptions& options,
             core::Trajectory& out)
-      : sc_(scenario), options_(options), dyn_(scenario, setup.geometry), traj_(out) {
+      : sc_(scenario),
+        options_(options),
+        dyn_(scenario, setup.geometry, options.contact_model),
+        traj_(out) {
     traj_.samples.clear();
     traj_.events.clear();
     traj_.key = core::KeyInstants{};
@@ -69,17 +75,19 @@ class PlanarRun {
       v0_[v][0] = std::cos(b.psi_rad) * b.u_mps - std::sin(b.psi_rad) * b.v_mps;
       v0_[v][1] = std::sin(b.psi_rad) * b.u_mps + std::cos(b.psi_rad) * b.v_mps;
     }
-    const ContactKinematics kin = ComputeContactKinematics(setup.geometry, setup.bullet,
-                                                           setup.target);
+    const ContactKinematics kin =
+        ComputeContactKinematics(setup.geometry, setup.bullet, setup.target);
     mode_.contact = kin.tangential_slip_mps > 0.0   ? ContactMode::kSlidePositive
                     : kin.tangential_slip_mps < 0.0 ? ContactMode::kSlideNegative
                                                     : ContactMode::kStuck;
     Resolve();
-    traj_.model = "spring";
+    traj_.model = dyn_.smac() ? "smac" : "spring";
+    traj_.target_crush.clear();
+    traj_.bullet_crush.clear();
     traj_.sample_hz = sc_.solver.output_hz;
     traj_.has_forces = options_.record_forces;
-    traj_.samples.reserve(
-        static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) + 2);
+    traj_.samples.reserve(static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) +
+                          2);
     traj_.key.min_position_m = traj_.key.max_position_m = kin.p_x_m;
   }
 
@@ -101,6 +109,11 @@ class PlanarRun {
       }
       if (t >= sp.end_time_s * (1.0 - 1e-12)) break;
       h = std::min({h, sp.max_step_s, sp.end_time_s - t});
+      // Crush model: EDSMAC's collision step while the surfaces slide faster than ZETAV (the crush
+      // grows); creeping below ZETAV, the error control alone sets the step.
+      if (dyn_.smac() && IsActive(mode_.contact) && mode_.contact != ContactMode::kStuck) {
+        h = std::min(h, dyn_.smac()->params().collision_step_s);
+      }
       Integrator::Attempt(rhs, t, y_, e0.derivative, h, sp.rel_tolerance, sp.abs_tolerance, step);
       if (!(step.error_norm <= 1.0)) {
         if (!std::isfinite(step.error_norm)) CheckFinite(t, step.y1);
@@ -131,11 +144,15 @@ class PlanarRun {
         EmitSamples(step, t);
         y_ = step.y1;
         e0 = e1;
+        // The force is continuous across a commit (loading rays stay on p = Kv*delta), so the
+        // last stage, evaluated before the commit, remains the next step's start.
+        if (dyn_.smac() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
         Track(t, e0);
       } else {
         EmitSamples(step, t_event);
         t = t_event;
         y_ = Integrator::Dense(step, t);
+        if (dyn_.smac() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
         const PlanarEvaluation before = dyn_.Evaluate(y_, mode_);
         // Events that fall on the same instant (within the location tolerance) switch together.
         for (int i = 0; i < kEventCount; ++i) {
@@ -156,7 +173,8 @@ class PlanarRun {
         Track(t, e0);
         h = std::max(h, 1e-6);
       }
-      if (traj_.key.separated && !IsActive(mode_.contact) && t - traj_.key.separation_t_s >= sp.separation_hold_s) {
+      if (traj_.key.separated && !IsActive(mode_.contact) &&
+          t - traj_.key.separation_t_s >= sp.separation_hold_s) {
         traj_.key.end_reason = "vehicles stayed apart for the separation hold time";
         break;
       }
@@ -167,6 +185,10 @@ class PlanarRun {
     }
     traj_.key.peak_normal_force_N = peak_normal_N_;
     traj_.key.peak_overlap_m = peak_overlap_m_;
+    if (const SmacContact* smac = dyn_.smac()) {
+      traj_.target_crush = smac->TargetSideProfile();
+      traj_.bullet_crush = smac->BulletCornerProfile();
+    }
   }
 
  private:
@@ -178,7 +200,7 @@ class PlanarRun {
   }
 
   void CheckFinite(double t, const PlanarState& y) const {
-    static const char* kNames[6] = {"x", "y", "heading", "forward speed u", "lateral speed v",
+    static const char* kNames[6] = {"x",       "y", "heading", "forward speed u", "lateral speed v",
                                     "yaw rate"};
     for (int i = 0; i < kStateSize; ++i) {
       if (!std::isfinite(y[i])) {
@@ -259,7 +281,7 @@ class PlanarRun {
         AddEvent(t, "vehicles separate");
       } else if (mode_.contact == ContactMode::kOpen) {
         mode_.contact = e.kin.tangential_slip_mps >= 0.0 ? ContactMode::kSlidePositive
-                                                          : ContactMode::kSlideNegative;
+                                                         : ContactMode::kSlideNegative;
         traj_.key.separated = false;
         AddEvent(t, "contact closes again");
       }
@@ -298,6 +320,11 @@ class PlanarRun {
                             ? ContactMode::kSlidePositive
                             : ContactMode::kSlideNegative;
         changed = true;
+      } else if (dyn_.smac() && IsActive(mode_.contact) && mode_.contact != ContactMode::kStuck &&
+                 e.event[kFriction] < 0.0) {
+        // Crush model: sliding slower than ZETAV is its "stuck" label (no stick constraint).
+        mode_.contact = ContactMode::kStuck;
+        changed = true;
       }
       if (!changed) return;
     }
@@ -312,10 +339,10 @@ class PlanarRun {
 
   void Track(double, const PlanarEvaluation& e) {
     if (!IsActive(mode_.contact)) return;
-    traj_.key.min_position_m = std::min(traj_.key.min_position_m, e.kin.p_x_m);
-    traj_.key.max_position_m = std::max(traj_.key.max_position_m, e.kin.p_x_m);
+    traj_.key.min_position_m = std::min(traj_.key.min_position_m, e.contact_position_m);
+    traj_.key.max_position_m = std::max(traj_.key.max_position_m, e.contact_position_m);
     peak_normal_N_ = std::max(peak_normal_N_, e.normal_N);
-    peak_overlap_m_ = std::max(peak_overlap_m_, e.kin.overlap_m);
+    peak_overlap_m_ = std::max(peak_overlap_m_, e.contact_overlap_m);
   }
 
   /// Records the samples whose times fall in (step start, t_until].
@@ -362,11 +389,12 @@ class PlanarRun {
     }
     s.contact.state = ToContactState(mode_.contact);
     if (e) {
-      s.contact.overlap_m = e->kin.overlap_m;
+      s.contact.overlap_m = e->contact_overlap_m;
       s.contact.normal_force_N = e->normal_N;
       s.contact.tangent_force_N = e->tangent_N;
-      s.contact.position_m = e->kin.p_x_m;
+      s.contact.position_m = e->contact_position_m;
     }
+    if (const SmacContact* smac = dyn_.smac()) s.contact.max_crush_m = smac->MaxTargetCrush_m();
   }
 
   const core::Scenario& sc_;

@@ -3,9 +3,11 @@
 // lateral tires (Table 1), a force-deflection law for the lateral contact force (eq. 1) and
 // stick-slip Coulomb friction for the longitudinal one (eq. 2), integrated by an adaptive
 // Dormand-Prince 5(4) scheme whose events (tire slip start and stop, stick, release, separation)
-// are located on its dense output.
+// are located on its dense output. The contact is the paper's spring (default) or the EDSMAC-style
+// crush contact (PlanarOptions::contact_model = kSmac; smac_contact.h) on the same dynamics.
 #pragma once
 
+#include "analytic/planar_dynamics.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
 
@@ -17,6 +19,10 @@ struct PlanarOptions {
   /// renders). Studies that need only the summary turn it off: the samples then carry poses,
   /// velocities and accelerations (from the dense output) and the run is several times faster.
   bool record_forces = true;
+  /// Contact model: the spring (Trajectory::model "spring") or the crush contact ("smac", which
+  /// also fills the trajectory's crush profiles and steps at most [smac] collision_step while the
+  /// vehicles touch).
+  ContactModel contact_model = ContactModel::kSpring;
 };
 
 /// Runs the planar model on `scenario` from first contact to the end condition of model.md and

@@ -6,9 +6,16 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/compare_command.h"
+#include "cli/digitize_command.h"
+#include "cli/reconstruct_command.h"
+#include "cli/render_command.h"
 #include "cli/reproduce_command.h"
 #include "cli/scene_run.h"
+#include "cli/sensitivity_command.h"
 #include "cli/simulate_command.h"
+#include "cli/sweep_command.h"
+#include "cli/tune_command.h"
 #include "core/errors.h"
 
 namespace {
@@ -27,21 +34,146 @@ int main(int argc, char** argv) {
   cli::SimulateOptions simulate;
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "Run one scene through one model");
   simulate_cmd->add_option("scene", simulate.scene, "Scene TOML file")->required();
-  simulate_cmd->add_option("--model", simulate.model, "Model: spring (smac, bullet: later)")
+  simulate_cmd->add_option("--model", simulate.model, "Model: spring, smac or bullet")
       ->capture_default_str();
-  simulate_cmd->add_option("--set", simulate.sets,
-                           "Override a scene value, section.key=value (repeatable), e.g. "
-                           "contact.stiffness_lbf_per_in=120");
+  simulate_cmd
+      ->add_option("--set", simulate.sets,
+                   "Override a scene value, section.key=value (repeatable), e.g. "
+                   "contact.stiffness_lbf_per_in=120")
+      ->allow_extra_args(false);
   simulate_cmd->add_option("--out", simulate.out_dir, "Output folder (default: out/<scene id>)");
 
   cli::ReproduceOptions reproduce;
+  cli::CompareOptions compare;
+  CLI::App* compare_cmd =
+      app.add_subcommand("compare", "Run one scene through several models side by side");
+  compare_cmd->add_option("scene", compare.scene, "Scene TOML file")->required();
+  compare_cmd
+      ->add_option("--models", compare.models, "Models, comma-separated: spring, smac, bullet")
+      ->delimiter(',')
+      ->capture_default_str();
+  compare_cmd->add_option("--set", compare.sets,
+                          "Override a scene value, section.key=value (repeatable)");
+  compare_cmd->add_option("--out", compare.out_dir, "Output folder (default: out/<id>/compare)");
+
   CLI::App* reproduce_cmd =
       app.add_subcommand("reproduce", "Run the paper's staged tests and write the report");
   reproduce_cmd->add_option("--out", reproduce.out_dir, "Output folder")->capture_default_str();
   reproduce_cmd->add_option("--data", reproduce.data_dir, "Data folder (holds tests/, vehicles/)")
       ->capture_default_str();
-  reproduce_cmd->add_option("--set", reproduce.sets,
-                            "Override a value in every test, section.key=value (repeatable)");
+  reproduce_cmd
+      ->add_option("--set", reproduce.sets,
+                   "Override a value in every test, section.key=value (repeatable)")
+      ->allow_extra_args(false);
+
+  cli::TuneCommandOptions tune;
+  CLI::App* tune_cmd =
+      app.add_subcommand("tune", "Stiffness k that reproduces the measured sliding distance");
+  tune_cmd->add_option("scene", tune.scene, "Scene TOML file")->required();
+  tune_cmd->add_option("--set", tune.sets, "Override a scene value, section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  tune_cmd->add_option("--k-min-lbf-per-in", tune.k_min_lbf_per_in, "Softest allowed k [lbf/in]")
+      ->capture_default_str();
+  tune_cmd->add_option("--k-max-lbf-per-in", tune.k_max_lbf_per_in, "Stiffest allowed k [lbf/in]")
+      ->capture_default_str();
+  tune_cmd->add_flag("--json", tune.json, "Print one JSON object");
+
+  cli::SweepCommandOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Approach speed that reproduces the measured sliding distance, for each angle");
+  sweep_cmd->add_option("scene", sweep.scene, "Scene TOML file")->required();
+  sweep_cmd->add_option("--set", sweep.sets, "Override a scene value, section.key=value")
+      ->allow_extra_args(false);
+  sweep_cmd->add_option("--angles", sweep.angles, "Angles first:last:step [deg]")
+      ->capture_default_str();
+  sweep_cmd->add_flag("--tune", sweep.tune, "Tune k at the test's own angle first (as the paper)");
+  sweep_cmd->add_option("--speed-min-kph", sweep.speed_min_kph, "Slowest speed searched [km/h]")
+      ->capture_default_str();
+  sweep_cmd->add_option("--speed-max-kph", sweep.speed_max_kph, "Fastest speed searched [km/h]")
+      ->capture_default_str();
+  sweep_cmd->add_option("--out", sweep.out_dir, "Output folder (default: out/<id>/sweep)");
+
+  cli::SensitivityCommandOptions sensitivity;
+  CLI::App* sensitivity_cmd = app.add_subcommand(
+      "sensitivity", "How the outputs move with each uncertain input (k held and re-tuned)");
+  sensitivity_cmd->add_option("scene", sensitivity.scene, "Scene TOML file")->required();
+  sensitivity_cmd->add_option("--set", sensitivity.sets, "Override a scene value")
+      ->allow_extra_args(false);
+  sensitivity_cmd->add_option("--out", sensitivity.out_dir,
+                              "Output folder (default: out/<id>/sensitivity)");
+
+  cli::ReconstructCommandOptions reconstruct;
+  CLI::App* reconstruct_cmd = app.add_subcommand(
+      "reconstruct", "Closing-speed interval that the damage allows (Monte Carlo)");
+  reconstruct_cmd->add_option("scene", reconstruct.scene, "Scene TOML file")->required();
+  reconstruct_cmd->add_option("--set", reconstruct.sets, "Override a scene value")
+      ->allow_extra_args(false);
+  reconstruct_cmd->add_option("--angle-deg", reconstruct.angle_deg, "Approach angle lo:hi [deg]")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--k-lbf-per-in", reconstruct.k_lbf_per_in, "Stiffness lo:hi")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--patch-width-m", reconstruct.patch_width_m, "Patch width lo:hi")
+      ->capture_default_str();
+  reconstruct_cmd
+      ->add_option("--mu-slide-half-range", reconstruct.mu_slide_half_range,
+                   "mu_slide = scene +/- this")
+      ->capture_default_str();
+  reconstruct_cmd
+      ->add_option("--mu-tire-half-range", reconstruct.mu_tire_half_range,
+                   "mu_tire = scene +/- this")
+      ->capture_default_str();
+  reconstruct_cmd
+      ->add_option("--mass-fraction", reconstruct.mass_fraction, "Masses = scene * (1 +/- this)")
+      ->capture_default_str();
+  reconstruct_cmd
+      ->add_option("--yaw-inertia-fraction", reconstruct.yaw_inertia_fraction,
+                   "Yaw inertias = scene * (1 +/- this)")
+      ->capture_default_str();
+  reconstruct_cmd
+      ->add_option("--contact-half-range-m", reconstruct.contact_half_range_m,
+                   "Initial contact point = scene +/- this [m]")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--samples", reconstruct.samples, "Monte Carlo samples")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--seed", reconstruct.seed, "Seed (reproducible results)")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--threads", reconstruct.threads, "Worker threads")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--out", reconstruct.out_dir,
+                              "Output folder (default: out/<id>/reconstruct)");
+
+  cli::RenderOptions render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "Render a run offscreen to MP4, GIF or PNG frames");
+  render_cmd->add_option("scene", render.scene, "Scene TOML file")->required();
+  render_cmd->add_option("--model", render.model, "Model: spring, smac, bullet")
+      ->capture_default_str();
+  render_cmd->add_option("--view", render.view, "overhead, perspective or both")
+      ->capture_default_str();
+  render_cmd->add_option("--compare", render.compare, "Second model drawn beside the first");
+  render_cmd->add_option("--fps", render.fps, "Frames per second of simulated time")
+      ->capture_default_str();
+  render_cmd->add_option("--size", render.size, "Frame size WxH [px]")->capture_default_str();
+  render_cmd->add_option("--scale-mm-per-px", render.scale_mm_per_px,
+                         "Overhead camera scale [mm/px] (default: fit the event)");
+  render_cmd->add_option("--end-s", render.end_s, "Last rendered time [s] (default: whole run)");
+  render_cmd->add_option("--out", render.out,
+                         "FILE.mp4, FILE.gif or DIR/ for PNG frames (default: "
+                         "out/<id>/<id>_<model>.mp4); a poster PNG is written beside it");
+  render_cmd->add_option("--set", render.sets, "Override a scene value, section.key=value");
+
+  cli::DigitizeCommandOptions digitize;
+  CLI::App* digitize_cmd = app.add_subcommand(
+      "digitize", "Kinematics from rendered overhead frames (roof markers), checked against a run");
+  digitize_cmd->add_option("frames", digitize.frames_dir, "Folder of frame_*.png")->required();
+  digitize_cmd->add_option("--scale-mm-per-px", digitize.scale_mm_per_px, "Camera scale [mm/px]")
+      ->required();
+  digitize_cmd->add_option("--fps", digitize.fps, "Frame rate [1/s]")->capture_default_str();
+  digitize_cmd->add_option("--window-ms", digitize.window_ms,
+                           "Half width of the velocity fit [ms]")
+      ->capture_default_str();
+  digitize_cmd->add_option("--compare", digitize.compare, "timeseries.csv of the simulated run");
+  digitize_cmd->add_option("--out", digitize.out_dir, "Output folder (default: the frames folder)");
 
   try {
     app.parse(argc, argv);
@@ -52,7 +184,14 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate_cmd) return cli::RunSimulate(simulate);
+    if (*compare_cmd) return cli::RunCompare(compare);
     if (*reproduce_cmd) return cli::RunReproduce(reproduce);
+    if (*tune_cmd) return cli::RunTune(tune);
+    if (*sweep_cmd) return cli::RunSweep(sweep);
+    if (*sensitivity_cmd) return cli::RunSensitivity(sensitivity);
+    if (*reconstruct_cmd) return cli::RunReconstruct(reconstruct);
+    if (*render_cmd) return cli::RunRender(render);
+    if (*digitize_cmd) return cli::RunDigitize(digitize);
   } catch (const core::InputError& e) {
     std::cerr << "sideswipe: error: " << e.what() << "\n";
     return kExitInputError;

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/reproduce_report.h"
+#include "cli/reproduce_studies.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -40,6 +41,7 @@ int RunReproduce(const ReproduceOptions& options) {
   ReproduceResults results;
   results.version = Version();
   results.data_dir = options.data_dir;
+  results.out_dir = options.out_dir;
   const fs::path out(options.out_dir);
   fs::create_directories(out, ec);
   if (ec) throw core::InputError(out.string() + ": cannot create folder (" + ec.message() + ")");
@@ -56,6 +58,7 @@ int RunReproduce(const ReproduceOptions& options) {
       results.failures.emplace_back(scenario.id, e.what());
     }
   }
+  RunReproduceStudies(scenarios, out, results);
   core::WriteFileAtomically(out / "REPORT.md", BuildReport(results));
   core::WriteFileAtomically(out / "summary_table.csv", SummaryTableCsv(results));
   std::cerr << "wrote " << (out / "REPORT.md").string() << ", "

@@ -1,6 +1,6 @@
-// `sideswipe reproduce [--out results] [--data data] [--set path=value ...]`: runs every staged test
-// of DATA/tests at its scene stiffness and writes OUT/REPORT.md, OUT/summary_table.csv and, per
-// test, OUT/<id>/timeseries.csv and OUT/<id>/summary.json. Progress goes to stderr.
+// `sideswipe reproduce [--out results] [--data data] [--set path=value ...]`: runs every staged
+// test of DATA/tests at its scene stiffness and writes OUT/REPORT.md, OUT/summary_table.csv and,
+// per test, OUT/<id>/timeseries.csv and OUT/<id>/summary.json. Progress goes to stderr.
 #pragma once
 
 #include <string>

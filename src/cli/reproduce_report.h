@@ -5,21 +5,32 @@
 #pragma once
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "cli/scene_run.h"
+#include "core/paper_reference.h"
+#include "studies/paper_reproduction.h"
 
 namespace sideswipe::cli {
 
 /// What `reproduce` computed, handed to every report section.
 struct ReproduceResults {
-  std::string version;                ///< Rig version.
-  std::string data_dir;               ///< Folder the tests were read from.
-  std::vector<SceneRun> runs;         ///< Successful runs, in test order.
+  std::string version;         ///< Rig version.
+  std::string data_dir;        ///< Folder the tests were read from.
+  std::string out_dir;         ///< Output folder (sections that write media put them there).
+  std::vector<SceneRun> runs;  ///< Successful runs, in test order.
   /// (test id, message) of runs that stopped with a ModelError.
   std::vector<std::pair<std::string, std::string>> failures;
+  /// The studies (tuning, families, sensitivity, reconstruction; reproduce_studies.h), or null.
+  std::shared_ptr<const studies::PaperReproduction> studies;
+  /// The paper's own results (DATA/reference/paper_results.toml), when the file exists.
+  std::optional<core::PaperReference> paper;
+  /// Plots that could not be drawn (gnuplot missing or failed).
+  std::vector<std::string> plot_warnings;
 };
 
 /// One report section: appends its markdown to `markdown`.

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "analytic/planar_model.h"
+#include "scenes/bullet_model.h"
+#include "core/crush_profile_io.h"
 #include "core/errors.h"
 #include "core/trajectory_io.h"
 #include "core/units.h"
@@ -34,9 +36,8 @@ std::string Format(const char* format, ...) {
 }
 
 void CheckModelName(const std::string& model) {
-  if (model != "spring") {
-    throw core::InputError("--model", "\"" + model + "\"",
-                           "spring (the smac and bullet models are not available yet)");
+  if (model != "spring" && model != "smac" && model != "bullet") {
+    throw core::InputError("--model", "\"" + model + "\"", "spring, smac or bullet");
   }
 }
 
@@ -44,7 +45,13 @@ SceneRun RunScene(const core::Scenario& scenario, const std::string& model) {
   CheckModelName(model);
   SceneRun run;
   run.scenario = scenario;
-  run.trajectory = analytic::SimulatePlanar(scenario);
+  if (model == "bullet") {
+    run.trajectory = scenes::SimulateBullet(scenario);
+  } else {
+    analytic::PlanarOptions options;
+    if (model == "smac") options.contact_model = analytic::ContactModel::kSmac;
+    run.trajectory = analytic::SimulatePlanar(scenario, options);
+  }
   if (run.trajectory.model.empty()) run.trajectory.model = model;
   run.summary = core::Summarize(run.trajectory, scenario);
   return run;
@@ -57,6 +64,16 @@ void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run) {
   core::WriteTimeseriesCsv(dir / "timeseries.csv", run.trajectory);
   core::WriteSummaryJson(dir / "summary.json", run.summary, run.scenario, run.trajectory,
                          Version());
+  if (!run.trajectory.target_crush.empty()) {
+    const std::string side =
+        run.scenario.impact.struck_side == core::StruckSide::kLeft ? "left" : "right";
+    core::WriteCrushProfileCsv(dir / "target_crush.csv", run.trajectory.target_crush,
+                               run.trajectory.model, "target's struck " + side + " side");
+  }
+  if (!run.trajectory.bullet_crush.empty()) {
+    core::WriteCrushProfileCsv(dir / "bullet_crush.csv", run.trajectory.bullet_crush,
+                               run.trajectory.model, "bullet's striking corner");
+  }
 }
 
 namespace {
@@ -85,8 +102,8 @@ std::string HumanSummary(const SceneRun& run) {
          Measured(m.peak_ay_g, "%.2f g") + "\n";
   out += Format("  target delta-V    %.2f km/h", sum.target.delta_v_mps / kKph_mps) +
          Measured(m.delta_v_mps, "%.1f km/h", kKph_mps) + "\n";
-  out += Format("  bullet peak a_x   %+.3f g, delta-V %.2f km/h\n", sum.bullet.peak_ax_mps2 / kG_mps2,
-                sum.bullet.delta_v_mps / kKph_mps);
+  out += Format("  bullet peak a_x   %+.3f g, delta-V %.2f km/h\n",
+                sum.bullet.peak_ax_mps2 / kG_mps2, sum.bullet.delta_v_mps / kKph_mps);
   out += Format("  common velocity   %s at %.3f s",
                 sum.contact.reached_common_velocity ? "reached" : "not reached",
                 sum.contact.time_to_common_velocity_s) +
@@ -99,6 +116,11 @@ std::string HumanSummary(const SceneRun& run) {
   out += Format("  damage length     %.3f m (patch %.2f m)", sum.contact.damage_length_m,
                 sum.contact.patch_width_m) +
          Measured(m.damage_length_m, "%.2f m") + "\n";
+  if (run.trajectory.model == "smac") {
+    out += Format("  largest crush     %.1f mm (%.2f in) on the target's side",
+                  sum.contact.max_crush_m * 1000.0, sum.contact.max_crush_m / 0.0254) +
+           Measured(m.crush_depth_m, "%.1f mm", 0.001) + "\n";
+  }
   out += Format("  end               %s at %.3f s%s\n", sum.end_reason.c_str(), sum.end_time_s,
                 sum.hit_step_limit ? " (step limit reached)" : "");
   return out;

@@ -21,13 +21,14 @@ struct SceneRun {
   core::Summary summary;
 };
 
-/// Throws InputError unless `model` names a model this build can run ("spring" for now).
+/// Throws InputError unless `model` names a model this build can run ("spring", "smac", "bullet").
 void CheckModelName(const std::string& model);
 
 /// Simulates `scenario` with `model` and summarizes the result.
 SceneRun RunScene(const core::Scenario& scenario, const std::string& model);
 
-/// Writes `dir`/timeseries.csv and `dir`/summary.json (creating `dir`).
+/// Writes `dir`/timeseries.csv and `dir`/summary.json (creating `dir`); for the crush model also
+/// `dir`/target_crush.csv and `dir`/bullet_crush.csv (the crush profiles).
 void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run);
 
 /// A few lines for a human: peaks in g, delta-V in km/h, times, lengths, measured beside them.

@@ -13,9 +13,9 @@ namespace sideswipe::cli {
 int RunSimulate(const SimulateOptions& options) {
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
   CheckModelName(options.model);
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? std::filesystem::path("out") / scenario.id
-                              : std::filesystem::path(options.out_dir);
+  const std::filesystem::path dir = options.out_dir.empty()
+                                        ? std::filesystem::path("out") / scenario.id
+                                        : std::filesystem::path(options.out_dir);
   const SceneRun run = RunScene(scenario, options.model);
   WriteRunOutputs(dir, run);
   std::cout << HumanSummary(run);

@@ -77,6 +77,42 @@ struct SolverParams {
   int max_steps = 200000;           ///< Step limit; reaching it is reported in the summary.
 };
 
+/// Settings of the Bullet 3-D scene ([scene3d] section; scenes/ reads them).
+struct Scene3dParams {
+  /// kRigid: suspension so stiff that roll and pitch stay below 0.1 deg (the planar model's
+  /// flat-riding bodies); kSuspension: a car-like suspension that lets the bodies roll and pitch.
+  enum class Mode { kRigid, kSuspension };
+  Mode mode = Mode::kRigid;
+  double suspension_frequency_hz = 1.5;  ///< Heave natural frequency, suspension mode [Hz].
+  double suspension_damping_ratio = 0.3;  ///< Suspension damping ratio, suspension mode [-].
+  double rigid_frequency_hz = 15.0;       ///< Heave natural frequency, rigid mode [Hz].
+  double rigid_damping_ratio = 0.7;       ///< Suspension damping ratio, rigid mode [-].
+  double time_step_s = 0.0005;            ///< Fixed Bullet step [s] (a divisor of 1/output_hz).
+  /// Natural frequency of the regularised stick (tangential spring against the pair's effective
+  /// mass) [Hz]; its period must span many steps.
+  double stick_frequency_hz = 40.0;
+  double stick_damping_ratio = 1.0;  ///< Damping ratio of the regularised stick [-].
+};
+
+/// The EDSMAC-style crush contact model ([smac] section; analytic/smac_contact.h; the public
+/// description is shared/reference/smac-notes.md). Every value comes from the scene file; `given`
+/// is false when the scene has no [smac] section (the model then cannot run).
+struct SmacParams {
+  bool given = false;                   ///< The scene holds a [smac] section.
+  double ray_spacing_rad = 0.0;         ///< Angle between the outline rays from each CG [rad].
+  double bullet_kv_N_per_m2 = 0.0;      ///< Bullet crush stiffness Kv (force/width/crush) [N/m^2].
+  double target_kv_N_per_m2 = 0.0;      ///< Target crush stiffness Kv [N/m^2].
+  double mu = 0.0;                      ///< Inter-vehicle friction AMU [-].
+  double zetav_mps = 0.0;               ///< Sliding speed ZETAV below which friction ramps [m/s].
+  double restitution_c0 = 0.0;          ///< e(d) = C0 - C1*d + C2*d^2: C0 [-].
+  double restitution_c1_per_m = 0.0;    ///< C1 [1/m].
+  double restitution_c2_per_m2 = 0.0;   ///< C2 [1/m^2].
+  double collision_step_s = 0.0;        ///< Largest integration step while in contact, DTCOLL [s].
+  /// The bullet's rays sample the interface (SMAC's sweep about V1's CG with V1 = bullet);
+  /// false: the target's rays do.
+  bool bullet_rays_sample_interface = false;
+};
+
 struct Scenario {
   std::string id;           ///< Short name, e.g. "O3".
   std::string title;        ///< Free text.
@@ -91,6 +127,8 @@ struct Scenario {
   TireParams tires;
   MeasuredValues measured;
   SolverParams solver;
+  Scene3dParams scene3d;
+  SmacParams smac;
 };
 
 }  // namespace sideswipe::core

@@ -1,9 +1,11 @@
 // Scene and vehicle TOML loading with validation (see scenario_loader.h, scene_schema.h).
 // Steps: parse the scene into sections of entries (each entry remembers the file it came from),
-// apply the --set overrides, merge each vehicle file under its [bullet]/[target] section (scene keys
-// replace the vehicle file's value of the same quantity), then check every entry against the
+// apply the --set overrides, merge each vehicle file under its [bullet]/[target] section (scene
+// keys replace the vehicle file's value of the same quantity), then check every entry against the
 // schema, convert it to SI and copy it into the Scenario. Cross-key checks come last.
 #include "core/scenario_loader.h"
+
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/errors.h"
 #include "core/scene_schema.h"
@@ -26,18 +27,18 @@ namespace fs = std::filesystem;
 struct Value {
   enum class Type { kInteger, kFloat, kString, kBool, kArray, kTable, kOther };
   Type type = Type::kOther;
-  double number = 0.0;           ///< kInteger, kFloat.
-  std::int64_t integer = 0;      ///< kInteger.
-  std::string text;              ///< kString.
-  bool boolean = false;          ///< kBool.
-  std::vector<double> numbers;   ///< kArray of numbers.
-  bool all_numbers = true;       ///< kArray: every element is a number.
-  std::string repr;              ///< As written, for messages.
+  double number = 0.0;          ///< kInteger, kFloat.
+  std::int64_t integer = 0;     ///< kInteger.
+  std::string text;             ///< kString.
+  bool boolean = false;         ///< kBool.
+  std::vector<double> numbers;  ///< kArray of numbers.
+  bool all_numbers = true;      ///< kArray: every element is a number.
+  std::string repr;             ///< As written, for messages.
 };
 
 /// One key of a section and where it came from.
 struct Entry {
-  std::string key;      ///< As written, e.g. "stiffness_lbf_per_in".
+  std::string key;  ///< As written, e.g. "stiffness_lbf_per_in".
   Value value;
   std::string origin;   ///< File path, or "--set".
   std::string display;  ///< Key as shown in messages, e.g. "contact.stiffness_lbf_per_in".
@@ -60,13 +61,20 @@ std::string FormatNumber(double value) {
 
 std::string TypeName(Value::Type type) {
   switch (type) {
-    case Value::Type::kInteger: return "integer";
-    case Value::Type::kFloat: return "float";
-    case Value::Type::kString: return "string";
-    case Value::Type::kBool: return "boolean";
-    case Value::Type::kArray: return "array";
-    case Value::Type::kTable: return "table";
-    case Value::Type::kOther: return "date/time";
+    case Value::Type::kInteger:
+      return "integer";
+    case Value::Type::kFloat:
+      return "float";
+    case Value::Type::kString:
+      return "string";
+    case Value::Type::kBool:
+      return "boolean";
+    case Value::Type::kArray:
+      return "array";
+    case Value::Type::kTable:
+      return "table";
+    case Value::Type::kOther:
+      return "date/time";
   }
   return "value";
 }
@@ -134,7 +142,8 @@ bool IsIn(std::string_view name, std::span<const std::string_view> names) {
 
 std::string SectionList() {
   std::string list;
-  for (std::string_view name : SceneSections()) list += (list.empty() ? "" : ", ") + std::string(name);
+  for (std::string_view name : SceneSections())
+    list += (list.empty() ? "" : ", ") + std::string(name);
   return list;
 }
 
@@ -150,7 +159,7 @@ Sections ReadScene(const std::string& path) {
       if (IsIn(key, ReservedSections())) continue;
       if (!IsIn(key, SceneSections())) {
         throw InputError(path + ": [" + key + "]", "an unknown section",
-                         "one of " + SectionList() + " (reserved, ignored: scene3d, smac, " +
+                         "one of " + SectionList() + " (reserved, ignored: " +
                              "effects, uncertainty)");
       }
       for (const auto& [sub_key, sub_node] : *table) {
@@ -290,11 +299,16 @@ void CheckFinite(const Entry& entry, double value) {
 
 bool InRange(const KeySpec& spec, double si) {
   switch (spec.range) {
-    case Range::kAny: return true;
-    case Range::kPositive: return si > 0.0;
-    case Range::kNonNegative: return si >= 0.0;
-    case Range::kOpen: return si > spec.lo && si < spec.hi;
-    case Range::kClosed: return si >= spec.lo && si <= spec.hi;
+    case Range::kAny:
+      return true;
+    case Range::kPositive:
+      return si > 0.0;
+    case Range::kNonNegative:
+      return si >= 0.0;
+    case Range::kOpen:
+      return si > spec.lo && si < spec.hi;
+    case Range::kClosed:
+      return si >= spec.lo && si <= spec.hi;
   }
   return false;
 }
@@ -302,13 +316,15 @@ bool InRange(const KeySpec& spec, double si) {
 std::string TypeExpectation(const KeySpec& spec, const std::string& suffix) {
   switch (spec.type) {
     case ValueType::kNumber:
-      return suffix.empty() ? "a number"
-                            : "a number (" + std::string(units::KindName(spec.kind)) + " in " +
-                                  suffix + ")";
-    case ValueType::kInteger: return "an integer";
+      return suffix.empty()
+                 ? "a number"
+                 : "a number (" + std::string(units::KindName(spec.kind)) + " in " + suffix + ")";
+    case ValueType::kInteger:
+      return "an integer";
     case ValueType::kString:
       return spec.choices.empty() ? "a string" : "one of \"" + std::string(spec.choices) + "\"";
-    case ValueType::kBool: return "true or false";
+    case ValueType::kBool:
+      return "true or false";
     case ValueType::kNumberArray:
       return spec.array_size > 0 ? "an array of " + std::to_string(spec.array_size) + " numbers"
                                  : "an array of numbers";
@@ -395,10 +411,9 @@ ResolvedSection ResolveSection(const Section& section, const std::string& schema
   for (const Entry& entry : section.entries) {
     const KeyMatch match = MatchKey(schema_section, entry.key);
     if (match.spec == nullptr) {
-      const std::string where_section = schema_section.empty() ? "the top level"
-                                        : schema_section == "vehicle"
-                                            ? "a vehicle file"
-                                            : "[" + schema_section + "]";
+      const std::string where_section = schema_section.empty()        ? "the top level"
+                                        : schema_section == "vehicle" ? "a vehicle file"
+                                                                      : "[" + schema_section + "]";
       throw InputError(entry.Where(), "an unknown key",
                        "a key of " + where_section + ": " + KeyList(schema_section));
     }
@@ -454,6 +469,9 @@ VehicleParams VehicleFrom(const ResolvedSection& v, const std::string& source_fi
   p.cg_height_m = v.Require("cg_height").si;
   p.roll_inertia_kgm2 = v.Require("roll_inertia").si;
   p.pitch_inertia_kgm2 = v.Require("pitch_inertia").si;
+  p.body_height_m = v.Number("body_height", p.body_height_m);
+  p.ground_clearance_m = v.Number("ground_clearance", p.ground_clearance_m);
+  p.wheel_radius_m = v.Number("wheel_radius", p.wheel_radius_m);
   if (const Resolved* a = v.Find("cg_to_front_axle")) {
     p.cg_to_front_axle_m = a->si;
     if (!(a->si < p.wheelbase_m)) {
@@ -481,11 +499,10 @@ VehicleParams VehicleFrom(const ResolvedSection& v, const std::string& source_fi
 
 /// Resolves [bullet] or [target]: loads its vehicle file, lays the scene's keys over it.
 VehicleParams LoadVehicleOf(const Section& scene_section, const std::string& scene_path) {
-  const ResolvedSection own = ResolveSection(scene_section, scene_section.name, scene_path,
-                                             scene_section.name);
+  const ResolvedSection own =
+      ResolveSection(scene_section, scene_section.name, scene_path, scene_section.name);
   const Resolved& file = own.Require("vehicle");
-  const fs::path vehicle_path =
-      (fs::path(scene_path).parent_path() / file.text).lexically_normal();
+  const fs::path vehicle_path = (fs::path(scene_path).parent_path() / file.text).lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(vehicle_path, ec)) {
     throw InputError(file.where, file.repr,
@@ -534,9 +551,9 @@ ForceLawSpec ForceLawFrom(const ResolvedSection& c, const std::string& path) {
     const Resolved& d = *c.Find("table_deflection");
     const Resolved& f = *c.Find("table_force");
     if (d.si_array.size() != f.si_array.size() || d.si_array.size() < 2) {
-      throw InputError(f.where, f.repr,
-                       "as many forces as deflections (" + std::to_string(d.si_array.size()) +
-                           "), at least 2");
+      throw InputError(
+          f.where, f.repr,
+          "as many forces as deflections (" + std::to_string(d.si_array.size()) + "), at least 2");
     }
     for (std::size_t i = 0; i < d.si_array.size(); ++i) {
       if (i > 0 && !(d.si_array[i] > d.si_array[i - 1])) {
@@ -587,9 +604,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.impact.target_speed_mps = impact.Number("target_speed", 0.0);
   const Resolved& contact_x = impact.Require("contact_point_x");
   if (std::abs(s.impact.contact_point_x_m) > 0.5 * s.target.length_m) {
-    throw InputError(contact_x.where, contact_x.repr,
-                     "a point on the target's side, |x| <= " +
-                         FormatNumber(0.5 * s.target.length_m) + " m");
+    throw InputError(
+        contact_x.where, contact_x.repr,
+        "a point on the target's side, |x| <= " + FormatNumber(0.5 * s.target.length_m) + " m");
   }
 
   const ResolvedSection contact =
@@ -632,10 +649,51 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   if (!(p.filter_hz < 0.5 * p.output_hz)) {
     const Resolved* filter = solver.Find("filter");
-    throw InputError(filter ? filter->where : path + ": solver.filter_hz",
-                     FormatNumber(p.filter_hz),
-                     "a filter cut-off below half the output rate (" +
-                         FormatNumber(0.5 * p.output_hz) + " Hz)");
+    throw InputError(
+        filter ? filter->where : path + ": solver.filter_hz", FormatNumber(p.filter_hz),
+        "a filter cut-off below half the output rate (" + FormatNumber(0.5 * p.output_hz) + " Hz)");
+  }
+
+  const ResolvedSection scene3d =
+      ResolveSection(sections.at("scene3d"), "scene3d", path, "scene3d");
+  Scene3dParams& q = s.scene3d;
+  q.mode = scene3d.Text("mode", "rigid") == "suspension" ? Scene3dParams::Mode::kSuspension
+                                                         : Scene3dParams::Mode::kRigid;
+  q.suspension_frequency_hz = scene3d.Number("suspension_frequency", q.suspension_frequency_hz);
+  q.suspension_damping_ratio =
+      scene3d.Number("suspension_damping_ratio", q.suspension_damping_ratio);
+  q.rigid_frequency_hz = scene3d.Number("rigid_frequency", q.rigid_frequency_hz);
+  q.rigid_damping_ratio = scene3d.Number("rigid_damping_ratio", q.rigid_damping_ratio);
+  q.time_step_s = scene3d.Number("time_step", q.time_step_s);
+  q.stick_frequency_hz = scene3d.Number("stick_frequency", q.stick_frequency_hz);
+  q.stick_damping_ratio = scene3d.Number("stick_damping_ratio", q.stick_damping_ratio);
+  // The recorder samples every 1/output_hz: the step must divide it.
+  const double steps_per_sample = 1.0 / (p.output_hz * q.time_step_s);
+  if (!(steps_per_sample >= 1.0 - 1e-9) ||
+      std::abs(steps_per_sample - std::round(steps_per_sample)) > 1e-6) {
+    const Resolved* step = scene3d.Find("time_step");
+    throw InputError(step ? step->where : path + ": scene3d.time_step_s",
+                     FormatNumber(q.time_step_s) + " s",
+                     "a step that divides the output interval " +
+                         FormatNumber(1.0 / p.output_hz) + " s");
+  }
+
+  // [smac]: optional; once given, every key is required (its values live in data/, not in code).
+  const ResolvedSection smac = ResolveSection(sections.at("smac"), "smac", path, "smac");
+  SmacParams& c = s.smac;
+  c.given = !sections.at("smac").entries.empty();
+  if (c.given) {
+    c.ray_spacing_rad = smac.Require("ray_spacing").si;
+    c.bullet_kv_N_per_m2 = smac.Require("bullet_kv").si;
+    c.target_kv_N_per_m2 = smac.Require("target_kv").si;
+    c.mu = smac.Require("mu").si;
+    c.zetav_mps = smac.Require("zetav").si;
+    c.restitution_c0 = smac.Require("restitution_c0").si;
+    c.restitution_c1_per_m = smac.Require("restitution_c1_per_in").si / units::kInch_m;
+    c.restitution_c2_per_m2 =
+        smac.Require("restitution_c2_per_in2").si / (units::kInch_m * units::kInch_m);
+    c.collision_step_s = smac.Require("collision_step").si;
+    c.bullet_rays_sample_interface = smac.Require("interface_rays").text == "bullet";
   }
   return s;
 }

@@ -51,6 +51,13 @@ const KeySpec kSchema[] = {
    .range = Range::kPositive},
   {.section = "vehicle", .base = "pitch_inertia", .kind = QK::kInertia, .required = true,
    .range = Range::kPositive},
+  // Vehicle keys of the 3-D scene only (optional; defaults in vehicle.h).
+  {.section = "vehicle", .base = "body_height", .kind = QK::kLength, .range = Range::kPositive,
+   .doc = "height of the 3-D chassis box"},
+  {.section = "vehicle", .base = "ground_clearance", .kind = QK::kLength,
+   .range = Range::kNonNegative, .doc = "bottom of the 3-D chassis box above ground"},
+  {.section = "vehicle", .base = "wheel_radius", .kind = QK::kLength, .range = Range::kPositive,
+   .doc = "loaded tire radius of the 3-D wheels"},
 
   // [bullet] and [target].
   {.section = "bullet", .base = "vehicle", .type = VT::kString, .required = true,
@@ -114,12 +121,51 @@ const KeySpec kSchema[] = {
   {.section = "solver", .base = "separation_hold", .kind = QK::kTime,
    .range = Range::kNonNegative},
   {.section = "solver", .base = "max_steps", .type = VT::kInteger, .range = Range::kPositive},
+
+  // [scene3d]: the Bullet 3-D scene (scenes/).
+  {.section = "scene3d", .base = "mode", .type = VT::kString, .choices = "rigid|suspension"},
+  {.section = "scene3d", .base = "suspension_frequency", .kind = QK::kFrequency,
+   .range = Range::kPositive, .doc = "heave natural frequency, suspension mode"},
+  {.section = "scene3d", .base = "suspension_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0},
+  {.section = "scene3d", .base = "rigid_frequency", .kind = QK::kFrequency,
+   .range = Range::kPositive, .doc = "heave natural frequency, rigid mode"},
+  {.section = "scene3d", .base = "rigid_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0},
+  {.section = "scene3d", .base = "time_step", .kind = QK::kTime, .range = Range::kPositive},
+  {.section = "scene3d", .base = "stick_frequency", .kind = QK::kFrequency,
+   .range = Range::kPositive, .doc = "regularised stick: tangential spring frequency"},
+  {.section = "scene3d", .base = "stick_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0},
+
+  // [smac]: the EDSMAC-style crush contact model (analytic/smac_contact.h). All keys are required
+  // once the section is given (checked by the loader); restitution C1, C2 keep EDSMAC's inch units.
+  {.section = "smac", .base = "ray_spacing", .kind = QK::kAngle, .range = Range::kClosed,
+   .lo = kPi / 180.0, .hi = 5.0 * kPi / 180.0, .doc = "angle between outline rays (EDSMAC 1-5 deg)"},
+  {.section = "smac", .base = "bullet_kv", .kind = QK::kQuadraticStiffness,
+   .range = Range::kPositive, .doc = "bullet crush stiffness, force per width per crush"},
+  {.section = "smac", .base = "target_kv", .kind = QK::kQuadraticStiffness,
+   .range = Range::kPositive, .doc = "target crush stiffness, force per width per crush"},
+  {.section = "smac", .base = "mu", .range = Range::kClosed, .lo = 0.05, .hi = 2.0,
+   .doc = "inter-vehicle friction AMU"},
+  {.section = "smac", .base = "zetav", .kind = QK::kSpeed, .range = Range::kPositive,
+   .doc = "sliding speed below which friction ramps in"},
+  {.section = "smac", .base = "restitution_c0", .range = Range::kClosed, .lo = 0.0, .hi = 1.0},
+  {.section = "smac", .base = "restitution_c1_per_in", .range = Range::kNonNegative,
+   .doc = "C1 of e(d) = C0 - C1*d + C2*d^2, d in inches"},
+  {.section = "smac", .base = "restitution_c2_per_in2", .range = Range::kNonNegative,
+   .doc = "C2 of e(d), d in inches"},
+  {.section = "smac", .base = "collision_step", .kind = QK::kTime, .range = Range::kPositive,
+   .doc = "largest step while in contact (DTCOLL)"},
+  {.section = "smac", .base = "interface_rays", .type = VT::kString, .choices = "target|bullet",
+   .doc = "vehicle whose rays sample the interface (SMAC's V1)"},
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 7> kSections{"bullet", "target", "impact", "contact",
-                                                    "tires",  "measured", "solver"};
-constexpr std::array<std::string_view, 4> kReserved{"scene3d", "smac", "effects", "uncertainty"};
+constexpr std::array<std::string_view, 9> kSections{"bullet",   "target", "impact",
+                                                    "contact",  "tires",  "measured",
+                                                    "solver",   "scene3d", "smac"};
+constexpr std::array<std::string_view, 2> kReserved{"effects", "uncertainty"};
 
 bool InSection(const KeySpec& spec, std::string_view section) {
   if (spec.section == section) return true;
@@ -173,13 +219,16 @@ std::string ExpectedRange(const KeySpec& spec, std::string_view suffix) {
     return FormatBound(suffix.empty() ? si : units::FromSi(si, spec.kind, suffix));
   };
   switch (spec.range) {
-    case Range::kAny: return "a finite " + kind;
-    case Range::kPositive: return "a positive " + kind;
-    case Range::kNonNegative: return "a non-negative " + kind;
-    case Range::kOpen: return article + kind + " in (" + bound(spec.lo) + ", " + bound(spec.hi) +
-                              ")" + unit;
-    case Range::kClosed: return article + kind + " in [" + bound(spec.lo) + ", " + bound(spec.hi) +
-                                "]" + unit;
+    case Range::kAny:
+      return "a finite " + kind;
+    case Range::kPositive:
+      return "a positive " + kind;
+    case Range::kNonNegative:
+      return "a non-negative " + kind;
+    case Range::kOpen:
+      return article + kind + " in (" + bound(spec.lo) + ", " + bound(spec.hi) + ")" + unit;
+    case Range::kClosed:
+      return article + kind + " in [" + bound(spec.lo) + ", " + bound(spec.hi) + "]" + unit;
   }
   return "a valid " + kind;
 }

@@ -38,7 +38,7 @@ struct KeySpec {
   /// stiffness of the linear law) are checked by the loader.
   bool required = false;
   Range range = Range::kAny;
-  double lo = 0.0;  ///< Lower bound for kOpen/kClosed [SI].
+  double lo = 0.0;                                      ///< Lower bound for kOpen/kClosed [SI].
   double hi = std::numeric_limits<double>::infinity();  ///< Upper bound for kOpen/kClosed [SI].
   /// Keys sharing a group are alternatives for one quantity (only one may be given; an override
   /// of one replaces the others). Empty: the group is the base name.

@@ -77,6 +77,20 @@ struct KeyInstants {
   int steps = 0;                               ///< Integrator steps taken.
 };
 
+/// One ray of a crush profile (crush model): where on the undamaged outline, how deep the
+/// permanent crush is. Body frame of the vehicle the profile belongs to.
+struct CrushPoint {
+  double ray_angle_rad = 0.0;  ///< Ray direction from the CG, clockwise from +x [rad].
+  double x_m = 0.0;            ///< Body-frame x of the undamaged outline point [m].
+  double y_m = 0.0;            ///< Body-frame y of the undamaged outline point [m].
+  /// Position along the profile [m]: target side: body x; bullet corner: distance from the
+  /// striking corner along the outline (+ along the striking end, - along the struck-facing side).
+  double position_m = 0.0;
+  double width_m = 0.0;        ///< Outline width the ray stands for [m].
+  double crush_m = 0.0;        ///< Permanent crush along the ray, after restitution [m].
+  double max_crush_m = 0.0;    ///< Deepest crush along the ray during the contact [m].
+};
+
 struct Trajectory {
   std::string model;             ///< "spring", "smac", "bullet".
   double sample_hz = 1000.0;     ///< Sampling rate of `samples` [Hz].
@@ -85,6 +99,10 @@ struct Trajectory {
   std::vector<Sample> samples;   ///< Uniform in time from t = 0.
   std::vector<Event> events;
   KeyInstants key;
+  /// Crush profiles at the end of the run (crush model only; empty for the others): the target's
+  /// struck side and the bullet's striking corner.
+  std::vector<CrushPoint> target_crush;
+  std::vector<CrushPoint> bullet_crush;
 };
 
 }  // namespace sideswipe::core

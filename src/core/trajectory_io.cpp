@@ -19,15 +19,25 @@ using units::kDeg_rad;
 using units::kG_mps2;
 using units::kKph_mps;
 
-constexpr const char* kVehicleColumns[] = {
-    "x_m",          "y_m",           "psi_deg",     "vx_kph",
-    "vy_kph",       "yaw_rate_dps",  "ax_g",        "ay_g",
-    "yaw_accel_dps2", "front_axle_force_N", "rear_axle_force_N", "front_axle_slip_bool",
-    "rear_axle_slip_bool", "roll_deg", "pitch_deg",  "heave_m"};
-constexpr const char* kContactColumns[] = {"contact_overlap_m", "contact_fn_N",
-                                           "contact_ft_N",      "contact_s_m",
-                                           "contact_state_enum", "contact_height_m",
-                                           "contact_max_crush_m"};
+constexpr const char* kVehicleColumns[] = {"x_m",
+                                           "y_m",
+                                           "psi_deg",
+                                           "vx_kph",
+                                           "vy_kph",
+                                           "yaw_rate_dps",
+                                           "ax_g",
+                                           "ay_g",
+                                           "yaw_accel_dps2",
+                                           "front_axle_force_N",
+                                           "rear_axle_force_N",
+                                           "front_axle_slip_bool",
+                                           "rear_axle_slip_bool",
+                                           "roll_deg",
+                                           "pitch_deg",
+                                           "heave_m"};
+constexpr const char* kContactColumns[] = {
+    "contact_overlap_m",  "contact_fn_N",     "contact_ft_N",       "contact_s_m",
+    "contact_state_enum", "contact_height_m", "contact_max_crush_m"};
 
 void AppendNumber(std::string& line, double value) {
   char buffer[32];
@@ -78,15 +88,22 @@ json VehicleJson(const VehicleParams& v) {
           {"track_rear_m", v.track_rear_m},
           {"cg_height_m", v.cg_height_m},
           {"roll_inertia_kgm2", v.roll_inertia_kgm2},
-          {"pitch_inertia_kgm2", v.pitch_inertia_kgm2}};
+          {"pitch_inertia_kgm2", v.pitch_inertia_kgm2},
+          {"body_height_m", v.body_height_m},
+          {"ground_clearance_m", v.ground_clearance_m},
+          {"wheel_radius_m", v.wheel_radius_m}};
 }
 
 const char* LawName(ForceLawSpec::Kind kind) {
   switch (kind) {
-    case ForceLawSpec::Kind::kLinear: return "linear";
-    case ForceLawSpec::Kind::kQuadratic: return "quadratic";
-    case ForceLawSpec::Kind::kSpringDashpot: return "spring_dashpot";
-    case ForceLawSpec::Kind::kTabulated: return "tabulated";
+    case ForceLawSpec::Kind::kLinear:
+      return "linear";
+    case ForceLawSpec::Kind::kQuadratic:
+      return "quadratic";
+    case ForceLawSpec::Kind::kSpringDashpot:
+      return "spring_dashpot";
+    case ForceLawSpec::Kind::kTabulated:
+      return "tabulated";
   }
   return "unknown";
 }
@@ -99,50 +116,58 @@ json ScenarioJson(const Scenario& s) {
     force.push_back(f_N);
   }
   const MeasuredValues& m = s.measured;
-  return {
-      {"id", s.id},
-      {"title", s.title},
-      {"source_file", s.source_file},
-      {"bullet", VehicleJson(s.bullet)},
-      {"target", VehicleJson(s.target)},
-      {"bullet_corner_offset_m", {s.bullet_corner_offset_m[0], s.bullet_corner_offset_m[1]}},
-      {"impact",
-       {{"struck_side", s.impact.struck_side == StruckSide::kLeft ? "left" : "right"},
-        {"bullet_corner", s.impact.bullet_corner == StrikingEnd::kFront ? "front" : "rear"},
-        {"contact_point_x_m", s.impact.contact_point_x_m},
-        {"approach_angle_rad", s.impact.approach_angle_rad},
-        {"approach_speed_mps", s.impact.approach_speed_mps},
-        {"target_speed_mps", s.impact.target_speed_mps}}},
-      {"contact",
-       {{"law", LawName(s.contact.law.kind)},
-        {"stiffness_N_per_m", s.contact.law.stiffness_N_per_m},
-        {"quadratic_N_per_m2", s.contact.law.quadratic_N_per_m2},
-        {"damping_N_s_per_m", s.contact.law.damping_N_s_per_m},
-        {"table_deflection_m", deflection},
-        {"table_force_N", force},
-        {"mu_slide", s.contact.mu_slide}}},
-      {"tires", {{"mu", s.tires.mu}}},
-      {"measured",
-       {{"damage_length_m", Optional(m.damage_length_m)},
-        {"patch_width_m", Optional(m.patch_width_m)},
-        {"duration_s", Optional(m.duration_s)},
-        {"peak_ax_g", Optional(m.peak_ax_g)},
-        {"peak_ay_g", Optional(m.peak_ay_g)},
-        {"delta_v_mps", Optional(m.delta_v_mps)},
-        {"bullet_fx_N", Optional(m.bullet_fx_N)},
-        {"bullet_fy_N", Optional(m.bullet_fy_N)},
-        {"target_fx_N", Optional(m.target_fx_N)},
-        {"target_fy_N", Optional(m.target_fy_N)},
-        {"crush_depth_m", Optional(m.crush_depth_m)}}},
-      {"solver",
-       {{"end_time_s", s.solver.end_time_s},
-        {"rel_tolerance", s.solver.rel_tolerance},
-        {"abs_tolerance", s.solver.abs_tolerance},
-        {"max_step_s", s.solver.max_step_s},
-        {"output_hz", s.solver.output_hz},
-        {"filter_hz", s.solver.filter_hz},
-        {"separation_hold_s", s.solver.separation_hold_s},
-        {"max_steps", s.solver.max_steps}}}};
+  return {{"id", s.id},
+          {"title", s.title},
+          {"source_file", s.source_file},
+          {"bullet", VehicleJson(s.bullet)},
+          {"target", VehicleJson(s.target)},
+          {"bullet_corner_offset_m", {s.bullet_corner_offset_m[0], s.bullet_corner_offset_m[1]}},
+          {"impact",
+           {{"struck_side", s.impact.struck_side == StruckSide::kLeft ? "left" : "right"},
+            {"bullet_corner", s.impact.bullet_corner == StrikingEnd::kFront ? "front" : "rear"},
+            {"contact_point_x_m", s.impact.contact_point_x_m},
+            {"approach_angle_rad", s.impact.approach_angle_rad},
+            {"approach_speed_mps", s.impact.approach_speed_mps},
+            {"target_speed_mps", s.impact.target_speed_mps}}},
+          {"contact",
+           {{"law", LawName(s.contact.law.kind)},
+            {"stiffness_N_per_m", s.contact.law.stiffness_N_per_m},
+            {"quadratic_N_per_m2", s.contact.law.quadratic_N_per_m2},
+            {"damping_N_s_per_m", s.contact.law.damping_N_s_per_m},
+            {"table_deflection_m", deflection},
+            {"table_force_N", force},
+            {"mu_slide", s.contact.mu_slide}}},
+          {"tires", {{"mu", s.tires.mu}}},
+          {"measured",
+           {{"damage_length_m", Optional(m.damage_length_m)},
+            {"patch_width_m", Optional(m.patch_width_m)},
+            {"duration_s", Optional(m.duration_s)},
+            {"peak_ax_g", Optional(m.peak_ax_g)},
+            {"peak_ay_g", Optional(m.peak_ay_g)},
+            {"delta_v_mps", Optional(m.delta_v_mps)},
+            {"bullet_fx_N", Optional(m.bullet_fx_N)},
+            {"bullet_fy_N", Optional(m.bullet_fy_N)},
+            {"target_fx_N", Optional(m.target_fx_N)},
+            {"target_fy_N", Optional(m.target_fy_N)},
+            {"crush_depth_m", Optional(m.crush_depth_m)}}},
+          {"solver",
+           {{"end_time_s", s.solver.end_time_s},
+            {"rel_tolerance", s.solver.rel_tolerance},
+            {"abs_tolerance", s.solver.abs_tolerance},
+            {"max_step_s", s.solver.max_step_s},
+            {"output_hz", s.solver.output_hz},
+            {"filter_hz", s.solver.filter_hz},
+            {"separation_hold_s", s.solver.separation_hold_s},
+            {"max_steps", s.solver.max_steps}}},
+          {"scene3d",
+           {{"mode", s.scene3d.mode == Scene3dParams::Mode::kRigid ? "rigid" : "suspension"},
+            {"suspension_frequency_hz", s.scene3d.suspension_frequency_hz},
+            {"suspension_damping_ratio", s.scene3d.suspension_damping_ratio},
+            {"rigid_frequency_hz", s.scene3d.rigid_frequency_hz},
+            {"rigid_damping_ratio", s.scene3d.rigid_damping_ratio},
+            {"time_step_s", s.scene3d.time_step_s},
+            {"stick_frequency_hz", s.scene3d.stick_frequency_hz},
+            {"stick_damping_ratio", s.scene3d.stick_damping_ratio}}}};
 }
 
 json VehicleSummaryJson(const VehicleSummary& v) {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "core/butterworth_filter.h"
@@ -59,8 +60,8 @@ std::array<double, 2> InertialVelocity(const VehicleSample& s) {
 
 VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
                                 const std::function<const VehicleSample&(const Sample&)>& pick,
-                                double push_sign, double filter_hz,
-                                bool reached_common_velocity, double delta_v_common_mps) {
+                                double push_sign, double filter_hz, bool reached_common_velocity,
+                                double delta_v_common_mps) {
   const std::vector<Sample>& samples = trajectory.samples;
   std::vector<double> ax, ay, r;
   ax.reserve(samples.size());
@@ -125,6 +126,18 @@ Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   c.sliding_distance_m = key.max_position_m - key.min_position_m;
   c.patch_width_m = scenario.measured.patch_width_m.value_or(kDefaultPatchWidth_m);
   c.damage_length_m = c.sliding_distance_m + c.patch_width_m;
+  // Crush model: the damage is the crushed extent of the target's side, each crushed ray standing
+  // for its width of outline (EDSMAC reads damage length off its crush profile the same way).
+  double crushed_lo_m = std::numeric_limits<double>::infinity();
+  double crushed_hi_m = -std::numeric_limits<double>::infinity();
+  for (const CrushPoint& p : trajectory.target_crush) {
+    if (!(p.crush_m > 0.0)) continue;
+    crushed_lo_m = std::min(crushed_lo_m, p.position_m - 0.5 * p.width_m);
+    crushed_hi_m = std::max(crushed_hi_m, p.position_m + 0.5 * p.width_m);
+  }
+  if (!trajectory.target_crush.empty()) {
+    c.damage_length_m = crushed_hi_m > crushed_lo_m ? crushed_hi_m - crushed_lo_m : 0.0;
+  }
   c.peak_normal_force_N = key.peak_normal_force_N;
   c.peak_overlap_m = key.peak_overlap_m;
   for (const Sample& s : trajectory.samples) {

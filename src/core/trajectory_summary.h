@@ -30,7 +30,8 @@ struct ContactSummary {
   bool separated = false;
   double duration_s = 0.0;                 ///< Until separation, or the run's end [s].
   double sliding_distance_m = 0.0;         ///< max s - min s over the contact [m].
-  double damage_length_m = 0.0;            ///< Sliding distance + patch width [m].
+  /// Sliding distance + patch width; crush model: the crushed extent of the target's side [m].
+  double damage_length_m = 0.0;
   double patch_width_m = 0.0;              ///< Patch width used for damage length [m].
   double peak_normal_force_N = 0.0;        ///< [N].
   double peak_overlap_m = 0.0;             ///< [m].

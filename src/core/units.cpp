@@ -9,7 +9,8 @@ namespace {
 
 constexpr std::array kLengthUnits{Unit{"m", 1.0}, Unit{"cm", 0.01}, Unit{"mm", 0.001},
                                   Unit{"in", kInch_m}, Unit{"ft", kFoot_m}};
-constexpr std::array kSpeedUnits{Unit{"mps", 1.0}, Unit{"kph", kKph_mps}, Unit{"mph", kMph_mps}};
+constexpr std::array kSpeedUnits{Unit{"mps", 1.0}, Unit{"kph", kKph_mps}, Unit{"mph", kMph_mps},
+                                 Unit{"in_per_s", kInch_m}};
 constexpr std::array kStiffnessUnits{Unit{"N_per_m", 1.0}, Unit{"kN_per_m", 1000.0},
                                      Unit{"lbf_per_in", kLbfPerIn_N_per_m}};
 constexpr std::array kQuadraticUnits{Unit{"N_per_m2", 1.0},
@@ -20,8 +21,7 @@ constexpr std::array kMassUnits{Unit{"kg", 1.0}, Unit{"lb", kPound_kg}};
 constexpr std::array kInertiaUnits{Unit{"kgm2", 1.0}};
 constexpr std::array kAngleUnits{Unit{"rad", 1.0}, Unit{"deg", kDeg_rad}};
 constexpr std::array kTimeUnits{Unit{"s", 1.0}, Unit{"ms", 0.001}};
-constexpr std::array kForceUnits{Unit{"N", 1.0}, Unit{"kN", 1000.0},
-                                 Unit{"lbf", kPoundForce_N}};
+constexpr std::array kForceUnits{Unit{"N", 1.0}, Unit{"kN", 1000.0}, Unit{"lbf", kPoundForce_N}};
 constexpr std::array kAccelerationUnits{Unit{"mps2", 1.0}, Unit{"g", kG_mps2}};
 constexpr std::array kDimensionlessUnits{Unit{"", 1.0}};
 constexpr std::array kFrequencyUnits{Unit{"hz", 1.0}};
@@ -30,19 +30,32 @@ constexpr std::array kFrequencyUnits{Unit{"hz", 1.0}};
 
 std::span<const Unit> UnitsOf(QuantityKind kind) {
   switch (kind) {
-    case QuantityKind::kLength: return kLengthUnits;
-    case QuantityKind::kSpeed: return kSpeedUnits;
-    case QuantityKind::kStiffness: return kStiffnessUnits;
-    case QuantityKind::kQuadraticStiffness: return kQuadraticUnits;
-    case QuantityKind::kDamping: return kDampingUnits;
-    case QuantityKind::kMass: return kMassUnits;
-    case QuantityKind::kInertia: return kInertiaUnits;
-    case QuantityKind::kAngle: return kAngleUnits;
-    case QuantityKind::kTime: return kTimeUnits;
-    case QuantityKind::kForce: return kForceUnits;
-    case QuantityKind::kAcceleration: return kAccelerationUnits;
-    case QuantityKind::kDimensionless: return kDimensionlessUnits;
-    case QuantityKind::kFrequency: return kFrequencyUnits;
+    case QuantityKind::kLength:
+      return kLengthUnits;
+    case QuantityKind::kSpeed:
+      return kSpeedUnits;
+    case QuantityKind::kStiffness:
+      return kStiffnessUnits;
+    case QuantityKind::kQuadraticStiffness:
+      return kQuadraticUnits;
+    case QuantityKind::kDamping:
+      return kDampingUnits;
+    case QuantityKind::kMass:
+      return kMassUnits;
+    case QuantityKind::kInertia:
+      return kInertiaUnits;
+    case QuantityKind::kAngle:
+      return kAngleUnits;
+    case QuantityKind::kTime:
+      return kTimeUnits;
+    case QuantityKind::kForce:
+      return kForceUnits;
+    case QuantityKind::kAcceleration:
+      return kAccelerationUnits;
+    case QuantityKind::kDimensionless:
+      return kDimensionlessUnits;
+    case QuantityKind::kFrequency:
+      return kFrequencyUnits;
   }
   throw std::invalid_argument("unknown quantity kind");
 }
@@ -51,19 +64,32 @@ std::string_view SiSuffix(QuantityKind kind) { return UnitsOf(kind).front().suff
 
 std::string_view KindName(QuantityKind kind) {
   switch (kind) {
-    case QuantityKind::kLength: return "length";
-    case QuantityKind::kSpeed: return "speed";
-    case QuantityKind::kStiffness: return "stiffness";
-    case QuantityKind::kQuadraticStiffness: return "quadratic stiffness";
-    case QuantityKind::kDamping: return "damping";
-    case QuantityKind::kMass: return "mass";
-    case QuantityKind::kInertia: return "inertia";
-    case QuantityKind::kAngle: return "angle";
-    case QuantityKind::kTime: return "time";
-    case QuantityKind::kForce: return "force";
-    case QuantityKind::kAcceleration: return "acceleration";
-    case QuantityKind::kDimensionless: return "number";
-    case QuantityKind::kFrequency: return "frequency";
+    case QuantityKind::kLength:
+      return "length";
+    case QuantityKind::kSpeed:
+      return "speed";
+    case QuantityKind::kStiffness:
+      return "stiffness";
+    case QuantityKind::kQuadraticStiffness:
+      return "quadratic stiffness";
+    case QuantityKind::kDamping:
+      return "damping";
+    case QuantityKind::kMass:
+      return "mass";
+    case QuantityKind::kInertia:
+      return "inertia";
+    case QuantityKind::kAngle:
+      return "angle";
+    case QuantityKind::kTime:
+      return "time";
+    case QuantityKind::kForce:
+      return "force";
+    case QuantityKind::kAcceleration:
+      return "acceleration";
+    case QuantityKind::kDimensionless:
+      return "number";
+    case QuantityKind::kFrequency:
+      return "frequency";
   }
   return "quantity";
 }

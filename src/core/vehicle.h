@@ -23,6 +23,10 @@ struct VehicleParams {
   double cg_height_m = 0.0;          ///< CG height above ground [m].
   double roll_inertia_kgm2 = 0.0;    ///< Roll inertia about the CG [kg m^2] (3-D scene).
   double pitch_inertia_kgm2 = 0.0;   ///< Pitch inertia about the CG [kg m^2] (3-D scene).
+  // 3-D scene only (optional keys; the defaults are generic sedan estimates).
+  double body_height_m = 0.75;       ///< Height of the 3-D chassis box (sill to beltline) [m].
+  double ground_clearance_m = 0.25;  ///< Bottom of the 3-D chassis box above ground, at rest [m].
+  double wheel_radius_m = 0.31;      ///< Loaded tire radius (3-D raycast wheels) [m].
 
   /// CG to rear axle, b = d_cg-r [m].
   double CgToRearAxle_m() const { return wheelbase_m - cg_to_front_axle_m; }

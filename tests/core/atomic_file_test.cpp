@@ -19,9 +19,10 @@ namespace fs = std::filesystem;
 class AtomicFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sideswipe_atomic_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("sideswipe_atomic_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -58,9 +59,9 @@ TEST_F(AtomicFileTest, ThrowingWriterLeavesNothing) {
 
 TEST_F(AtomicFileTest, ThrowingWriterKeepsOldFile) {
   WriteFileAtomically(dir_ / "c.txt", "old");
-  EXPECT_THROW(WriteFileAtomically(dir_ / "c.txt",
-                                   [](std::ostream&) { throw std::runtime_error("no"); }),
-               std::runtime_error);
+  EXPECT_THROW(
+      WriteFileAtomically(dir_ / "c.txt", [](std::ostream&) { throw std::runtime_error("no"); }),
+      std::runtime_error);
   EXPECT_EQ(Read(dir_ / "c.txt"), "old");
   EXPECT_EQ(FileCount(), 1u);
 }

@@ -29,7 +29,8 @@ std::vector<double> Sine(double hz, double seconds, double phase_rad = 0.0) {
 /// Amplitude of the middle half of a signal (away from the ends' edge effects).
 double MiddleAmplitude(const std::vector<double>& y) {
   double peak = 0.0;
-  for (std::size_t i = y.size() / 4; i < 3 * y.size() / 4; ++i) peak = std::max(peak, std::abs(y[i]));
+  for (std::size_t i = y.size() / 4; i < 3 * y.size() / 4; ++i)
+    peak = std::max(peak, std::abs(y[i]));
   return peak;
 }
 
@@ -55,8 +56,8 @@ TEST(ButterworthFilterTest, ConstantPassesUnchanged) {
 TEST(ButterworthFilterTest, HalfAmplitudeAtCutoff) {
   // |H|^2 = 1/2 at the prewarped cut-off; 1 % allows for the sampled peak missing the crest.
   constexpr double kSampledPeakTolerance = 0.01;
-  const double amplitude = MiddleAmplitude(LowPassZeroPhase(Sine(kCutoffHz, 4.0), kCutoffHz,
-                                                            kSampleHz));
+  const double amplitude =
+      MiddleAmplitude(LowPassZeroPhase(Sine(kCutoffHz, 4.0), kCutoffHz, kSampleHz));
   EXPECT_NEAR(amplitude, 0.5, kSampledPeakTolerance);
 }
 

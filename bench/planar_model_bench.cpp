@@ -1,0 +1,44 @@
+// Benchmark of one planar-model run as the studies make it: test O3 at k = 110 lbf/in to 3 s
+// (`solver.end_time_s=3`), record_forces off, the Trajectory reused. The counter
+// `peak_ax_rel_diff` is the relative difference of the target's filtered peak a_x against a run
+// with a 100x smaller largest step and 100x tighter tolerances (model.md asks < 0.1 %).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "analytic/planar_model.h"
+#include "bench/bench_data.h"
+#include "core/scenario_loader.h"
+#include "core/trajectory_summary.h"
+
+namespace {
+
+using namespace sideswipe;
+
+/// Refinement factor of the reference run's largest step and tolerances [-].
+constexpr double kRefinement = 100.0;
+
+void BM_PlanarO3To3s(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(
+      bench::TestScene("O3"), {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3"});
+  const analytic::PlanarOptions options{.record_forces = false};
+  core::Trajectory trajectory;
+  for (auto _ : state) {
+    analytic::SimulatePlanarInto(scenario, options, trajectory);
+    benchmark::DoNotOptimize(trajectory.key.max_position_m);
+  }
+  const double peak = core::Summarize(trajectory, scenario).target.peak_ax_mps2;
+  core::Scenario fine = scenario;
+  fine.solver.max_step_s /= kRefinement;
+  fine.solver.rel_tolerance /= kRefinement;
+  fine.solver.abs_tolerance /= kRefinement;
+  fine.solver.max_steps *= static_cast<int>(kRefinement);
+  core::Trajectory reference;
+  analytic::SimulatePlanarInto(fine, options, reference);
+  const double peak_fine = core::Summarize(reference, fine).target.peak_ax_mps2;
+  state.counters["peak_ax_rel_diff"] = std::abs(peak - peak_fine) / std::abs(peak_fine);
+  state.counters["steps"] = trajectory.key.steps;
+}
+BENCHMARK(BM_PlanarO3To3s)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,81 @@
+// Benchmarks of the studies (issue 3 targets): tuning one test (<= 10 ms), a 26-angle sweep of one
+// test (<= 0.3 s), a 10,000-sample reconstruction on 2 threads (<= 20 s) and the computation of
+// `reproduce` without renders or 3-D parts (<= 60 s): the seven runs at the scene stiffness and
+// every study of the report (tuning, full runs, speed-angle families, sensitivity, 2000-sample
+// reconstruction). Report writing and gnuplot are left out (time them with the CLI).
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "analytic/planar_model.h"
+#include "bench/bench_data.h"
+#include "core/scenario_loader.h"
+#include "studies/paper_reproduction.h"
+#include "studies/reconstruction.h"
+#include "studies/speed_for_angle.h"
+#include "studies/stiffness_tuning.h"
+
+namespace {
+
+using namespace sideswipe;
+
+const std::vector<std::string> kTests = {"M2", "M4", "M6", "O2", "O3", "O4", "O6"};
+
+void BM_TuneO3(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(bench::TestScene("O3"));
+  core::Trajectory scratch;
+  int iterations = 0;
+  for (auto _ : state) {
+    const studies::TuneResult r = studies::TuneStiffness(scenario, {}, scratch);
+    iterations = r.iterations;
+    benchmark::DoNotOptimize(r.k_N_per_m);
+  }
+  state.counters["simulations"] = iterations;
+}
+BENCHMARK(BM_TuneO3)->Unit(benchmark::kMillisecond);
+
+void BM_Sweep26AnglesO3(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(bench::TestScene("O3"));
+  studies::SweepOptions options;  // 5:30:1 deg, 26 angles, at the scene's k
+  core::Trajectory scratch;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const studies::SpeedAngleFamily family =
+        studies::SweepSpeedForAngle(scenario, options, scratch);
+    evaluations = family.evaluations;
+    benchmark::DoNotOptimize(family.points.data());
+  }
+  state.counters["simulations"] = evaluations;
+}
+BENCHMARK(BM_Sweep26AnglesO3)->Unit(benchmark::kMillisecond);
+
+void BM_Reconstruct10kSamples2Threads(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(bench::TestScene("O4"));
+  studies::ReconstructOptions options;
+  options.samples = 10000;
+  options.threads = 2;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const studies::ReconstructResult r = studies::Reconstruct(scenario, options);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.closing_speed_mps.p50);
+  }
+  state.counters["simulations"] = evaluations;
+}
+BENCHMARK(BM_Reconstruct10kSamples2Threads)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+
+void BM_ReproduceWithoutRenders(benchmark::State& state) {
+  std::vector<core::Scenario> scenarios;
+  for (const std::string& id : kTests)
+    scenarios.push_back(core::LoadScenario(bench::TestScene(id)));
+  for (auto _ : state) {
+    for (const core::Scenario& s : scenarios) {
+      benchmark::DoNotOptimize(analytic::SimulatePlanar(s).samples.size());
+    }
+    const studies::PaperReproduction r = studies::RunPaperReproduction(scenarios, {});
+    benchmark::DoNotOptimize(r.tests.size());
+  }
+}
+BENCHMARK(BM_ReproduceWithoutRenders)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+
+}  // namespace

@@ -1,0 +1,62 @@
+// The Bullet model's run loop: see bullet_model.h.
+#include "scenes/bullet_model.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+#include "scenes/scene_builder.h"
+#include "scenes/scene_recorder.h"
+
+namespace sideswipe::scenes {
+namespace {
+
+/// Both vehicles slower than this count as at rest [m/s] (the raycast suspension leaves a
+/// residual jitter far below it).
+constexpr double kRestSpeed_mps = 1e-3;
+
+bool Finite(const RigVehicleState& s) {
+  return std::isfinite(s.planar.x_m) && std::isfinite(s.planar.y_m) &&
+         std::isfinite(s.planar.u_mps) && std::isfinite(s.planar.v_mps) &&
+         std::isfinite(s.planar.r_radps) && std::isfinite(s.heave_m);
+}
+
+}  // namespace
+
+core::Trajectory SimulateBullet(const core::Scenario& scenario) {
+  BulletScene scene(scenario);
+  core::Trajectory out;
+  SceneRecorder recorder(scene, scenario.solver.output_hz, out);
+  const core::SolverParams& sp = scenario.solver;
+  out.samples.reserve(static_cast<std::size_t>(sp.end_time_s * sp.output_hz) + 2);
+  std::string end_reason = "end time reached";
+  const double sample_dt = 1.0 / sp.output_hz;
+  while (true) {
+    scene.world().Step();
+    const RigVehicleState b = scene.bullet().State(), t = scene.target().State();
+    if (!Finite(b) || !Finite(t)) {
+      std::ostringstream msg;
+      msg << "bullet model: the state became non-finite near t = " << scene.world().time_s()
+          << " s";
+      throw core::ModelError(msg.str());
+    }
+    const double t_s = recorder.last_sample_t_s();
+    if (t_s >= sp.end_time_s - 0.5 * sample_dt) break;
+    const VehicleContact& contact = scene.contact();
+    const bool active = contact.reading().state != core::ContactState::kOpen;
+    if (contact.separated() && !active && t_s - contact.separation_t_s() >= sp.separation_hold_s) {
+      end_reason = "vehicles stayed apart for the separation hold time";
+      break;
+    }
+    if (!active && contact.reached_common_velocity() &&
+        std::hypot(b.planar.u_mps, b.planar.v_mps) < kRestSpeed_mps &&
+        std::hypot(t.planar.u_mps, t.planar.v_mps) < kRestSpeed_mps) {
+      end_reason = "both vehicles at rest";
+      break;
+    }
+  }
+  recorder.Finish(end_reason, static_cast<int>(scene.world().steps()));
+  return out;
+}
+
+}  // namespace sideswipe::scenes

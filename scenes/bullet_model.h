@@ -1,0 +1,18 @@
+// The Bullet 3-D sideswipe model: the scene of scene_builder.h stepped at the [scene3d] fixed step
+// from first contact to the planar model's end condition (model.md "Start, end, integration":
+// separated and apart for the hold time, both at rest, or the end time), recorded at the output
+// rate by scene_recorder.h. Same inputs and outputs as analytic/planar_model.h, so the two
+// compare sample for sample.
+#pragma once
+
+#include "core/scenario.h"
+#include "core/trajectory.h"
+
+namespace sideswipe::scenes {
+
+/// Runs the 3-D scene of `scenario` (its [scene3d] mode) and returns the recorded trajectory,
+/// model "bullet". Throws core::InputError on an unusable configuration, core::ModelError when the
+/// state becomes non-finite.
+core::Trajectory SimulateBullet(const core::Scenario& scenario);
+
+}  // namespace sideswipe::scenes

@@ -1,0 +1,248 @@
+// The render subcommand (see render_command.h). Everything is validated (scene, models, view, size,
+// output) before the models run or any file is written.
+#include "cli/render_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/scenario_loader.h"
+#include "render/camera.h"
+#include "render/frame_renderer.h"
+#include "render/png_io.h"
+#include "render/snapshot_builder.h"
+#include "render/video_writer.h"
+
+namespace sideswipe::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+void CheckView(const std::string& view) {
+  if (view != "overhead" && view != "perspective" && view != "both") {
+    throw core::InputError("--view", "\"" + view + "\"", "overhead, perspective or both");
+  }
+}
+
+std::pair<int, int> ParseSize(const std::string& size) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
+      w < 16 || h < 16 || w > 7680 || h > 4320) {
+    throw core::InputError("--size", "\"" + size + "\"", "WxH with 16-7680 by 16-4320 pixels");
+  }
+  return {w, h};
+}
+
+/// A folder output: ends with a separator, is an existing folder, or has no extension.
+bool IsFolderOutput(const fs::path& out) {
+  const std::string text = out.string();
+  if (!text.empty() && (text.back() == '/' || text.back() == fs::path::preferred_separator)) {
+    return true;
+  }
+  std::error_code ec;
+  return fs::is_directory(out, ec) || !out.has_extension();
+}
+
+void CheckOutput(const fs::path& out) {
+  if (!IsFolderOutput(out)) render::VideoFormatOf(out);
+}
+
+/// Panels of one frame at `t_s`: runs left to right, views top to bottom (a single run shows two
+/// views side by side).
+class FrameComposer {
+ public:
+  FrameComposer(const RenderJob& job) : job_(job) {
+    for (const SceneRun* run : job.runs) {
+      builders_.push_back(
+          std::make_unique<render::SnapshotBuilder>(run->scenario, run->trajectory));
+    }
+    if (job.view == "overhead" || job.view == "both") views_.push_back(render::ViewKind::kOverhead);
+    if (job.view == "perspective" || job.view == "both") {
+      views_.push_back(render::ViewKind::kPerspective);
+    }
+    const int runs = static_cast<int>(job.runs.size());
+    const int views = static_cast<int>(views_.size());
+    columns_ = runs == 1 ? views : runs;
+    rows_ = runs == 1 ? 1 : views;
+    rects_ = render::GridLayout(job.width_px, job.height_px, columns_, rows_);
+    // One ground box over every run and time, so all panels share a camera.
+    for (const auto& b : builders_) {
+      end_s_ = std::max(end_s_, b->EndTime_s());
+    }
+    if (job.end_s > 0.0) end_s_ = std::min(end_s_, job.end_s);
+    for (const auto& b : builders_) {
+      for (int i = 0; i <= 200; ++i) box_.AddFootprints(b->At(end_s_ * i / 200.0));
+    }
+    side_y_sign_ = job.runs[0]->scenario.impact.struck_side == core::StruckSide::kLeft ? -1 : 1;
+  }
+
+  double end_s() const { return end_s_; }
+  double peak_t_s() const { return builders_[0]->PeakContactForceTime_s(end_s_); }
+
+  /// Camera of a panel `rect` showing `view`.
+  render::Camera CameraFor(render::ViewKind view, const render::PanelRect& rect) const {
+    if (view == render::ViewKind::kPerspective) {
+      return render::FitPerspectiveCamera(box_, side_y_sign_, rect.width_px, rect.height_px);
+    }
+    if (job_.scale_mm_per_px > 0.0) {
+      return render::OverheadCamera(0.5 * (box_.min_x_m + box_.max_x_m),
+                                    0.5 * (box_.min_y_m + box_.max_y_m),
+                                    job_.scale_mm_per_px / 1000.0, rect.width_px, rect.height_px);
+    }
+    return render::FitOverheadCamera(box_, rect.width_px, rect.height_px);
+  }
+
+  double OverheadScale_mm_per_px() const {
+    for (std::size_t i = 0; i < rects_.size(); ++i) {
+      if (ViewOf(i) == render::ViewKind::kOverhead) {
+        return 1000.0 * CameraFor(render::ViewKind::kOverhead, rects_[i]).scale_m_per_px;
+      }
+    }
+    return 0.0;
+  }
+
+  std::vector<render::Panel> PanelsAt(double t_s) const {
+    std::vector<render::Panel> panels;
+    for (std::size_t i = 0; i < rects_.size(); ++i) {
+      const render::PanelRect& rect = rects_[i];
+      render::Panel panel;
+      panel.left_px = rect.left_px;
+      panel.top_px = rect.top_px;
+      panel.camera = CameraFor(ViewOf(i), rect);
+      panel.frame = builders_[RunOf(i)]->At(t_s);
+      panels.push_back(std::move(panel));
+    }
+    return panels;
+  }
+
+ private:
+  std::size_t RunOf(std::size_t panel) const {
+    return builders_.size() == 1 ? 0 : panel % columns_;
+  }
+  render::ViewKind ViewOf(std::size_t panel) const {
+    return builders_.size() == 1 ? views_[panel] : views_[panel / columns_];
+  }
+
+  const RenderJob& job_;
+  std::vector<std::unique_ptr<render::SnapshotBuilder>> builders_;
+  std::vector<render::ViewKind> views_;
+  std::vector<render::PanelRect> rects_;
+  int columns_ = 1;
+  int rows_ = 1;
+  double end_s_ = 0.0;
+  render::GroundBox box_;
+  double side_y_sign_ = -1.0;
+};
+
+void Progress(int done, int total, double elapsed_s) {
+  std::fprintf(stderr, "\rrendering frame %d/%d (%3d %%, %.1f s)", done, total,
+               total > 0 ? 100 * done / total : 100, elapsed_s);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+RenderResult RenderRuns(const RenderJob& job) {
+  CheckView(job.view);
+  CheckOutput(job.out);
+  if (job.runs.empty() || job.runs.size() > 2) {
+    throw core::InputError("render: one or two runs are drawn, got " +
+                           std::to_string(job.runs.size()));
+  }
+  if (!(job.fps > 0.0) || job.fps > 1000.0) {
+    throw core::InputError("--fps", Format("%g", job.fps), "a frame rate in (0, 1000]");
+  }
+  const FrameComposer composer(job);
+  render::FrameRenderer renderer(job.width_px, job.height_px);
+  RenderResult result;
+  result.frames = static_cast<int>(std::floor(composer.end_s() * job.fps + 1e-9)) + 1;
+  result.scale_mm_per_px = composer.OverheadScale_mm_per_px();
+  result.poster_t_s = composer.peak_t_s();
+
+  const bool folder = IsFolderOutput(job.out);
+  std::error_code ec;
+  const fs::path dir = folder ? job.out : job.out.parent_path();
+  if (!dir.empty()) fs::create_directories(dir, ec);
+  if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  result.video = job.out;
+  result.poster = folder ? job.out / "poster.png" : fs::path(job.out).replace_extension(".png");
+
+  std::unique_ptr<render::VideoWriter> video;
+  if (!folder) {
+    video = std::make_unique<render::VideoWriter>(job.out, job.width_px, job.height_px, job.fps);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  render::Image image;
+  for (int k = 0; k < result.frames; ++k) {
+    renderer.Render(composer.PanelsAt(k / job.fps), image);
+    if (video) {
+      video->Write(image);
+    } else {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", k);
+      render::WritePng(job.out / name, image, 1);
+    }
+    if (job.progress && (k % 5 == 4 || k + 1 == result.frames)) {
+      Progress(k + 1, result.frames,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  if (video) video->Finish();
+  render::WritePng(result.poster, renderer.Render(composer.PanelsAt(result.poster_t_s)));
+  if (folder) {
+    core::WriteFileAtomically(
+        job.out / "render_info.txt",
+        Format("# sideswipe render %s\nframes %d\nfps %.10g\nsize %dx%d\nscale_mm_per_px %.10g\n"
+               "view %s\n",
+               Version().c_str(), result.frames, job.fps, job.width_px, job.height_px,
+               result.scale_mm_per_px, job.view.c_str()));
+  }
+  return result;
+}
+
+int RunRender(const RenderOptions& options) {
+  const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
+  CheckModelName(options.model);
+  if (!options.compare.empty()) CheckModelName(options.compare);
+  CheckView(options.view);
+  const auto [width_px, height_px] = ParseSize(options.size);
+  if (options.scale_mm_per_px < 0.0) {
+    throw core::InputError("--scale-mm-per-px", Format("%g", options.scale_mm_per_px),
+                           "a positive scale (or 0 to fit)");
+  }
+  const fs::path out = options.out.empty() ? fs::path("out") / scenario.id /
+                                                 (scenario.id + "_" + options.model + ".mp4")
+                                           : fs::path(options.out);
+  CheckOutput(out);
+
+  std::vector<SceneRun> runs;
+  runs.push_back(RunScene(scenario, options.model));
+  if (!options.compare.empty()) runs.push_back(RunScene(scenario, options.compare));
+  RenderJob job;
+  for (const SceneRun& run : runs) job.runs.push_back(&run);
+  job.view = options.view;
+  job.fps = options.fps;
+  job.width_px = width_px;
+  job.height_px = height_px;
+  job.scale_mm_per_px = options.scale_mm_per_px;
+  job.end_s = options.end_s;
+  job.out = out;
+  const RenderResult result = RenderRuns(job);
+  std::cout << "wrote " << result.video.string() << " (" << result.frames << " frames at "
+            << Format("%g", options.fps) << " fps, " << width_px << "x" << height_px << ")\n";
+  std::cout << "wrote " << result.poster.string()
+            << Format(" (peak contact force at %.3f s)\n", result.poster_t_s);
+  if (result.scale_mm_per_px > 0.0) {
+    std::cout << Format("overhead scale %.6f mm/px\n", result.scale_mm_per_px);
+  }
+  return 0;
+}
+
+}  // namespace sideswipe::cli

@@ -1,0 +1,106 @@
+// Monte Carlo reconstruction of the closing speed from a measured damage length (issue 3; the
+// paper's conclusion that damage alone does not fix the speed, Discussion and Fig. 13, turned into
+// an interval). Each sample draws the uncertain inputs independently and uniformly in their ranges
+// (k 100-150 lbf/in by default: the paper's tuned range for this pair of cars, since k cannot be
+// tuned when the speed is the unknown; approach angle; mu_slide; mu_tire; each mass; each yaw
+// inertia; the initial contact point; the patch width, which sets the sliding distance matched),
+// then solves the approach speed that reproduces the sliding distance (speed_for_angle.h) and
+// records closing speed, target delta-V at first common velocity and target peak a_x. Reported:
+// 5/50/95 percentiles (linear interpolation between order statistics, Hyndman & Fan type 7).
+//
+// Reproducibility: sample i draws from std::mt19937_64 seeded by SplitMix64 of (seed, i), with
+// uniforms built from the top 53 bits, so the samples (and every figure) are bit-identical for any
+// thread count; threads take sample indices from a shared counter and write into their slot.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+#include "core/units.h"
+#include "studies/speed_for_angle.h"
+
+namespace sideswipe::studies {
+
+/// A closed interval sampled uniformly [unit of the quantity].
+struct UniformRange {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+/// Settings of a reconstruction. Relative half-ranges apply around the scene's values.
+struct ReconstructOptions {
+  int samples = 1000;      ///< Monte Carlo samples, > 0.
+  std::uint64_t seed = 1;  ///< Seed of the sample streams.
+  int threads = 2;         ///< Worker threads, >= 1.
+  UniformRange k_N_per_m{100.0 * core::units::kLbfPerIn_N_per_m,
+                         150.0 * core::units::kLbfPerIn_N_per_m};  ///< Stiffness [N/m].
+  UniformRange angle_rad{10.0 * core::units::kDeg_rad, 20.0 * core::units::kDeg_rad};  ///< [rad].
+  double mu_slide_half_range = 0.1;         ///< mu_slide = scene +/- this [-].
+  double mu_tire_half_range = 0.1;          ///< mu_tire = scene +/- this [-].
+  double mass_fraction = 0.05;              ///< Each mass = scene * (1 +/- this) [-].
+  double yaw_inertia_fraction = 0.15;       ///< Each yaw inertia = scene * (1 +/- this) [-].
+  double contact_point_half_range_m = 0.1;  ///< Initial contact x = scene +/- this [m].
+  UniformRange patch_width_m{0.10, 0.20};   ///< Patch width [m] (the tests' range).
+  SpeedSolveOptions solve;                  ///< Speed solve of each sample.
+  /// Called on the calling thread about every 0.1 s with (samples done, samples in total).
+  std::function<void(int, int)> progress;
+  /// Throws InputError naming the option when a value is out of range.
+  void Validate() const;
+};
+
+/// One sample's inputs and results.
+struct ReconstructSample {
+  bool solved = false;
+  double k_N_per_m = 0.0;                ///< [N/m].
+  double angle_rad = 0.0;                ///< [rad].
+  double mu_slide = 0.0;                 ///< [-].
+  double mu_tire = 0.0;                  ///< [-].
+  double bullet_mass_kg = 0.0;           ///< [kg].
+  double target_mass_kg = 0.0;           ///< [kg].
+  double bullet_yaw_inertia_kgm2 = 0.0;  ///< [kg m^2].
+  double target_yaw_inertia_kgm2 = 0.0;  ///< [kg m^2].
+  double contact_point_x_m = 0.0;        ///< [m].
+  double patch_width_m = 0.0;            ///< [m].
+  double approach_speed_mps = 0.0;       ///< Solved approach speed [m/s].
+  double closing_speed_mps = 0.0;        ///< [m/s].
+  double target_delta_v_mps = 0.0;       ///< Target |dV| at first common velocity [m/s].
+  double peak_target_ax_mps2 = 0.0;      ///< Target filtered peak a_x, signed [m/s^2].
+  int evaluations = 0;                   ///< Simulations run for this sample.
+};
+
+/// 5th, 50th and 95th percentiles [unit of the quantity].
+struct Percentiles {
+  double p5 = 0.0, p50 = 0.0, p95 = 0.0;
+};
+
+/// Percentile `q` in [0, 1] of `values` (type 7); `values` need not be sorted; nan when empty.
+double Percentile(std::vector<double> values, double q);
+
+struct ReconstructResult {
+  std::string scene_id;
+  ReconstructOptions options;
+  double damage_length_m = 0.0;            ///< Measured damage length used [m].
+  std::vector<ReconstructSample> samples;  ///< In sample order.
+  int solved = 0;                          ///< Samples with a speed in range.
+  Percentiles closing_speed_mps;           ///< Over solved samples [m/s].
+  Percentiles target_delta_v_mps;          ///< [m/s].
+  Percentiles peak_target_ax_mps2;         ///< [m/s^2].
+  int evaluations = 0;                     ///< Simulations run in total.
+};
+
+/// Runs the Monte Carlo reconstruction of `scenario` (its damage length is the evidence; its
+/// approach speed is only the first guess of each solve). Throws InputError when the scene has
+/// no damage length or an option is out of range; a sample whose speed is outside the solve
+/// range is counted as unsolved.
+ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructOptions& options);
+
+/// CSV of every sample (inputs and results, SI).
+std::string ReconstructSamplesCsv(const ReconstructResult& result);
+
+/// Markdown: the ranges drawn and the percentile table (km/h, g).
+std::string ReconstructMarkdown(const ReconstructResult& result);
+
+}  // namespace sideswipe::studies

@@ -1,0 +1,174 @@
+// Speed-for-angle family (see speed_for_angle.h).
+#include "studies/speed_for_angle.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/errors.h"
+#include "studies/root_finding.h"
+#include "studies/stiffness_tuning.h"
+#include "studies/study_run.h"
+
+namespace sideswipe::studies {
+namespace {
+
+using core::units::kDeg_rad;
+using core::units::kKph_mps;
+
+/// Bracket width below which the speed solve stops on a jump of the sliding distance [m/s].
+constexpr double kSpeedResolution_mps = 1e-4;
+/// Slack in the angle count, so that 5:30:1 includes 30 despite rounding [-].
+constexpr double kAngleCountSlack = 1e-9;
+/// Largest angle count a range may produce (a typo such as step 0.0001 stops here).
+constexpr std::size_t kMaxAngles = 10000;
+
+std::string Kph(double v_mps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f km/h", v_mps / kKph_mps);
+  return text;
+}
+
+}  // namespace
+
+SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, double target_sliding_m,
+                                           const SpeedSolveOptions& options,
+                                           core::Trajectory& scratch,
+                                           std::optional<double> speed_guess_mps) {
+  core::Scenario trial = scenario;
+  MonotoneRootProblem problem;
+  problem.f = [&](double v_mps) {
+    trial.impact.approach_speed_mps = v_mps;
+    return SimulateSlidingDistance_m(trial, scratch) - target_sliding_m;
+  };
+  problem.increasing = true;
+  problem.x_min = options.speed_min_mps;
+  problem.x_max = options.speed_max_mps;
+  problem.x_guess = speed_guess_mps.value_or(scenario.impact.approach_speed_mps);
+  problem.f_tolerance = options.tolerance_m;
+  problem.x_tolerance = kSpeedResolution_mps;
+  problem.first_step_fraction = 0.1;
+  // The sliding distance grows about in proportion to the speed (Fig. 13's families are near
+  // straight lines through the low-speed end), so the first step scales the speed by that law.
+  problem.first_step_model = [target_sliding_m](double v_mps, double f_m) {
+    const double sliding_m = f_m + target_sliding_m;
+    return sliding_m > 0.0 ? v_mps * target_sliding_m / sliding_m : 2.0 * v_mps;
+  };
+  problem.max_evaluations = options.max_evaluations;
+  const RootResult root = SolveMonotoneRoot(problem);
+
+  SpeedSolution s;
+  s.approach_angle_rad = scenario.impact.approach_angle_rad;
+  s.approach_speed_mps = root.x;
+  s.sliding_distance_m = root.f + target_sliding_m;
+  s.evaluations = root.evaluations;
+  s.solved = root.converged();
+  trial.impact.approach_speed_mps = root.x;
+  s.closing_speed_mps = ClosingSpeed_mps(trial);
+  switch (root.status) {
+    case RootResult::Status::kConverged:
+      break;
+    case RootResult::Status::kAboveRange:
+      s.note = "needs more than " + Kph(options.speed_max_mps);
+      break;
+    case RootResult::Status::kBelowRange:
+      s.note = "needs less than " + Kph(options.speed_min_mps);
+      break;
+    default:
+      s.note = StatusName(root.status);
+  }
+  return s;
+}
+
+std::vector<double> AngleRange::Angles_rad() const {
+  std::vector<double> angles;
+  const double count = std::floor((last_rad - first_rad) / step_rad + kAngleCountSlack);
+  for (int i = 0; i <= static_cast<int>(count); ++i) angles.push_back(first_rad + i * step_rad);
+  return angles;
+}
+
+AngleRange ParseAngleRange(const std::string& text, const std::string& flag) {
+  const std::string expected =
+      "first:last[:step] in degrees with 0 < first <= last < 180 and step > 0, e.g. 5:30:1";
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t colon = text.find(':', start);
+    parts.push_back(text.substr(start, colon == std::string::npos ? colon : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() < 2 || parts.size() > 3) {
+    throw core::InputError(flag, "\"" + text + "\"", expected);
+  }
+  double values[3] = {0.0, 0.0, 1.0};
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    try {
+      std::size_t used = 0;
+      values[i] = std::stod(parts[i], &used);
+      if (used != parts[i].size()) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      throw core::InputError(flag, "\"" + text + "\"", expected);
+    }
+  }
+  if (!(values[0] > 0.0) || !(values[1] >= values[0]) || !(values[1] < 180.0) ||
+      !(values[2] > 0.0) || (values[1] - values[0]) / values[2] > kMaxAngles) {
+    throw core::InputError(flag, "\"" + text + "\"", expected);
+  }
+  return AngleRange{values[0] * kDeg_rad, values[1] * kDeg_rad, values[2] * kDeg_rad};
+}
+
+SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepOptions& options,
+                                    core::Trajectory& scratch) {
+  SpeedAngleFamily family;
+  family.scene_id = scenario.id;
+  family.target_sliding_m = MeasuredSlidingDistance_m(scenario);
+  family.scene_angle_rad = scenario.impact.approach_angle_rad;
+  family.scene_speed_mps = scenario.impact.approach_speed_mps;
+  core::Scenario base = scenario;
+  if (options.tune_first) {
+    const TuneResult tuned = TuneStiffness(scenario, TuneOptions{}, scratch);
+    base.contact.law.stiffness_N_per_m = tuned.k_N_per_m;
+    family.k_tuned = true;
+    family.evaluations += tuned.iterations;
+  }
+  family.k_N_per_m = base.contact.law.stiffness_N_per_m;
+  std::optional<double> guess;
+  for (const double angle_rad : options.angles.Angles_rad()) {
+    core::Scenario trial = base;
+    trial.impact.approach_angle_rad = angle_rad;
+    SpeedSolution s =
+        SolveSpeedForSlidingDistance(trial, family.target_sliding_m, options.solve, scratch, guess);
+    family.evaluations += s.evaluations;
+    if (s.solved) guess = s.approach_speed_mps;
+    family.points.push_back(std::move(s));
+  }
+  return family;
+}
+
+SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepOptions& options) {
+  core::Trajectory scratch;
+  return SweepSpeedForAngle(scenario, options, scratch);
+}
+
+std::string SpeedAngleCsv(const SpeedAngleFamily& family) {
+  std::string csv =
+      "angle_deg,approach_speed_kph,closing_speed_kph,sliding_distance_m,evaluations,solved,"
+      "note\n";
+  char line[256];
+  for (const SpeedSolution& s : family.points) {
+    if (s.solved) {
+      std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%d,true,\n",
+                    s.approach_angle_rad / kDeg_rad, s.approach_speed_mps / kKph_mps,
+                    s.closing_speed_mps / kKph_mps, s.sliding_distance_m, s.evaluations);
+    } else {
+      std::snprintf(line, sizeof line, "%.6g,,,%.6g,%d,false,\"%s\"\n",
+                    s.approach_angle_rad / kDeg_rad, s.sliding_distance_m, s.evaluations,
+                    s.note.c_str());
+    }
+    csv += line;
+  }
+  return csv;
+}
+
+}  // namespace sideswipe::studies

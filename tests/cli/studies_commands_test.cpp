@@ -1,0 +1,88 @@
+// End-to-end checks of the studies subcommands: `tune --json` prints the four documented keys and a
+// k inside the allowed range; an unreachable damage exits 3 naming the end of the k range; a bad
+// --angles or --samples exits 2 naming the flag and writes nothing; `sweep` writes its CSV with one
+// row per angle; every studies subcommand has --help.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = SIDESWIPE_SOURCE_DIR;
+const std::string kBinary = SIDESWIPE_BINARY;
+
+class StudiesCommandsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           (std::string("sideswipe_studies_cli_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs the binary with `args`; returns the exit code, stdout in `out_`, stderr in `err_`.
+  int Run(const std::string& args) {
+    const std::string command = "'" + kBinary + "' " + args + " >'" +
+                                (dir_ / "stdout.txt").string() + "' 2>'" +
+                                (dir_ / "stderr.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    out_ = Read(dir_ / "stdout.txt");
+    err_ = Read(dir_ / "stderr.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  static std::string Read(const fs::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string O3() const { return "'" + (kSource / "data/tests/O3.toml").string() + "'"; }
+  fs::path dir_;
+  std::string out_, err_;
+};
+
+TEST_F(StudiesCommandsTest, TuneJsonHasTheDocumentedKeys) {
+  ASSERT_EQ(Run("tune " + O3() + " --json"), 0) << err_;
+  for (const char* key :
+       {"\"k_lbf_per_in\"", "\"k_N_per_m\"", "\"sliding_distance_m\"", "\"iterations\""}) {
+    EXPECT_NE(out_.find(key), std::string::npos) << key << " in " << out_;
+  }
+}
+
+TEST_F(StudiesCommandsTest, UnreachableDamageExitsThreeNamingTheEnd) {
+  EXPECT_EQ(Run("tune " + O3() + " --set measured.damage_length_m=3"), 3);
+  EXPECT_NE(err_.find("softest"), std::string::npos) << err_;
+}
+
+TEST_F(StudiesCommandsTest, BadFlagsExitTwoAndWriteNothing) {
+  const fs::path out = dir_ / "out";
+  EXPECT_EQ(Run("sweep " + O3() + " --angles 30:5 --out '" + out.string() + "'"), 2);
+  EXPECT_NE(err_.find("--angles"), std::string::npos) << err_;
+  EXPECT_EQ(Run("reconstruct " + O3() + " --samples 0 --out '" + out.string() + "'"), 2);
+  EXPECT_NE(err_.find("--samples"), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(StudiesCommandsTest, SweepWritesOneRowPerAngle) {
+  const fs::path out = dir_ / "sweep";
+  ASSERT_EQ(Run("sweep " + O3() + " --angles 10:20:5 --out '" + out.string() + "'"), 0) << err_;
+  const std::string csv = Read(out / "speed_angle.csv");
+  int lines = 0;
+  for (const char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 4) << csv;  // header + 3 angles
+}
+
+TEST_F(StudiesCommandsTest, EveryStudiesSubcommandHasHelp) {
+  for (const char* cmd : {"tune", "sweep", "sensitivity", "reconstruct"}) {
+    EXPECT_EQ(Run(std::string(cmd) + " --help"), 0) << cmd;
+    EXPECT_NE(out_.find("--set"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,55 @@
+// Verifies the sensitivity study: the baseline is the tuned k; k from 100 to 150 lbf/in raises the
+// target's peak a_x and shortens the sliding (a stiffer spring builds friction sooner, model.md
+// "Inverse problems"); every re-tuned case still matches the damage within 1 mm; the patch width
+// acts only through re-tuning and k has no re-tuned column.
+#include "studies/sensitivity.h"
+
+#include <gtest/gtest.h>
+
+#include "core/units.h"
+#include "studies/stiffness_tuning.h"
+#include "study_test_scenes.h"
+
+namespace sideswipe::studies {
+namespace {
+
+/// The paper's tuning tolerance [m].
+constexpr double kSlidingTolerance_m = 1e-3;
+
+TEST(Sensitivity, StiffnessRaisesPeakAxAndShortensSliding) {
+  const core::Scenario m4 = testing::LoadStagedTest("M4");
+  const SensitivityStudy s = RunSensitivity(m4);
+  EXPECT_NEAR(s.tuned_k_N_per_m, TuneStiffness(m4).k_N_per_m, 1e-9);
+  const SensitivityInput& k = s.inputs.front();
+  ASSERT_TRUE(k.low.direct && k.high.direct);
+  EXPECT_GT(k.high.direct->peak_target_ax_mps2, k.low.direct->peak_target_ax_mps2);
+  EXPECT_LT(k.high.direct->sliding_distance_m, k.low.direct->sliding_distance_m);
+  EXPECT_FALSE(k.low.retuned || k.high.retuned);
+}
+
+TEST(Sensitivity, RetunedCasesMatchTheDamageAndPatchActsOnlyThroughRetuning) {
+  const core::Scenario m4 = testing::LoadStagedTest("M4");
+  const SensitivityStudy s = RunSensitivity(m4);
+  const double damage_m = *m4.measured.damage_length_m;
+  bool saw_patch = false;
+  for (const SensitivityInput& input : s.inputs) {
+    for (const SensitivityCase* c : {&input.low, &input.high}) {
+      if (input.name.rfind("patch", 0) == 0) {
+        saw_patch = true;
+        EXPECT_FALSE(c->direct);
+        ASSERT_TRUE(c->retuned) << c->note;
+        EXPECT_NEAR(c->retuned->sliding_distance_m, damage_m - std::stod(c->value_text),
+                    kSlidingTolerance_m);
+      } else if (c->retuned) {
+        EXPECT_NEAR(c->retuned->sliding_distance_m, damage_m - *m4.measured.patch_width_m,
+                    kSlidingTolerance_m)
+            << input.name;
+      }
+    }
+  }
+  EXPECT_TRUE(saw_patch);
+  EXPECT_NE(SensitivityCsv(s).find("retuned"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sideswipe::studies
