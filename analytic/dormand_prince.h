@@ -19,16 +19,17 @@ class DormandPrince {
   struct Step {
     double t0_s = 0.0;
     double h_s = 0.0;
-    Vector y0, y1;      ///< State at t0 and t0 + h.
-    Vector f1;          ///< Derivative at t0 + h (FSAL).
-    Vector c2, c3, c4, c5;  ///< Dense-output coefficients.
+    Vector y0, y1;            ///< State at t0 and t0 + h.
+    Vector f1;                ///< Derivative at t0 + h (FSAL).
+    Vector c2, c3, c4, c5;    ///< Dense-output coefficients.
     double error_norm = 0.0;  ///< Scaled RMS local error; <= 1 is acceptable.
   };
 
-  /// Attempts a step of `h_s` from (t0_s, y0) with derivative f0 = f(t0, y0). `f(t, y)` returns dy/dt.
+  /// Attempts a step of `h_s` from (t0_s, y0) with derivative f0 = f(t0, y0). `f(t, y)` returns
+  /// dy/dt. The error norm counts the first `norm_size` components (the rest must be constant).
   template <class F>
   static void Attempt(F& f, double t0_s, const Vector& y0, const Vector& f0, double h_s,
-                      double rel_tol, double abs_tol, Step& out) {
+                      double rel_tol, double abs_tol, Step& out, int norm_size = N) {
     constexpr double a21 = 1.0 / 5.0;
     constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
@@ -48,21 +49,19 @@ class DormandPrince {
     const Vector k2 = f(t0_s + 0.2 * h, y0 + h * a21 * k1);
     const Vector k3 = f(t0_s + 0.3 * h, y0 + h * (a31 * k1 + a32 * k2));
     const Vector k4 = f(t0_s + 0.8 * h, y0 + h * (a41 * k1 + a42 * k2 + a43 * k3));
-    const Vector k5 =
-        f(t0_s + 8.0 / 9.0 * h, y0 + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
-    const Vector k6 =
-        f(t0_s + h, y0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
+    const Vector k5 = f(t0_s + 8.0 / 9.0 * h, y0 + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
+    const Vector k6 = f(t0_s + h, y0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
     out.y1 = y0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
     out.f1 = f(t0_s + h, out.y1);
     const Vector& k7 = out.f1;
     const Vector err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
     double sum = 0.0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < norm_size; ++i) {
       const double scale = abs_tol + rel_tol * std::max(std::abs(y0[i]), std::abs(out.y1[i]));
       const double ratio = err[i] / scale;
       sum += ratio * ratio;
     }
-    out.error_norm = std::sqrt(sum / N);
+    out.error_norm = std::sqrt(sum / norm_size);
     out.t0_s = t0_s;
     out.h_s = h;
     out.y0 = y0;

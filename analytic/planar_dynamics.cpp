@@ -5,6 +5,9 @@
 #include <cmath>
 
 namespace sideswipe::analytic {
+namespace {
+constexpr double kGravity_mps2 = 9.80665;  // standard gravity, model.md "Vehicle"
+}  // namespace
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
                                ContactModel model)
@@ -13,16 +16,43 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
       geometry_(geometry),
       friction_(scenario.contact.mu_slide),
       force_law_(MakeForceLaw(scenario.contact.law)) {
-  if (model == ContactModel::kSmac) smac_ = std::make_unique<SmacContact>(scenario, geometry);
+  if (model == ContactModel::kSmac) {
+    smac_ = std::make_unique<SmacContact>(scenario, geometry);
+    return;  // the effects extend the spring contact only
+  }
+  effects_ = scenario.effects;
+  effect_law_.k1_N_per_m = scenario.contact.law.stiffness_N_per_m;
+  effect_law_.k2_N_per_m2 = effects_.progressive_k2_N_per_m2 +
+                            (scenario.contact.law.kind == core::ForceLawSpec::Kind::kQuadratic
+                                 ? scenario.contact.law.quadratic_N_per_m2
+                                 : 0.0);
+  effect_law_.c_N_s_per_m = effects_.contact_damping_N_s_per_m +
+                            (scenario.contact.law.kind == core::ForceLawSpec::Kind::kSpringDashpot
+                                 ? scenario.contact.law.damping_N_s_per_m
+                                 : 0.0);
+  effect_law_.ku_over_k = effects_.hysteresis_ku_over_k;
+  const core::VehicleParams* vehicles[2] = {&scenario.bullet, &scenario.target};
+  for (int v = 0; v < 2; ++v) {
+    rolling_limit_N_[v] = effects_.rolling_resistance_c_rr * vehicles[v]->mass_kg * kGravity_mps2;
+    if (effects_.SprungOn()) {
+      sprung_[v] = SprungMassModel::Of(vehicles[v]->mass_kg, effects_.sprung_frequency_hz,
+                                       effects_.sprung_damping_ratio);
+    }
+  }
 }
 
 void PlanarDynamics::CommitStep(const PlanarState& state) {
   if (smac_) smac_->Commit(Body(state, 0), Body(state, 1));
+  if (effects_.HysteresisOn()) {
+    const ContactKinematics kin =
+        ComputeContactKinematics(geometry_, ContactBody(state, 0), ContactBody(state, 1));
+    d_max_m_ = std::max(d_max_m_, kin.overlap_m);
+  }
 }
 
 void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
                              const ContactKinematics& kin, double normal_N, double tangent_N,
-                             std::array<AxleResponse, 2>& out) const {
+                             std::array<VehicleResponse, 2>& out) const {
   const ContactPairGeometry& g = geometry_;
   // Target: force (tangent, sigma*normal) at P = (p_x, P_y); Mz = px*Fy - py*Fx.
   BodyWrench on_target;
@@ -39,23 +69,74 @@ void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
 
 void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
                                        const BodyWrench& on_bullet, const BodyWrench& on_target,
-                                       std::array<AxleResponse, 2>& out) const {
-  out[0] = SolveAxleForces(axle_model_[0], mode.axle[0][0], mode.axle[0][1], on_bullet, state[3],
-                           state[5]);
-  out[1] = SolveAxleForces(axle_model_[1], mode.axle[1][0], mode.axle[1][1], on_target, state[9],
-                           state[11]);
+                                       std::array<VehicleResponse, 2>& out) const {
+  out[0] = SolveVehicle(0, state, mode, on_bullet);
+  out[1] = SolveVehicle(1, state, mode, on_target);
+}
+
+VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
+                                             const PlanarMode& mode, const BodyWrench& w) const {
+  const int o = 6 * v;
+  const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
+  const AxleModel& am = axle_model_[v];
+  VehicleResponse out;
+  const bool sprung = effects_.SprungOn();
+  double e = 0.0, e_rate = 0.0;
+  if (!sprung) {
+    static_cast<AxleResponse&>(out) =
+        SolveAxleForces(am, mode.axle[v][0], mode.axle[v][1], w, u, r);
+  } else {
+    // Wheels: Table 1 with the unsprung mass under the suspension force; limits from total weight.
+    const SprungMassModel& sm = sprung_[v];
+    e = state[kRigidStateSize + 2 * v];
+    e_rate = state[kRigidStateSize + 2 * v + 1];
+    const double suspension_N = sm.Force_N(e, e_rate);
+    AxleModel wheels = am;
+    wheels.mass_kg = sm.unsprung_kg;
+    // The contact moment is about the body CG; about the wheels' reference it gains -e*F_x.
+    const BodyWrench on_wheels{w.fx_N, suspension_N, w.mz_Nm - e * w.fx_N};
+    static_cast<AxleResponse&>(out) =
+        SolveAxleForces(wheels, mode.axle[v][0], mode.axle[v][1], on_wheels, u, r);
+    out.ax_mps2 = (w.fx_N + 2.0 * sm.sprung_kg * r * e_rate) / am.mass_kg;
+    out.e_ddot_mps2 = (w.fy_N - suspension_N) / sm.sprung_kg - out.v_dot_mps2 - (u - r * e) * r;
+  }
+  switch (mode.roll[v]) {
+    case RollMode::kRest:
+      // Static: whatever holds du/dt = 0 (checked against c_rr*W by the kBulletRoll+v event).
+      out.rolling_force_N = am.mass_kg * (-vl * r - out.ax_mps2);
+      out.ax_mps2 = -vl * r;
+      break;
+    case RollMode::kForward:
+    case RollMode::kBackward:
+      out.rolling_force_N = RollingForce_N(mode.roll[v], rolling_limit_N_[v]);
+      out.ax_mps2 += out.rolling_force_N / am.mass_kg;
+      break;
+    case RollMode::kFree:
+      break;
+  }
+  out.u_dot_mps2 = out.ax_mps2 + vl * r;
+  if (sprung) {
+    // Accelerometer on the body: body velocity (u - r*e, v + de/dt) in the rotating frame.
+    out.ax_mps2 = out.u_dot_mps2 - out.r_dot_radps2 * e - r * e_rate - (vl + e_rate) * r;
+    out.ay_mps2 = out.v_dot_mps2 + out.e_ddot_mps2 + (u - r * e) * r;
+  }
+  return out;
 }
 
 PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const PlanarMode& mode) const {
   if (smac_) return EvaluateSmac(state, mode);
   PlanarEvaluation e;
-  const PlanarBodyState bullet = Body(state, 0);
-  const PlanarBodyState target = Body(state, 1);
+  const bool sprung = effects_.SprungOn();
+  const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
+  const PlanarBodyState target = sprung ? ContactBody(state, 1) : Body(state, 1);
   const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
   e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
   const bool active = IsActive(mode.contact);
   if (active || mode.contact == ContactMode::kOpen) {
-    e.raw_normal_N = force_law_->Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps);
+    e.raw_normal_N = effects_.ContactLawOn()
+                         ? effect_law_.Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps,
+                                               mode.unloading ? d_max_m_ : 0.0)
+                         : force_law_->Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps);
   }
   if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
 
@@ -68,10 +149,10 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       break;
     case ContactMode::kStuck: {
       // The response is affine in the tangential force: find the force that makes dv_t/dt = 0.
-      std::array<AxleResponse, 2> r0, r1;
+      std::array<VehicleResponse, 2> r0, r1;
       Respond(state, mode, e.kin, e.normal_N, 0.0, r0);
       Respond(state, mode, e.kin, e.normal_N, 1.0, r1);
-      auto rate = [&](const std::array<AxleResponse, 2>& r) {
+      auto rate = [&](const std::array<VehicleResponse, 2>& r) {
         return TangentialSlipRate(geometry_, e.kin, bullet, target,
                                   {r[0].ax_mps2, r[0].ay_mps2, r[0].r_dot_radps2},
                                   {r[1].ax_mps2, r[1].ay_mps2, r[1].r_dot_radps2});
@@ -114,6 +195,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       mode.contact == ContactMode::kEnded
           ? 1.0
           : std::min(geometry_.side_front_x_m - e.kin.p_x_m, e.kin.p_x_m - geometry_.side_rear_x_m);
+  e.event[kOverlapPeak] = !effects_.HysteresisOn() || !active ? 1.0
+                          : mode.unloading                    ? d_max_m_ - e.kin.overlap_m
+                                                              : e.kin.overlap_rate_mps;
   return e;
 }
 
@@ -124,13 +208,30 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
     const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
     const double c = v == 0 ? trig.cos_bullet : trig.cos_target;
     const double s = v == 0 ? trig.sin_bullet : trig.sin_target;
-    const AxleResponse& resp = e.vehicle[v];
+    const VehicleResponse& resp = e.vehicle[v];
     e.derivative[o + 0] = c * u - s * vl;
     e.derivative[o + 1] = s * u + c * vl;
     e.derivative[o + 2] = r;
-    e.derivative[o + 3] = resp.ax_mps2 + vl * r;
+    e.derivative[o + 3] = resp.u_dot_mps2;
     e.derivative[o + 4] = resp.v_dot_mps2;
     e.derivative[o + 5] = resp.r_dot_radps2;
+    e.derivative[kRigidStateSize + 2 * v] = state[kRigidStateSize + 2 * v + 1];
+    e.derivative[kRigidStateSize + 2 * v + 1] = resp.e_ddot_mps2;
+    double& roll_event = e.event[kBulletRoll + v];
+    switch (mode.roll[v]) {
+      case RollMode::kForward:
+        roll_event = u;
+        break;
+      case RollMode::kBackward:
+        roll_event = -u;
+        break;
+      case RollMode::kRest:
+        roll_event = rolling_limit_N_[v] - std::abs(resp.rolling_force_N);
+        break;
+      case RollMode::kFree:
+        roll_event = 1.0;
+        break;
+    }
     const AxleModel& am = axle_model_[v];
     const double axle_velocity[2] = {vl + r * am.a_m, vl - r * am.b_m};
     const double axle_force[2] = {resp.front_force_N, resp.rear_force_N};
@@ -193,6 +294,7 @@ PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
     e.event[kActivation] = 1.0;
   }
   e.event[kSideEnds] = 1.0;  // the rays follow the outlines round the side's ends
+  e.event[kOverlapPeak] = 1.0;
   return e;
 }
 

@@ -9,22 +9,34 @@
 // It has no stick: its friction ramps in below ZETAV, and the contact mode only labels whether the
 // mean sliding speed is above ZETAV (kSlide*) or below (kStuck, "common velocity" within ZETAV).
 // Its crush memory changes only through CommitStep, after each accepted step.
+// Effects (core::EffectsParams, spring contact only; spec/measured-data.md): rolling resistance
+// (a longitudinal mode per vehicle, rolling_resistance.h), the effect contact law with damping,
+// progressive stiffness and hysteresis (contact_hysteresis.h; its deepest overlap is memory
+// committed like the crush), and the body-on-wheels lateral model (sprung_mass.h; states 12-15:
+// e and de/dt of the bullet, then the target). With no effect on, the states 12-15 stay zero and
+// every value equals the base model's.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <memory>
 
 #include "analytic/contact_geometry.h"
+#include "analytic/contact_hysteresis.h"
 #include "analytic/force_law.h"
+#include "analytic/rolling_resistance.h"
 #include "analytic/smac_contact.h"
+#include "analytic/sprung_mass.h"
 #include "analytic/stick_slip_friction.h"
 #include "analytic/tire_axle.h"
 #include "core/scenario.h"
 
 namespace sideswipe::analytic {
 
-inline constexpr int kStateSize = 12;  ///< bullet (x, y, psi, u, v, r), then target.
+/// bullet (x, y, psi, u, v, r), target (same), then the body offsets (e, de/dt) of bullet, target.
+inline constexpr int kStateSize = 16;
+inline constexpr int kRigidStateSize = 12;  ///< States of the rigid-body model (no body offsets).
 using PlanarState = Eigen::Matrix<double, kStateSize, 1>;
 
 /// Which contact model couples the vehicles.
@@ -44,6 +56,10 @@ inline bool IsActive(ContactMode m) {
 struct PlanarMode {
   std::array<std::array<AxleMode, 2>, 2> axle{};
   ContactMode contact = ContactMode::kOpen;
+  /// Longitudinal tire mode per vehicle (kFree unless rolling resistance is on).
+  std::array<RollMode, 2> roll{RollMode::kFree, RollMode::kFree};
+  /// Hysteresis: the contact unloads (or reloads) along the line below the deepest overlap.
+  bool unloading = false;
   bool operator==(const PlanarMode&) const = default;
 };
 
@@ -56,13 +72,24 @@ enum EventIndex : int {
   kFriction,    ///< sliding: slip velocity along the slide; stuck: stick margin
   kActivation,  ///< active: unclamped normal force; open: minus the re-contact measure
   kSideEnds,    ///< distance of the corner from the nearer end of the side
+  kBulletRoll,  ///< rolling: speed along the roll; at rest: holding margin c_rr*W - |F_x|
+  kTargetRoll,
+  kOverlapPeak,  ///< hysteresis: loading: overlap rate; unloading: d_max - d (reloaded past d_max)
   kEventCount
+};
+
+/// One vehicle's response: the Table 1 solve plus the effects. ax/ay are the accelerometer on the
+/// body (with the sprung-mass effect: on the sprung body).
+struct VehicleResponse : AxleResponse {
+  double u_dot_mps2 = 0.0;       ///< du/dt of the wheels' frame [m/s^2].
+  double e_ddot_mps2 = 0.0;      ///< d2e/dt2 of the body offset [m/s^2].
+  double rolling_force_N = 0.0;  ///< Longitudinal tire force (at rest: what holds it) [N].
 };
 
 /// Everything known at one (state, mode).
 struct PlanarEvaluation {
   PlanarState derivative;
-  std::array<AxleResponse, 2> vehicle;  ///< bullet, target
+  std::array<VehicleResponse, 2> vehicle;  ///< bullet, target
   ContactKinematics kin;
   double normal_N = 0.0;            ///< Normal force on the target, >= 0 [N].
   double raw_normal_N = 0.0;        ///< Force law's value before clamping [N].
@@ -90,20 +117,45 @@ class PlanarDynamics {
   const SmacContact* smac() const { return smac_.get(); }
   /// Crush model: updates the crush memory to `state` (after an accepted step); no-op otherwise.
   void CommitStep(const PlanarState& state);
+  /// The model keeps memory that CommitStep updates (crush or hysteresis).
+  bool HasMemory() const { return smac_ != nullptr || effects_.HysteresisOn(); }
+  /// The effects in force (all off for the crush contact).
+  const core::EffectsParams& effects() const { return effects_; }
+  /// Static rolling-resistance limit c_rr*W of `vehicle` [N].
+  double rolling_limit_N(int vehicle) const { return rolling_limit_N_[vehicle]; }
+  /// Deepest overlap so far (hysteresis memory) [m].
+  double max_overlap_m() const { return d_max_m_; }
+  /// State components the integrator's error norm counts (12 without body offsets).
+  int NormSize() const { return effects_.SprungOn() ? kStateSize : kRigidStateSize; }
 
   static PlanarBodyState Body(const PlanarState& s, int vehicle) {
     const int o = 6 * vehicle;
     return {s[o], s[o + 1], s[o + 2], s[o + 3], s[o + 4], s[o + 5]};
   }
+  /// The body of `vehicle` (moved by its offset e along body y, sprung_mass.h), as the contact sees
+  /// it: position X + R(psi)(0, e), velocity (u - r*e, v + de/dt).
+  static PlanarBodyState ContactBody(const PlanarState& s, int vehicle) {
+    PlanarBodyState b = Body(s, vehicle);
+    const double e = s[kRigidStateSize + 2 * vehicle],
+                 e_rate = s[kRigidStateSize + 2 * vehicle + 1];
+    b.x_m -= std::sin(b.psi_rad) * e;
+    b.y_m += std::cos(b.psi_rad) * e;
+    b.u_mps -= b.r_radps * e;
+    b.v_mps += e_rate;
+    return b;
+  }
 
  private:
   /// Both vehicles' responses to a tangential force `tangent_N` on the target.
   void Respond(const PlanarState& state, const PlanarMode& mode, const ContactKinematics& kin,
-               double normal_N, double tangent_N, std::array<AxleResponse, 2>& out) const;
+               double normal_N, double tangent_N, std::array<VehicleResponse, 2>& out) const;
   /// Both vehicles' responses to the given contact wrenches (each in its own body frame).
   void RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
                          const BodyWrench& on_bullet, const BodyWrench& on_target,
-                         std::array<AxleResponse, 2>& out) const;
+                         std::array<VehicleResponse, 2>& out) const;
+  /// One vehicle's response to its contact wrench (about its body CG), with the effects.
+  VehicleResponse SolveVehicle(int vehicle, const PlanarState& state, const PlanarMode& mode,
+                               const BodyWrench& wrench) const;
   /// State derivative and the tire events of `e.vehicle`.
   void FinishVehicles(const PlanarState& state, const PlanarMode& mode, const HeadingTrig& trig,
                       PlanarEvaluation& e) const;
@@ -114,6 +166,11 @@ class PlanarDynamics {
   StickSlipFriction friction_;
   std::unique_ptr<ForceLaw> force_law_;
   std::unique_ptr<SmacContact> smac_;
+  core::EffectsParams effects_;
+  EffectContactLaw effect_law_;
+  std::array<double, 2> rolling_limit_N_{0.0, 0.0};
+  std::array<SprungMassModel, 2> sprung_{};
+  double d_max_m_ = 0.0;
 };
 
 }  // namespace sideswipe::analytic

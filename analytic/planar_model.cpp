@@ -7,6 +7,10 @@
 // Crush model: after every accepted step (and at every located event) the crush memory is
 // committed (PlanarDynamics::CommitStep) and the step is limited to the collision step while in
 // contact (EDSMAC's DTCOLL); the crush profiles are copied into the trajectory at the end.
+// Effects (planar_dynamics.h): each vehicle's rolling mode switches on the kBulletRoll/kTargetRoll
+// events (rolling to rest when u reaches zero, rest to rolling when the holding force reaches
+// c_rr*W); the hysteresis memory is committed like the crush, and its loading-to-unloading instant
+// (overlap rate through zero) is a located event.
 #include "analytic/planar_model.h"
 
 #include <cmath>
@@ -66,6 +70,7 @@ class PlanarRun {
         options_(options),
         dyn_(scenario, setup.geometry, options.contact_model),
         traj_(out) {
+    y_.setZero();
     traj_.samples.clear();
     traj_.events.clear();
     traj_.key = core::KeyInstants{};
@@ -74,6 +79,11 @@ class PlanarRun {
       y_.segment<6>(6 * v) << b.x_m, b.y_m, b.psi_rad, b.u_mps, b.v_mps, b.r_radps;
       v0_[v][0] = std::cos(b.psi_rad) * b.u_mps - std::sin(b.psi_rad) * b.v_mps;
       v0_[v][1] = std::sin(b.psi_rad) * b.u_mps + std::cos(b.psi_rad) * b.v_mps;
+      if (dyn_.effects().RollingOn()) {
+        mode_.roll[v] = b.u_mps > 0.0   ? RollMode::kForward
+                        : b.u_mps < 0.0 ? RollMode::kBackward
+                                        : RollMode::kRest;
+      }
     }
     const ContactKinematics kin =
         ComputeContactKinematics(setup.geometry, setup.bullet, setup.target);
@@ -114,7 +124,8 @@ class PlanarRun {
       if (dyn_.smac() && IsActive(mode_.contact) && mode_.contact != ContactMode::kStuck) {
         h = std::min(h, dyn_.smac()->params().collision_step_s);
       }
-      Integrator::Attempt(rhs, t, y_, e0.derivative, h, sp.rel_tolerance, sp.abs_tolerance, step);
+      Integrator::Attempt(rhs, t, y_, e0.derivative, h, sp.rel_tolerance, sp.abs_tolerance, step,
+                          dyn_.NormSize());
       if (!(step.error_norm <= 1.0)) {
         if (!std::isfinite(step.error_norm)) CheckFinite(t, step.y1);
         h = Integrator::NextStep(h, step.error_norm);
@@ -146,13 +157,13 @@ class PlanarRun {
         e0 = e1;
         // The force is continuous across a commit (loading rays stay on p = Kv*delta), so the
         // last stage, evaluated before the commit, remains the next step's start.
-        if (dyn_.smac() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
+        if (dyn_.HasMemory() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
         Track(t, e0);
       } else {
         EmitSamples(step, t_event);
         t = t_event;
         y_ = Integrator::Dense(step, t);
-        if (dyn_.smac() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
+        if (dyn_.HasMemory() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
         const PlanarEvaluation before = dyn_.Evaluate(y_, mode_);
         // Events that fall on the same instant (within the location tolerance) switch together.
         for (int i = 0; i < kEventCount; ++i) {
@@ -205,8 +216,12 @@ class PlanarRun {
     for (int i = 0; i < kStateSize; ++i) {
       if (!std::isfinite(y[i])) {
         std::ostringstream msg;
-        msg << "planar model: the " << kVehicleName[i / 6] << " " << kNames[i % 6]
-            << " became non-finite near t = " << t << " s";
+        if (i < kRigidStateSize) {
+          msg << "planar model: the " << kVehicleName[i / 6] << " " << kNames[i % 6];
+        } else {
+          msg << "planar model: the " << kVehicleName[(i - kRigidStateSize) / 2] << " body offset";
+        }
+        msg << " became non-finite near t = " << t << " s";
         throw core::ModelError(msg.str());
       }
     }
@@ -287,6 +302,25 @@ class PlanarRun {
       }
       return;
     }
+    if (index == kBulletRoll || index == kTargetRoll) {
+      const int v = index - kBulletRoll;
+      RollMode& m = mode_.roll[v];
+      if (m == RollMode::kRest) {
+        m = RollDirection(e.vehicle[v].rolling_force_N);
+        AddEvent(t, std::string(kVehicleName[v]) + " starts to roll");
+      } else {
+        m = RollMode::kRest;
+        y_[6 * v + 3] = 0.0;
+        AddEvent(t, std::string(kVehicleName[v]) + " comes to rest (rolling resistance holds it)");
+      }
+      return;
+    }
+    if (index == kOverlapPeak) {
+      mode_.unloading = !mode_.unloading;
+      AddEvent(t, mode_.unloading ? "overlap peaks: the contact unloads"
+                                  : "overlap passes its deepest value: the contact loads again");
+      return;
+    }
     if (index == kSideEnds && mode_.contact != ContactMode::kEnded) {
       if (IsActive(mode_.contact) || !traj_.key.separated) {
         traj_.key.separated = true;
@@ -313,6 +347,12 @@ class PlanarRun {
             mode_.axle[v][a] = force[a] >= 0.0 ? AxleMode::kSlipPositive : AxleMode::kSlipNegative;
             changed = true;
           }
+        }
+      }
+      for (int v = 0; v < 2; ++v) {
+        if (mode_.roll[v] == RollMode::kRest && e.event[kBulletRoll + v] < 0.0) {
+          mode_.roll[v] = RollDirection(e.vehicle[v].rolling_force_N);
+          changed = true;
         }
       }
       if (mode_.contact == ContactMode::kStuck && e.event[kFriction] < 0.0) {
@@ -377,8 +417,17 @@ class PlanarRun {
       vs.u_mps = y[o + 3];
       vs.v_mps = y[o + 4];
       vs.r_radps = y[o + 5];
-      vs.ax_mps2 = dydt[o + 3] - vs.v_mps * vs.r_radps;
-      vs.ay_mps2 = dydt[o + 4] + vs.u_mps * vs.r_radps;
+      if (dyn_.effects().SprungOn()) {
+        // Accelerometer on the body (sprung_mass.h): velocity (u - r*e, v + de/dt).
+        const double e_m = y[kRigidStateSize + 2 * v], e_rate = y[kRigidStateSize + 2 * v + 1];
+        vs.ax_mps2 = dydt[o + 3] - dydt[o + 5] * e_m - vs.r_radps * e_rate -
+                     (vs.v_mps + e_rate) * vs.r_radps;
+        vs.ay_mps2 = dydt[o + 4] + dydt[kRigidStateSize + 2 * v + 1] +
+                     (vs.u_mps - vs.r_radps * e_m) * vs.r_radps;
+      } else {
+        vs.ax_mps2 = dydt[o + 3] - vs.v_mps * vs.r_radps;
+        vs.ay_mps2 = dydt[o + 4] + vs.u_mps * vs.r_radps;
+      }
       vs.yaw_accel_radps2 = dydt[o + 5];
       vs.front_axle = ToAxleState(mode_.axle[v][0]);
       vs.rear_axle = ToAxleState(mode_.axle[v][1]);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/sample_bracket.h"
 #include "core/units.h"
 #include "render/local_polynomial.h"
 
@@ -68,15 +69,10 @@ bool SampleAt(const core::Trajectory& truth, double t_s, core::Sample& out) {
   if (samples.empty() || t_s > samples.back().t_s + 1e-9 || t_s < samples.front().t_s - 1e-9) {
     return false;
   }
-  const auto later = std::upper_bound(samples.begin(), samples.end(), t_s,
-                                      [](double t, const core::Sample& s) { return t < s.t_s; });
-  const std::size_t i1 =
-      std::min<std::size_t>(static_cast<std::size_t>(later - samples.begin()), samples.size() - 1);
-  const std::size_t i0 = i1 > 0 ? i1 - 1 : 0;
-  const core::Sample& a = samples[i0];
-  const core::Sample& b = samples[i1];
-  const double span = b.t_s - a.t_s;
-  const double w = span > 0.0 ? std::clamp((t_s - a.t_s) / span, 0.0, 1.0) : 0.0;
+  const core::SampleBracket bracket = core::BracketSample(samples, t_s);
+  const core::Sample& a = samples[bracket.i0];
+  const core::Sample& b = samples[bracket.i1];
+  const double w = bracket.weight;
   auto lerp = [w](const core::VehicleSample& p, const core::VehicleSample& q) {
     core::VehicleSample v;
     v.x_m = p.x_m + w * (q.x_m - p.x_m);

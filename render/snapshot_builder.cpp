@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/butterworth_filter.h"
+#include "core/sample_bracket.h"
 #include "core/errors.h"
 #include "core/units.h"
 #include "render/marker_palette.h"
@@ -124,16 +125,11 @@ double SnapshotBuilder::PeakContactForceTime_s(double until_s) const {
 FrameSnapshot SnapshotBuilder::At(double t_s) const {
   const std::vector<core::Sample>& samples = trajectory_.samples;
   t_s = std::clamp(t_s, samples.front().t_s, samples.back().t_s);
-  // First sample later than t; the pair (i0, i1) brackets t.
-  const auto later = std::upper_bound(samples.begin(), samples.end(), t_s,
-                                      [](double t, const core::Sample& s) { return t < s.t_s; });
-  const std::size_t i1 =
-      std::min<std::size_t>(static_cast<std::size_t>(later - samples.begin()), samples.size() - 1);
-  const std::size_t i0 = i1 > 0 ? i1 - 1 : 0;
+  const core::SampleBracket bracket = core::BracketSample(samples, t_s);
+  const std::size_t i0 = bracket.i0, i1 = bracket.i1;
   const core::Sample& a = samples[i0];
   const core::Sample& b = samples[i1];
-  const double span_s = b.t_s - a.t_s;
-  const double w = span_s > 0.0 ? std::clamp((t_s - a.t_s) / span_s, 0.0, 1.0) : 0.0;
+  const double w = bracket.weight;
   // The nearer sample decides discrete quantities (contact state).
   const core::Sample& nearest = w < 0.5 ? a : b;
   auto lerp = [w](double p, double q) { return p + w * (q - p); };

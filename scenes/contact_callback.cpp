@@ -194,8 +194,8 @@ void VehicleContact::PreTick(double dt) {
   tb.applyForce(force_on_target_N_, rp_t);
   bb.applyForce(-force_on_target_N_, rc_b);
 
-  reading_.state = mode_ == Mode::kStuck ? core::ContactState::kStuck
-                                         : core::ContactState::kSliding;
+  reading_.state =
+      mode_ == Mode::kStuck ? core::ContactState::kStuck : core::ContactState::kSliding;
   reading_.normal_force_N = normal_N;
   reading_.tangent_force_N = tangent_N;
   min_position_m_ = std::min(min_position_m_, p_target.x());

@@ -1,12 +1,15 @@
 // The contact between the two vehicles of the 3-D scene (model.md "Contact between the
 // vehicles"), computed by a pre-tick callback from the manifold Bullet's narrowphase builds
 // between the two chassis boxes (its rigid response is off, physics_world.h):
-// - The manifold is brought to the current poses first (the narrowphase runs once more at the
-//   start of the step; otherwise it would describe the previous step).
-// - Its points (at most 4: the corner edge clipped to the struck side) are reduced to one
-//   overlap d (mean penetration depth along the side's normal), one point P on the target (mean
-//   of the points on the target's side, the corner's projection on it) and the corner point C on
-//   the bullet. One force law evaluation on d: the stiffness does not change with the point count.
+// - The manifold is brought to the current poses first: its cached points are dropped and the
+//   narrowphase runs once more at the start of the step (otherwise it would describe the previous
+//   step, and a cached point keeps the target's material point of its time).
+// - Its points (at most 4: the corner's vertical edge clipped to the struck side; points elsewhere
+//   on the bullet, which box-box clipping of coplanar faces can produce, are dropped) are reduced
+//   to one overlap d (mean penetration depth along the side's normal), one point P on the target
+//   (mean of the points on the target's side, the corner's projection on it) and the corner point
+//   C on the bullet. One force law evaluation on d: the stiffness does not change with the point
+//   count.
 // - Normal force F_n = max(law(d, dd/dt), 0) from analytic/force_law.h, along the side's inward
 //   normal; tangential force along the side from analytic/stick_slip_friction.h: sliding
 //   F_t = mu_slide F_n against the relative motion of C over the target's material point at P;
@@ -44,15 +47,15 @@ struct StickSettings {
 /// The contact at the start of the latest step, in the target frame where the rig has one.
 struct ContactReading {
   core::ContactState state = core::ContactState::kOpen;
-  int points = 0;                ///< Manifold points used.
-  double overlap_m = 0.0;        ///< d [m].
-  double overlap_rate_mps = 0.0; ///< dd/dt [m/s].
-  double normal_force_N = 0.0;   ///< On the target along the side's inward normal [N].
-  double tangent_force_N = 0.0;  ///< On the target along its side, + forward [N].
-  double position_m = 0.0;       ///< Target-frame x of P, s(t) [m].
-  double height_m = 0.0;         ///< Height of P above the ground [m].
+  int points = 0;                   ///< Manifold points used.
+  double overlap_m = 0.0;           ///< d [m].
+  double overlap_rate_mps = 0.0;    ///< dd/dt [m/s].
+  double normal_force_N = 0.0;      ///< On the target along the side's inward normal [N].
+  double tangent_force_N = 0.0;     ///< On the target along its side, + forward [N].
+  double position_m = 0.0;          ///< Target-frame x of P, s(t) [m].
+  double height_m = 0.0;            ///< Height of P above the ground [m].
   double height_on_target_m = 0.0;  ///< Height of P in the target's body frame, above its CG [m].
-  double slip_mps = 0.0;         ///< Relative tangential velocity v_t [m/s].
+  double slip_mps = 0.0;            ///< Relative tangential velocity v_t [m/s].
 };
 
 /// An event of the contact (stick, release, separation, end of side).

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 
 namespace sideswipe::scenes {
 namespace {
@@ -33,14 +32,10 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     a -= normal * a.dot(normal);
     axle[i] = a.normalized();
     rel_pos[i] = wheel.m_raycastInfo.m_contactPointWS - chassis.getCenterOfMassPosition();
-    mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(wheel.m_raycastInfo.m_contactPointWS,
-                                                          axle[i]);
-    double load = wheel.m_wheelsSuspensionForce;
-    if (getenv("STATIC_LOAD")) {
-      double sum = 0; for (int j = 0; j < n; ++j) sum += getWheelInfo(j).m_suspensionStiffness;
-      load = 9.80665 / chassis.getInvMass() * wheel.m_suspensionStiffness / sum;
-    }
-    limit_N_s[i] = std::max(0.0, load) * time_step_s * wheel.m_frictionSlip;
+    mass_kg[i] =
+        1.0 / chassis.computeImpulseDenominator(wheel.m_raycastInfo.m_contactPointWS, axle[i]);
+    limit_N_s[i] = std::max(0.0, static_cast<double>(wheel.m_wheelsSuspensionForce)) * time_step_s *
+                   wheel.m_frictionSlip;
   }
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     double largest_change = 0.0;

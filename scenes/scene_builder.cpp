@@ -18,11 +18,11 @@ void CheckResolved(const core::Scenario& s, const char* key, double frequency_hz
   const double omega_dt = 2.0 * std::numbers::pi * frequency_hz * s.scene3d.time_step_s;
   if (omega_dt > kMaxOmegaStep) {
     std::ostringstream expected;
-    expected << "a frequency below " << kMaxOmegaStep / (2.0 * std::numbers::pi) /
-                                            s.scene3d.time_step_s
+    expected << "a frequency below "
+             << kMaxOmegaStep / (2.0 * std::numbers::pi) / s.scene3d.time_step_s
              << " Hz at time step " << s.scene3d.time_step_s << " s";
-    throw core::InputError(s.source_file + ": scene3d." + key,
-                           std::to_string(frequency_hz) + " Hz", expected.str());
+    throw core::InputError(s.source_file + ": scene3d." + key, std::to_string(frequency_hz) + " Hz",
+                           expected.str());
   }
 }
 
@@ -38,19 +38,19 @@ SuspensionTuning SuspensionOf(const core::Scenario& s) {
 BulletScene::BulletScene(const core::Scenario& s) : setup_(analytic::PlaceVehicles(s)) {
   const SuspensionTuning suspension = SuspensionOf(s);
   CheckResolved(s, "stick_frequency_hz", s.scene3d.stick_frequency_hz);
-  CheckResolved(s, s.scene3d.mode == core::Scene3dParams::Mode::kRigid
-                       ? "rigid_frequency_hz"
-                       : "suspension_frequency_hz",
+  CheckResolved(s,
+                s.scene3d.mode == core::Scene3dParams::Mode::kRigid ? "rigid_frequency_hz"
+                                                                    : "suspension_frequency_hz",
                 suspension.frequency_hz);
   world_ = std::make_unique<PhysicsWorld>(s.scene3d.time_step_s, core::units::kG_mps2);
   std::optional<ExtendedCorner> corner;
   if (s.bullet_corner_offset_m[0] != 0.0 || s.bullet_corner_offset_m[1] != 0.0) {
     corner = ExtendedCorner{setup_.geometry.corner_x_m, setup_.geometry.corner_y_m};
   }
-  bullet_ = std::make_unique<SceneVehicle>(*world_, s.bullet, suspension, s.tires.mu,
-                                           setup_.bullet, corner);
-  target_ = std::make_unique<SceneVehicle>(*world_, s.target, suspension, s.tires.mu,
-                                           setup_.target);
+  bullet_ = std::make_unique<SceneVehicle>(*world_, s.bullet, suspension, s.tires.mu, setup_.bullet,
+                                           corner);
+  target_ =
+      std::make_unique<SceneVehicle>(*world_, s.target, suspension, s.tires.mu, setup_.target);
   contact_ = std::make_unique<VehicleContact>(
       *world_, *bullet_, *target_, setup_.geometry, s.contact,
       StickSettings{s.scene3d.stick_frequency_hz, s.scene3d.stick_damping_ratio});

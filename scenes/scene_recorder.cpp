@@ -40,8 +40,7 @@ double VelocityAt(const std::vector<std::array<double, 4>>& v, double sample_hz,
 
 SceneRecorder::SceneRecorder(BulletScene& scene, double sample_hz, core::Trajectory& out)
     : scene_(scene), out_(out) {
-  steps_per_sample_ =
-      std::max(1L, std::lround(1.0 / (sample_hz * scene.world().time_step_s())));
+  steps_per_sample_ = std::max(1L, std::lround(1.0 / (sample_hz * scene.world().time_step_s())));
   out_.model = "bullet";
   out_.sample_hz = sample_hz;
   out_.has_forces = true;
@@ -66,8 +65,8 @@ void SceneRecorder::Sample(double t) {
   s.contact.position_m = c.position_m;
   s.contact.height_m = c.height_m;
   const RigVehicleState b = scene_.bullet().State(), tg = scene_.target().State();
-  inertial_v_.push_back({b.inertial_vx_mps, b.inertial_vy_mps, tg.inertial_vx_mps,
-                         tg.inertial_vy_mps});
+  inertial_v_.push_back(
+      {b.inertial_vx_mps, b.inertial_vy_mps, tg.inertial_vx_mps, tg.inertial_vy_mps});
   // Tire slip events, at sample resolution.
   const core::VehicleSample* vs[2] = {&s.bullet, &s.target};
   for (int v = 0; v < 2; ++v) {

@@ -214,8 +214,9 @@ std::string WriteTimeHistoryPlots(const fs::path& dir, const std::vector<SceneRu
   const core::Scenario& sc = runs.front().scenario;
   bool any_3d = false;
   for (const SceneRun& run : runs) any_3d = any_3d || run.trajectory.model == "bullet";
-  std::string script = "set terminal pngcairo size 1000,600\nset grid\nset key top right\n"
-                       "set xlabel 't [s]'\n";
+  std::string script =
+      "set terminal pngcairo size 1000,600\nset grid\nset key top right\n"
+      "set xlabel 't [s]'\n";
   std::string written;
   for (const Overlay& overlay : Overlays()) {
     if (overlay.three_d_only && !any_3d) continue;

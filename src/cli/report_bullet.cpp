@@ -60,8 +60,8 @@ void AppendRollStudy(const core::Scenario& rigid_scene, const core::Summary& pla
   const core::Trajectory t = scenes::SimulateBullet(s);
   const core::Summary sum = core::Summarize(t, s);
   const analytic::ContactPairGeometry g = analytic::PlaceVehicles(s).geometry;
-  double peak_roll = 0.0, peak_roll_t = 0.0, roll_at_cv = 0.0, lowest_drop = 0.0,
-         drop_at_cv = 0.0;
+  double peak_roll = 0.0, peak_roll_t = 0.0, roll_at_cv = 0.0, lowest_drop = 0.0, drop_at_cv = 0.0,
+         door_rise_at_cv = 0.0, corner_rise_at_cv = 0.0;
   for (const core::Sample& x : t.samples) {
     if (std::abs(x.target.roll_rad) > std::abs(peak_roll)) {
       peak_roll = x.target.roll_rad;
@@ -79,6 +79,8 @@ void AppendRollStudy(const core::Scenario& rigid_scene, const core::Summary& pla
         std::abs(x.t_s - sum.contact.time_to_common_velocity_s) < 0.5 / t.sample_hz) {
       roll_at_cv = x.target.roll_rad;
       drop_at_cv = drop;
+      door_rise_at_cv = door_rise_m;
+      corner_rise_at_cv = corner_rise_m;
     }
   }
   const double early_planar_N = EarlyMeanForce_N(planar_t, kEarlyWindow_s);
@@ -86,10 +88,13 @@ void AppendRollStudy(const core::Scenario& rigid_scene, const core::Summary& pla
   markdown += Format(
       "**%s** (suspension %.1f Hz, damping ratio %.2f): target roll peaks at %+.2f deg at "
       "%.3f s (%+.2f deg at common velocity, %.3f s); the striking corner's trace on the door "
-      "has dropped by %.1f mm at common velocity and by at most %.1f mm over the contact.\n\n",
+      "has dropped by %.1f mm at common velocity and by at most %.1f mm over the contact (at "
+      "common velocity the struck side of the door has risen %.1f mm, and the bullet, rolling "
+      "the other way, has lifted its striking corner %.1f mm).\n\n",
       s.id.c_str(), s.scene3d.suspension_frequency_hz, s.scene3d.suspension_damping_ratio,
       peak_roll / kDeg_rad, peak_roll_t, roll_at_cv / kDeg_rad,
-      sum.contact.time_to_common_velocity_s, -1000.0 * drop_at_cv, -1000.0 * lowest_drop);
+      sum.contact.time_to_common_velocity_s, -1000.0 * drop_at_cv, -1000.0 * lowest_drop,
+      1000.0 * door_rise_at_cv, 1000.0 * corner_rise_at_cv);
   markdown += "| quantity | planar | 3-D suspension | difference |\n|---|---|---|---|\n";
   auto row = [&](const char* name, const char* format, double p, double b) {
     const std::string difference =
@@ -97,8 +102,8 @@ void AppendRollStudy(const core::Scenario& rigid_scene, const core::Summary& pla
     markdown += Format("| %s | ", name) + Format(format, p) + " | " + Format(format, b) + " | " +
                 difference + " |\n";
   };
-  row(Format("mean normal force, first %.1f s [N]", kEarlyWindow_s).c_str(), "%.0f",
-      early_planar_N, early_bullet_N);
+  row(Format("mean normal force, first %.1f s [N]", kEarlyWindow_s).c_str(), "%.0f", early_planar_N,
+      early_bullet_N);
   row("peak normal force [N]", "%.0f", planar.contact.peak_normal_force_N,
       sum.contact.peak_normal_force_N);
   row("target peak a_x [g]", "%.3f", planar.target.peak_ax_mps2 / kG_mps2,
@@ -112,12 +117,14 @@ void AppendRollStudy(const core::Scenario& rigid_scene, const core::Summary& pla
   markdown += Format(
       "\nEarly-contact force in the 3-D suspension scene is %s than in the planar model "
       "(%+.1f %% over the first %.1f s): %s.\n\n",
-      early_bullet_N > early_planar_N ? "higher" : "lower",
-      Diff(early_planar_N, early_bullet_N), kEarlyWindow_s,
+      early_bullet_N > early_planar_N ? "higher" : "lower", Diff(early_planar_N, early_bullet_N),
+      kEarlyWindow_s,
       early_bullet_N > early_planar_N
           ? "the scene reproduces the paper's observation of higher early force"
           : "the scene does not reproduce the paper's observation of higher early force (the "
-            "struck side rolls away from the corner, which lowers the overlap)");
+            "two bodies roll away from each other at the contact height: a compliance in series "
+            "with "
+            "the contact spring, which lowers the overlap and so the force)");
 }
 
 }  // namespace
@@ -129,9 +136,10 @@ void AppendBulletSceneSection(const ReproduceResults& results, std::string& mark
       "planar model, each test at its scene stiffness. Cells: planar / Bullet (difference). "
       "Tolerances: peak target a_x 5 %, delta-V 3 %, sliding distance 5 %, time to common "
       "velocity 10 %.\n\n";
-  markdown += "| test | peak target a_x g | target delta-V km/h | bullet delta-V km/h | sliding "
-              "m | time to common velocity s | largest roll deg | within |\n"
-              "|---|---|---|---|---|---|---|---|\n";
+  markdown +=
+      "| test | peak target a_x g | target delta-V km/h | bullet delta-V km/h | sliding "
+      "m | time to common velocity s | largest roll deg | within |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   std::vector<std::pair<const SceneRun*, core::Trajectory>> planar_runs;
   for (const SceneRun& run : results.runs) {
     core::Scenario rigid = run.scenario;
@@ -148,15 +156,20 @@ void AppendBulletSceneSection(const ReproduceResults& results, std::string& mark
       bool pass = b.contact.reached_common_velocity;
       std::string line = "| " + rigid.id + " | ";
       line += Cell(p.target.peak_ax_mps2 / kG_mps2, b.target.peak_ax_mps2 / kG_mps2, "%.3f",
-                   kAxTolerance, pass) + " | ";
+                   kAxTolerance, pass) +
+              " | ";
       line += Cell(p.target.delta_v_mps / kKph_mps, b.target.delta_v_mps / kKph_mps, "%.2f",
-                   kDeltaVTolerance, pass) + " | ";
+                   kDeltaVTolerance, pass) +
+              " | ";
       line += Cell(p.bullet.delta_v_mps / kKph_mps, b.bullet.delta_v_mps / kKph_mps, "%.2f",
-                   kDeltaVTolerance, pass) + " | ";
+                   kDeltaVTolerance, pass) +
+              " | ";
       line += Cell(p.contact.sliding_distance_m, b.contact.sliding_distance_m, "%.3f",
-                   kSlidingTolerance, pass) + " | ";
-      line += Cell(p.contact.time_to_common_velocity_s, b.contact.time_to_common_velocity_s,
-                   "%.3f", kCommonVelocityTolerance, pass) + " | ";
+                   kSlidingTolerance, pass) +
+              " | ";
+      line += Cell(p.contact.time_to_common_velocity_s, b.contact.time_to_common_velocity_s, "%.3f",
+                   kCommonVelocityTolerance, pass) +
+              " | ";
       line += Format("%.3f | %s |\n", roll / kDeg_rad, pass ? "yes" : "**no**");
       markdown += line;
       for (const char* id : kRollStudyTests) {

@@ -83,7 +83,7 @@ struct Scene3dParams {
   /// flat-riding bodies); kSuspension: a car-like suspension that lets the bodies roll and pitch.
   enum class Mode { kRigid, kSuspension };
   Mode mode = Mode::kRigid;
-  double suspension_frequency_hz = 1.5;  ///< Heave natural frequency, suspension mode [Hz].
+  double suspension_frequency_hz = 1.5;   ///< Heave natural frequency, suspension mode [Hz].
   double suspension_damping_ratio = 0.3;  ///< Suspension damping ratio, suspension mode [-].
   double rigid_frequency_hz = 15.0;       ///< Heave natural frequency, rigid mode [Hz].
   double rigid_damping_ratio = 0.7;       ///< Suspension damping ratio, rigid mode [-].
@@ -113,6 +113,33 @@ struct SmacParams {
   bool bullet_rays_sample_interface = false;
 };
 
+/// Model extensions the discrepancy workflow may name ([effects] section; spec/measured-data.md
+/// "The effects"). Each is off at its default; analytic/planar_dynamics applies them to the spring
+/// contact model.
+struct EffectsParams {
+  /// rolling_resistance: longitudinal tire force -c_rr*W*sign(u), static at rest [-] (0: off).
+  double rolling_resistance_c_rr = 0.0;
+  /// contact_damping: c of F_n = k*d + c*dd/dt [N s/m] (0: off).
+  double contact_damping_N_s_per_m = 0.0;
+  /// progressive_stiffness: k2 of F_n = k1*d + k2*d^2, k1 = the contact stiffness [N/m^2] (0: off).
+  double progressive_k2_N_per_m2 = 0.0;
+  /// contact_hysteresis: unloading slope over loading slope k_u/k [-] (0: off; else > 1).
+  double hysteresis_ku_over_k = 0.0;
+  /// sprung_mass_compliance: lateral natural frequency of body on wheels [Hz] (0: off).
+  double sprung_frequency_hz = 0.0;
+  /// sprung_mass_compliance: damping ratio of body on wheels [-].
+  double sprung_damping_ratio = 0.3;
+
+  bool RollingOn() const { return rolling_resistance_c_rr > 0.0; }
+  bool DampingOn() const { return contact_damping_N_s_per_m > 0.0; }
+  bool ProgressiveOn() const { return progressive_k2_N_per_m2 != 0.0; }
+  bool HysteresisOn() const { return hysteresis_ku_over_k > 1.0; }
+  bool SprungOn() const { return sprung_frequency_hz > 0.0; }
+  /// Any effect that changes the normal force law.
+  bool ContactLawOn() const { return DampingOn() || ProgressiveOn() || HysteresisOn(); }
+  bool AnyOn() const { return RollingOn() || ContactLawOn() || SprungOn(); }
+};
+
 struct Scenario {
   std::string id;           ///< Short name, e.g. "O3".
   std::string title;        ///< Free text.
@@ -129,6 +156,7 @@ struct Scenario {
   SolverParams solver;
   Scene3dParams scene3d;
   SmacParams smac;
+  EffectsParams effects;
 };
 
 }  // namespace sideswipe::core

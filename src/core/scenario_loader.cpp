@@ -160,7 +160,7 @@ Sections ReadScene(const std::string& path) {
       if (!IsIn(key, SceneSections())) {
         throw InputError(path + ": [" + key + "]", "an unknown section",
                          "one of " + SectionList() + " (reserved, ignored: " +
-                             "effects, uncertainty)");
+                             "uncertainty)");
       }
       for (const auto& [sub_key, sub_node] : *table) {
         const std::string sub(sub_key.str());
@@ -672,10 +672,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (!(steps_per_sample >= 1.0 - 1e-9) ||
       std::abs(steps_per_sample - std::round(steps_per_sample)) > 1e-6) {
     const Resolved* step = scene3d.Find("time_step");
-    throw InputError(step ? step->where : path + ": scene3d.time_step_s",
-                     FormatNumber(q.time_step_s) + " s",
-                     "a step that divides the output interval " +
-                         FormatNumber(1.0 / p.output_hz) + " s");
+    throw InputError(
+        step ? step->where : path + ": scene3d.time_step_s", FormatNumber(q.time_step_s) + " s",
+        "a step that divides the output interval " + FormatNumber(1.0 / p.output_hz) + " s");
   }
 
   // [smac]: optional; once given, every key is required (its values live in data/, not in code).
@@ -695,6 +694,22 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     c.collision_step_s = smac.Require("collision_step").si;
     c.bullet_rays_sample_interface = smac.Require("interface_rays").text == "bullet";
   }
+
+  // [effects]: model extensions (spec/measured-data.md "The effects"); each off by default.
+  const ResolvedSection effects =
+      ResolveSection(sections.at("effects"), "effects", path, "effects");
+  EffectsParams& fx = s.effects;
+  fx.rolling_resistance_c_rr =
+      effects.Number("rolling_resistance_c_rr", fx.rolling_resistance_c_rr);
+  fx.contact_damping_N_s_per_m = effects.Number("contact_damping", fx.contact_damping_N_s_per_m);
+  fx.progressive_k2_N_per_m2 = effects.Number("progressive_stiffness", fx.progressive_k2_N_per_m2);
+  fx.hysteresis_ku_over_k = effects.Number("ku_over_k", fx.hysteresis_ku_over_k);
+  if (fx.hysteresis_ku_over_k > 0.0 && fx.hysteresis_ku_over_k <= 1.0) {
+    throw InputError(effects.Find("ku_over_k")->where, FormatNumber(fx.hysteresis_ku_over_k),
+                     "an unloading slope ratio ku_over_k > 1 (0 turns hysteresis off)");
+  }
+  fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
+  fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
   return s;
 }
 

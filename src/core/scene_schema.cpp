@@ -159,13 +159,27 @@ const KeySpec kSchema[] = {
    .doc = "largest step while in contact (DTCOLL)"},
   {.section = "smac", .base = "interface_rays", .type = VT::kString, .choices = "target|bullet",
    .doc = "vehicle whose rays sample the interface (SMAC's V1)"},
+
+  // [effects]: model extensions of the discrepancy workflow (spec/measured-data.md; analytic/).
+  {.section = "effects", .base = "rolling_resistance_c_rr", .range = Range::kClosed, .lo = 0.0,
+   .hi = 0.2, .doc = "rolling_resistance: -c_rr*W*sign(u), 0 = off"},
+  {.section = "effects", .base = "contact_damping", .kind = QK::kDamping,
+   .range = Range::kNonNegative, .doc = "contact_damping: c of k*d + c*dd/dt, 0 = off"},
+  {.section = "effects", .base = "progressive_stiffness", .kind = QK::kQuadraticStiffness,
+   .range = Range::kNonNegative, .doc = "progressive_stiffness: k2 of k1*d + k2*d^2, 0 = off"},
+  {.section = "effects", .base = "ku_over_k", .range = Range::kClosed, .lo = 0.0, .hi = 100.0,
+   .doc = "contact_hysteresis: unloading slope / loading slope, > 1 (0 = off)"},
+  {.section = "effects", .base = "sprung_frequency", .kind = QK::kFrequency,
+   .range = Range::kNonNegative, .doc = "sprung_mass_compliance: body-on-wheels frequency, 0 = off"},
+  {.section = "effects", .base = "sprung_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0, .doc = "sprung_mass_compliance: damping ratio"},
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 9> kSections{"bullet",   "target", "impact",
-                                                    "contact",  "tires",  "measured",
-                                                    "solver",   "scene3d", "smac"};
-constexpr std::array<std::string_view, 2> kReserved{"effects", "uncertainty"};
+constexpr std::array<std::string_view, 10> kSections{"bullet",   "target",  "impact", "contact",
+                                                     "tires",    "measured", "solver", "scene3d",
+                                                     "smac",     "effects"};
+constexpr std::array<std::string_view, 1> kReserved{"uncertainty"};
 
 bool InSection(const KeySpec& spec, std::string_view section) {
   if (spec.section == section) return true;

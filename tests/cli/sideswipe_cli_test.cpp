@@ -101,7 +101,7 @@ TEST_F(SideswipeCliTest, MissingSceneAndUnknownModelExit2) {
       << err_;
   EXPECT_FALSE(fs::exists(Out()));
   // The crush model needs the scene's [smac] section (moved here into an ignored one).
-  const std::string no_smac = Scene("\n[smac]\n", "\n[effects]\n");
+  const std::string no_smac = Scene("\n[smac]\n", "\n[uncertainty]\n");
   EXPECT_EQ(Run("simulate '" + no_smac + "' --model smac --out '" + Out().string() + "'"), 2);
   EXPECT_NE(err_.find("[smac]"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(Out()));

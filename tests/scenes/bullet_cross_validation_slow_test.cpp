@@ -13,8 +13,8 @@ namespace {
 class CrossValidationTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CrossValidationTest, RigidBulletMatchesPlanar) {
-  const core::Scenario s = core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" +
-                                              GetParam() + ".toml");
+  const core::Scenario s =
+      core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" + GetParam() + ".toml");
   ExpectWithinTolerances(CrossValidate(s));
 }
 

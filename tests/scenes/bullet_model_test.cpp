@@ -45,7 +45,8 @@ TEST(BulletModelTest, SuspensionModeRollsTheTargetAwayFromThePush) {
   const core::Scenario s = core::LoadScenario(kO3, {"scene3d.mode=\"suspension\""});
   const core::Trajectory t = SimulateBullet(s);
   double largest_roll_rad = 0.0;
-  for (const core::Sample& x : t.samples) largest_roll_rad = std::max(largest_roll_rad, x.target.roll_rad);
+  for (const core::Sample& x : t.samples)
+    largest_roll_rad = std::max(largest_roll_rad, x.target.roll_rad);
   // Struck on its left side: the right side goes down (roll > 0), by a few degrees.
   EXPECT_GT(largest_roll_rad, 1.0 * core::units::kDeg_rad);
   EXPECT_LT(largest_roll_rad, 8.0 * core::units::kDeg_rad);

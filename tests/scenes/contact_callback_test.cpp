@@ -37,8 +37,8 @@ TEST(ContactCallbackTest, ForcesConserveMomentumWithTiresOff) {
   double largest_force_N = 0.0;
   for (int i = 0; i < 4000; ++i) {
     scene.world().Step();
-    largest_force_N = std::max(largest_force_N,
-                               static_cast<double>(scene.contact().last_force_on_target_N().length()));
+    largest_force_N = std::max(
+        largest_force_N, static_cast<double>(scene.contact().last_force_on_target_N().length()));
     EXPECT_LT((momentum() - p0).length(), kMomentumTolerance * p0.length()) << "step " << i;
   }
   EXPECT_GT(largest_force_N, 1000.0);  // the contact did push
@@ -54,8 +54,8 @@ void ExpectContactAtCornerProjection(const std::string& scene_file) {
     const auto body = [](const core::VehicleSample& v) {
       return analytic::PlanarBodyState{v.x_m, v.y_m, v.psi_rad, v.u_mps, v.v_mps, v.r_radps};
     };
-    const analytic::ContactKinematics kin =
-        analytic::ComputeContactKinematics(setup.geometry, body(sample.bullet), body(sample.target));
+    const analytic::ContactKinematics kin = analytic::ComputeContactKinematics(
+        setup.geometry, body(sample.bullet), body(sample.target));
     EXPECT_NEAR(sample.contact.position_m, kin.p_x_m, kGeometryTolerance_m) << sample.t_s;
     EXPECT_NEAR(sample.contact.overlap_m, kin.overlap_m, kGeometryTolerance_m) << sample.t_s;
     ++checked;
@@ -63,7 +63,9 @@ void ExpectContactAtCornerProjection(const std::string& scene_file) {
   EXPECT_GT(checked, 500);
 }
 
-TEST(ContactCallbackTest, TargetForceActsAtTheCornersProjection) { ExpectContactAtCornerProjection(kO3); }
+TEST(ContactCallbackTest, TargetForceActsAtTheCornersProjection) {
+  ExpectContactAtCornerProjection(kO3);
+}
 
 TEST(ContactCallbackTest, ExtendedCornerOfTheMSeriesIsTheContact) {
   ExpectContactAtCornerProjection(kM4);

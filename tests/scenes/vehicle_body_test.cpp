@@ -15,7 +15,8 @@
 namespace sideswipe::scenes {
 namespace {
 
-const std::string kTaurus = std::string(SIDESWIPE_SOURCE_DIR) + "/data/vehicles/ford_taurus_1996.toml";
+const std::string kTaurus =
+    std::string(SIDESWIPE_SOURCE_DIR) + "/data/vehicles/ford_taurus_1996.toml";
 const std::string kSkylark =
     std::string(SIDESWIPE_SOURCE_DIR) + "/data/vehicles/buick_skylark_1996.toml";
 constexpr double kStep_s = 0.0005;

@@ -1,0 +1,178 @@
+// Verifies the five effect extensions of the planar model (spec/measured-data.md "The effects"):
+// each law in isolation, and what it does to a run of a staged test, switched on from the scene's
+// [effects] keys through --set.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "analytic/contact_hysteresis.h"
+#include "analytic/planar_model.h"
+#include "analytic/rolling_resistance.h"
+#include "analytic/sprung_mass.h"
+#include "core/errors.h"
+#include "core/trajectory_summary.h"
+#include "test_scenes.h"
+
+namespace sideswipe::analytic {
+namespace {
+
+using testing::LoadTest;
+
+constexpr double kLawTolerance = 1e-9;  // closed-form laws: rounding only
+constexpr double kG = 9.80665;
+
+int CountEvents(const core::Trajectory& t, const std::string& what) {
+  return static_cast<int>(std::count_if(t.events.begin(), t.events.end(), [&](const auto& e) {
+    return e.what.find(what) != std::string::npos;
+  }));
+}
+
+double PeakNormalTime_s(const core::Trajectory& t) {
+  double best = -1.0, at = 0.0;
+  for (const auto& s : t.samples) {
+    if (s.contact.normal_force_N > best) {
+      best = s.contact.normal_force_N;
+      at = s.t_s;
+    }
+  }
+  return at;
+}
+
+TEST(EffectsScene, KeysLoadAndValidate) {
+  const core::Scenario s = LoadTest(
+      "O3", {"effects.rolling_resistance_c_rr=0.015", "effects.contact_damping_N_s_per_m=900",
+             "effects.progressive_stiffness_N_per_m2=2e5", "effects.ku_over_k=3",
+             "effects.sprung_frequency_hz=2", "effects.sprung_damping_ratio=0.2"});
+  EXPECT_DOUBLE_EQ(s.effects.rolling_resistance_c_rr, 0.015);
+  EXPECT_DOUBLE_EQ(s.effects.contact_damping_N_s_per_m, 900.0);
+  EXPECT_DOUBLE_EQ(s.effects.progressive_k2_N_per_m2, 2e5);
+  EXPECT_DOUBLE_EQ(s.effects.hysteresis_ku_over_k, 3.0);
+  EXPECT_DOUBLE_EQ(s.effects.sprung_frequency_hz, 2.0);
+  EXPECT_DOUBLE_EQ(s.effects.sprung_damping_ratio, 0.2);
+  EXPECT_FALSE(LoadTest("O3").effects.AnyOn());
+  EXPECT_THROW(LoadTest("O3", {"effects.ku_over_k=0.5"}), core::InputError);
+  EXPECT_THROW(LoadTest("O3", {"effects.rolling_resistance_c_rr=-0.1"}), core::InputError);
+}
+
+TEST(ContactLaw, DampingAddsRateTermAndCanGoNegative) {
+  const EffectContactLaw law{.k1_N_per_m = 2e4, .c_N_s_per_m = 1500.0};
+  EXPECT_NEAR(law.Force_N(0.01, 0.3, 0.0), 2e4 * 0.01 + 1500.0 * 0.3, kLawTolerance);
+  // Unclamped: a fast unloading pulls the sum below zero with d > 0 (the contact then opens).
+  EXPECT_LT(law.Force_N(0.01, -0.5, 0.0), 0.0);
+}
+
+TEST(ContactLaw, ProgressiveIsQuadratic) {
+  const EffectContactLaw law{.k1_N_per_m = 2e4, .k2_N_per_m2 = 3e5};
+  for (double d : {0.0, 0.01, 0.05}) {
+    EXPECT_NEAR(law.Force_N(d, 0.0, 0.0), 2e4 * d + 3e5 * d * d, kLawTolerance);
+  }
+}
+
+TEST(ContactLaw, HysteresisUnloadsAlongSteeperLineToPermanentSet) {
+  const EffectContactLaw law{.k1_N_per_m = 2e4, .ku_over_k = 4.0};
+  const double d_max = 0.04;
+  const double d_p = d_max * (1.0 - 1.0 / 4.0);
+  EXPECT_NEAR(law.PermanentSet_m(d_max), d_p, kLawTolerance);
+  // Loading beyond d_max: k*d.
+  EXPECT_NEAR(law.Force_N(0.05, 0.1, d_max), 2e4 * 0.05, kLawTolerance);
+  // Continuous at d_max; zero at the permanent set; slope k_u in between (loading or reloading).
+  EXPECT_NEAR(law.Force_N(d_max, -0.1, d_max), 2e4 * d_max, kLawTolerance);
+  EXPECT_NEAR(law.Force_N(d_p, -0.1, d_max), 0.0, 1e-9);
+  EXPECT_NEAR(law.Force_N(0.035, 0.1, d_max) - law.Force_N(0.034, -0.1, d_max), 4.0 * 2e4 * 0.001,
+              1e-6);
+  EXPECT_LT(law.Force_N(0.02, 0.0, d_max), 0.0);
+}
+
+TEST(SprungMass, ConstantsFromFrequencyAndDampingRatio) {
+  const SprungMassModel m = SprungMassModel::Of(1500.0, 2.0, 0.3);
+  EXPECT_NEAR(m.sprung_kg, 1275.0, kLawTolerance);
+  EXPECT_NEAR(m.unsprung_kg, 225.0, kLawTolerance);
+  const double w = 2.0 * std::numbers::pi * 2.0;
+  EXPECT_NEAR(m.stiffness_N_per_m, 1275.0 * w * w, 1e-6);
+  EXPECT_NEAR(m.damping_N_s_per_m, 2.0 * 0.3 * 1275.0 * w, 1e-6);
+}
+
+TEST(RollingResistance, ForceOpposesRollingAndStartsAgainstHoldingForce) {
+  EXPECT_DOUBLE_EQ(RollingForce_N(RollMode::kForward, 200.0), -200.0);
+  EXPECT_DOUBLE_EQ(RollingForce_N(RollMode::kBackward, 200.0), 200.0);
+  EXPECT_DOUBLE_EQ(RollingForce_N(RollMode::kRest, 200.0), 0.0);
+  EXPECT_EQ(RollDirection(-50.0), RollMode::kForward);
+  EXPECT_EQ(RollDirection(50.0), RollMode::kBackward);
+}
+
+TEST(RollingResistanceRun, PairStopsAndStaysStoppedWithoutChatter) {
+  const double c_rr = 0.02;
+  const core::Trajectory base = SimulatePlanar(LoadTest("O3"));
+  const core::Trajectory run =
+      SimulatePlanar(LoadTest("O3", {"effects.rolling_resistance_c_rr=0.02"}));
+  // Rolling resistance takes energy out: the pair ends slower than without it, and the modes
+  // change a handful of times, not once per step.
+  EXPECT_LT(std::abs(run.samples.back().target.u_mps), std::abs(base.samples.back().target.u_mps));
+  EXPECT_GE(CountEvents(run, "comes to rest"), 1);
+  EXPECT_LE(CountEvents(run, "comes to rest"), 4);
+  EXPECT_LE(CountEvents(run, "starts to roll"), 3);
+  // A vehicle at rest under a force below c_rr*W stays exactly at rest.
+  const core::Trajectory alone = SimulatePlanar(
+      LoadTest("O3", {"effects.rolling_resistance_c_rr=0.02", "impact.approach_speed_kph=0.5"}));
+  EXPECT_EQ(alone.samples.back().target.u_mps, 0.0);
+  // Before the contact pushes it hard, the rolling bullet decelerates at c_rr*g more than without.
+  const std::size_t i = 5;  // 5 ms: the contact force is still small
+  EXPECT_NEAR(run.samples[i].bullet.ax_mps2 - base.samples[i].bullet.ax_mps2, -c_rr * kG,
+              0.05 * c_rr * kG);
+}
+
+TEST(ContactDampingRun, ForceNeverPullsAndPeaksEarlier) {
+  const core::Trajectory base = SimulatePlanar(LoadTest("O3"));
+  const core::Trajectory run =
+      SimulatePlanar(LoadTest("O3", {"effects.contact_damping_N_s_per_m=3000"}));
+  for (const auto& s : run.samples) EXPECT_GE(s.contact.normal_force_N, 0.0);
+  // The damper acts from first contact: the force is non-zero within the first millisecond.
+  EXPECT_GT(run.samples[1].contact.normal_force_N, 2.0 * base.samples[1].contact.normal_force_N);
+  EXPECT_LT(PeakNormalTime_s(run), PeakNormalTime_s(base));
+}
+
+TEST(ProgressiveRun, StifferAtDepthMeansHigherPeakForceAndLessOverlap) {
+  const core::Trajectory base = SimulatePlanar(LoadTest("O3"));
+  const core::Trajectory run =
+      SimulatePlanar(LoadTest("O3", {"effects.progressive_stiffness_N_per_m2=1e6"}));
+  EXPECT_LT(run.key.peak_overlap_m, base.key.peak_overlap_m);
+  EXPECT_GT(run.key.peak_normal_force_N, base.key.peak_normal_force_N);
+}
+
+TEST(HysteresisRun, UnloadingEventAndOpeningAtPermanentSet) {
+  const core::Trajectory run = SimulatePlanar(LoadTest("O3", {"effects.ku_over_k=4"}));
+  ASSERT_GE(CountEvents(run, "overlap peaks"), 1);
+  // When the contact opens by unloading, the overlap is at the permanent set, not zero.
+  ASSERT_TRUE(run.key.separated);
+  double overlap_at_open = -1.0;
+  for (std::size_t i = 1; i < run.samples.size(); ++i) {
+    if (run.samples[i - 1].contact.state != core::ContactState::kOpen &&
+        run.samples[i].contact.state == core::ContactState::kOpen) {
+      overlap_at_open = run.samples[i - 1].contact.overlap_m;
+      break;
+    }
+  }
+  EXPECT_GT(overlap_at_open, 0.5 * (1.0 - 1.0 / 4.0) * run.key.peak_overlap_m);
+}
+
+TEST(SprungMassRun, StiffBodyTendsToRigidAndSoftBodyChangesTheEarlyPulse) {
+  const core::Summary base = core::Summarize(SimulatePlanar(LoadTest("O3")), LoadTest("O3"));
+  const core::Scenario stiff = LoadTest("O3", {"effects.sprung_frequency_hz=60"});
+  const core::Summary stiff_sum = core::Summarize(SimulatePlanar(stiff), stiff);
+  EXPECT_NEAR(stiff_sum.target.delta_v_mps, base.target.delta_v_mps,
+              0.02 * base.target.delta_v_mps);
+  const core::Trajectory base_run = SimulatePlanar(LoadTest("O3"));
+  const core::Trajectory soft = SimulatePlanar(LoadTest("O3", {"effects.sprung_frequency_hz=1.5"}));
+  // The body moves away from the push: the accelerometer on the body differs from the rigid one.
+  double diff = 0.0;
+  for (std::size_t i = 0; i < 300 && i < soft.samples.size(); ++i) {
+    diff = std::max(diff,
+                    std::abs(soft.samples[i].target.ay_mps2 - base_run.samples[i].target.ay_mps2));
+  }
+  EXPECT_GT(diff, 0.1);
+}
+
+}  // namespace
+}  // namespace sideswipe::analytic
