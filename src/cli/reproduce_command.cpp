@@ -51,7 +51,9 @@ int RunReproduce(const ReproduceOptions& options) {
               << scene_files[i].string() << ")\n";
     try {
       SceneRun run = RunScene(scenario, "spring");
-      WriteRunOutputs(out / scenario.id, run);
+      // results/ keeps each test's summary; its 1 kHz time history (2 MB a test) comes from
+      // `sideswipe simulate data/tests/<id>.toml`, and its plots from the report's sections.
+      WriteRunOutputs(out / scenario.id, run, /*with_timeseries=*/false);
       results.runs.push_back(std::move(run));
     } catch (const core::ModelError& e) {
       std::cerr << "  " << scenario.id << " failed: " << e.what() << "\n";

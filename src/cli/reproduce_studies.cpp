@@ -547,7 +547,7 @@ void AppendModelLimitsSection(const ReproduceResults& results, std::string& md) 
       "accelerometer integration).\n\n";
   md +=
       "| test | V_closing,x km/h | bound km/h | model dV km/h | measured dV km/h | model / "
-      "measured | measured / bound |\n|---|---|---|---|---|---|---|\n";
+      "bound | model / measured | measured / bound |\n|---|---|---|---|---|---|---|---|\n";
   int lower = 0, count = 0;
   double worst = 0.0;
   for (const TunedTest& t : r.tests) {

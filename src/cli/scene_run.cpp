@@ -57,11 +57,11 @@ SceneRun RunScene(const core::Scenario& scenario, const std::string& model) {
   return run;
 }
 
-void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run) {
+void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run, bool with_timeseries) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
-  core::WriteTimeseriesCsv(dir / "timeseries.csv", run.trajectory);
+  if (with_timeseries) core::WriteTimeseriesCsv(dir / "timeseries.csv", run.trajectory);
   core::WriteSummaryJson(dir / "summary.json", run.summary, run.scenario, run.trajectory,
                          Version());
   if (!run.trajectory.target_crush.empty()) {

@@ -27,9 +27,10 @@ void CheckModelName(const std::string& model);
 /// Simulates `scenario` with `model` and summarizes the result.
 SceneRun RunScene(const core::Scenario& scenario, const std::string& model);
 
-/// Writes `dir`/timeseries.csv and `dir`/summary.json (creating `dir`); for the crush model also
-/// `dir`/target_crush.csv and `dir`/bullet_crush.csv (the crush profiles).
-void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run);
+/// Writes `dir`/summary.json and, with `with_timeseries`, `dir`/timeseries.csv (creating `dir`);
+/// for the crush model also `dir`/target_crush.csv and `dir`/bullet_crush.csv (the crush profiles).
+void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run,
+                     bool with_timeseries = true);
 
 /// A few lines for a human: peaks in g, delta-V in km/h, times, lengths, measured beside them.
 std::string HumanSummary(const SceneRun& run);
