@@ -5,8 +5,7 @@ namespace sideswipe::analytic {
 
 ContactKinematics ComputeContactKinematics(const ContactPairGeometry& g,
                                            const PlanarBodyState& bullet,
-                                           const PlanarBodyState& target,
-                                           const HeadingTrig& trig) {
+                                           const PlanarBodyState& target, const HeadingTrig& trig) {
   ContactKinematics k;
   const double cb = trig.cos_bullet, sb = trig.sin_bullet;
   const double ct = trig.cos_target, st = trig.sin_target;

@@ -18,30 +18,30 @@ namespace sideswipe::analytic {
 
 /// Planar pose and body velocities of one vehicle.
 struct PlanarBodyState {
-  double x_m = 0.0, y_m = 0.0, psi_rad = 0.0;     ///< Inertial CG position and heading.
+  double x_m = 0.0, y_m = 0.0, psi_rad = 0.0;      ///< Inertial CG position and heading.
   double u_mps = 0.0, v_mps = 0.0, r_radps = 0.0;  ///< Body velocities and yaw rate.
 };
 
 /// The corner and the side of one contact pair, fixed for a run.
 struct ContactPairGeometry {
-  double corner_x_m = 0.0;  ///< Bullet body-frame x of the striking corner (with any offset) [m].
-  double corner_y_m = 0.0;  ///< Bullet body-frame y of the striking corner [m].
-  double sigma = 1.0;       ///< +1: target's left side struck; -1: right side.
-  double half_width_m = 0.0;   ///< Target half width [m].
+  double corner_x_m = 0.0;    ///< Bullet body-frame x of the striking corner (with any offset) [m].
+  double corner_y_m = 0.0;    ///< Bullet body-frame y of the striking corner [m].
+  double sigma = 1.0;         ///< +1: target's left side struck; -1: right side.
+  double half_width_m = 0.0;  ///< Target half width [m].
   double side_front_x_m = 0.0;  ///< Target-frame x of the front end of the side [m].
   double side_rear_x_m = 0.0;   ///< Target-frame x of the rear end of the side [m].
 };
 
 /// Contact kinematics at one instant.
 struct ContactKinematics {
-  double p_x_m = 0.0, p_y_m = 0.0;        ///< Corner in the target frame [m].
+  double p_x_m = 0.0, p_y_m = 0.0;              ///< Corner in the target frame [m].
   double p_dot_x_mps = 0.0, p_dot_y_mps = 0.0;  ///< Its rate in the target frame [m/s].
-  double overlap_m = 0.0;                 ///< d [m].
-  double overlap_rate_mps = 0.0;          ///< dd/dt [m/s].
-  double tangential_slip_mps = 0.0;       ///< v_t [m/s].
-  double theta_rad = 0.0;                 ///< psi_b - psi_t [rad].
+  double overlap_m = 0.0;                       ///< d [m].
+  double overlap_rate_mps = 0.0;                ///< dd/dt [m/s].
+  double tangential_slip_mps = 0.0;             ///< v_t [m/s].
+  double theta_rad = 0.0;                       ///< psi_b - psi_t [rad].
   double cos_theta = 1.0, sin_theta = 0.0;
-  double contact_point_y_m = 0.0;         ///< P_y in the target frame [m].
+  double contact_point_y_m = 0.0;  ///< P_y in the target frame [m].
 };
 
 /// Cosine and sine of both headings, computed once per evaluation.

@@ -1,5 +1,5 @@
-// Normal force-deflection laws of the lumped lateral contact stiffness (paper eq. 1: F = k*d; eq. 9:
-// a quadratic fit; the paper: "any force-deflection model, such as a system of nonlinear springs
+// Normal force-deflection laws of the lumped lateral contact stiffness (paper eq. 1: F = k*d; eq.
+// 9: a quadratic fit; the paper: "any force-deflection model, such as a system of nonlinear springs
 // and dashpots, or even an arbitrary function"). The same objects serve the planar model and the
 // Bullet scene's contact callback. A law returns the force it would apply; the contact, not the
 // law, clamps it at zero (no adhesion) and opens when it reaches zero.

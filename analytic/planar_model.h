@@ -1,6 +1,6 @@
 // The paper's planar sideswipe model (SAE 2004, "Analytical Model for Investigating Low-Speed
-// Sideswipe Collisions", Methods; conventions fixed by spec/model.md): two rigid vehicles on Coulomb
-// lateral tires (Table 1), a force-deflection law for the lateral contact force (eq. 1) and
+// Sideswipe Collisions", Methods; conventions fixed by spec/model.md): two rigid vehicles on
+// Coulomb lateral tires (Table 1), a force-deflection law for the lateral contact force (eq. 1) and
 // stick-slip Coulomb friction for the longitudinal one (eq. 2), integrated by an adaptive
 // Dormand-Prince 5(4) scheme whose events (tire slip start and stop, stick, release, separation)
 // are located on its dense output. The contact is the paper's spring (default) or the EDSMAC-style

@@ -24,10 +24,10 @@ inline int SlipSign(AxleMode mode) { return static_cast<int>(mode); }
 struct AxleModel {
   double mass_kg = 0.0;
   double yaw_inertia_kgm2 = 0.0;
-  double a_m = 0.0;               ///< CG to front axle [m].
-  double b_m = 0.0;               ///< CG to rear axle [m].
-  double front_limit_N = 0.0;     ///< mu*W*b/L [N].
-  double rear_limit_N = 0.0;      ///< mu*W*a/L [N].
+  double a_m = 0.0;            ///< CG to front axle [m].
+  double b_m = 0.0;            ///< CG to rear axle [m].
+  double front_limit_N = 0.0;  ///< mu*W*b/L [N].
+  double rear_limit_N = 0.0;   ///< mu*W*a/L [N].
 
   static AxleModel FromVehicle(const core::VehicleParams& vehicle, double mu_tire);
   /// True when the tires give no lateral force at all (mu = 0): no grip constraint.

@@ -2,13 +2,13 @@
 // scene file (first byte even) or as the bullet's vehicle file (first byte odd) must load or give
 // an InputError, never crash, leak or hit undefined behaviour. The shipped vehicle files are copied
 // into a scratch tree so that a fuzzed scene can name them.
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "core/errors.h"
 #include "core/scenario_loader.h"

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "core/butterworth_filter.h"
-#include "core/sample_bracket.h"
 #include "core/errors.h"
+#include "core/sample_bracket.h"
 #include "core/units.h"
 #include "render/marker_palette.h"
 

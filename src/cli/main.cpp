@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/compare_command.h"
+#include "cli/diagnose_command.h"
 #include "cli/digitize_command.h"
 #include "cli/reconstruct_command.h"
 #include "cli/render_command.h"
@@ -15,6 +16,7 @@
 #include "cli/sensitivity_command.h"
 #include "cli/simulate_command.h"
 #include "cli/sweep_command.h"
+#include "cli/synth_command.h"
 #include "cli/tune_command.h"
 #include "core/errors.h"
 
@@ -59,6 +61,8 @@ int main(int argc, char** argv) {
   CLI::App* reproduce_cmd =
       app.add_subcommand("reproduce", "Run the paper's staged tests and write the report");
   reproduce_cmd->add_option("--out", reproduce.out_dir, "Output folder")->capture_default_str();
+  reproduce_cmd->add_option("--bench-dir", reproduce.bench_dir,
+                            "Build folder whose bench_* programs to run into the report");
   reproduce_cmd->add_option("--data", reproduce.data_dir, "Data folder (holds tests/, vehicles/)")
       ->capture_default_str();
   reproduce_cmd
@@ -77,6 +81,36 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("--k-max-lbf-per-in", tune.k_max_lbf_per_in, "Stiffest allowed k [lbf/in]")
       ->capture_default_str();
   tune_cmd->add_flag("--json", tune.json, "Print one JSON object");
+
+  cli::DiagnoseCommandOptions diagnose;
+  CLI::App* diagnose_cmd = app.add_subcommand(
+      "diagnose", "Find where model and data disagree and name the missing effect");
+  diagnose_cmd->add_option("scene", diagnose.scene, "Scene TOML file")->required();
+  diagnose_cmd->add_option("--measured", diagnose.measured,
+                           "Measured time series CSV (without: the scene's measured scalars)");
+  diagnose_cmd
+      ->add_option("--set", diagnose.sets, "Override a scene value, section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  diagnose_cmd->add_option("--out", diagnose.out_dir, "Output folder")->capture_default_str();
+  diagnose_cmd->add_option("--max-rounds", diagnose.max_rounds, "Effects added at most")
+      ->capture_default_str();
+  diagnose_cmd->add_flag("--serial", diagnose.serial, "Fit the candidates on one thread");
+
+  cli::SynthCommandOptions synth;
+  CLI::App* synth_cmd =
+      app.add_subcommand("synth", "Measured-like data from the model with a hidden effect");
+  synth_cmd->add_option("scene", synth.scene, "Scene TOML file")->required();
+  synth_cmd->add_option("--effect", synth.effect, "Effect name, or none")->capture_default_str();
+  synth_cmd->add_option("--param", synth.params, "Effect parameter name=value (repeatable)")
+      ->allow_extra_args(false);
+  synth_cmd->add_option("--seed", synth.seed, "Noise seed")->capture_default_str();
+  synth_cmd->add_option("--noise-scale", synth.noise_scale, "Noise multiplier")
+      ->capture_default_str();
+  synth_cmd->add_flag("--no-offset", synth.no_offset, "Leave out the constant offsets");
+  synth_cmd
+      ->add_option("--set", synth.sets, "Override a scene value, section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  synth_cmd->add_option("--out", synth.out, "Output CSV file")->required();
 
   cli::SweepCommandOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
@@ -169,8 +203,7 @@ int main(int argc, char** argv) {
   digitize_cmd->add_option("--scale-mm-per-px", digitize.scale_mm_per_px, "Camera scale [mm/px]")
       ->required();
   digitize_cmd->add_option("--fps", digitize.fps, "Frame rate [1/s]")->capture_default_str();
-  digitize_cmd->add_option("--window-ms", digitize.window_ms,
-                           "Half width of the velocity fit [ms]")
+  digitize_cmd->add_option("--window-ms", digitize.window_ms, "Half width of the velocity fit [ms]")
       ->capture_default_str();
   digitize_cmd->add_option("--compare", digitize.compare, "timeseries.csv of the simulated run");
   digitize_cmd->add_option("--out", digitize.out_dir, "Output folder (default: the frames folder)");
@@ -192,6 +225,8 @@ int main(int argc, char** argv) {
     if (*reconstruct_cmd) return cli::RunReconstruct(reconstruct);
     if (*render_cmd) return cli::RunRender(render);
     if (*digitize_cmd) return cli::RunDigitize(digitize);
+    if (*diagnose_cmd) return cli::RunDiagnose(diagnose);
+    if (*synth_cmd) return cli::RunSynth(synth);
   } catch (const core::InputError& e) {
     std::cerr << "sideswipe: error: " << e.what() << "\n";
     return kExitInputError;

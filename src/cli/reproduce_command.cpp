@@ -38,6 +38,11 @@ int RunReproduce(const ReproduceOptions& options) {
     scenarios.push_back(core::LoadScenario(file.string(), options.sets));
   }
 
+  if (!options.bench_dir.empty() && !fs::is_directory(options.bench_dir, ec)) {
+    throw core::InputError("--bench-dir", "'" + options.bench_dir + "'",
+                           "an existing build folder holding bench_* programs");
+  }
+
   ReproduceResults results;
   results.version = Version();
   results.data_dir = options.data_dir;
@@ -61,6 +66,16 @@ int RunReproduce(const ReproduceOptions& options) {
     }
   }
   RunReproduceStudies(scenarios, out, results);
+  if (!options.bench_dir.empty()) {
+    std::cerr << "benchmarks (" << options.bench_dir << ")\n";
+    results.benchmarks = RunBenchmarks(options.bench_dir);
+    std::string csv = "program,benchmark,real_time,cpu_time,time_unit,counters\n";
+    for (const BenchmarkFigure& f : results.benchmarks) {
+      csv += f.program + ",\"" + f.name + "\"," + Format("%.6g,%.6g,", f.real_time, f.cpu_time) +
+             f.unit + ",\"" + f.counters + "\"\n";
+    }
+    core::WriteFileAtomically(out / "benchmarks.csv", csv);
+  }
   core::WriteFileAtomically(out / "REPORT.md", BuildReport(results));
   core::WriteFileAtomically(out / "summary_table.csv", SummaryTableCsv(results));
   std::cerr << "wrote " << (out / "REPORT.md").string() << ", "

@@ -12,6 +12,7 @@ struct ReproduceOptions {
   std::string out_dir = "results";  ///< Output folder.
   std::string data_dir = "data";    ///< Data folder holding tests/ and vehicles/.
   std::vector<std::string> sets;    ///< Overrides applied to every test.
+  std::string bench_dir;            ///< Build folder whose bench_* programs to run ("": none).
 };
 
 /// Runs the subcommand; returns 0, or 3 when a run failed with a ModelError (the report is still

@@ -7,9 +7,10 @@
 #include <optional>
 
 #include "cli/report_animation.h"
-#include "cli/reproduce_studies.h"
 #include "cli/report_bullet.h"
+#include "cli/report_diagnosis.h"
 #include "cli/report_smac.h"
+#include "cli/reproduce_studies.h"
 #include "core/units.h"
 
 namespace sideswipe::cli {
@@ -127,11 +128,12 @@ void AppendConventionsSection(const ReproduceResults&, std::string& markdown) {
 }
 
 std::vector<ReportSection> ReportSections() {
-  return {AppendHeaderSection,      AppendTunedStiffnessSection, AppendTunedComparisonSection,
-          AppendBumperForceSection, AppendModelLimitsSection,    AppendSpeedAngleSection,
-          AppendSensitivitySection, AppendReconstructionSection, AppendOverviewSection,
-          AppendPerTestSection,     AppendConventionsSection, AppendAnimationSection,
-          AppendSmacComparisonSection, AppendBulletSceneSection};
+  return {AppendHeaderSection,         AppendTunedStiffnessSection, AppendTunedComparisonSection,
+          AppendBumperForceSection,    AppendModelLimitsSection,    AppendSpeedAngleSection,
+          AppendSensitivitySection,    AppendReconstructionSection, AppendOverviewSection,
+          AppendPerTestSection,        AppendConventionsSection,    AppendAnimationSection,
+          AppendSmacComparisonSection, AppendBulletSceneSection,    AppendBenchmarkSection,
+          AppendDiagnosisSection};
 }
 
 std::string BuildReport(const ReproduceResults& results) {

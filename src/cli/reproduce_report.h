@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/report_benchmarks.h"
 #include "cli/scene_run.h"
 #include "core/paper_reference.h"
 #include "studies/paper_reproduction.h"
@@ -31,6 +32,8 @@ struct ReproduceResults {
   std::optional<core::PaperReference> paper;
   /// Plots that could not be drawn (gnuplot missing or failed).
   std::vector<std::string> plot_warnings;
+  /// Benchmark figures measured for this report (empty when not asked for).
+  std::vector<BenchmarkFigure> benchmarks;
 };
 
 /// One report section: appends its markdown to `markdown`.

@@ -5,11 +5,11 @@
 #include <cstdio>
 
 #include "analytic/planar_model.h"
-#include "scenes/bullet_model.h"
 #include "core/crush_profile_io.h"
 #include "core/errors.h"
 #include "core/trajectory_io.h"
 #include "core/units.h"
+#include "scenes/bullet_model.h"
 
 #ifndef SIDESWIPE_VERSION
 #define SIDESWIPE_VERSION "unknown"

@@ -14,17 +14,17 @@ namespace sideswipe::core {
 
 /// The channels of measured-data.md.
 enum class MeasuredChannel {
-  kTargetAx,         ///< target_ax_g: target CG a_x, body frame [m/s^2]
-  kTargetAy,         ///< target_ay_g [m/s^2]
-  kBulletAx,         ///< bullet_ax_g [m/s^2]
-  kBulletAy,         ///< bullet_ay_g [m/s^2]
-  kTargetYawRate,    ///< target_yaw_rate_dps, clockwise from above positive [rad/s]
-  kBulletYawRate,    ///< bullet_yaw_rate_dps [rad/s]
-  kTargetVx,         ///< target_vx_kph: forward velocity, body frame [m/s]
-  kBulletVx,         ///< bullet_vx_kph [m/s]
-  kContactFn,        ///< contact_fn_N: normal force on the target, into its side [N]
-  kContactFt,        ///< contact_ft_N: force on the target along its side [N]
-  kContactS,         ///< contact_s_m: contact position along the side, target-frame x [m]
+  kTargetAx,       ///< target_ax_g: target CG a_x, body frame [m/s^2]
+  kTargetAy,       ///< target_ay_g [m/s^2]
+  kBulletAx,       ///< bullet_ax_g [m/s^2]
+  kBulletAy,       ///< bullet_ay_g [m/s^2]
+  kTargetYawRate,  ///< target_yaw_rate_dps, clockwise from above positive [rad/s]
+  kBulletYawRate,  ///< bullet_yaw_rate_dps [rad/s]
+  kTargetVx,       ///< target_vx_kph: forward velocity, body frame [m/s]
+  kBulletVx,       ///< bullet_vx_kph [m/s]
+  kContactFn,      ///< contact_fn_N: normal force on the target, into its side [N]
+  kContactFt,      ///< contact_ft_N: force on the target along its side [N]
+  kContactS,       ///< contact_s_m: contact position along the side, target-frame x [m]
   kChannelCount
 };
 
@@ -36,8 +36,8 @@ const char* ChannelColumn(MeasuredChannel channel);
 double ChannelToSi(MeasuredChannel channel);
 
 struct MeasuredSeries {
-  std::string source;                 ///< File it was read from.
-  std::vector<double> t_s;            ///< Sample times, strictly increasing [s].
+  std::string source;       ///< File it was read from.
+  std::vector<double> t_s;  ///< Sample times, strictly increasing [s].
   /// Per channel: values in SI (NaN where the sample is missing); empty when the column is absent.
   std::array<std::vector<double>, kMeasuredChannelCount> values;
   std::vector<std::string> warnings;  ///< e.g. ignored unknown columns.

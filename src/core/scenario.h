@@ -18,10 +18,11 @@ enum class StrikingEnd { kFront, kRear };
 
 /// The impact configuration at first contact (t = 0), model.md "Start, end, integration".
 struct ImpactConfig {
-  StruckSide struck_side = StruckSide::kLeft;   ///< Side of the target that is struck.
+  StruckSide struck_side = StruckSide::kLeft;       ///< Side of the target that is struck.
   StrikingEnd bullet_corner = StrikingEnd::kFront;  ///< Bullet's front or rear corner strikes.
-  double contact_point_x_m = 0.0;   ///< Target-frame x of the initial contact point [m].
-  double approach_angle_rad = 0.0;  ///< Angle of the bullet's travel to the target's +x [rad], (0, pi).
+  double contact_point_x_m = 0.0;  ///< Target-frame x of the initial contact point [m].
+  double approach_angle_rad =
+      0.0;  ///< Angle of the bullet's travel to the target's +x [rad], (0, pi).
   double approach_speed_mps = 0.0;  ///< Bullet ground speed [m/s], > 0.
   double target_speed_mps = 0.0;    ///< Target forward speed at t = 0 [m/s] (0: at rest).
 };
@@ -30,9 +31,9 @@ struct ImpactConfig {
 struct ForceLawSpec {
   enum class Kind { kLinear, kQuadratic, kSpringDashpot, kTabulated };
   Kind kind = Kind::kLinear;
-  double stiffness_N_per_m = 0.0;        ///< k of the linear and spring-dashpot laws [N/m].
-  double quadratic_N_per_m2 = 0.0;       ///< k2 of F = k1*d + k2*d^2 [N/m^2] (k1 = stiffness).
-  double damping_N_s_per_m = 0.0;        ///< c of F = k*d + c*dd/dt [N s/m].
+  double stiffness_N_per_m = 0.0;   ///< k of the linear and spring-dashpot laws [N/m].
+  double quadratic_N_per_m2 = 0.0;  ///< k2 of F = k1*d + k2*d^2 [N/m^2] (k1 = stiffness).
+  double damping_N_s_per_m = 0.0;   ///< c of F = k*d + c*dd/dt [N s/m].
   std::vector<std::pair<double, double>> table_m_N;  ///< (deflection [m], force [N]) points.
 };
 
@@ -47,17 +48,17 @@ struct TireParams {
 
 /// Measured values of a staged test, each optional (paper Table 3, Table 4).
 struct MeasuredValues {
-  std::optional<double> damage_length_m;   ///< Damage length on the target [m].
-  std::optional<double> patch_width_m;     ///< Contact-patch width on the bullet bumper [m].
-  std::optional<double> duration_s;        ///< Pulse duration, Table 3 dt [s].
-  std::optional<double> peak_ax_g;         ///< Peak target a_x [g].
-  std::optional<double> peak_ay_g;         ///< Peak target a_y [g], signed.
-  std::optional<double> delta_v_mps;       ///< Target delta-V [m/s].
-  std::optional<double> bullet_fx_N;       ///< Table 4 peak bumper force on the bullet, x [N].
-  std::optional<double> bullet_fy_N;       ///< Table 4, bullet y [N].
-  std::optional<double> target_fx_N;       ///< Table 4, target x [N].
-  std::optional<double> target_fy_N;       ///< Table 4, target y [N].
-  std::optional<double> crush_depth_m;     ///< Residual crush depth on the target [m].
+  std::optional<double> damage_length_m;  ///< Damage length on the target [m].
+  std::optional<double> patch_width_m;    ///< Contact-patch width on the bullet bumper [m].
+  std::optional<double> duration_s;       ///< Pulse duration, Table 3 dt [s].
+  std::optional<double> peak_ax_g;        ///< Peak target a_x [g].
+  std::optional<double> peak_ay_g;        ///< Peak target a_y [g], signed.
+  std::optional<double> delta_v_mps;      ///< Target delta-V [m/s].
+  std::optional<double> bullet_fx_N;      ///< Table 4 peak bumper force on the bullet, x [N].
+  std::optional<double> bullet_fy_N;      ///< Table 4, bullet y [N].
+  std::optional<double> target_fx_N;      ///< Table 4, target x [N].
+  std::optional<double> target_fy_N;      ///< Table 4, target y [N].
+  std::optional<double> crush_depth_m;    ///< Residual crush depth on the target [m].
 
   /// Inter-vehicular sliding distance = damage length - patch width [m], when both are known.
   std::optional<double> SlidingDistance_m() const {
@@ -67,14 +68,14 @@ struct MeasuredValues {
 };
 
 struct SolverParams {
-  double end_time_s = 6.0;          ///< Largest simulated time after first contact [s].
-  double rel_tolerance = 1e-7;      ///< Relative local error tolerance of the adaptive integrator [-].
-  double abs_tolerance = 1e-9;      ///< Absolute local error tolerance [state units].
-  double max_step_s = 0.02;         ///< Largest integration step [s].
-  double output_hz = 1000.0;        ///< Sampling rate of the recorded time history [Hz].
-  double filter_hz = 40.0;          ///< Cut-off of the zero-phase Butterworth filter [Hz].
-  double separation_hold_s = 0.3;   ///< Run ends this long after separation [s].
-  int max_steps = 200000;           ///< Step limit; reaching it is reported in the summary.
+  double end_time_s = 6.0;      ///< Largest simulated time after first contact [s].
+  double rel_tolerance = 1e-7;  ///< Relative local error tolerance of the adaptive integrator [-].
+  double abs_tolerance = 1e-9;  ///< Absolute local error tolerance [state units].
+  double max_step_s = 0.02;     ///< Largest integration step [s].
+  double output_hz = 1000.0;    ///< Sampling rate of the recorded time history [Hz].
+  double filter_hz = 40.0;      ///< Cut-off of the zero-phase Butterworth filter [Hz].
+  double separation_hold_s = 0.3;  ///< Run ends this long after separation [s].
+  int max_steps = 200000;          ///< Step limit; reaching it is reported in the summary.
 };
 
 /// Settings of the Bullet 3-D scene ([scene3d] section; scenes/ reads them).
@@ -98,16 +99,16 @@ struct Scene3dParams {
 /// description is shared/reference/smac-notes.md). Every value comes from the scene file; `given`
 /// is false when the scene has no [smac] section (the model then cannot run).
 struct SmacParams {
-  bool given = false;                   ///< The scene holds a [smac] section.
-  double ray_spacing_rad = 0.0;         ///< Angle between the outline rays from each CG [rad].
-  double bullet_kv_N_per_m2 = 0.0;      ///< Bullet crush stiffness Kv (force/width/crush) [N/m^2].
-  double target_kv_N_per_m2 = 0.0;      ///< Target crush stiffness Kv [N/m^2].
-  double mu = 0.0;                      ///< Inter-vehicle friction AMU [-].
-  double zetav_mps = 0.0;               ///< Sliding speed ZETAV below which friction ramps [m/s].
-  double restitution_c0 = 0.0;          ///< e(d) = C0 - C1*d + C2*d^2: C0 [-].
-  double restitution_c1_per_m = 0.0;    ///< C1 [1/m].
-  double restitution_c2_per_m2 = 0.0;   ///< C2 [1/m^2].
-  double collision_step_s = 0.0;        ///< Largest integration step while in contact, DTCOLL [s].
+  bool given = false;                  ///< The scene holds a [smac] section.
+  double ray_spacing_rad = 0.0;        ///< Angle between the outline rays from each CG [rad].
+  double bullet_kv_N_per_m2 = 0.0;     ///< Bullet crush stiffness Kv (force/width/crush) [N/m^2].
+  double target_kv_N_per_m2 = 0.0;     ///< Target crush stiffness Kv [N/m^2].
+  double mu = 0.0;                     ///< Inter-vehicle friction AMU [-].
+  double zetav_mps = 0.0;              ///< Sliding speed ZETAV below which friction ramps [m/s].
+  double restitution_c0 = 0.0;         ///< e(d) = C0 - C1*d + C2*d^2: C0 [-].
+  double restitution_c1_per_m = 0.0;   ///< C1 [1/m].
+  double restitution_c2_per_m2 = 0.0;  ///< C2 [1/m^2].
+  double collision_step_s = 0.0;       ///< Largest integration step while in contact, DTCOLL [s].
   /// The bullet's rays sample the interface (SMAC's sweep about V1's CG with V1 = bullet);
   /// false: the target's rays do.
   bool bullet_rays_sample_interface = false;

@@ -159,8 +159,7 @@ Sections ReadScene(const std::string& path) {
       if (IsIn(key, ReservedSections())) continue;
       if (!IsIn(key, SceneSections())) {
         throw InputError(path + ": [" + key + "]", "an unknown section",
-                         "one of " + SectionList() + " (reserved, ignored: " +
-                             "uncertainty)");
+                         "one of " + SectionList() + " (reserved, ignored: " + "uncertainty)");
       }
       for (const auto& [sub_key, sub_node] : *table) {
         const std::string sub(sub_key.str());

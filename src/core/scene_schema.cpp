@@ -176,9 +176,9 @@ const KeySpec kSchema[] = {
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 10> kSections{"bullet",   "target",  "impact", "contact",
-                                                     "tires",    "measured", "solver", "scene3d",
-                                                     "smac",     "effects"};
+constexpr std::array<std::string_view, 10> kSections{"bullet", "target",   "impact", "contact",
+                                                     "tires",  "measured", "solver", "scene3d",
+                                                     "smac",   "effects"};
 constexpr std::array<std::string_view, 1> kReserved{"uncertainty"};
 
 bool InSection(const KeySpec& spec, std::string_view section) {

@@ -1,6 +1,7 @@
 // The recorded result of one simulation, whatever model produced it (planar spring, crush, Bullet):
-// a time history sampled at a fixed rate (model.md "Outputs") and the events of the run. The summary
-// (peaks, filtered peaks, delta-V, sliding distance) is derived from it by trajectory_summary.
+// a time history sampled at a fixed rate (model.md "Outputs") and the events of the run. The
+// summary (peaks, filtered peaks, delta-V, sliding distance) is derived from it by
+// trajectory_summary.
 #pragma once
 
 #include <string>
@@ -16,23 +17,23 @@ enum class ContactState { kOpen = 0, kSliding = 1, kStuck = 2 };
 
 /// One vehicle at one instant. Accelerations are what a CG accelerometer reads (body frame).
 struct VehicleSample {
-  double x_m = 0.0;             ///< Inertial CG x [m].
-  double y_m = 0.0;             ///< Inertial CG y [m].
-  double psi_rad = 0.0;         ///< Heading, clockwise from above positive [rad].
-  double u_mps = 0.0;           ///< Body forward velocity [m/s].
-  double v_mps = 0.0;           ///< Body lateral velocity (right +) [m/s].
-  double r_radps = 0.0;         ///< Yaw rate [rad/s].
-  double ax_mps2 = 0.0;         ///< Body a_x = du/dt - v*r [m/s^2].
-  double ay_mps2 = 0.0;         ///< Body a_y = dv/dt + u*r [m/s^2].
-  double yaw_accel_radps2 = 0.0;  ///< dr/dt [rad/s^2].
+  double x_m = 0.0;                 ///< Inertial CG x [m].
+  double y_m = 0.0;                 ///< Inertial CG y [m].
+  double psi_rad = 0.0;             ///< Heading, clockwise from above positive [rad].
+  double u_mps = 0.0;               ///< Body forward velocity [m/s].
+  double v_mps = 0.0;               ///< Body lateral velocity (right +) [m/s].
+  double r_radps = 0.0;             ///< Yaw rate [rad/s].
+  double ax_mps2 = 0.0;             ///< Body a_x = du/dt - v*r [m/s^2].
+  double ay_mps2 = 0.0;             ///< Body a_y = dv/dt + u*r [m/s^2].
+  double yaw_accel_radps2 = 0.0;    ///< dr/dt [rad/s^2].
   double front_axle_force_N = 0.0;  ///< Lateral front-axle tire force, body y [N].
   double rear_axle_force_N = 0.0;   ///< Lateral rear-axle tire force, body y [N].
   AxleState front_axle = AxleState::kGrip;
   AxleState rear_axle = AxleState::kGrip;
   // 3-D scene only (zero for planar models).
-  double roll_rad = 0.0;        ///< Body roll, right side down positive [rad].
-  double pitch_rad = 0.0;       ///< Body pitch, nose up positive [rad].
-  double heave_m = 0.0;         ///< CG rise above its static height [m].
+  double roll_rad = 0.0;   ///< Body roll, right side down positive [rad].
+  double pitch_rad = 0.0;  ///< Body pitch, nose up positive [rad].
+  double heave_m = 0.0;    ///< CG rise above its static height [m].
 };
 
 /// The inter-vehicle contact at one instant, in the target frame.
@@ -62,19 +63,19 @@ struct Event {
 /// Exact values the model knows at its events, which sampling alone would blur.
 struct KeyInstants {
   bool reached_common_velocity = false;
-  double common_velocity_t_s = 0.0;            ///< First slide-to-stick transition [s].
-  double target_delta_v_common_mps = 0.0;      ///< Target |dV| at that instant [m/s].
-  double bullet_delta_v_common_mps = 0.0;      ///< Bullet |dV| at that instant [m/s].
-  bool separated = false;                      ///< Contact ended within the run.
-  double separation_t_s = 0.0;                 ///< Time the contact ended [s].
-  std::string separation_reason;               ///< "overlap closed" or "corner passed the side's end".
-  double min_position_m = 0.0;                 ///< Smallest s over the contact [m].
-  double max_position_m = 0.0;                 ///< Largest s over the contact [m].
-  double peak_normal_force_N = 0.0;            ///< Largest normal force [N].
-  double peak_overlap_m = 0.0;                 ///< Largest overlap [m].
-  bool hit_step_limit = false;                 ///< The run stopped at its step limit.
-  std::string end_reason;                      ///< Why the run ended.
-  int steps = 0;                               ///< Integrator steps taken.
+  double common_velocity_t_s = 0.0;        ///< First slide-to-stick transition [s].
+  double target_delta_v_common_mps = 0.0;  ///< Target |dV| at that instant [m/s].
+  double bullet_delta_v_common_mps = 0.0;  ///< Bullet |dV| at that instant [m/s].
+  bool separated = false;                  ///< Contact ended within the run.
+  double separation_t_s = 0.0;             ///< Time the contact ended [s].
+  std::string separation_reason;           ///< "overlap closed" or "corner passed the side's end".
+  double min_position_m = 0.0;             ///< Smallest s over the contact [m].
+  double max_position_m = 0.0;             ///< Largest s over the contact [m].
+  double peak_normal_force_N = 0.0;        ///< Largest normal force [N].
+  double peak_overlap_m = 0.0;             ///< Largest overlap [m].
+  bool hit_step_limit = false;             ///< The run stopped at its step limit.
+  std::string end_reason;                  ///< Why the run ended.
+  int steps = 0;                           ///< Integrator steps taken.
 };
 
 /// One ray of a crush profile (crush model): where on the undamaged outline, how deep the
@@ -86,17 +87,17 @@ struct CrushPoint {
   /// Position along the profile [m]: target side: body x; bullet corner: distance from the
   /// striking corner along the outline (+ along the striking end, - along the struck-facing side).
   double position_m = 0.0;
-  double width_m = 0.0;        ///< Outline width the ray stands for [m].
-  double crush_m = 0.0;        ///< Permanent crush along the ray, after restitution [m].
-  double max_crush_m = 0.0;    ///< Deepest crush along the ray during the contact [m].
+  double width_m = 0.0;      ///< Outline width the ray stands for [m].
+  double crush_m = 0.0;      ///< Permanent crush along the ray, after restitution [m].
+  double max_crush_m = 0.0;  ///< Deepest crush along the ray during the contact [m].
 };
 
 struct Trajectory {
-  std::string model;             ///< "spring", "smac", "bullet".
-  double sample_hz = 1000.0;     ///< Sampling rate of `samples` [Hz].
+  std::string model;          ///< "spring", "smac", "bullet".
+  double sample_hz = 1000.0;  ///< Sampling rate of `samples` [Hz].
   /// False when the samples carry kinematics only (forces, overlap and position left at zero).
   bool has_forces = true;
-  std::vector<Sample> samples;   ///< Uniform in time from t = 0.
+  std::vector<Sample> samples;  ///< Uniform in time from t = 0.
   std::vector<Event> events;
   KeyInstants key;
   /// Crush profiles at the end of the run (crush model only; empty for the others): the target's

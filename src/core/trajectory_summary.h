@@ -11,8 +11,8 @@
 namespace sideswipe::core {
 
 struct VehicleSummary {
-  double peak_ax_mps2 = 0.0;           ///< Filtered a_x, signed sample of largest magnitude [m/s^2].
-  double peak_ay_mps2 = 0.0;           ///< Filtered a_y peak (see model.md) [m/s^2].
+  double peak_ax_mps2 = 0.0;  ///< Filtered a_x, signed sample of largest magnitude [m/s^2].
+  double peak_ay_mps2 = 0.0;  ///< Filtered a_y peak (see model.md) [m/s^2].
   double peak_ay_opposite_mps2 = 0.0;  ///< Filtered a_y, largest of the other sign [m/s^2].
   double peak_ax_raw_mps2 = 0.0;       ///< Unfiltered a_x peak [m/s^2].
   double peak_ay_raw_mps2 = 0.0;       ///< Unfiltered a_y peak [m/s^2].
@@ -21,21 +21,21 @@ struct VehicleSummary {
   double delta_v_end_mps = 0.0;        ///< |dV| at the end of the run [m/s].
   double delta_v_peak_mps = 0.0;       ///< Largest |dV| over the run [m/s].
   double final_x_m = 0.0, final_y_m = 0.0, final_psi_rad = 0.0;  ///< Pose at the end.
-  double final_speed_mps = 0.0;        ///< CG speed at the end [m/s].
+  double final_speed_mps = 0.0;                                  ///< CG speed at the end [m/s].
 };
 
 struct ContactSummary {
   bool reached_common_velocity = false;
   double time_to_common_velocity_s = 0.0;  ///< First slide-to-stick instant (or run end) [s].
   bool separated = false;
-  double duration_s = 0.0;                 ///< Until separation, or the run's end [s].
-  double sliding_distance_m = 0.0;         ///< max s - min s over the contact [m].
+  double duration_s = 0.0;          ///< Until separation, or the run's end [s].
+  double sliding_distance_m = 0.0;  ///< max s - min s over the contact [m].
   /// Sliding distance + patch width; crush model: the crushed extent of the target's side [m].
   double damage_length_m = 0.0;
-  double patch_width_m = 0.0;              ///< Patch width used for damage length [m].
-  double peak_normal_force_N = 0.0;        ///< [N].
-  double peak_overlap_m = 0.0;             ///< [m].
-  double max_crush_m = 0.0;                ///< Largest permanent crush (crush model) [m].
+  double patch_width_m = 0.0;        ///< Patch width used for damage length [m].
+  double peak_normal_force_N = 0.0;  ///< [N].
+  double peak_overlap_m = 0.0;       ///< [m].
+  double max_crush_m = 0.0;          ///< Largest permanent crush (crush model) [m].
 };
 
 struct Summary {

@@ -48,10 +48,10 @@ TEST(ContactGeometry, RatesMatchFiniteDifferences) {
   const BodyAcceleration at{1.2, 0.3, -0.2};
   const double dt = 1e-6;  // central difference: error ~ dt^2 * (third derivative)
   const ContactKinematics k0 = ComputeContactKinematics(g, bullet, target);
-  const ContactKinematics kp = ComputeContactKinematics(g, Advance(bullet, ab, dt),
-                                                        Advance(target, at, dt));
-  const ContactKinematics km = ComputeContactKinematics(g, Advance(bullet, ab, -dt),
-                                                        Advance(target, at, -dt));
+  const ContactKinematics kp =
+      ComputeContactKinematics(g, Advance(bullet, ab, dt), Advance(target, at, dt));
+  const ContactKinematics km =
+      ComputeContactKinematics(g, Advance(bullet, ab, -dt), Advance(target, at, -dt));
   constexpr double kRateTolerance = 1e-6;  // finite-difference round-off at dt = 1e-6
   EXPECT_NEAR((kp.p_x_m - km.p_x_m) / (2 * dt), k0.p_dot_x_mps, kRateTolerance);
   EXPECT_NEAR((kp.overlap_m - km.overlap_m) / (2 * dt), k0.overlap_rate_mps, kRateTolerance);
@@ -65,8 +65,7 @@ TEST(ContactGeometry, StuckDriftIsYawRateTimesOverlap) {
   const PlanarBodyState target{0.0, 0.0, 0.0, 0.0, 0.0, 0.1};
   PlanarBodyState bullet{-1.0, -2.0, 0.2, 0.0, 0.0, 0.0};
   const ContactKinematics k = ComputeContactKinematics(g, bullet, target);
-  EXPECT_NEAR(k.p_dot_x_mps - k.tangential_slip_mps, g.sigma * target.r_radps * k.overlap_m,
-              1e-12);
+  EXPECT_NEAR(k.p_dot_x_mps - k.tangential_slip_mps, g.sigma * target.r_radps * k.overlap_m, 1e-12);
 }
 
 TEST(ContactGeometry, Equation3OnTable4) {

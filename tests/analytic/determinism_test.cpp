@@ -1,5 +1,6 @@
 // Verifies determinism (issue "Hardening"): the same scene gives bit-identical trajectories on
-// repeated runs, whether the trajectory storage is fresh or reused, for the spring and crush models.
+// repeated runs, whether the trajectory storage is fresh or reused, for the spring and crush
+// models.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -17,13 +18,27 @@ bool BitIdentical(const core::Trajectory& a, const core::Trajectory& b) {
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     const core::Sample& x = a.samples[i];
     const core::Sample& y = b.samples[i];
-    const double xs[] = {x.t_s, x.bullet.x_m, x.bullet.y_m, x.bullet.psi_rad, x.bullet.ax_mps2,
-                         x.target.ax_mps2, x.target.ay_mps2, x.target.r_radps,
-                         x.contact.normal_force_N, x.contact.tangent_force_N,
+    const double xs[] = {x.t_s,
+                         x.bullet.x_m,
+                         x.bullet.y_m,
+                         x.bullet.psi_rad,
+                         x.bullet.ax_mps2,
+                         x.target.ax_mps2,
+                         x.target.ay_mps2,
+                         x.target.r_radps,
+                         x.contact.normal_force_N,
+                         x.contact.tangent_force_N,
                          x.contact.position_m};
-    const double ys[] = {y.t_s, y.bullet.x_m, y.bullet.y_m, y.bullet.psi_rad, y.bullet.ax_mps2,
-                         y.target.ax_mps2, y.target.ay_mps2, y.target.r_radps,
-                         y.contact.normal_force_N, y.contact.tangent_force_N,
+    const double ys[] = {y.t_s,
+                         y.bullet.x_m,
+                         y.bullet.y_m,
+                         y.bullet.psi_rad,
+                         y.bullet.ax_mps2,
+                         y.target.ax_mps2,
+                         y.target.ay_mps2,
+                         y.target.r_radps,
+                         y.contact.normal_force_N,
+                         y.contact.tangent_force_N,
                          y.contact.position_m};
     if (std::memcmp(xs, ys, sizeof xs) != 0) return false;
   }

@@ -43,9 +43,9 @@ TEST(PlanarModel, MomentumIsConservedWithTiresOff) {
   // mu_tire = 0: no lateral tire force and no grip constraint, so only the contact acts and its
   // forces are equal and opposite. Tight tolerances make the integration error negligible.
   for (const std::string id : {"O3", "M6"}) {
-    const core::Scenario sc = LoadTest(
-        id, {"tires.mu=0", "solver.rel_tolerance=1e-13", "solver.abs_tolerance=1e-14",
-             "solver.max_step_s=0.002", "solver.end_time_s=2.5"});
+    const core::Scenario sc =
+        LoadTest(id, {"tires.mu=0", "solver.rel_tolerance=1e-13", "solver.abs_tolerance=1e-14",
+                      "solver.max_step_s=0.002", "solver.end_time_s=2.5"});
     const core::Trajectory t = SimulatePlanar(sc);
     const double mb = sc.bullet.mass_kg, mt = sc.target.mass_kg;
     double bx, by, tx, ty;
@@ -127,8 +127,7 @@ TEST(PlanarModel, ResultsConvergeWhenTheStepIsRefined) {
     EXPECT_LT(rel(a.target.peak_ax_mps2, b.target.peak_ax_mps2), kConvergence) << id;
     EXPECT_LT(rel(a.target.delta_v_mps, b.target.delta_v_mps), kConvergence) << id;
     EXPECT_LT(rel(a.bullet.delta_v_mps, b.bullet.delta_v_mps), kConvergence) << id;
-    EXPECT_LT(rel(a.contact.sliding_distance_m, b.contact.sliding_distance_m), kConvergence)
-        << id;
+    EXPECT_LT(rel(a.contact.sliding_distance_m, b.contact.sliding_distance_m), kConvergence) << id;
   }
 }
 
@@ -151,8 +150,8 @@ TEST(PlanarModel, AxleSlipsAtItsLimitAndGripsAtZeroLateralVelocity) {
   EXPECT_LE(std::abs(before.front_axle_force_N), axle.front_limit_N);
   EXPECT_NEAR(std::abs(after.front_axle_force_N), axle.front_limit_N, 1e-9);
   // The needed force, extrapolated from the last two grip samples to the event, is the limit.
-  const double slope = (before.front_axle_force_N - t.samples[i - 1].bullet.front_axle_force_N) *
-                       t.sample_hz;
+  const double slope =
+      (before.front_axle_force_N - t.samples[i - 1].bullet.front_axle_force_N) * t.sample_hz;
   const double at_event = before.front_axle_force_N + slope * (slip->t_s - t.samples[i].t_s);
   EXPECT_NEAR(std::abs(at_event), axle.front_limit_N, 1e-3 * axle.front_limit_N);
 
@@ -174,9 +173,9 @@ TEST(PlanarModel, ContactSticksWhenSlidingStopsAndReleasesAtTheFrictionLimit) {
     const core::Trajectory t = SimulatePlanar(sc);
     const ImpactSetup setup = PlaceVehicles(sc);
     auto slip_velocity = [&](const core::Sample& s) {
-      const PlanarBodyState b{s.bullet.x_m, s.bullet.y_m, s.bullet.psi_rad,
+      const PlanarBodyState b{s.bullet.x_m,   s.bullet.y_m,   s.bullet.psi_rad,
                               s.bullet.u_mps, s.bullet.v_mps, s.bullet.r_radps};
-      const PlanarBodyState g{s.target.x_m, s.target.y_m, s.target.psi_rad,
+      const PlanarBodyState g{s.target.x_m,   s.target.y_m,   s.target.psi_rad,
                               s.target.u_mps, s.target.v_mps, s.target.r_radps};
       return ComputeContactKinematics(setup.geometry, b, g).tangential_slip_mps;
     };
@@ -235,8 +234,8 @@ TEST(PlanarModel, RearwardStrikeAndMovingTargetRun) {
   EXPECT_GT(a.contact.sliding_distance_m, 0.05);
   // Reversing bullet: the corner slides forward along the target, so the target is pulled forward.
   EXPECT_GT(a.target.peak_ax_mps2, 0.0);
-  const core::Scenario moving = LoadTest("O3", {"impact.target_speed_kph=2.0",
-                                                "impact.approach_speed_kph=7.3"});
+  const core::Scenario moving =
+      LoadTest("O3", {"impact.target_speed_kph=2.0", "impact.approach_speed_kph=7.3"});
   const core::Summary m = core::Summarize(SimulatePlanar(moving), moving);
   EXPECT_GT(m.contact.peak_normal_force_N, 100.0);
   // delta-V is from each vehicle's own start: a 2 km/h target gains less than the bullet loses.

@@ -27,7 +27,8 @@ TEST(TireAxle, GripGripForcesAreTheMomentBalancesAboutEachAxle) {
   // A lateral push of 2000 N at 0.4 m ahead of the CG (Mz = 0.4 * 2000).
   const BodyWrench w{300.0, 2000.0, 0.4 * 2000.0};
   const AxleResponse r = SolveAxleForces(m, AxleMode::kGrip, AxleMode::kGrip, w, 0.0, 0.0);
-  // Moments about the rear axle: F_f*L + Fy*(b + 0.4) = 0; about the front: F_r*L + Fy*(a - 0.4) = 0.
+  // Moments about the rear axle: F_f*L + Fy*(b + 0.4) = 0; about the front: F_r*L + Fy*(a - 0.4) =
+  // 0.
   const double wheelbase_m = m.a_m + m.b_m;
   EXPECT_NEAR(r.front_force_N, -2000.0 * (m.b_m + 0.4) / wheelbase_m, kForceTolerance_N);
   EXPECT_NEAR(r.rear_force_N, -2000.0 * (m.a_m - 0.4) / wheelbase_m, kForceTolerance_N);
@@ -39,8 +40,7 @@ TEST(TireAxle, GripGripForcesAreTheMomentBalancesAboutEachAxle) {
 TEST(TireAxle, FrontSlipTurnsAboutTheRearAxle) {
   const AxleModel m = Skylark();
   const BodyWrench w{0.0, 6000.0, 1.5 * 6000.0};
-  const AxleResponse r =
-      SolveAxleForces(m, AxleMode::kSlipNegative, AxleMode::kGrip, w, 1.0, 0.05);
+  const AxleResponse r = SolveAxleForces(m, AxleMode::kSlipNegative, AxleMode::kGrip, w, 1.0, 0.05);
   EXPECT_DOUBLE_EQ(r.front_force_N, -m.front_limit_N);
   EXPECT_NEAR(r.v_dot_mps2 - m.b_m * r.r_dot_radps2, 0.0, kAccelTolerance);
   // Equations of motion balance with the solved rear force.

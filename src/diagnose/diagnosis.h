@@ -1,0 +1,97 @@
+// The discrepancy workflow (issue 7; spec/measured-data.md): find where model and data disagree,
+// name the missing effect, add it, show the gap shrink.
+//  1. Offsets and noise from the pre-contact samples (noise_estimate.h).
+//  2. Base calibration. Time series: least squares of the contact stiffness k on the channels
+//     (chi2 of gap.h). Scalars only: k tuned to the damage length as the paper did
+//     (studies/stiffness_tuning), falling back to least squares on the scalars without one.
+//  3. The gap, per channel peak error and timing, and the windows above the noise (gap.h).
+//  4. Per candidate effect (effect_library.h): its parameters fitted together with k
+//  (effect_fit.h).
+//  5. Evidence, per candidate against the current model: BIC = chi2 + p*ln(n_eff) (and AIC =
+//     chi2 + 2p) on the Gaussian likelihood with the estimated noise and the effective sample
+//     count of the filtered data; and a held-out check: time series: fit on the even 0.1 s
+//     blocks, score on the odd ones; scalars: leave-one-quantity-out.
+//     A candidate is justified when dBIC < -threshold (kSeriesBicThreshold, kScalarBicThreshold),
+//     its held-out score improves on the current model's, and it shrinks the gap by at least
+//     kMinGapReduction of the current gap. The justified candidate of lowest BIC wins, is added
+//     with its fitted parameters, and the search repeats until none is justified.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/scenario.h"
+#include "diagnose/gap.h"
+#include "diagnose/measured_case.h"
+#include "diagnose/model_channels.h"
+#include "diagnose/scalar_case.h"
+
+namespace sideswipe::diagnose {
+
+inline constexpr double kSeriesBicThreshold = 10.0;  ///< "very strong" on the Kass-Raftery scale.
+inline constexpr double kScalarBicThreshold = 6.0;   ///< "strong" for a handful of scalars.
+inline constexpr double kMinGapReduction = 0.05;     ///< Share of the current gap [-].
+
+struct DiagnoseOptions {
+  int max_rounds = 3;            ///< Effects added at most.
+  int fit_evaluations = 420;     ///< Model runs per candidate fit.
+  int local_runs = 4;            ///< Local optimisations from the best grid starts.
+  int heldout_evaluations = 40;  ///< Model runs per held-out refit.
+  bool parallel = true;          ///< Fit the candidates on separate threads.
+};
+
+using NamedValues = std::vector<std::pair<std::string, double>>;
+
+struct Candidate {
+  int round = 1;
+  std::string effect;
+  NamedValues parameters;  ///< k_N_per_m and the effect's own.
+  int free_parameters = 0;
+  double chi2 = 0.0;
+  double gap_after = 0.0;
+  double delta_aic = 0.0;  ///< Against the current model.
+  double delta_bic = 0.0;
+  double heldout_current = 0.0;  ///< Held-out score of the current model.
+  double heldout = 0.0;          ///< Held-out score with the candidate.
+  int evaluations = 0;
+  bool justified = false;
+  std::string verdict;  ///< Why (not) justified.
+};
+
+struct ScalarRow {
+  ScalarQuantity quantity;
+  double before = 0.0, after = 0.0;  ///< Model values [SI].
+};
+
+struct DiagnosisResult {
+  std::string case_id;
+  std::string mode;                  ///< "time series" or "scalars".
+  std::string calibration;           ///< How the base was calibrated.
+  std::string effect = "none";       ///< First effect added, or "none".
+  std::vector<std::string> effects;  ///< In the order added.
+  NamedValues parameters;            ///< Final model: k and the added effects' parameters.
+  double k_scene_N_per_m = 0.0;
+  double k_base_N_per_m = 0.0;
+  double gap_scene = 0.0;   ///< Scene as given.
+  double gap_before = 0.0;  ///< Calibrated base.
+  double gap_after = 0.0;   ///< Final model.
+  double effective_samples = 0.0;
+  std::vector<Candidate> candidates;
+  core::Scenario base, final_model;
+  // Time series only.
+  SeriesData data;
+  std::vector<ChannelGap> gaps_before, gaps_after;
+  std::vector<ResidualWindow> windows_before, windows_after;
+  ChannelGrid base_grid, final_grid;
+  // Scalars only.
+  std::vector<ScalarRow> scalars;
+  double seconds = 0.0;  ///< Wall time of the diagnosis [s].
+  int model_runs = 0;
+};
+
+/// Runs the workflow on `measured` (time series when present, else the scene's scalars). Throws
+/// InputError when the case has neither.
+DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& options = {});
+
+}  // namespace sideswipe::diagnose

@@ -1,0 +1,43 @@
+// The effects the workflow may name (spec/measured-data.md "The effects"), with the names of their
+// parameters as that page gives them, the bounds a fit searches (typical ranges, widened), and how
+// each is switched on in a Scenario ([effects] keys, core::EffectsParams). The base parameter
+// every fit adjusts with them is the contact stiffness k (k1 of progressive_stiffness).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/scenario.h"
+
+namespace sideswipe::diagnose {
+
+/// One fitted parameter.
+struct EffectParam {
+  std::string name;        ///< measured-data.md name, e.g. "c_N_s_per_m".
+  double lo = 0.0;         ///< Lower bound [unit of the name].
+  double hi = 1.0;         ///< Upper bound.
+  bool log_scale = false;  ///< Searched in log space.
+};
+
+struct EffectSpec {
+  std::string name;                 ///< "rolling_resistance", ...
+  std::vector<EffectParam> params;  ///< Its own parameters (not k).
+};
+
+/// The five effects, in the order of measured-data.md.
+const std::vector<EffectSpec>& EffectLibrary();
+/// The spec of `name`; throws InputError naming the known effects.
+const EffectSpec& FindEffect(const std::string& name);
+
+/// Switches `effect` on in `scenario` with `values` (one per EffectSpec::params).
+void ApplyEffect(core::Scenario& scenario, const std::string& effect,
+                 const std::vector<double>& values);
+/// The same from name=value pairs (synth's --param k=v); `k1_N_per_m` sets the stiffness. Throws
+/// InputError for an unknown or missing parameter.
+void ApplyEffectParams(core::Scenario& scenario, const std::string& effect,
+                       const std::vector<std::pair<std::string, double>>& params);
+/// Sets the linear contact stiffness k [N/m].
+void SetStiffness(core::Scenario& scenario, double k_N_per_m);
+
+}  // namespace sideswipe::diagnose

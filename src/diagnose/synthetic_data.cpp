@@ -1,0 +1,126 @@
+// Synthetic measured data: see synthetic_data.h.
+#include "diagnose/synthetic_data.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/butterworth_filter.h"
+#include "diagnose/effect_library.h"
+#include "diagnose/model_channels.h"
+
+namespace sideswipe::diagnose {
+
+using core::MeasuredChannel;
+
+double DefaultNoise(MeasuredChannel channel) {
+  constexpr double kG = 9.80665;
+  switch (channel) {
+    case MeasuredChannel::kTargetAx:
+    case MeasuredChannel::kTargetAy:
+    case MeasuredChannel::kBulletAx:
+    case MeasuredChannel::kBulletAy:
+      return 0.02 * kG;  // 0.02 g
+    case MeasuredChannel::kTargetYawRate:
+    case MeasuredChannel::kBulletYawRate:
+      return 0.5 * M_PI / 180.0;  // 0.5 deg/s
+    case MeasuredChannel::kTargetVx:
+    case MeasuredChannel::kBulletVx:
+      return 0.05 / 3.6;  // 0.05 km/h
+    case MeasuredChannel::kContactFn:
+    case MeasuredChannel::kContactFt:
+      return 50.0;  // N
+    default:
+      return 0.005;  // m
+  }
+}
+
+core::Scenario SynthScenario(const core::Scenario& base, const SynthOptions& options) {
+  core::Scenario s = base;
+  if (!options.effect.empty() && options.effect != "none") {
+    ApplyEffectParams(s, options.effect, options.params);
+  }
+  return s;
+}
+
+namespace {
+
+std::vector<MeasuredChannel> Channels(const SynthOptions& options) {
+  if (!options.channels.empty()) return options.channels;
+  return {MeasuredChannel::kTargetAx,      MeasuredChannel::kTargetAy,
+          MeasuredChannel::kBulletAx,      MeasuredChannel::kBulletAy,
+          MeasuredChannel::kTargetYawRate, MeasuredChannel::kBulletYawRate,
+          MeasuredChannel::kTargetVx,      MeasuredChannel::kBulletVx};
+}
+
+ModelChannelOptions GridOptions(const std::vector<MeasuredChannel>& channels) {
+  ModelChannelOptions grid_options;
+  grid_options.pre_contact_s = kSynthPreContact_s;
+  grid_options.end_s = kSynthEnd_s;
+  grid_options.filter = false;
+  for (MeasuredChannel c : channels) grid_options.wanted[static_cast<int>(c)] = true;
+  return grid_options;
+}
+
+/// Noise, offsets and the filter on `grid`, written as CSV.
+std::string NoisyCsv(ChannelGrid grid, const std::vector<MeasuredChannel>& channels,
+                     const core::Scenario& s, const SynthOptions& options,
+                     const std::string& source) {
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.5, 1.0);
+  const double fs = 1.0 / grid.dt_s;
+  std::vector<double> offsets;
+  for (MeasuredChannel c : channels) {
+    std::vector<double>& v = grid.values[static_cast<int>(c)];
+    const double sigma = options.noise_scale * DefaultNoise(c);
+    const double offset =
+        options.offset ? (uniform(rng) * (normal(rng) >= 0.0 ? 1.0 : -1.0)) * 0.5 * DefaultNoise(c)
+                       : 0.0;
+    offsets.push_back(offset);
+    for (double& x : v) x += offset + sigma * normal(rng);
+    if (s.solver.filter_hz > 0.0 && s.solver.filter_hz < 0.5 * fs) {
+      v = core::LowPassZeroPhase(v, s.solver.filter_hz, fs);
+    }
+  }
+  std::ostringstream out;
+  out << "# sideswipe synth: " << source << ", scene " << s.id << ", effect "
+      << (options.effect.empty() ? "none" : options.effect);
+  for (const auto& [name, value] : options.params) out << ", " << name << " = " << value;
+  out << "\n# seed " << options.seed << ", white noise x" << options.noise_scale
+      << (options.offset ? ", constant offsets" : ", no offsets") << ", zero-phase low-pass "
+      << s.solver.filter_hz << " Hz, sampled " << fs << " Hz, t = 0 at first contact\n";
+  out << "t_s";
+  for (MeasuredChannel c : channels) out << "," << core::ChannelColumn(c);
+  out << "\n";
+  out.precision(8);
+  const std::size_t n = grid.values[static_cast<int>(channels.front())].size();
+  for (std::size_t i = 0; i < n; ++i) {
+    out << grid.t0_s + static_cast<double>(i) * grid.dt_s;
+    for (MeasuredChannel c : channels) {
+      out << "," << grid.values[static_cast<int>(c)][i] / core::ChannelToSi(c);
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string MakeSyntheticCsv(const core::Scenario& base, const SynthOptions& options) {
+  const core::Scenario s = SynthScenario(base, options);
+  const std::vector<MeasuredChannel> channels = Channels(options);
+  core::Trajectory scratch;
+  return NoisyCsv(ModelChannels(s, GridOptions(channels), scratch), channels, s, options,
+                  "planar model");
+}
+
+std::string MeasuredCsvFromTrajectory(const core::Trajectory& trajectory,
+                                      const core::Scenario& scenario, const SynthOptions& options,
+                                      const std::string& source) {
+  const std::vector<MeasuredChannel> channels = Channels(options);
+  return NoisyCsv(TrajectoryChannels(trajectory, GridOptions(channels), 0.0), channels, scenario,
+                  options, source);
+}
+
+}  // namespace sideswipe::diagnose

@@ -1,0 +1,86 @@
+// End-to-end checks of `synth` and `diagnose`: synth writes a measured-data CSV with pre-contact
+// samples; diagnose on a file it has never seen writes diagnosis.json with the documented keys
+// ("effect", "effects", "parameters", "gap_before", "gap_after", "candidates") and REPORT.md with
+// the candidate table; a bad effect or parameter exits 2 naming it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = SIDESWIPE_SOURCE_DIR;
+const std::string kBinary = SIDESWIPE_BINARY;
+
+class DiagnoseCommandsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           (std::string("sideswipe_diagnose_cli_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  int Run(const std::string& args) {
+    const std::string command = "'" + kBinary + "' " + args + " >'" +
+                                (dir_ / "stdout.txt").string() + "' 2>'" +
+                                (dir_ / "stderr.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    out_ = Read(dir_ / "stdout.txt");
+    err_ = Read(dir_ / "stderr.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  static std::string Read(const fs::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string Scene(const std::string& id) const {
+    return "'" + (kSource / ("data/tests/" + id + ".toml")).string() + "'";
+  }
+  fs::path dir_;
+  std::string out_, err_;
+};
+
+TEST_F(DiagnoseCommandsTest, SynthThenDiagnoseWritesJsonAndReport) {
+  const fs::path csv = dir_ / "m6_damping.csv";
+  ASSERT_EQ(Run("synth " + Scene("M6") +
+                " --effect contact_damping --param c_N_s_per_m=2000 --seed 9 --out '" +
+                csv.string() + "'"),
+            0)
+      << err_;
+  const std::string text = Read(csv);
+  EXPECT_EQ(text.rfind("# sideswipe synth", 0), 0u);
+  EXPECT_NE(text.find("\nt_s,target_ax_g"), std::string::npos);
+  EXPECT_NE(text.find("\n-0.2,"), std::string::npos);  // pre-contact samples
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(Run("diagnose " + Scene("M6") + " --measured '" + csv.string() + "' --out '" +
+                out.string() + "'"),
+            0)
+      << err_;
+  const std::string json = Read(out / "diagnosis.json");
+  for (const char* key : {"\"effect\": \"contact_damping\"", "\"effects\": [", "\"parameters\": {",
+                          "\"gap_before\": ", "\"gap_after\": ", "\"candidates\": ["}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  const std::string report = Read(out / "REPORT.md");
+  EXPECT_NE(report.find("## Candidates"), std::string::npos);
+  EXPECT_NE(report.find("## Windows where the residual"), std::string::npos);
+}
+
+TEST_F(DiagnoseCommandsTest, BadEffectOrParameterExitsTwo) {
+  const std::string out = " --out '" + (dir_ / "x.csv").string() + "'";
+  EXPECT_EQ(Run("synth " + Scene("O3") + " --effect tire_wear" + out), 2);
+  EXPECT_NE(err_.find("tire_wear"), std::string::npos);
+  EXPECT_EQ(Run("synth " + Scene("O3") + " --effect contact_damping --param c=3" + out), 2);
+  EXPECT_NE(err_.find("c_N_s_per_m"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "x.csv"));
+}
+
+}  // namespace
