@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
-#include "core/edsmac_reference.h"
 #include "core/errors.h"
 #include "core/units.h"
 
@@ -24,13 +23,13 @@ std::string Percent(double model, double reference) {
 
 void AppendSmacComparisonSection(const ReproduceResults& results, std::string& markdown) {
   markdown += "## EDSMAC comparison: the crush contact model on the same dynamics\n\n";
-  const std::string ref_path =
-      (std::filesystem::path(results.data_dir) / "reference" / "paper_results.toml").string();
-  const std::optional<core::EdsmacReference> ref = core::LoadEdsmacReference(ref_path);
-  if (!ref) {
-    markdown += "(" + ref_path + " not found: section skipped.)\n\n";
+  if (!results.paper || !results.paper->edsmac) {
+    markdown += "(" + results.data_dir +
+                "/reference/paper_results.toml or its [edsmac] table not found: section "
+                "skipped.)\n\n";
     return;
   }
+  const core::EdsmacReference* ref = &*results.paper->edsmac;
   markdown +=
       "The paper ran EDSMAC (generic crush stiffness) on the O series and found it over-predicts "
       "the target's peak a_x (" +

@@ -4,16 +4,48 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <utility>
 
 #include "core/errors.h"
 
 namespace sideswipe::core {
 namespace {
 
-double Number(const toml::table& root, const std::string& path, const std::string& file) {
-  const toml::node_view<const toml::node> node = root.at_path(path);
+/// The number at `node`; `where` ("file: key") names it in the error.
+double NumberAt(const toml::node_view<const toml::node>& node, const std::string& where) {
   if (const std::optional<double> value = node.value<double>()) return *value;
-  throw InputError(file + ": " + path, node ? "a non-number" : "nothing", "a number");
+  throw InputError(where, node ? "a non-number" : "nothing", "a number");
+}
+
+double Number(const toml::table& root, const std::string& path, const std::string& file) {
+  return NumberAt(root.at_path(path), file + ": " + path);
+}
+
+/// Reads [edsmac] of the reference file.
+EdsmacReference ReadEdsmac(const toml::table& root, const std::string& path) {
+  EdsmacReference ref;
+  ref.source_file = path;
+  const toml::node_view<const toml::node> edsmac = std::as_const(root)["edsmac"];
+  ref.peak_ax_overprediction_mean = NumberAt(edsmac["peak_ax_overprediction_mean"],
+                                             path + ": edsmac.peak_ax_overprediction_mean");
+  ref.damage_length_underprediction_mean =
+      NumberAt(edsmac["damage_length_underprediction_mean"],
+               path + ": edsmac.damage_length_underprediction_mean");
+  if (const toml::array* rows = edsmac["table5"].as_array()) {
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+      const toml::node_view<const toml::node> row{rows->get(i)};
+      const std::string where = path + ": edsmac.table5[" + std::to_string(i) + "].";
+      EdsmacDamageRow r;
+      r.id = row["id"].value_or(std::string());
+      if (r.id.empty()) throw InputError(where + "id", "missing", "a test id");
+      r.crush_exp_in = NumberAt(row["crush_exp_in"], where + "crush_exp_in");
+      r.crush_edsmac_in = NumberAt(row["crush_edsmac_in"], where + "crush_edsmac_in");
+      r.length_exp_in = NumberAt(row["length_exp_in"], where + "length_exp_in");
+      r.length_edsmac_in = NumberAt(row["length_edsmac_in"], where + "length_edsmac_in");
+      ref.table5.push_back(r);
+    }
+  }
+  return ref;
 }
 
 }  // namespace
@@ -47,6 +79,7 @@ std::optional<PaperReference> LoadPaperReference(const std::string& path) {
   r.k_100_to_150_effect = Number(root, model + "k_100_to_150_effect", path);
   r.mu_slide_M2 = Number(root, "bumper_friction.mu_slide_M2", path);
   r.mu_slide_M4 = Number(root, "bumper_friction.mu_slide_M4", path);
+  if (root.contains("edsmac")) r.edsmac = ReadEdsmac(root, path);
   return r;
 }
 
