@@ -3,49 +3,21 @@
 // ("effect", "effects", "parameters", "gap_before", "gap_after", "candidates") and REPORT.md with
 // the candidate table; a bad effect or parameter exits 2 naming it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tests/cli/cli_test_fixture.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = SIDESWIPE_SOURCE_DIR;
-const std::string kBinary = SIDESWIPE_BINARY;
-
-class DiagnoseCommandsTest : public ::testing::Test {
+class DiagnoseCommandsTest : public sideswipe::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_diagnose_cli_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  int Run(const std::string& args) {
-    const std::string command = "'" + kBinary + "' " + args + " >'" +
-                                (dir_ / "stdout.txt").string() + "' 2>'" +
-                                (dir_ / "stderr.txt").string() + "'";
-    const int status = std::system(command.c_str());
-    out_ = Read(dir_ / "stdout.txt");
-    err_ = Read(dir_ / "stderr.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  static std::string Read(const fs::path& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
-  std::string Scene(const std::string& id) const {
-    return "'" + (kSource / ("data/tests/" + id + ".toml")).string() + "'";
-  }
-  fs::path dir_;
-  std::string out_, err_;
+  static std::string Scene(const std::string& id) { return ShippedScene(id); }
 };
 
 TEST_F(DiagnoseCommandsTest, SynthThenDiagnoseWritesJsonAndReport) {

@@ -2,36 +2,30 @@
 // message on stderr names the file, key and value, and no output folder or file is created; a good
 // scene exits 0 and writes timeseries.csv and summary.json; every subcommand has --help.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tests/cli/cli_test_fixture.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using sideswipe::testing::kSourceDir;
 
-const fs::path kSource = SIDESWIPE_SOURCE_DIR;
-const std::string kBinary = SIDESWIPE_BINARY;
-
-class SideswipeCliTest : public ::testing::Test {
+class SideswipeCliTest : public sideswipe::testing::CliTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_cli_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    fs::copy_file(kSource / "data/vehicles/ford_taurus_1996.toml", dir_ / "taurus.toml");
-    fs::copy_file(kSource / "data/vehicles/buick_skylark_1996.toml", dir_ / "skylark.toml");
+    CliTest::SetUp();
+    fs::copy_file(kSourceDir / "data/vehicles/ford_taurus_1996.toml", dir_ / "taurus.toml");
+    fs::copy_file(kSourceDir / "data/vehicles/buick_skylark_1996.toml", dir_ / "skylark.toml");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// The shipped O3 scene pointing at the copied vehicles, with `from` replaced by `to`.
   std::string Scene(const std::string& from = "", const std::string& to = "") {
-    std::ifstream in(kSource / "data/tests/O3.toml");
+    std::ifstream in(kSourceDir / "data/tests/O3.toml");
     std::string text(std::istreambuf_iterator<char>(in), {});
     auto replace = [&](const std::string& a, const std::string& b) {
       const std::size_t at = text.find(a);
@@ -45,19 +39,7 @@ class SideswipeCliTest : public ::testing::Test {
     return (dir_ / "scene.toml").string();
   }
 
-  /// Runs the binary with `args`; returns the exit code, stderr in `err_`.
-  int Run(const std::string& args) {
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command = "'" + kBinary + "' " + args + " >'" +
-                                (dir_ / "stdout.txt").string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    std::ifstream in(err);
-    err_ = std::string(std::istreambuf_iterator<char>(in), {});
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
   fs::path Out() const { return dir_ / "out"; }
-  fs::path dir_;
-  std::string err_;
 };
 
 TEST_F(SideswipeCliTest, NegativeStiffnessExits2NamingFileKeyValue) {

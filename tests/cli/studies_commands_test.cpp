@@ -3,48 +3,22 @@
 // --angles or --samples exits 2 naming the flag and writes nothing; `sweep` writes its CSV with one
 // row per angle; every studies subcommand has --help.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tests/cli/cli_test_fixture.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using sideswipe::testing::kSourceDir;
 
-const fs::path kSource = SIDESWIPE_SOURCE_DIR;
-const std::string kBinary = SIDESWIPE_BINARY;
-
-class StudiesCommandsTest : public ::testing::Test {
+class StudiesCommandsTest : public sideswipe::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_studies_cli_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Runs the binary with `args`; returns the exit code, stdout in `out_`, stderr in `err_`.
-  int Run(const std::string& args) {
-    const std::string command = "'" + kBinary + "' " + args + " >'" +
-                                (dir_ / "stdout.txt").string() + "' 2>'" +
-                                (dir_ / "stderr.txt").string() + "'";
-    const int status = std::system(command.c_str());
-    out_ = Read(dir_ / "stdout.txt");
-    err_ = Read(dir_ / "stderr.txt");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  static std::string Read(const fs::path& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
-  std::string O3() const { return "'" + (kSource / "data/tests/O3.toml").string() + "'"; }
-  fs::path dir_;
-  std::string out_, err_;
+  static std::string O3() { return ShippedScene("O3"); }
 };
 
 TEST_F(StudiesCommandsTest, TuneJsonHasTheDocumentedKeys) {
