@@ -201,6 +201,18 @@ RayCrushLaw SmacContact::TargetLaw(int i) const { return body_[1].Law(i); }
 
 RayCrushLaw SmacContact::BulletLaw(int j) const { return body_[0].Law(j); }
 
+SmacContact::EdgesInFrame SmacContact::TransformEdges(const Body& o, double cth, double sth,
+                                                      double cx, double cy) {
+  EdgesInFrame e;
+  e.count = std::min<std::size_t>(o.normal.size(), e.nx.size());
+  for (std::size_t k = 0; k < e.count; ++k) {
+    e.nx[k] = cth * o.normal[k][0] - sth * o.normal[k][1];
+    e.ny[k] = sth * o.normal[k][0] + cth * o.normal[k][1];
+    e.off[k] = o.offset_m[k] + e.nx[k] * cx + e.ny[k] * cy;
+  }
+  return e;
+}
+
 RayCrushLaw SmacContact::Body::LawAt(double x, double y, int& nearest) const {
   const int n = static_cast<int>(rays.size());
   double f = std::atan2(y, x) / (2.0 * std::numbers::pi) * n;
@@ -233,13 +245,11 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
   const double cx = ca * dx + sa_ * dy, cy = -sa_ * dx + ca * dy;
   const double cth = co * ca + so_ * sa_, sth = so_ * ca - co * sa_;
   // The other's edges in a's frame: normal N = R n, offset N.(c + R v) = n.v + N.c.
-  const std::size_t edges = o.normal.size();
-  std::array<double, 8> nx{}, ny{}, off{};
-  for (std::size_t k = 0; k < edges; ++k) {
-    nx[k] = cth * o.normal[k][0] - sth * o.normal[k][1];
-    ny[k] = sth * o.normal[k][0] + cth * o.normal[k][1];
-    off[k] = o.offset_m[k] + nx[k] * cx + ny[k] * cy;
-  }
+  const EdgesInFrame e = TransformEdges(o, cth, sth, cx, cy);
+  const std::size_t edges = e.count;
+  const auto& nx = e.nx;
+  const auto& ny = e.ny;
+  const auto& off = e.off;
   // The other's CG velocity in a's frame, R(theta) (u_o, v_o).
   const double vox = cth * so.u_mps - sth * so.v_mps;
   const double voy = sth * so.u_mps + cth * so.v_mps;
@@ -376,13 +386,11 @@ void SmacContact::Commit(const PlanarBodyState& bullet, const PlanarBodyState& t
   const double cx = ca * dx + sna * dy, cy = -sna * dx + ca * dy;
   const double theta = so.psi_rad - sa.psi_rad;
   const double cth = std::cos(theta), sth = std::sin(theta);
-  const std::size_t edges = o.normal.size();
-  std::array<double, 8> nx{}, ny{}, off{};
-  for (std::size_t k = 0; k < edges; ++k) {
-    nx[k] = cth * o.normal[k][0] - sth * o.normal[k][1];
-    ny[k] = sth * o.normal[k][0] + cth * o.normal[k][1];
-    off[k] = o.offset_m[k] + nx[k] * cx + ny[k] * cy;
-  }
+  const EdgesInFrame e = TransformEdges(o, cth, sth, cx, cy);
+  const std::size_t edges = e.count;
+  const auto& nx = e.nx;
+  const auto& ny = e.ny;
+  const auto& off = e.off;
   candidates_.clear();
   for (std::size_t i = 0; i < a.rays.size(); ++i) {
     bool near = true;

@@ -180,6 +180,15 @@ class SmacContact {
     RayCrushLaw LawAt(double x_m, double y_m, int& nearest) const;
   };
 
+  /// The edges of `o` seen from another body's frame, in which o's CG is at (cx, cy) and o is
+  /// turned by theta: normal N_k = R(theta) n_k and offset N_k.(c + R v_k) (at most 8 edges).
+  struct EdgesInFrame {
+    std::size_t count = 0;
+    std::array<double, 8> nx{}, ny{}, off{};
+  };
+  static EdgesInFrame TransformEdges(const Body& o, double cos_theta, double sin_theta, double cx_m,
+                                     double cy_m);
+
   core::SmacParams params_;
   RestitutionLaw restitution_;
   double struck_sigma_ = 1.0;         ///< +1 left side struck, -1 right.
