@@ -7,7 +7,7 @@
 #include <string>
 
 #include "analytic/planar_model.h"
-#include "tests/analytic/test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
 namespace {

@@ -13,7 +13,7 @@
 #include "analytic/sprung_mass.h"
 #include "core/errors.h"
 #include "core/trajectory_summary.h"
-#include "test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
 namespace {

@@ -14,7 +14,7 @@
 #include "analytic/impact_setup.h"
 #include "analytic/tire_axle.h"
 #include "core/trajectory_summary.h"
-#include "tests/analytic/test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
 namespace {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "analytic/impact_setup.h"
-#include "tests/analytic/test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
 namespace {

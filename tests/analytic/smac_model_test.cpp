@@ -9,7 +9,7 @@
 
 #include "analytic/planar_model.h"
 #include "core/trajectory_summary.h"
-#include "tests/analytic/test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
 namespace {

@@ -12,15 +12,11 @@
 #include "render/local_polynomial.h"
 #include "render/marker_finder.h"
 #include "render/snapshot_builder.h"
-#include "synthetic_motion.h"
+#include "tests/render/digitize_check.h"
+#include "tests/render/synthetic_motion.h"
 
 namespace sideswipe::render {
 namespace {
-
-/// The issue's digitising bounds (250 fps, about 6 mm/px).
-constexpr double kPositionRmsBound_px = 1.0;
-constexpr double kHeadingRmsBound_deg = 0.3;
-constexpr double kForwardSpeedRmsBound_kph = 0.1;
 
 TEST(LocalPolynomialTest, QuadraticFitDifferentiatesAQuadraticExactly) {
   std::vector<double> t, y;
@@ -68,7 +64,7 @@ TEST(DigitizeTest, RecoversAKnownSyntheticMotionWithinTheIssueBounds) {
                              [](double t) { return -0.12 + 0.1 * t; }};
   const double duration_s = 0.6;
   const core::Trajectory truth = testing::IntegrateMotion(bullet, target, duration_s);
-  const core::Scenario scenario = testing::LoadShippedTest("O3");
+  const core::Scenario scenario = testing::LoadTest("O3");
   const SnapshotBuilder builder(scenario, truth);
 
   DigitizeOptions options;
@@ -79,25 +75,9 @@ TEST(DigitizeTest, RecoversAKnownSyntheticMotionWithinTheIssueBounds) {
   FrameRenderer renderer(w, h);
   Panel panel;
   panel.camera = OverheadCamera(0.0, -1.0, options.scale_m_per_px, w, h);
-  std::vector<std::array<MarkerObservation, 4>> markers;
-  Image image;
   const int frames = static_cast<int>(duration_s * options.fps) + 1;
-  for (int k = 0; k < frames; ++k) {
-    panel.frame = builder.At(k / options.fps);
-    renderer.Render({panel}, image);
-    markers.push_back(FindMarkers(image, RendererMarkerColors()));
-  }
-  const DigitizedRun run = DigitizeMarkers(markers, options);
-  const DigitizeComparison c = CompareWithTrajectory(run, truth, options);
-  for (const TrackErrors* e : {&c.bullet, &c.target}) {
-    EXPECT_EQ(e->frames, frames);
-    EXPECT_LE(e->position_rms_px, kPositionRmsBound_px);
-    EXPECT_LE(e->heading_rms_deg, kHeadingRmsBound_deg);
-    EXPECT_LE(e->forward_speed_rms_kph, kForwardSpeedRmsBound_kph);
-    std::printf("  position RMS %.3f px (max %.3f), heading RMS %.4f deg, u RMS %.4f km/h\n",
-                e->position_rms_px, e->max_position_px, e->heading_rms_deg,
-                e->forward_speed_rms_kph);
-  }
+  const DigitizeComparison c =
+      testing::DigitizeAndCheck(builder, renderer, panel, frames, options, truth);
   // The camera's translation is recovered: image origin (top-left) in inertial coordinates.
   constexpr double kOffsetTolerance_m = 0.002;
   EXPECT_NEAR(c.offset_x_m, 0.0 - 0.5 * w * options.scale_m_per_px, kOffsetTolerance_m);

@@ -17,20 +17,16 @@
 #include "render/frame_renderer.h"
 #include "render/marker_finder.h"
 #include "render/snapshot_builder.h"
-#include "synthetic_motion.h"
+#include "tests/render/digitize_check.h"
+#include "tests/render/synthetic_motion.h"
 
 namespace sideswipe::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// The digitising bounds at 250 fps, 1920x1080, about 6 mm/px.
-constexpr double kPositionRmsBound_px = 1.0;
-constexpr double kHeadingRmsBound_deg = 0.3;
-constexpr double kForwardSpeedRmsBound_kph = 0.1;
-
 TEST(RenderSlowTest, DigitisedO3AgreesWithTheSimulationAt250FpsAnd6MmPerPixel) {
-  const core::Scenario scenario = testing::LoadShippedTest("O3");
+  const core::Scenario scenario = testing::LoadTest("O3");
   const core::Trajectory truth = analytic::SimulatePlanar(scenario);
   const SnapshotBuilder builder(scenario, truth);
   DigitizeOptions options;
@@ -46,28 +42,9 @@ TEST(RenderSlowTest, DigitisedO3AgreesWithTheSimulationAt250FpsAnd6MmPerPixel) {
   panel.camera = OverheadCamera(0.5 * (box.min_x_m + box.max_x_m),
                                 0.5 * (box.min_y_m + box.max_y_m), options.scale_m_per_px, w, h);
   FrameRenderer renderer(w, h);
-  std::vector<std::array<MarkerObservation, 4>> markers;
-  Image image;
   constexpr double kRendered_s = 2.0;  // keeps the test near half a minute on two cores
   const int frames = static_cast<int>(kRendered_s * options.fps + 1e-9) + 1;
-  for (int k = 0; k < frames; ++k) {
-    panel.frame = builder.At(k / options.fps);
-    renderer.Render({panel}, image);
-    markers.push_back(FindMarkers(image, RendererMarkerColors()));
-  }
-  const DigitizedRun run = DigitizeMarkers(markers, options);
-  const DigitizeComparison c = CompareWithTrajectory(run, truth, options);
-  for (const TrackErrors* e : {&c.bullet, &c.target}) {
-    EXPECT_EQ(e->frames, frames);
-    EXPECT_LE(e->position_rms_px, kPositionRmsBound_px);
-    EXPECT_LE(e->heading_rms_deg, kHeadingRmsBound_deg);
-    EXPECT_LE(e->forward_speed_rms_kph, kForwardSpeedRmsBound_kph);
-    std::printf(
-        "  %d frames: position RMS %.3f px (max %.3f), heading RMS %.4f deg, "
-        "u RMS %.4f km/h\n",
-        e->frames, e->position_rms_px, e->max_position_px, e->heading_rms_deg,
-        e->forward_speed_rms_kph);
-  }
+  testing::DigitizeAndCheck(builder, renderer, panel, frames, options, truth);
 }
 
 #ifdef SIDESWIPE_BINARY

@@ -10,7 +10,7 @@
 #include "render/frame_renderer.h"
 #include "render/marker_finder.h"
 #include "render/snapshot_builder.h"
-#include "synthetic_motion.h"
+#include "tests/render/synthetic_motion.h"
 
 namespace sideswipe::render {
 namespace {
@@ -21,7 +21,7 @@ constexpr double kMarkerTolerance_px = 1.0;
 /// A frame of two vehicles standing at the given poses (no contact).
 FrameSnapshot StandingFrame(double target_x_m, double target_y_m, double target_psi_rad,
                             double bullet_psi_rad) {
-  const core::Scenario scenario = testing::LoadShippedTest("O3");
+  const core::Scenario scenario = testing::LoadTest("O3");
   testing::BodyMotion still_bullet{-1.5,
                                    -2.6,
                                    bullet_psi_rad,
@@ -82,7 +82,7 @@ TEST(RenderTest, OverheadColumnsFollowInertialXAndRowsInertialY) {
 class O3RenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenario_ = new core::Scenario(testing::LoadShippedTest("O3"));
+    scenario_ = new core::Scenario(testing::LoadTest("O3"));
     trajectory_ = new core::Trajectory(analytic::SimulatePlanar(*scenario_));
   }
   static void TearDownTestSuite() {

@@ -7,15 +7,10 @@
 #include <string>
 
 #include "core/scenario.h"
-#include "core/scenario_loader.h"
 #include "core/trajectory.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::testing {
-
-/// Loads data/tests/<id>.toml from the source tree.
-inline core::Scenario LoadShippedTest(const std::string& id) {
-  return core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" + id + ".toml");
-}
 
 /// Body velocities of one vehicle as functions of time: u [m/s], v [m/s], r [rad/s].
 struct BodyMotion {

@@ -11,7 +11,7 @@
 
 #include "core/errors.h"
 #include "studies/study_run.h"
-#include "study_test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -24,7 +24,7 @@ constexpr int kBracketSamples = 300;
 bool BitEqual(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Reconstruction, BitIdenticalForOneAndTwoThreads) {
-  const core::Scenario o4 = testing::LoadStagedTest("O4");
+  const core::Scenario o4 = testing::LoadTest("O4");
   ReconstructOptions options;
   options.samples = kDeterminismSamples;
   options.seed = 42;
@@ -48,7 +48,7 @@ TEST(Reconstruction, BitIdenticalForOneAndTwoThreads) {
 }
 
 TEST(Reconstruction, AnotherSeedDrawsOtherSamples) {
-  const core::Scenario o4 = testing::LoadStagedTest("O4");
+  const core::Scenario o4 = testing::LoadTest("O4");
   ReconstructOptions options;
   options.samples = 4;
   options.seed = 1;
@@ -59,7 +59,7 @@ TEST(Reconstruction, AnotherSeedDrawsOtherSamples) {
 }
 
 TEST(Reconstruction, PercentilesBracketTheTrueSpeedOfO4) {
-  const core::Scenario o4 = testing::LoadStagedTest("O4");
+  const core::Scenario o4 = testing::LoadTest("O4");
   ReconstructOptions options;
   options.samples = kBracketSamples;
   const ReconstructResult r = Reconstruct(o4, options);
@@ -79,13 +79,13 @@ TEST(Reconstruction, PercentileIsTypeSeven) {
 }
 
 TEST(Reconstruction, MissingDamageLengthIsAnInputError) {
-  core::Scenario o4 = testing::LoadStagedTest("O4");
+  core::Scenario o4 = testing::LoadTest("O4");
   o4.measured.damage_length_m.reset();
   EXPECT_THROW(Reconstruct(o4, ReconstructOptions{}), core::InputError);
 }
 
 TEST(Reconstruction, BadOptionsAreInputErrors) {
-  const core::Scenario o4 = testing::LoadStagedTest("O4");
+  const core::Scenario o4 = testing::LoadTest("O4");
   ReconstructOptions options;
   options.samples = 0;
   EXPECT_THROW(Reconstruct(o4, options), core::InputError);

@@ -8,7 +8,7 @@
 
 #include "core/units.h"
 #include "studies/stiffness_tuning.h"
-#include "study_test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -17,7 +17,7 @@ namespace {
 constexpr double kSlidingTolerance_m = 1e-3;
 
 TEST(Sensitivity, StiffnessRaisesPeakAxAndShortensSliding) {
-  const core::Scenario m4 = testing::LoadStagedTest("M4");
+  const core::Scenario m4 = testing::LoadTest("M4");
   const SensitivityStudy s = RunSensitivity(m4);
   EXPECT_NEAR(s.tuned_k_N_per_m, TuneStiffness(m4).k_N_per_m, 1e-9);
   const SensitivityInput& k = s.inputs.front();
@@ -28,7 +28,7 @@ TEST(Sensitivity, StiffnessRaisesPeakAxAndShortensSliding) {
 }
 
 TEST(Sensitivity, RetunedCasesMatchTheDamageAndPatchActsOnlyThroughRetuning) {
-  const core::Scenario m4 = testing::LoadStagedTest("M4");
+  const core::Scenario m4 = testing::LoadTest("M4");
   const SensitivityStudy s = RunSensitivity(m4);
   const double damage_m = *m4.measured.damage_length_m;
   bool saw_patch = false;

@@ -13,7 +13,7 @@
 #include "core/units.h"
 #include "studies/stiffness_tuning.h"
 #include "studies/study_run.h"
-#include "study_test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -26,7 +26,7 @@ using core::units::kKph_mps;
 constexpr double kSpeedAccuracy_mps = 0.05 * kKph_mps;
 
 TEST(SpeedForAngle, OwnAngleAtTunedStiffnessGivesTheTestSpeed) {
-  const core::Scenario o3 = testing::LoadStagedTest("O3");
+  const core::Scenario o3 = testing::LoadTest("O3");
   SweepOptions options;
   options.angles = ParseAngleRange("15:15", "--angles");
   options.tune_first = true;
@@ -38,7 +38,7 @@ TEST(SpeedForAngle, OwnAngleAtTunedStiffnessGivesTheTestSpeed) {
 
 TEST(SpeedForAngle, SteeperAngleNeedsMoreSpeedForTheSameDamage) {
   for (const char* id : {"O3", "M6"}) {
-    const core::Scenario scenario = testing::LoadStagedTest(id);
+    const core::Scenario scenario = testing::LoadTest(id);
     SweepOptions options;
     options.angles = ParseAngleRange("5:30:5", "--angles");
     const SpeedAngleFamily f = SweepSpeedForAngle(scenario, options);
@@ -56,7 +56,7 @@ TEST(SpeedForAngle, SteeperAngleNeedsMoreSpeedForTheSameDamage) {
 
 TEST(SpeedForAngle, OutOfRangeSpeedsAreNoSolutionRows) {
   // 30 m of damage needs far more than 60 km/h at any of these angles.
-  const core::Scenario o3 = testing::LoadStagedTest("O3", {"measured.damage_length_m=30"});
+  const core::Scenario o3 = testing::LoadTest("O3", {"measured.damage_length_m=30"});
   SweepOptions options;
   options.angles = ParseAngleRange("10:20:5", "--angles");
   const SpeedAngleFamily f = SweepSpeedForAngle(o3, options);

@@ -13,7 +13,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "studies/study_run.h"
-#include "study_test_scenes.h"
+#include "tests/shipped_scenes.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -27,7 +27,7 @@ constexpr double kAcceptLow_lbf_per_in = 95.0;
 constexpr double kAcceptHigh_lbf_per_in = 165.0;
 
 TEST(StiffnessTuning, O3HitsTheMeasuredSlidingDistanceWithinOneMillimetre) {
-  const core::Scenario o3 = testing::LoadStagedTest("O3");
+  const core::Scenario o3 = testing::LoadTest("O3");
   const TuneResult r = TuneStiffness(o3);
   const double target_m = *o3.measured.damage_length_m - *o3.measured.patch_width_m;
   EXPECT_DOUBLE_EQ(r.target_sliding_m, target_m);
@@ -36,7 +36,7 @@ TEST(StiffnessTuning, O3HitsTheMeasuredSlidingDistanceWithinOneMillimetre) {
 }
 
 TEST(StiffnessTuning, TunedKFedBackReproducesTheSlidingDistance) {
-  const core::Scenario o3 = testing::LoadStagedTest("O3");
+  const core::Scenario o3 = testing::LoadTest("O3");
   const TuneResult r = TuneStiffness(o3);
   core::Trajectory scratch;
   const double again_m = SimulateSlidingDistance_m(WithStiffness(o3, r.k_N_per_m), scratch);
@@ -46,7 +46,7 @@ TEST(StiffnessTuning, TunedKFedBackReproducesTheSlidingDistance) {
 }
 
 TEST(StiffnessTuning, SlidingDistanceFallsAsStiffnessRises) {
-  const core::Scenario o3 = testing::LoadStagedTest("O3");
+  const core::Scenario o3 = testing::LoadTest("O3");
   core::Trajectory scratch;
   double previous_m = INFINITY;
   for (const double k_lbf : {50.0, 100.0, 150.0, 250.0}) {
@@ -59,7 +59,7 @@ TEST(StiffnessTuning, SlidingDistanceFallsAsStiffnessRises) {
 
 TEST(StiffnessTuning, AllSevenTestsTuneIntoTheAcceptedRange) {
   for (const std::string& id : testing::kStagedTests) {
-    const TuneResult r = TuneStiffness(testing::LoadStagedTest(id));
+    const TuneResult r = TuneStiffness(testing::LoadTest(id));
     const double k_lbf = r.k_N_per_m / kLbfPerIn_N_per_m;
     EXPECT_GE(k_lbf, kAcceptLow_lbf_per_in) << id;
     EXPECT_LE(k_lbf, kAcceptHigh_lbf_per_in) << id;
@@ -69,7 +69,7 @@ TEST(StiffnessTuning, AllSevenTestsTuneIntoTheAcceptedRange) {
 
 TEST(StiffnessTuning, UnreachableDamageNamesTheSoftEndAndItsSlidingDistance) {
   // 3 m of damage at 5.3 km/h: even the softest spring stops the sliding sooner.
-  const core::Scenario o3 = testing::LoadStagedTest("O3", {"measured.damage_length_m=3.0"});
+  const core::Scenario o3 = testing::LoadTest("O3", {"measured.damage_length_m=3.0"});
   try {
     TuneStiffness(o3);
     FAIL() << "expected a ModelError";
@@ -81,7 +81,7 @@ TEST(StiffnessTuning, UnreachableDamageNamesTheSoftEndAndItsSlidingDistance) {
 }
 
 TEST(StiffnessTuning, TooShortDamageNamesTheStiffEnd) {
-  const core::Scenario o3 = testing::LoadStagedTest("O3", {"measured.damage_length_m=0.2"});
+  const core::Scenario o3 = testing::LoadTest("O3", {"measured.damage_length_m=0.2"});
   try {
     TuneStiffness(o3);
     FAIL() << "expected a ModelError";
@@ -91,7 +91,7 @@ TEST(StiffnessTuning, TooShortDamageNamesTheStiffEnd) {
 }
 
 TEST(StiffnessTuning, MissingPatchWidthIsAnInputErrorNamingTheKey) {
-  core::Scenario o3 = testing::LoadStagedTest("O3");
+  core::Scenario o3 = testing::LoadTest("O3");
   o3.measured.patch_width_m.reset();
   try {
     TuneStiffness(o3);

@@ -1,4 +1,5 @@
-// Shared helper of the studies tests: loads a shipped staged test (data/tests/<id>.toml).
+// Shared test helper: the paper's seven staged tests as shipped in data/tests, loaded from the
+// source tree with optional `--set` style overrides. Used by every test folder.
 #pragma once
 
 #include <string>
@@ -13,8 +14,7 @@ namespace sideswipe::testing {
 inline const std::vector<std::string> kStagedTests = {"M2", "M4", "M6", "O2", "O3", "O4", "O6"};
 
 /// Loads data/tests/<id>.toml from the source tree, with optional `--set` style overrides.
-inline core::Scenario LoadStagedTest(const std::string& id,
-                                     const std::vector<std::string>& set = {}) {
+inline core::Scenario LoadTest(const std::string& id, const std::vector<std::string>& set = {}) {
   return core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" + id + ".toml", set);
 }
 
