@@ -88,15 +88,11 @@ sideswipe_add_library(analytic analytic sideswipe_core)
 # Later folders (architecture.md): each is built once it holds a .cpp file.
 sideswipe_add_library(scenes scenes sideswipe_analytic PkgConfig::BULLET)
 sideswipe_add_library(render render sideswipe_core PkgConfig::OSMESA PNG::PNG)
-set(_studies_deps sideswipe_analytic NLopt::nlopt)
-if(TARGET sideswipe_scenes)
-  list(APPEND _studies_deps sideswipe_scenes)
-endif()
-sideswipe_add_library(studies src/studies ${_studies_deps})
-sideswipe_add_library(diagnose src/diagnose sideswipe_analytic NLopt::nlopt)
-if(TARGET sideswipe_diagnose AND TARGET sideswipe_studies)
-  target_link_libraries(sideswipe_diagnose PUBLIC sideswipe_studies)
-endif()
+# The one entry point that runs a model (src/models/): the only caller of the planar integrator
+# and of the Bullet scene outside analytic/ and scenes/.
+sideswipe_add_library(models src/models sideswipe_analytic sideswipe_scenes)
+sideswipe_add_library(studies src/studies sideswipe_models NLopt::nlopt)
+sideswipe_add_library(diagnose src/diagnose sideswipe_models sideswipe_studies NLopt::nlopt)
 
 # --- The `sideswipe` executable (needs the planar model). --------------------------------------
 file(GLOB SIDESWIPE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

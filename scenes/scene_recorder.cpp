@@ -41,7 +41,7 @@ double VelocityAt(const std::vector<std::array<double, 4>>& v, double sample_hz,
 SceneRecorder::SceneRecorder(BulletScene& scene, double sample_hz, core::Trajectory& out)
     : scene_(scene), out_(out) {
   steps_per_sample_ = std::max(1L, std::lround(1.0 / (sample_hz * scene.world().time_step_s())));
-  out_.model = "bullet";
+  out_.model = "scene3d";
   out_.sample_hz = sample_hz;
   out_.has_forces = true;
   out_.samples.clear();

@@ -15,6 +15,7 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -69,21 +70,10 @@ std::vector<Quantity> Quantities() {
   };
 }
 
-std::vector<std::string> ParseModels(const std::vector<std::string>& given) {
-  std::vector<std::string> models;
-  for (const std::string& item : given) {
-    std::size_t start = 0;
-    while (start <= item.size()) {
-      const std::size_t comma = item.find(',', start);
-      const std::string name = item.substr(start, comma - start);
-      if (!name.empty()) models.push_back(name);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-  }
-  if (models.empty()) throw core::InputError("--models", "nothing", "a list such as spring,smac");
-  for (const std::string& m : models) CheckModelName(m);
-  return models;
+std::vector<models::ModelKind> ParseModels(const std::vector<std::string>& given) {
+  std::string joined;
+  for (const std::string& item : given) joined += item + ",";
+  return models::ParseModelKinds(joined, "--models");
 }
 
 /// Writes the plot data and script into `dir` and runs gnuplot; returns a note for the user.
@@ -213,7 +203,7 @@ std::vector<Overlay> Overlays() {
 std::string WriteTimeHistoryPlots(const fs::path& dir, const std::vector<SceneRun>& runs) {
   const core::Scenario& sc = runs.front().scenario;
   bool any_3d = false;
-  for (const SceneRun& run : runs) any_3d = any_3d || run.trajectory.model == "bullet";
+  for (const SceneRun& run : runs) any_3d = any_3d || run.trajectory.model == "scene3d";
   std::string script =
       "set terminal pngcairo size 1000,600\nset grid\nset key top right\n"
       "set xlabel 't [s]'\n";
@@ -223,7 +213,7 @@ std::string WriteTimeHistoryPlots(const fs::path& dir, const std::vector<SceneRu
     std::string plot;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const std::string name = runs[i].trajectory.model;
-      if (overlay.three_d_only && name != "bullet") continue;
+      if (overlay.three_d_only && name != "scene3d") continue;
       std::string data = std::string("# t_s ") + overlay.ylabel + ", model " + name + "\n";
       for (const core::Sample& s : runs[i].trajectory.samples) {
         data += Format("%.4f %.6g\n", s.t_s, overlay.value(s));
@@ -289,11 +279,11 @@ std::string CompareTable(const std::vector<SceneRun>& runs) {
 
 int RunCompare(const CompareOptions& options) {
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
-  const std::vector<std::string> models = ParseModels(options.models);
+  const std::vector<models::ModelKind> kinds = ParseModels(options.models);
   const fs::path dir = options.out_dir.empty() ? fs::path("out") / scenario.id / "compare"
                                                : fs::path(options.out_dir);
   std::vector<SceneRun> runs;
-  for (const std::string& model : models) runs.push_back(RunScene(scenario, model));
+  for (models::ModelKind kind : kinds) runs.push_back(RunScene(scenario, kind));
   for (const SceneRun& run : runs) WriteRunOutputs(dir / run.trajectory.model, run);
   const std::string table = CompareTable(runs) + "\n" + CompareDifferenceTable(runs);
   core::WriteFileAtomically(dir / "compare.txt", scenario.id + " (" + Version() + ")\n" + table);

@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
+#include "models/model_run.h"
 #include "render/camera.h"
 #include "render/frame_renderer.h"
 #include "render/png_io.h"
@@ -209,8 +211,9 @@ RenderResult RenderRuns(const RenderJob& job) {
 
 int RunRender(const RenderOptions& options) {
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
-  CheckModelName(options.model);
-  if (!options.compare.empty()) CheckModelName(options.compare);
+  const models::ModelKind model = models::ParseModelKind(options.model, "--model");
+  std::optional<models::ModelKind> second;
+  if (!options.compare.empty()) second = models::ParseModelKind(options.compare, "--compare");
   CheckView(options.view);
   const auto [width_px, height_px] = ParseSize(options.size);
   if (options.scale_mm_per_px < 0.0) {
@@ -223,8 +226,8 @@ int RunRender(const RenderOptions& options) {
   CheckOutput(out);
 
   std::vector<SceneRun> runs;
-  runs.push_back(RunScene(scenario, options.model));
-  if (!options.compare.empty()) runs.push_back(RunScene(scenario, options.compare));
+  runs.push_back(RunScene(scenario, model));
+  if (second) runs.push_back(RunScene(scenario, *second));
   RenderJob job;
   for (const SceneRun& run : runs) job.runs.push_back(&run);
   job.view = options.view;

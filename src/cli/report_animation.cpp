@@ -6,6 +6,7 @@
 
 #include "cli/render_command.h"
 #include "core/errors.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 
@@ -32,8 +33,7 @@ void AppendAnimationSection(const ReproduceResults& results, std::string& markdo
   // The crush model beside the spring model when this build has it.
   std::unique_ptr<SceneRun> crush;
   try {
-    CheckModelName("smac");
-    crush = std::make_unique<SceneRun>(RunScene(spring->scenario, "smac"));
+    crush = std::make_unique<SceneRun>(RunScene(spring->scenario, models::ModelKind::kSmac));
   } catch (const core::InputError&) {
   } catch (const core::ModelError& e) {
     markdown += "(The crush model failed on O3: " + std::string(e.what()) + ".)\n\n";

@@ -12,11 +12,10 @@
 #include <iostream>
 
 #include "analytic/impact_setup.h"
-#include "analytic/planar_model.h"
 #include "core/errors.h"
 #include "core/trajectory_summary.h"
 #include "core/units.h"
-#include "scenes/bullet_model.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -57,7 +56,7 @@ void AppendRollStudy(const core::Scenario& rigid_scene, const core::Summary& pla
                      const core::Trajectory& planar_t, std::string& markdown) {
   core::Scenario s = rigid_scene;
   s.scene3d.mode = core::Scene3dParams::Mode::kSuspension;
-  const core::Trajectory t = scenes::SimulateBullet(s);
+  const core::Trajectory t = models::Run(s, models::ModelKind::kScene3d);
   const core::Summary sum = core::Summarize(t, s);
   const analytic::ContactPairGeometry g = analytic::PlaceVehicles(s).geometry;
   double peak_roll = 0.0, peak_roll_t = 0.0, roll_at_cv = 0.0, lowest_drop = 0.0, drop_at_cv = 0.0,
@@ -145,9 +144,9 @@ void AppendBulletSceneSection(const ReproduceResults& results, std::string& mark
     core::Scenario rigid = run.scenario;
     rigid.scene3d.mode = core::Scene3dParams::Mode::kRigid;
     try {
-      const core::Trajectory planar_t = analytic::SimulatePlanar(rigid);
+      const core::Trajectory planar_t = models::Run(rigid, models::ModelKind::kSpring);
       const core::Summary p = core::Summarize(planar_t, rigid);
-      const core::Trajectory bullet_t = scenes::SimulateBullet(rigid);
+      const core::Trajectory bullet_t = models::Run(rigid, models::ModelKind::kScene3d);
       const core::Summary b = core::Summarize(bullet_t, rigid);
       double roll = 0.0;
       for (const core::Sample& x : bullet_t.samples) {

@@ -12,7 +12,7 @@
 #include "diagnose/diagnosis.h"
 #include "diagnose/diagnosis_report.h"
 #include "diagnose/synthetic_data.h"
-#include "scenes/bullet_model.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -78,7 +78,7 @@ void AppendDiagnosisSection(const ReproduceResults& results, std::string& md) {
       diagnose::MeasuredCase measured;
       measured.scenario = *o4;
       measured.scenario.scene3d.mode = core::Scene3dParams::Mode::kSuspension;
-      const core::Trajectory bullet = scenes::SimulateBullet(measured.scenario);
+      const core::Trajectory bullet = models::Run(measured.scenario, models::ModelKind::kScene3d);
       diagnose::SynthOptions o;
       o.seed = 171;
       measured.series = core::ParseMeasuredCsv(

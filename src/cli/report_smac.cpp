@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/units.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -56,7 +57,7 @@ void AppendSmacComparisonSection(const ReproduceResults& results, std::string& m
     if (!row || !spring.scenario.measured.peak_ax_g) continue;
     SceneRun smac;
     try {
-      smac = RunScene(spring.scenario, "smac");
+      smac = RunScene(spring.scenario, models::ModelKind::kSmac);
     } catch (const std::exception& e) {
       markdown += "| " + spring.scenario.id + " | failed: " + e.what() + " | | | | | |\n";
       continue;

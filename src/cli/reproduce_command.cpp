@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 
@@ -55,7 +56,7 @@ int RunReproduce(const ReproduceOptions& options) {
     std::cerr << "[" << i + 1 << "/" << scenarios.size() << "] " << scenario.id << " ("
               << scene_files[i].string() << ")\n";
     try {
-      SceneRun run = RunScene(scenario, "spring");
+      SceneRun run = RunScene(scenario, models::ModelKind::kSpring);
       // results/ keeps each test's summary; its 1 kHz time history (2 MB a test) comes from
       // `sideswipe simulate data/tests/<id>.toml`, and its plots from the report's sections.
       WriteRunOutputs(out / scenario.id, run, /*with_timeseries=*/false);

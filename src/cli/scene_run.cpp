@@ -4,12 +4,11 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "analytic/planar_model.h"
 #include "core/crush_profile_io.h"
 #include "core/errors.h"
 #include "core/trajectory_io.h"
 #include "core/units.h"
-#include "scenes/bullet_model.h"
+#include "models/model_run.h"
 
 #ifndef SIDESWIPE_VERSION
 #define SIDESWIPE_VERSION "unknown"
@@ -35,24 +34,10 @@ std::string Format(const char* format, ...) {
   return text;
 }
 
-void CheckModelName(const std::string& model) {
-  if (model != "spring" && model != "smac" && model != "bullet") {
-    throw core::InputError("--model", "\"" + model + "\"", "spring, smac or bullet");
-  }
-}
-
-SceneRun RunScene(const core::Scenario& scenario, const std::string& model) {
-  CheckModelName(model);
+SceneRun RunScene(const core::Scenario& scenario, models::ModelKind model) {
   SceneRun run;
   run.scenario = scenario;
-  if (model == "bullet") {
-    run.trajectory = scenes::SimulateBullet(scenario);
-  } else {
-    analytic::PlanarOptions options;
-    if (model == "smac") options.contact_model = analytic::ContactModel::kSmac;
-    run.trajectory = analytic::SimulatePlanar(scenario, options);
-  }
-  if (run.trajectory.model.empty()) run.trajectory.model = model;
+  models::Run(scenario, model, run.trajectory);
   run.summary = core::Summarize(run.trajectory, scenario);
   return run;
 }

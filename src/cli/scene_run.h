@@ -8,6 +8,7 @@
 #include "core/scenario.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::cli {
 
@@ -21,11 +22,9 @@ struct SceneRun {
   core::Summary summary;
 };
 
-/// Throws InputError unless `model` names a model this build can run ("spring", "smac", "bullet").
-void CheckModelName(const std::string& model);
-
-/// Simulates `scenario` with `model` and summarizes the result.
-SceneRun RunScene(const core::Scenario& scenario, const std::string& model);
+/// Simulates `scenario` with `model` through the one entry point (models/model_run.h) and
+/// summarizes the result.
+SceneRun RunScene(const core::Scenario& scenario, models::ModelKind model);
 
 /// Writes `dir`/summary.json and, with `with_timeseries`, `dir`/timeseries.csv (creating `dir`);
 /// for the crush model also `dir`/target_crush.csv and `dir`/bullet_crush.csv (the crush profiles).

@@ -7,16 +7,17 @@
 
 #include "cli/scene_run.h"
 #include "core/scenario_loader.h"
+#include "models/model_run.h"
 
 namespace sideswipe::cli {
 
 int RunSimulate(const SimulateOptions& options) {
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
-  CheckModelName(options.model);
+  const models::ModelKind model = models::ParseModelKind(options.model, "--model");
   const std::filesystem::path dir = options.out_dir.empty()
                                         ? std::filesystem::path("out") / scenario.id
                                         : std::filesystem::path(options.out_dir);
-  const SceneRun run = RunScene(scenario, options.model);
+  const SceneRun run = RunScene(scenario, model);
   WriteRunOutputs(dir, run);
   std::cout << HumanSummary(run);
   std::cout << "wrote " << (dir / "timeseries.csv").string() << ", "

@@ -93,7 +93,7 @@ struct CrushPoint {
 };
 
 struct Trajectory {
-  std::string model;          ///< "spring", "smac", "bullet".
+  std::string model;          ///< "spring", "smac", "scene3d" (models::ModelName).
   double sample_hz = 1000.0;  ///< Sampling rate of `samples` [Hz].
   /// False when the samples carry kinematics only (forces, overlap and position left at zero).
   bool has_forces = true;

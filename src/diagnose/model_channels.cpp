@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic/planar_model.h"
 #include "core/butterworth_filter.h"
 #include "diagnose/measured_case.h"
+#include "models/model_run.h"
 
 namespace sideswipe::diagnose {
 
@@ -31,9 +31,7 @@ ChannelGrid ModelChannels(const core::Scenario& scenario, const ModelChannelOpti
   for (int c = 0; c < core::kMeasuredChannelCount; ++c) {
     if (options.wanted[c] && IsContactChannel(static_cast<core::MeasuredChannel>(c))) forces = true;
   }
-  analytic::PlanarOptions po;
-  po.record_forces = forces;
-  analytic::SimulatePlanarInto(s, po, scratch);
+  models::Run(s, models::ModelKind::kSpring, scratch, models::RunOptions{.record_forces = forces});
   return TrajectoryChannels(scratch, options, options.filter ? s.solver.filter_hz : 0.0);
 }
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "analytic/planar_model.h"
 #include "core/trajectory_summary.h"
 #include "core/units.h"
+#include "models/model_run.h"
 #include "studies/paper_reproduction.h"
 
 namespace sideswipe::diagnose {
@@ -40,9 +40,8 @@ std::vector<double> ModelScalars(const core::Scenario& scenario,
   s.solver.end_time_s = std::min(s.solver.end_time_s, 3.0);
   bool forces = false;
   for (const ScalarQuantity& q : quantities) forces = forces || q.unit == "lbf";
-  analytic::PlanarOptions po;
-  po.record_forces = true;  // the sliding distance needs the contact position
-  analytic::SimulatePlanarInto(s, po, scratch);
+  // The sliding distance needs the contact position: forces recorded.
+  models::Run(s, models::ModelKind::kSpring, scratch);
   const core::Summary sum = core::Summarize(scratch, s);
   studies::PeakFrameForces f;
   if (forces) f = studies::PeakBumperForces(scratch, s);

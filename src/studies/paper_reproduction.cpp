@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic/planar_model.h"
 #include "core/errors.h"
+#include "models/model_run.h"
 #include "studies/study_run.h"
 
 namespace sideswipe::studies {
@@ -61,8 +61,7 @@ PaperReproduction RunPaperReproduction(const std::vector<core::Scenario>& scenar
     try {
       test.tune = TuneStiffness(scenario, TuneOptions{}, scratch);
       test.scenario = WithStiffness(scenario, test.tune.k_N_per_m);
-      analytic::SimulatePlanarInto(test.scenario, analytic::PlanarOptions{.record_forces = true},
-                                   test.trajectory);
+      models::Run(test.scenario, models::ModelKind::kSpring, test.trajectory);
       test.summary = core::Summarize(test.trajectory, test.scenario);
       test.forces = PeakBumperForces(test.trajectory, test.scenario);
       test.momentum_bound_dv_mps = MomentumBoundDeltaV_mps(test.scenario);

@@ -8,18 +8,20 @@
 #include <malloc.h>
 #endif
 
-#include "analytic/planar_model.h"
 #include "core/errors.h"
+#include "models/model_run.h"
 
 namespace sideswipe::studies {
 
 double SimulateSlidingDistance_m(const core::Scenario& scenario, core::Trajectory& scratch) {
-  analytic::SimulatePlanarInto(scenario, analytic::PlanarOptions{.record_forces = false}, scratch);
+  models::Run(scenario, models::ModelKind::kSpring, scratch,
+              models::RunOptions{.record_forces = false});
   return scratch.key.max_position_m - scratch.key.min_position_m;
 }
 
 core::Summary SimulateSummary(const core::Scenario& scenario, core::Trajectory& scratch) {
-  analytic::SimulatePlanarInto(scenario, analytic::PlanarOptions{.record_forces = false}, scratch);
+  models::Run(scenario, models::ModelKind::kSpring, scratch,
+              models::RunOptions{.record_forces = false});
   return core::Summarize(scratch, scenario);
 }
 

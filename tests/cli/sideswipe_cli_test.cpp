@@ -78,9 +78,12 @@ TEST_F(SideswipeCliTest, MissingSceneAndUnknownModelExit2) {
             2);
   EXPECT_NE(err_.find("none.toml"), std::string::npos) << err_;
   EXPECT_EQ(Run("simulate '" + Scene() + "' --model edsmac --out '" + Out().string() + "'"), 2);
-  EXPECT_NE(err_.find("--model: got \"edsmac\", expected spring, smac or bullet"),
+  EXPECT_NE(err_.find("--model: got \"edsmac\", expected spring, smac or scene3d"),
             std::string::npos)
       << err_;
+  // "bullet" is the striking vehicle; the engine's model is scene3d, and the message says so.
+  EXPECT_EQ(Run("simulate '" + Scene() + "' --model bullet --out '" + Out().string() + "'"), 2);
+  EXPECT_NE(err_.find("the Bullet 3-D scene is `scene3d`"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(Out()));
   // The crush model needs the scene's [smac] section (moved here into an ignored one).
   const std::string no_smac = Scene("\n[smac]\n", "\n[uncertainty]\n");

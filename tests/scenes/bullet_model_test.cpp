@@ -55,7 +55,7 @@ TEST(BulletModelTest, SuspensionModeRollsTheTargetAwayFromThePush) {
 TEST(BulletModelTest, TrajectoryHasTheRigsShape) {
   const core::Scenario s = core::LoadScenario(kO3);
   const core::Trajectory t = SimulateBullet(s);
-  EXPECT_EQ(t.model, "bullet");
+  EXPECT_EQ(t.model, "scene3d");
   EXPECT_DOUBLE_EQ(t.sample_hz, s.solver.output_hz);
   ASSERT_GT(t.samples.size(), 1000u);
   for (std::size_t i = 0; i < t.samples.size(); ++i) {

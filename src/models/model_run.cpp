@@ -1,0 +1,111 @@
+// The one entry point (see model_run.h).
+#include "models/model_run.h"
+
+#include <string>
+
+#include "analytic/planar_model.h"
+#include "core/errors.h"
+#include "scenes/bullet_model.h"
+
+namespace sideswipe::models {
+namespace {
+
+/// One [effects] key that a scene switched on.
+struct RequestedEffect {
+  const char* key;   ///< Scene key under [effects], SI unit suffix.
+  double value;      ///< Its value (SI).
+  const char* what;  ///< What the effect is, for the refusal message.
+  bool contact_law;  ///< Changes the normal force law (damping, progressive, hysteresis).
+  bool sprung_mass;  ///< The lateral body-on-wheels compliance.
+};
+
+std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
+  std::vector<RequestedEffect> on;
+  if (e.RollingOn()) {
+    on.push_back(
+        {"rolling_resistance_c_rr", e.rolling_resistance_c_rr, "rolling resistance", false, false});
+  }
+  if (e.DampingOn()) {
+    on.push_back(
+        {"contact_damping_N_s_per_m", e.contact_damping_N_s_per_m, "contact damping", true, false});
+  }
+  if (e.ProgressiveOn()) {
+    on.push_back({"progressive_k2_N_per_m2", e.progressive_k2_N_per_m2, "progressive stiffness",
+                  true, false});
+  }
+  if (e.HysteresisOn()) {
+    on.push_back(
+        {"hysteresis_ku_over_k", e.hysteresis_ku_over_k, "contact hysteresis", true, false});
+  }
+  if (e.SprungOn()) {
+    on.push_back(
+        {"sprung_frequency_hz", e.sprung_frequency_hz, "sprung-mass compliance", false, true});
+  }
+  return on;
+}
+
+/// Why `kind` cannot apply `effect`, or empty when it can.
+std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
+  switch (kind) {
+    case ModelKind::kSpring:
+      return "";
+    case ModelKind::kSmac:
+      if (effect.contact_law) {
+        return "the smac model's crush contact has its own force and restitution law, so it "
+               "cannot apply " +
+               std::string(effect.what) + "; run it with --model spring";
+      }
+      return "the smac model does not apply " + std::string(effect.what) +
+             " yet; run it with --model spring";
+    case ModelKind::kScene3d:
+      if (effect.sprung_mass) {
+        return "the scene3d model's bodies already ride on their suspensions, which is what "
+               "sprung-mass compliance approximates in the plane; leave it off there, or run "
+               "--model spring";
+      }
+      return "the scene3d model does not apply " + std::string(effect.what) +
+             " yet; run it with --model spring";
+  }
+  return "";
+}
+
+}  // namespace
+
+void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
+  for (const RequestedEffect& effect : RequestedEffects(scenario.effects)) {
+    const std::string why = Refusal(kind, effect);
+    if (!why.empty()) {
+      throw core::InputError(scenario.source_file + ": effects." + effect.key,
+                             std::to_string(effect.value),
+                             "0 (off) with --model " + ModelName(kind) + ": " + why);
+    }
+  }
+}
+
+void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
+         const RunOptions& options) {
+  RequireCanRun(scenario, kind);
+  switch (kind) {
+    case ModelKind::kSpring:
+    case ModelKind::kSmac: {
+      analytic::PlanarOptions planar;
+      planar.record_forces = options.record_forces;
+      planar.contact_model = kind == ModelKind::kSmac ? analytic::ContactModel::kSmac
+                                                      : analytic::ContactModel::kSpring;
+      analytic::SimulatePlanarInto(scenario, planar, out);
+      break;
+    }
+    case ModelKind::kScene3d:
+      out = scenes::SimulateBullet(scenario);
+      break;
+  }
+  out.model = ModelName(kind);
+}
+
+core::Trajectory Run(const core::Scenario& scenario, ModelKind kind, const RunOptions& options) {
+  core::Trajectory out;
+  Run(scenario, kind, out, options);
+  return out;
+}
+
+}  // namespace sideswipe::models
