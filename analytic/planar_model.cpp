@@ -113,9 +113,12 @@ class PlanarRun {
     traj_.key.end_reason = "end time reached";
     while (true) {
       if (traj_.key.steps >= sp.max_steps) {
-        traj_.key.hit_step_limit = true;
-        traj_.key.end_reason = "step limit reached";
-        break;
+        // A run cut short is not a result (docs/model.md "Start, end, integration").
+        std::ostringstream msg;
+        msg << "planar model: the step limit solver.max_steps = " << sp.max_steps
+            << " was reached at t = " << t << " s of end_time " << sp.end_time_s << " s (last step "
+            << h << " s); raise solver.max_steps or shorten the run";
+        throw core::ModelError(msg.str());
       }
       if (t >= sp.end_time_s * (1.0 - 1e-12)) break;
       h = std::min({h, sp.max_step_s, sp.end_time_s - t});

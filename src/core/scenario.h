@@ -25,7 +25,19 @@ struct ImpactConfig {
       0.0;  ///< Angle of the bullet's travel to the target's +x [rad], (0, pi).
   double approach_speed_mps = 0.0;  ///< Bullet ground speed [m/s], > 0.
   double target_speed_mps = 0.0;    ///< Target forward speed at t = 0 [m/s] (0: at rest).
+
+  /// Magnitude of the bullet's velocity relative to the target at first contact [m/s].
+  double ClosingSpeed_mps() const;
 };
+
+/// Largest closing speed between the cars the low-speed sideswipe models stand behind [m/s]
+/// (60 km/h; docs/model.md "Input bounds"). Each car may move at road speed (an overtaking
+/// sideswipe); what the contact sees is their relative speed.
+inline constexpr double kMaxClosingSpeed_mps = 60.0 / 3.6;
+
+/// Largest number of recorded samples, end_time_s * output_hz [-]: 200,000 samples are about
+/// 70 MB of trajectory (docs/model.md "Input bounds").
+inline constexpr double kMaxOutputSamples = 200000.0;
 
 /// Normal force-deflection law of the lumped lateral contact stiffness (paper eq. 1, eq. 9).
 struct ForceLawSpec {

@@ -601,6 +601,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.impact.approach_angle_rad = impact.Require("approach_angle").si;
   s.impact.approach_speed_mps = impact.Require("approach_speed").si;
   s.impact.target_speed_mps = impact.Number("target_speed", 0.0);
+  if (!(s.impact.ClosingSpeed_mps() <= kMaxClosingSpeed_mps)) {
+    const Resolved& speed = impact.Require("approach_speed");
+    throw InputError(speed.where, speed.repr,
+                     "a closing speed between the cars of at most " +
+                         FormatNumber(kMaxClosingSpeed_mps / units::kKph_mps) +
+                         " km/h (this one is " +
+                         FormatNumber(s.impact.ClosingSpeed_mps() / units::kKph_mps) +
+                         " km/h with the target's speed and the approach angle); the models are "
+                         "for low-speed sideswipes");
+  }
   const Resolved& contact_x = impact.Require("contact_point_x");
   if (std::abs(s.impact.contact_point_x_m) > 0.5 * s.target.length_m) {
     throw InputError(
@@ -646,6 +656,17 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     }
     p.max_steps = static_cast<int>(steps->integer);
   }
+  if (!(p.end_time_s * p.output_hz <= kMaxOutputSamples)) {
+    const Resolved* rate = solver.Find("output");
+    const Resolved* end = solver.Find("end_time");
+    const Resolved* named = rate ? rate : end;
+    throw InputError(named ? named->where : path + ": solver.output_hz",
+                     named ? named->repr : FormatNumber(p.output_hz),
+                     "at most " + FormatNumber(kMaxOutputSamples) +
+                         " recorded samples, end_time_s * output_hz (here " +
+                         FormatNumber(p.end_time_s) + " s * " + FormatNumber(p.output_hz) +
+                         " Hz = " + FormatNumber(p.end_time_s * p.output_hz) + ")");
+  }
   if (!(p.filter_hz < 0.5 * p.output_hz)) {
     const Resolved* filter = solver.Find("filter");
     throw InputError(
@@ -666,15 +687,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   q.time_step_s = scene3d.Number("time_step", q.time_step_s);
   q.stick_frequency_hz = scene3d.Number("stick_frequency", q.stick_frequency_hz);
   q.stick_damping_ratio = scene3d.Number("stick_damping_ratio", q.stick_damping_ratio);
-  // The recorder samples every 1/output_hz: the step must divide it.
-  const double steps_per_sample = 1.0 / (p.output_hz * q.time_step_s);
-  if (!(steps_per_sample >= 1.0 - 1e-9) ||
-      std::abs(steps_per_sample - std::round(steps_per_sample)) > 1e-6) {
-    const Resolved* step = scene3d.Find("time_step");
-    throw InputError(
-        step ? step->where : path + ": scene3d.time_step_s", FormatNumber(q.time_step_s) + " s",
-        "a step that divides the output interval " + FormatNumber(1.0 / p.output_hz) + " s");
-  }
+  // That the step divides the output interval is the 3-D scene's own requirement: checked when
+  // that model runs (models::RequireCanRun), so a planar run may sample at any rate.
 
   // [smac]: optional; once given, every key is required (its values live in data/, not in code).
   const ResolvedSection smac = ResolveSection(sections.at("smac"), "smac", path, "smac");

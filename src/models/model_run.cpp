@@ -1,6 +1,7 @@
 // The one entry point (see model_run.h).
 #include "models/model_run.h"
 
+#include <cmath>
 #include <string>
 
 #include "analytic/planar_model.h"
@@ -72,6 +73,18 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
 }  // namespace
 
 void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
+  if (kind == ModelKind::kScene3d) {
+    // The recorder samples every 1/output_hz on the fixed step: the step must divide it.
+    const double step_s = scenario.scene3d.time_step_s;
+    const double steps_per_sample = 1.0 / (scenario.solver.output_hz * step_s);
+    if (!(steps_per_sample >= 1.0 - 1e-9) ||
+        std::abs(steps_per_sample - std::round(steps_per_sample)) > 1e-6) {
+      throw core::InputError(
+          scenario.source_file + ": scene3d.time_step_s", std::to_string(step_s) + " s",
+          "a fixed step that divides the output interval 1/solver.output_hz = " +
+              std::to_string(1.0 / scenario.solver.output_hz) + " s for --model scene3d");
+    }
+  }
   for (const RequestedEffect& effect : RequestedEffects(scenario.effects)) {
     const std::string why = Refusal(kind, effect);
     if (!why.empty()) {

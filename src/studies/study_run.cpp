@@ -57,10 +57,7 @@ double MeasuredSlidingDistance_m(const core::Scenario& scenario) {
 }
 
 double ClosingSpeed_mps(const core::Scenario& scenario) {
-  const double vb = scenario.impact.approach_speed_mps;
-  const double vt = scenario.impact.target_speed_mps;
-  const double a = scenario.impact.approach_angle_rad;
-  return std::sqrt(std::max(0.0, vb * vb + vt * vt - 2.0 * vb * vt * std::cos(a)));
+  return scenario.impact.ClosingSpeed_mps();
 }
 
 double ClosingSpeedAlongTargetX_mps(const core::Scenario& scenario) {

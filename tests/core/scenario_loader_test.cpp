@@ -275,7 +275,8 @@ TEST_F(ScenarioLoaderFileTest, BadOverrides) {
   ExpectError(ScenePath(),
               {"--set: contact.stiffness_lbf_per_in: got -3", "expected a positive stiffness"},
               {"contact.stiffness_lbf_per_in=-3"});
-  ExpectError(ScenePath(), {"--set: bullet.mass_kg: got 0", "positive mass"}, {"bullet.mass_kg=0"});
+  ExpectError(ScenePath(), {"--set: bullet.mass_kg: got 0", "a mass in [100, 40000] kg"},
+              {"bullet.mass_kg=0"});
 }
 
 // Every bad-input case of the loader's contract; each names file, key, value and expectation.
@@ -323,13 +324,13 @@ TEST_F(ScenarioLoaderFileTest, WrongType) {
 
 TEST_F(ScenarioLoaderFileTest, NonPositiveMassInertiaLengths) {
   Vehicle("mass_kg = 1500.0", "mass_kg = 0");
-  ExpectError(Scene(), {CarPath() + ": mass_kg: got 0", "a positive mass"});
+  ExpectError(Scene(), {CarPath() + ": mass_kg: got 0", "a mass in [100, 40000] kg"});
   Vehicle("yaw_inertia_kgm2 = 2500.0", "yaw_inertia_kgm2 = -5");
   ExpectError(Scene(), {CarPath() + ": yaw_inertia_kgm2: got -5", "a positive inertia"});
   Vehicle("width_m = 1.8", "width_m = -1.8");
-  ExpectError(Scene(), {CarPath() + ": width_m: got -1.8", "a positive length"});
+  ExpectError(Scene(), {CarPath() + ": width_m: got -1.8", "a length in [1, 2.6] m"});
   Vehicle("length_m = 4.8", "length_m = 0.0");
-  ExpectError(Scene(), {CarPath() + ": length_m: got 0", "a positive length"});
+  ExpectError(Scene(), {CarPath() + ": length_m: got 0", "a length in [1.5, 20] m"});
 }
 
 TEST_F(ScenarioLoaderFileTest, FrictionOutOfRange) {
@@ -368,9 +369,9 @@ TEST_F(ScenarioLoaderFileTest, ApproachAngleOutsideOpenInterval) {
 
 TEST_F(ScenarioLoaderFileTest, NonPositiveApproachSpeed) {
   ExpectError(Scene("approach_speed_kph = 5.3", "approach_speed_kph = 0"),
-              {"impact.approach_speed_kph: got 0", "a positive speed"});
+              {"impact.approach_speed_kph: got 0", "a speed in (0, 250) kph"});
   ExpectError(Scene("approach_speed_kph = 5.3", "approach_speed_mps = -1.5"),
-              {"impact.approach_speed_mps: got -1.5", "a positive speed"});
+              {"impact.approach_speed_mps: got -1.5", "a speed in (0, 69.4444) mps"});
 }
 
 TEST_F(ScenarioLoaderFileTest, MissingVehicleFile) {

@@ -1,0 +1,95 @@
+// The hardening probes of the "hardening round two" issue, run as a user would: each bad input is
+// exit 2 with a message that names the file, the key, the value and what was expected, and
+// nothing is written; a run that cannot finish is exit 3 naming the time and the quantity, never
+// exit 0 with a partial result.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/cli/cli_test_fixture.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class HardeningProbesTest : public sideswipe::testing::CliTest {
+ protected:
+  /// `simulate` of the shipped O3 with one override; returns the exit code.
+  int SimulateO3(const std::string& set, const std::string& model = "spring") {
+    return Run("simulate " + ShippedScene("O3") + " --model " + model + " --set " + set +
+               " --out '" + Out().string() + "'");
+  }
+  fs::path Out() const { return dir_ / "out"; }
+  void ExpectMessage(const std::string& part) const {
+    EXPECT_NE(err_.find(part), std::string::npos) << "missing \"" << part << "\" in: " << err_;
+  }
+};
+
+// Before: std::bad_alloc (exit 1) while reserving 1e12 samples.
+TEST_F(HardeningProbesTest, HugeEndTimeIsAnInputError) {
+  EXPECT_EQ(SimulateO3("solver.end_time_s=1e9"), 2);
+  ExpectMessage("--set: solver.end_time_s");
+  ExpectMessage("got 1000000000");
+  ExpectMessage("a time in (0, 600) s");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
+// The number of recorded samples (memory grows with end time times output rate) is bounded.
+TEST_F(HardeningProbesTest, TooManySamplesIsAnInputError) {
+  EXPECT_EQ(SimulateO3("solver.end_time_s=100 --set solver.output_hz=10000"), 2);
+  ExpectMessage("solver.output_hz");
+  ExpectMessage("recorded samples");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
+// Before: reached the integrator and ended as a non-finite state (exit 3).
+TEST_F(HardeningProbesTest, AbsurdApproachSpeedIsAnInputError) {
+  EXPECT_EQ(SimulateO3("impact.approach_speed_kph=1e308"), 2);
+  ExpectMessage("--set: impact.approach_speed_kph: got 1e+308");
+  ExpectMessage("a speed in (0, 250) kph");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
+// A closing speed beyond the low-speed models is refused; an overtaking sideswipe at road speed
+// (both cars at 100 km/h, 8 km/h apart) is a valid scene.
+TEST_F(HardeningProbesTest, ClosingSpeedNotEachCarsSpeedIsBounded) {
+  EXPECT_EQ(SimulateO3("impact.approach_speed_kph=90"), 2);
+  ExpectMessage("closing speed");
+  EXPECT_EQ(Run("simulate " + ShippedScene("O3") +
+                " --set impact.approach_speed_kph=108 --set impact.target_speed_kph=100"
+                " --set impact.approach_angle_deg=2 --set solver.end_time_s=1 --out '" +
+                Out().string() + "'"),
+            0)
+      << err_;
+}
+
+// Before: accepted.
+TEST_F(HardeningProbesTest, HundredMetreWideBulletIsAnInputError) {
+  EXPECT_EQ(SimulateO3("bullet.width_m=100"), 2);
+  ExpectMessage("bullet.width_m");
+  ExpectMessage("100");
+  ExpectMessage("[1, 2.6]");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
+// Before: a planar run at 1e7 Hz was refused with a message about scene3d.time_step_s. A planar
+// run may sample at any rate within the sample bound; the 3-D scene keeps its own requirement.
+TEST_F(HardeningProbesTest, OutputRateIsTheSceneThreeDsConcernOnlyThere) {
+  EXPECT_EQ(SimulateO3("solver.output_hz=1e7"), 2);  // 6 s * 1e7 Hz: the sample bound
+  ExpectMessage("recorded samples");
+  EXPECT_EQ(err_.find("scene3d"), std::string::npos) << err_;
+  EXPECT_EQ(SimulateO3("solver.output_hz=3000 --set solver.end_time_s=0.5"), 0) << err_;
+  EXPECT_EQ(SimulateO3("solver.output_hz=3000 --set solver.end_time_s=0.5", "scene3d"), 2);
+  ExpectMessage("scene3d.time_step_s");
+}
+
+// Before: exit 0 with a partial result. Now exit 3 naming the limit and the time.
+TEST_F(HardeningProbesTest, StepLimitIsAModelFailure) {
+  EXPECT_EQ(SimulateO3("solver.max_steps=20"), 3);
+  ExpectMessage("solver.max_steps");
+  ExpectMessage("t = ");
+  EXPECT_FALSE(fs::exists(Out() / "summary.json"));
+}
+
+}  // namespace
