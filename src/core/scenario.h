@@ -31,12 +31,12 @@ struct ImpactConfig {
 };
 
 /// Largest closing speed between the cars the low-speed sideswipe models stand behind [m/s]
-/// (60 km/h; docs/model.md "Input bounds"). Each car may move at road speed (an overtaking
+/// (60 km/h; docs/input-bounds.md). Each car may move at road speed (an overtaking
 /// sideswipe); what the contact sees is their relative speed.
 inline constexpr double kMaxClosingSpeed_mps = 60.0 / 3.6;
 
 /// Largest number of recorded samples, end_time_s * output_hz [-]: 200,000 samples are about
-/// 70 MB of trajectory (docs/model.md "Input bounds").
+/// 70 MB of trajectory (docs/input-bounds.md).
 inline constexpr double kMaxOutputSamples = 200000.0;
 
 /// Normal force-deflection law of the lumped lateral contact stiffness (paper eq. 1, eq. 9).

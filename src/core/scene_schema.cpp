@@ -76,7 +76,7 @@ const KeySpec kSchema[] = {
   {.section = "impact", .base = "approach_angle", .kind = QK::kAngle, .required = true,
    .range = Range::kOpen, .lo = 0.0, .hi = kPi},
   // Each car's speed within a road vehicle's (250 km/h); the closing speed between them is
-  // bounded by the loader (docs/model.md "Input bounds").
+  // bounded by the loader (docs/input-bounds.md).
   {.section = "impact", .base = "approach_speed", .kind = QK::kSpeed, .required = true,
    .range = Range::kOpen, .lo = 0.0, .hi = 250.0 * units::kKph_mps},
   {.section = "impact", .base = "target_speed", .kind = QK::kSpeed, .range = Range::kClosed,
