@@ -1,19 +1,52 @@
 // End-to-end checks of the `sideswipe` executable: bad scenes and bad options exit with code 2, the
 // message on stderr names the file, key and value, and no output folder or file is created; a good
-// scene exits 0 and writes timeseries.csv and summary.json; every subcommand has --help.
+// scene exits 0 and writes timeseries.csv and summary.json; every subcommand has --help; and every
+// subcommand, run on O3 with small sizes, exits 0 and gives one known or physical fact in its
+// output (reproduce, a few minutes long, runs whole in reproduce_slow_test.cpp; here only its
+// refusal of a bad data folder).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli/cli_test_fixture.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 using sideswipe::testing::kSourceDir;
+
+/// Every subcommand of the `sideswipe` executable.
+constexpr const char* kSubcommands[] = {"simulate",    "compare",     "tune",     "sweep",
+                                        "sensitivity", "reconstruct", "render",   "digitize",
+                                        "diagnose",    "synth",       "reproduce"};
+
+/// The data rows of a CSV file (comment lines and the header left out), split at commas.
+std::vector<std::vector<std::string>> CsvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) fields.push_back(cell);
+    rows.push_back(fields);
+  }
+  return rows;
+}
 
 class SideswipeCliTest : public sideswipe::testing::CliTest {
  protected:
@@ -94,15 +127,24 @@ TEST_F(SideswipeCliTest, MissingSceneAndUnknownModelExit2) {
 }
 
 TEST_F(SideswipeCliTest, HelpForEverySubcommand) {
-  EXPECT_EQ(Run("--help"), 0);
-  EXPECT_EQ(Run("simulate --help"), 0);
-  EXPECT_EQ(Run("reproduce --help"), 0);
+  ASSERT_EQ(Run("--help"), 0);
+  const std::string top = out_;
+  for (const char* cmd : kSubcommands) {
+    EXPECT_NE(top.find(std::string("\n  ") + cmd + " "), std::string::npos) << cmd << " listed";
+    EXPECT_EQ(Run(std::string(cmd) + " --help"), 0) << cmd;
+    EXPECT_NE(out_.find(std::string(" ") + cmd + " [OPTIONS]"), std::string::npos) << out_;
+  }
 }
 
 TEST_F(SideswipeCliTest, GoodSceneWritesOutputs) {
   ASSERT_EQ(Run("simulate '" + Scene() + "' --out '" + Out().string() + "'"), 0) << err_;
   EXPECT_TRUE(fs::exists(Out() / "timeseries.csv"));
-  EXPECT_TRUE(fs::exists(Out() / "summary.json"));
+  const json summary = json::parse(Read(Out() / "summary.json"));
+  EXPECT_EQ(summary["model"], "spring");
+  // docs/model.md "Summary": damage length = sliding distance + the bumper's patch (O3: 0.13 m).
+  const json& contact = summary["contact"];
+  EXPECT_NEAR(contact["damage_length_m"].get<double>(),
+              contact["sliding_distance_m"].get<double>() + 0.13, 1e-9);
 }
 
 TEST_F(SideswipeCliTest, SetBeforeSceneTakesOneValue) {
@@ -114,6 +156,166 @@ TEST_F(SideswipeCliTest, SetBeforeSceneTakesOneValue) {
   std::ifstream in(Out() / "summary.json");
   const std::string json(std::istreambuf_iterator<char>(in), {});
   EXPECT_NE(json.find("\"stiffness_N_per_m\": 21015.2"), std::string::npos);
+}
+
+// --- Every subcommand, one fact each -------------------------------------------------------------
+
+TEST_F(SideswipeCliTest, SimulateScene3dAgreesWithThePlanarPeak) {
+  ASSERT_EQ(Run("simulate " + ShippedScene("O3") + " --out '" + (dir_ / "spring").string() + "'"),
+            0)
+      << err_;
+  ASSERT_EQ(Run("simulate " + ShippedScene("O3") + " --model scene3d --out '" +
+                (dir_ / "scene3d").string() + "'"),
+            0)
+      << err_;
+  const json planar = json::parse(Read(dir_ / "spring/summary.json"));
+  const json bullet = json::parse(Read(dir_ / "scene3d/summary.json"));
+  EXPECT_EQ(bullet["model"], "scene3d");
+  // Rigid mode against the planar model: the cross-validation's 5 % on the target's peak a_x.
+  const double planar_g = planar["target"]["peak_ax_g"].get<double>();
+  EXPECT_NEAR(bullet["target"]["peak_ax_g"].get<double>(), planar_g, 0.05 * std::abs(planar_g));
+}
+
+TEST_F(SideswipeCliTest, CompareTabulatesEachModelAndOnlyTheCrushModelCrushes) {
+  ASSERT_EQ(
+      Run("compare " + ShippedScene("O3") + " --models spring,smac --out '" + Out().string() + "'"),
+      0)
+      << err_;
+  std::istringstream table(Read(Out() / "compare.txt"));
+  std::string line;
+  double spring_mm = -1.0, smac_mm = -1.0;
+  bool header = false;
+  while (std::getline(table, line)) {
+    if (line.rfind("quantity", 0) == 0) {
+      header = line.find("spring") != std::string::npos && line.find("smac") != std::string::npos;
+    }
+    if (line.rfind("largest crush [mm]", 0) == 0 && spring_mm < 0.0) {
+      std::istringstream(line.substr(std::string("largest crush [mm]").size())) >> spring_mm >>
+          smac_mm;
+    }
+  }
+  EXPECT_TRUE(header) << Read(Out() / "compare.txt");
+  EXPECT_EQ(spring_mm, 0.0);  // the spring model leaves no permanent crush
+  EXPECT_GT(smac_mm, 1.0);    // the crush model's O3 crush is a few centimetres
+}
+
+TEST_F(SideswipeCliTest, TuneMatchesTheMeasuredSlidingDistance) {
+  ASSERT_EQ(Run("tune " + ShippedScene("O3") + " --json"), 0) << err_;
+  const json tuned = json::parse(out_);
+  // O3: damage 0.69 m - patch 0.13 m; the tuning stops within 1 mm (docs/model.md).
+  EXPECT_NEAR(tuned["sliding_distance_m"].get<double>(), 0.56, 1e-3) << out_;
+}
+
+TEST_F(SideswipeCliTest, SweepAtTheTestsAngleMatchesTheMeasuredSlidingDistance) {
+  ASSERT_EQ(Run("sweep " + ShippedScene("O3") + " --angles 15:15:1 --out '" + Out().string() + "'"),
+            0)
+      << err_;
+  const auto rows = CsvRows(Read(Out() / "speed_angle.csv"));
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_GE(rows[0].size(), 4u);
+  EXPECT_EQ(std::stod(rows[0][0]), 15.0);
+  EXPECT_NEAR(std::stod(rows[0][3]), 0.56, 1e-3);  // sliding_distance_m, the root's 1 mm
+}
+
+TEST_F(SideswipeCliTest, SensitivityMoreSlidingFrictionShortensTheSliding) {
+  ASSERT_EQ(Run("sensitivity " + ShippedScene("O3") + " --out '" + Out().string() + "'"), 0)
+      << err_;
+  EXPECT_TRUE(fs::exists(Out() / "sensitivity.md"));
+  // Columns: input, end, value, column (direct/retuned/tuned), ..., sliding_distance_m (8th).
+  double low_m = -1.0, high_m = -1.0;
+  for (const auto& row : CsvRows(Read(Out() / "sensitivity.csv"))) {
+    if (row.size() < 8 || row[0] != "\"mu_slide\"" || row[3] != "direct") continue;
+    (row[1] == "low" ? low_m : high_m) = std::stod(row[7]);
+  }
+  ASSERT_GT(low_m, 0.0);
+  ASSERT_GT(high_m, 0.0);
+  // At a held k, higher friction stops the sliding sooner (O3: 0.61 m at 0.4, 0.52 m at 0.6).
+  EXPECT_LT(high_m, low_m - 0.02);
+}
+
+TEST_F(SideswipeCliTest, ReconstructWritesOneRowPerSample) {
+  ASSERT_EQ(Run("reconstruct " + ShippedScene("O3") + " --samples 12 --threads 1 --out '" +
+                Out().string() + "'"),
+            0)
+      << err_;
+  const auto rows = CsvRows(Read(Out() / "samples.csv"));
+  ASSERT_EQ(rows.size(), 12u);
+  // Column 13 is the closing speed: every solved sample needs a strike faster than walking pace
+  // and slower than the 60 km/h search limit.
+  for (const auto& row : rows) {
+    ASSERT_GE(row.size(), 14u);
+    if (row[1] != "true") continue;
+    EXPECT_GT(std::stod(row[13]), 0.1);
+    EXPECT_LT(std::stod(row[13]), 60.0 / 3.6);
+  }
+}
+
+TEST_F(SideswipeCliTest, RenderWritesOneFramePerStepOfTheFrameRate) {
+  ASSERT_EQ(Run("render " + ShippedScene("O3") +
+                " --model smac --size 160x96 --fps 10 --end-s 0.3 --out '" + Out().string() + "/'"),
+            0)
+      << err_;
+  // 0, 0.1, 0.2 and 0.3 s.
+  EXPECT_TRUE(fs::exists(Out() / "frame_00003.png"));
+  EXPECT_FALSE(fs::exists(Out() / "frame_00004.png"));
+  EXPECT_TRUE(fs::exists(Out() / "poster.png"));
+}
+
+TEST_F(SideswipeCliTest, DigitizeFindsBothCarsInEveryRenderedFrame) {
+  const fs::path frames = dir_ / "frames";
+  ASSERT_EQ(Run("render " + ShippedScene("O3") +
+                " --size 320x180 --fps 20 --end-s 0.3 --scale-mm-per-px 32 --out '" +
+                frames.string() + "/'"),
+            0)
+      << err_;
+  ASSERT_EQ(Run("simulate " + ShippedScene("O3") + " --out '" + Out().string() + "'"), 0) << err_;
+  ASSERT_EQ(Run("digitize '" + frames.string() + "' --scale-mm-per-px 32 --fps 20 --compare '" +
+                (Out() / "timeseries.csv").string() + "'"),
+            0)
+      << err_;
+  EXPECT_NE(out_.find("bullet markers in 7, target in 7"), std::string::npos) << out_;
+  EXPECT_EQ(CsvRows(Read(frames / "digitized.csv")).size(), 7u);
+}
+
+TEST_F(SideswipeCliTest, SynthWithoutNoiseIsTheModelsFilteredChannel) {
+  ASSERT_EQ(Run("simulate " + ShippedScene("O3") + " --out '" + Out().string() + "'"), 0) << err_;
+  const double peak_g = json::parse(Read(Out() / "summary.json"))["target"]["peak_ax_g"];
+  const fs::path csv = dir_ / "o3.csv";
+  ASSERT_EQ(Run("synth " + ShippedScene("O3") + " --noise-scale 0 --no-offset --out '" +
+                csv.string() + "'"),
+            0)
+      << err_;
+  double synth_peak_g = 0.0;
+  for (const auto& row : CsvRows(Read(csv))) {
+    ASSERT_GE(row.size(), 2u);  // t_s, target_ax_g, ...
+    if (!row[1].empty() && std::abs(std::stod(row[1])) > std::abs(synth_peak_g)) {
+      synth_peak_g = std::stod(row[1]);
+    }
+  }
+  // Both are the planar run filtered at 40 Hz; the CSV keeps 8 significant digits.
+  EXPECT_NEAR(synth_peak_g, peak_g, 1e-6);
+}
+
+TEST_F(SideswipeCliTest, DiagnoseNamesNoEffectInDataOfTheBaseModel) {
+  const std::string short_run = " --set solver.end_time_s=1.6";  // the gap's window is 1.5 s
+  const fs::path csv = dir_ / "o3.csv";
+  ASSERT_EQ(
+      Run("synth " + ShippedScene("O3") + short_run + " --seed 4 --out '" + csv.string() + "'"), 0)
+      << err_;
+  ASSERT_EQ(Run("diagnose " + ShippedScene("O3") + short_run + " --measured '" + csv.string() +
+                "' --max-rounds 1 --serial --out '" + Out().string() + "'"),
+            0)
+      << err_;
+  const json diagnosis = json::parse(Read(Out() / "diagnosis.json"));
+  EXPECT_EQ(diagnosis["effect"], "none") << "the data hold no effect beyond noise";
+}
+
+TEST_F(SideswipeCliTest, ReproduceRefusesADataFolderWithoutTests) {
+  fs::create_directories(dir_ / "data");
+  EXPECT_EQ(
+      Run("reproduce --data '" + (dir_ / "data").string() + "' --out '" + Out().string() + "'"), 2);
+  EXPECT_NE(err_.find("--data " + (dir_ / "data").string()), std::string::npos) << err_;
+  EXPECT_FALSE(fs::exists(Out()));
 }
 
 }  // namespace

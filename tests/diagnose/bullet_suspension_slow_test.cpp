@@ -1,9 +1,12 @@
-// Proof of the discrepancy workflow on data from the Bullet 3-D scene in suspension mode (issue 7):
-// the bodies roll on their suspensions, which the planar base model lacks; the lumped lateral
-// compliance of body on wheels is the sprung_mass_compliance effect. The Bullet run is made
-// measured-like (noise, offsets, the 40 Hz filter, pre-contact samples) and diagnosed against
-// the planar base model; the test requires sprung_mass_compliance to be named, or, if another
-// effect wins, its evidence to be stronger (lower BIC) than sprung_mass_compliance's own fit.
+// Proof of the discrepancy workflow on data from the 3-D scene in suspension mode (issue 7): the
+// bodies roll on their suspensions, which the planar base model lacks, and the lumped lateral
+// compliance of body on wheels is what the sprung_mass_compliance effect adds to the plane
+// (docs/measured-data.md "The effects"). The scene3d run of O4 is made measured-like (noise,
+// offsets, the 40 Hz filter, pre-contact samples) and diagnosed against the planar base model. The
+// test requires the known outcome: sprung_mass_compliance is the effect named, its fitted
+// body-on-wheels frequency lies in the 1-3 Hz of a car's lateral body mode (the scene's own ride
+// frequency is 1.5 Hz), and it takes a fifth or more off the gap (0.150 -> 0.114 in
+// results/REPORT.md).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -11,34 +14,38 @@
 #include "core/scenario_loader.h"
 #include "diagnose/diagnosis.h"
 #include "diagnose/synthetic_data.h"
-#include "scenes/bullet_model.h"
+#include "models/model_run.h"
 
 namespace sideswipe::diagnose {
 namespace {
 
-TEST(BulletSuspension, DiagnosedAgainstPlanarBase) {
+/// Lateral body-on-wheels frequencies of passenger cars [Hz] (docs/measured-data.md: typ. 1-3).
+constexpr double kBodyModeLow_hz = 1.0;
+constexpr double kBodyModeHigh_hz = 3.0;
+/// Share of the gap that the named effect must remove at least [-] (the report shows 24 %).
+constexpr double kGapShare = 0.20;
+
+TEST(BulletSuspension, DiagnosedAgainstPlanarBaseNamesSprungMassCompliance) {
   MeasuredCase measured;
   measured.scenario = core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/O4.toml",
                                          {"scene3d.mode=\"suspension\""});
-  const core::Trajectory bullet = scenes::SimulateBullet(measured.scenario);
+  const core::Trajectory scene3d = models::Run(measured.scenario, models::ModelKind::kScene3d);
   SynthOptions o;
   o.seed = 71;
   measured.series = core::ParseMeasuredCsv(
-      MeasuredCsvFromTrajectory(bullet, measured.scenario, o, "Bullet suspension"), "bullet.csv");
+      MeasuredCsvFromTrajectory(scene3d, measured.scenario, o, "scene3d suspension"),
+      "scene3d.csv");
   const DiagnosisResult r = Diagnose(measured);
-  std::cout << "Bullet suspension O4: effect " << r.effect << ", gap " << r.gap_before << " -> "
+  std::cout << "scene3d suspension O4: effect " << r.effect << ", gap " << r.gap_before << " -> "
             << r.gap_after << ", " << r.seconds << " s\n";
-  ASSERT_NE(r.effect, "none");
-  EXPECT_LT(r.gap_after, r.gap_before);
-  if (r.effect != "sprung_mass_compliance") {
-    double sprung_bic = 0.0, winner_bic = 0.0;
-    for (const Candidate& c : r.candidates) {
-      if (c.round != 1) continue;
-      if (c.effect == "sprung_mass_compliance") sprung_bic = c.delta_bic;
-      if (c.effect == r.effect) winner_bic = c.delta_bic;
-    }
-    EXPECT_LT(winner_bic, sprung_bic) << "the report must show why " << r.effect << " wins";
+  ASSERT_EQ(r.effect, "sprung_mass_compliance");
+  double fs_hz = 0.0;
+  for (const auto& [name, value] : r.parameters) {
+    if (name == "fs_hz") fs_hz = value;
   }
+  EXPECT_GE(fs_hz, kBodyModeLow_hz);
+  EXPECT_LE(fs_hz, kBodyModeHigh_hz);
+  EXPECT_LT(r.gap_after, (1.0 - kGapShare) * r.gap_before);
 }
 
 }  // namespace
