@@ -146,22 +146,40 @@ TEST(ModelKind, NamesRoundTripAndBulletSuggestsScene3d) {
   EXPECT_EQ(ParseModelKinds("smac,scene3d,spring").size(), 3u);
 }
 
-/// Field-by-field equality of two vehicle samples (bit-identical doubles).
-void ExpectSameVehicle(const core::VehicleSample& a, const core::VehicleSample& b,
-                       const std::string& where) {
-  EXPECT_EQ(a.x_m, b.x_m) << where;
-  EXPECT_EQ(a.y_m, b.y_m) << where;
-  EXPECT_EQ(a.psi_rad, b.psi_rad) << where;
-  EXPECT_EQ(a.u_mps, b.u_mps) << where;
-  EXPECT_EQ(a.v_mps, b.v_mps) << where;
-  EXPECT_EQ(a.r_radps, b.r_radps) << where;
-  EXPECT_EQ(a.ax_mps2, b.ax_mps2) << where;
-  EXPECT_EQ(a.ay_mps2, b.ay_mps2) << where;
-  EXPECT_EQ(a.front_axle_force_N, b.front_axle_force_N) << where;
-  EXPECT_EQ(a.rear_axle_force_N, b.rear_axle_force_N) << where;
-  EXPECT_EQ(a.front_axle, b.front_axle) << where;
-  EXPECT_EQ(a.rear_axle, b.rear_axle) << where;
-  EXPECT_EQ(a.roll_rad, b.roll_rad) << where;
+/// Every number a vehicle sample records.
+constexpr double core::VehicleSample::*kVehicleNumbers[] = {
+    &core::VehicleSample::x_m,
+    &core::VehicleSample::y_m,
+    &core::VehicleSample::psi_rad,
+    &core::VehicleSample::u_mps,
+    &core::VehicleSample::v_mps,
+    &core::VehicleSample::r_radps,
+    &core::VehicleSample::ax_mps2,
+    &core::VehicleSample::ay_mps2,
+    &core::VehicleSample::yaw_accel_radps2,
+    &core::VehicleSample::front_axle_force_N,
+    &core::VehicleSample::rear_axle_force_N,
+    &core::VehicleSample::roll_rad,
+    &core::VehicleSample::pitch_rad,
+    &core::VehicleSample::heave_m};
+/// Every number a contact sample records.
+constexpr double core::ContactSample::*kContactNumbers[] = {
+    &core::ContactSample::overlap_m,       &core::ContactSample::normal_force_N,
+    &core::ContactSample::tangent_force_N, &core::ContactSample::position_m,
+    &core::ContactSample::height_m,        &core::ContactSample::max_crush_m};
+
+/// Field-by-field equality of two samples (bit-identical doubles, same discrete states).
+void ExpectSameSample(const core::Sample& a, const core::Sample& b, const std::string& where) {
+  EXPECT_EQ(a.t_s, b.t_s) << where;
+  for (const auto& [x, y] : {std::pair{&a.bullet, &b.bullet}, std::pair{&a.target, &b.target}}) {
+    for (double core::VehicleSample::*m : kVehicleNumbers) EXPECT_EQ(x->*m, y->*m) << where;
+    EXPECT_EQ(x->front_axle, y->front_axle) << where;
+    EXPECT_EQ(x->rear_axle, y->rear_axle) << where;
+  }
+  for (double core::ContactSample::*m : kContactNumbers) {
+    EXPECT_EQ(a.contact.*m, b.contact.*m) << where;
+  }
+  EXPECT_EQ(a.contact.state, b.contact.state) << where;
 }
 
 TEST(ModelRun, ASecondRunIntoTheSameTrajectoryGivesTheSameResult) {
@@ -174,18 +192,8 @@ TEST(ModelRun, ASecondRunIntoTheSameTrajectoryGivesTheSameResult) {
     models::Run(m6, kind, reused);  // another scene first: longer run, other events, other crush
     models::Run(o3, kind, reused);
     ASSERT_EQ(reused.samples.size(), first.samples.size()) << name;
-    for (std::size_t i = 0; i < first.samples.size(); i += 1) {
-      const core::Sample &a = first.samples[i], &b = reused.samples[i];
-      const std::string where = name + " sample " + std::to_string(i);
-      ASSERT_EQ(a.t_s, b.t_s) << where;
-      ExpectSameVehicle(a.bullet, b.bullet, where + " bullet");
-      ExpectSameVehicle(a.target, b.target, where + " target");
-      EXPECT_EQ(a.contact.state, b.contact.state) << where;
-      EXPECT_EQ(a.contact.overlap_m, b.contact.overlap_m) << where;
-      EXPECT_EQ(a.contact.normal_force_N, b.contact.normal_force_N) << where;
-      EXPECT_EQ(a.contact.tangent_force_N, b.contact.tangent_force_N) << where;
-      EXPECT_EQ(a.contact.position_m, b.contact.position_m) << where;
-      EXPECT_EQ(a.contact.max_crush_m, b.contact.max_crush_m) << where;
+    for (std::size_t i = 0; i < first.samples.size(); ++i) {
+      ExpectSameSample(first.samples[i], reused.samples[i], name + " sample " + std::to_string(i));
       if (::testing::Test::HasFailure()) return;  // one sample's report is enough
     }
     ASSERT_EQ(reused.events.size(), first.events.size()) << name;
