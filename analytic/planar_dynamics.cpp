@@ -4,9 +4,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/body_velocity.h"
+#include "core/errors.h"
+#include "core/units.h"
+
 namespace sideswipe::analytic {
 namespace {
-constexpr double kGravity_mps2 = 9.80665;  // standard gravity, model.md "Vehicle"
+
+/// The contact-law effects the crush contact would need a law for: refused (it has its own).
+void RefuseContactLawEffects(const core::Scenario& scenario) {
+  const core::EffectsParams& e = scenario.effects;
+  if (!e.ContactLawOn()) return;
+  const char* key = e.DampingOn()       ? "effects.contact_damping_N_s_per_m"
+                    : e.ProgressiveOn() ? "effects.progressive_k2_N_per_m2"
+                                        : "effects.hysteresis_ku_over_k";
+  throw core::InputError(scenario.source_file + ": " + key, "on",
+                         "0 (off) with the crush contact, whose force law is its own");
+}
+
 }  // namespace
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
@@ -15,25 +30,16 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
                   AxleModel::FromVehicle(scenario.target, scenario.tires.mu)},
       geometry_(geometry),
       friction_(scenario.contact.mu_slide),
-      force_law_(MakeForceLaw(scenario.contact.law)) {
+      contact_law_(ContactLaw::Of(scenario.contact.law, scenario.effects)),
+      effects_(scenario.effects) {
   if (model == ContactModel::kSmac) {
+    RefuseContactLawEffects(scenario);
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
-    return;  // the effects extend the spring contact only
   }
-  effects_ = scenario.effects;
-  effect_law_.k1_N_per_m = scenario.contact.law.stiffness_N_per_m;
-  effect_law_.k2_N_per_m2 = effects_.progressive_k2_N_per_m2 +
-                            (scenario.contact.law.kind == core::ForceLawSpec::Kind::kQuadratic
-                                 ? scenario.contact.law.quadratic_N_per_m2
-                                 : 0.0);
-  effect_law_.c_N_s_per_m = effects_.contact_damping_N_s_per_m +
-                            (scenario.contact.law.kind == core::ForceLawSpec::Kind::kSpringDashpot
-                                 ? scenario.contact.law.damping_N_s_per_m
-                                 : 0.0);
-  effect_law_.ku_over_k = effects_.hysteresis_ku_over_k;
   const core::VehicleParams* vehicles[2] = {&scenario.bullet, &scenario.target};
   for (int v = 0; v < 2; ++v) {
-    rolling_limit_N_[v] = effects_.rolling_resistance_c_rr * vehicles[v]->mass_kg * kGravity_mps2;
+    rolling_limit_N_[v] =
+        effects_.rolling_resistance_c_rr * vehicles[v]->mass_kg * core::units::kG_mps2;
     if (effects_.SprungOn()) {
       sprung_[v] = SprungMassModel::Of(vehicles[v]->mass_kg, effects_.sprung_frequency_hz,
                                        effects_.sprung_damping_ratio);
@@ -42,11 +48,13 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
 }
 
 void PlanarDynamics::CommitStep(const PlanarState& state) {
-  if (smac_) smac_->Commit(Body(state, 0), Body(state, 1));
-  if (effects_.HysteresisOn()) {
-    const ContactKinematics kin =
-        ComputeContactKinematics(geometry_, ContactBody(state, 0), ContactBody(state, 1));
-    d_max_m_ = std::max(d_max_m_, kin.overlap_m);
+  const bool sprung = effects_.SprungOn();
+  const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
+  const PlanarBodyState target = sprung ? ContactBody(state, 1) : Body(state, 1);
+  if (smac_) {
+    smac_->Commit(bullet, target);
+  } else if (contact_law_.HasMemory()) {
+    contact_law_.Commit(ComputeContactKinematics(geometry_, bullet, target).overlap_m);
   }
 }
 
@@ -133,10 +141,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
   e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
   const bool active = IsActive(mode.contact);
   if (active || mode.contact == ContactMode::kOpen) {
-    e.raw_normal_N = effects_.ContactLawOn()
-                         ? effect_law_.Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps,
-                                               mode.unloading ? d_max_m_ : 0.0)
-                         : force_law_->Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps);
+    e.raw_normal_N = contact_law_.Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps, mode.unloading);
   }
   if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
 
@@ -195,9 +200,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       mode.contact == ContactMode::kEnded
           ? 1.0
           : std::min(geometry_.side_front_x_m - e.kin.p_x_m, e.kin.p_x_m - geometry_.side_rear_x_m);
-  e.event[kOverlapPeak] = !effects_.HysteresisOn() || !active ? 1.0
-                          : mode.unloading                    ? d_max_m_ - e.kin.overlap_m
-                                                              : e.kin.overlap_rate_mps;
+  e.event[kOverlapPeak] = !contact_law_.Hysteresis() || !active ? 1.0
+                          : mode.unloading ? contact_law_.max_overlap_m() - e.kin.overlap_m
+                                           : e.kin.overlap_rate_mps;
   return e;
 }
 
@@ -209,8 +214,9 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
     const double c = v == 0 ? trig.cos_bullet : trig.cos_target;
     const double s = v == 0 ? trig.sin_bullet : trig.sin_target;
     const VehicleResponse& resp = e.vehicle[v];
-    e.derivative[o + 0] = c * u - s * vl;
-    e.derivative[o + 1] = s * u + c * vl;
+    const core::PlanarVector velocity = core::BodyToInertial(c, s, u, vl);
+    e.derivative[o + 0] = velocity.x;
+    e.derivative[o + 1] = velocity.y;
     e.derivative[o + 2] = r;
     e.derivative[o + 3] = resp.u_dot_mps2;
     e.derivative[o + 4] = resp.v_dot_mps2;
@@ -252,8 +258,9 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
 PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
                                               const PlanarMode& mode) const {
   PlanarEvaluation e;
-  const PlanarBodyState bullet = Body(state, 0);
-  const PlanarBodyState target = Body(state, 1);
+  const bool sprung = effects_.SprungOn();
+  const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
+  const PlanarBodyState target = sprung ? ContactBody(state, 1) : Body(state, 1);
   const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
   e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
   const bool active = IsActive(mode.contact);

@@ -9,12 +9,15 @@
 // It has no stick: its friction ramps in below ZETAV, and the contact mode only labels whether the
 // mean sliding speed is above ZETAV (kSlide*) or below (kStuck, "common velocity" within ZETAV).
 // Its crush memory changes only through CommitStep, after each accepted step.
-// Effects (core::EffectsParams, spring contact only; spec/measured-data.md): rolling resistance
-// (a longitudinal mode per vehicle, rolling_resistance.h), the effect contact law with damping,
-// progressive stiffness and hysteresis (contact_hysteresis.h; its deepest overlap is memory
-// committed like the crush), and the body-on-wheels lateral model (sprung_mass.h; states 12-15:
-// e and de/dt of the bullet, then the target). With no effect on, the states 12-15 stay zero and
+// Effects (core::EffectsParams; docs/measured-data.md "The effects"): rolling resistance (a
+// longitudinal mode per vehicle, rolling_resistance.h) and the body-on-wheels lateral model
+// (sprung_mass.h; states 12-15: e and de/dt of the bullet, then the target) act in both contact
+// models; the contact-law effects (damping, progressive stiffness, hysteresis) are terms of the
+// spring contact's ContactLaw (contact_law.h; its deepest overlap is memory committed like the
+// crush) and the crush contact refuses them. With no effect on, the states 12-15 stay zero and
 // every value equals the base model's.
+// Every wrench on a body (contact, and any further generic term) meets the vehicles' solve in one
+// place, RespondToWrenches.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,8 +26,7 @@
 #include <memory>
 
 #include "analytic/contact_geometry.h"
-#include "analytic/contact_hysteresis.h"
-#include "analytic/force_law.h"
+#include "analytic/contact_law.h"
 #include "analytic/rolling_resistance.h"
 #include "analytic/smac_contact.h"
 #include "analytic/sprung_mass.h"
@@ -111,20 +113,21 @@ class PlanarDynamics {
   const AxleModel& axle_model(int vehicle) const { return axle_model_[vehicle]; }
   const ContactPairGeometry& geometry() const { return geometry_; }
   const StickSlipFriction& friction() const { return friction_; }
-  const ForceLaw& force_law() const { return *force_law_; }
+  const ContactLaw& contact_law() const { return contact_law_; }
   ContactModel contact_model() const { return smac_ ? ContactModel::kSmac : ContactModel::kSpring; }
   /// The crush contact (nullptr for the spring model).
   const SmacContact* smac() const { return smac_.get(); }
-  /// Crush model: updates the crush memory to `state` (after an accepted step); no-op otherwise.
+  /// Commits the contact's memory (the crush, or the contact law's deepest overlap) at `state`
+  /// after an accepted step; no-op when the contact has none.
   void CommitStep(const PlanarState& state);
   /// The model keeps memory that CommitStep updates (crush or hysteresis).
-  bool HasMemory() const { return smac_ != nullptr || effects_.HysteresisOn(); }
-  /// The effects in force (all off for the crush contact).
+  bool HasMemory() const { return smac_ != nullptr || contact_law_.HasMemory(); }
+  /// The effects in force (the crush contact refuses the contact-law ones).
   const core::EffectsParams& effects() const { return effects_; }
   /// Static rolling-resistance limit c_rr*W of `vehicle` [N].
   double rolling_limit_N(int vehicle) const { return rolling_limit_N_[vehicle]; }
   /// Deepest overlap so far (hysteresis memory) [m].
-  double max_overlap_m() const { return d_max_m_; }
+  double max_overlap_m() const { return contact_law_.max_overlap_m(); }
   /// State components the integrator's error norm counts (12 without body offsets).
   int NormSize() const { return effects_.SprungOn() ? kStateSize : kRigidStateSize; }
 
@@ -164,13 +167,11 @@ class PlanarDynamics {
   std::array<AxleModel, 2> axle_model_;
   ContactPairGeometry geometry_;
   StickSlipFriction friction_;
-  std::unique_ptr<ForceLaw> force_law_;
+  ContactLaw contact_law_;
   std::unique_ptr<SmacContact> smac_;
   core::EffectsParams effects_;
-  EffectContactLaw effect_law_;
   std::array<double, 2> rolling_limit_N_{0.0, 0.0};
   std::array<SprungMassModel, 2> sprung_{};
-  double d_max_m_ = 0.0;
 };
 
 }  // namespace sideswipe::analytic

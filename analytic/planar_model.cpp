@@ -1,16 +1,16 @@
 // The planar model's run: adaptive Dormand-Prince steps in one discrete mode at a time; after each
 // accepted step the event functions of planar_dynamics are checked for a sign change, the earliest
-// root is located on the dense output (Illinois regula falsi), the step is cut there, the mode
-// switches (and is made consistent: a gripping axle that would need more than its limit slips, a
-// stuck contact that would need more than mu_slide*F_n slides) and integration restarts. The
-// recorded time history is sampled from the dense output at the output rate.
-// Crush model: after every accepted step (and at every located event) the crush memory is
-// committed (PlanarDynamics::CommitStep) and the step is limited to the collision step while in
-// contact (EDSMAC's DTCOLL); the crush profiles are copied into the trajectory at the end.
-// Effects (planar_dynamics.h): each vehicle's rolling mode switches on the kBulletRoll/kTargetRoll
-// events (rolling to rest when u reaches zero, rest to rolling when the holding force reaches
-// c_rr*W); the hysteresis memory is committed like the crush, and its loading-to-unloading instant
-// (overlap rate through zero) is a located event.
+// root is located on the dense output (Illinois regula falsi, illinois.h), the step is cut there,
+// the mode switches (and is made consistent: a gripping axle that would need more than its limit
+// slips, a stuck contact that would need more than mu_slide*F_n slides) and integration restarts.
+// The recorded time history is sampled from the dense output at the output rate. Crush model: after
+// every accepted step (and at every located event) the crush memory is committed
+// (PlanarDynamics::CommitStep) and the step is limited to the collision step while in contact
+// (EDSMAC's DTCOLL); the crush profiles are copied into the trajectory at the end. Effects
+// (planar_dynamics.h): each vehicle's rolling mode switches on the kBulletRoll/kTargetRoll events
+// (rolling to rest when u reaches zero, rest to rolling when the holding force reaches c_rr*W); the
+// hysteresis memory is committed like the crush, and its loading-to-unloading instant (overlap rate
+// through zero) is a located event.
 #include "analytic/planar_model.h"
 
 #include <cmath>
@@ -19,8 +19,10 @@
 #include <string>
 
 #include "analytic/dormand_prince.h"
+#include "analytic/illinois.h"
 #include "analytic/impact_setup.h"
 #include "analytic/planar_dynamics.h"
+#include "core/body_velocity.h"
 #include "core/errors.h"
 
 namespace sideswipe::analytic {
@@ -29,6 +31,7 @@ namespace {
 using Integrator = DormandPrince<kStateSize>;
 
 constexpr double kRootTimeTolerance_s = 1e-10;  // event location accuracy in time
+constexpr int kMaxRootEvaluations = 100;        // event location budget
 constexpr int kMaxModeIterations = 12;          // consistency passes after an event
 constexpr double kRestSpeed_mps = 1e-6;         // "at rest" for the end condition
 
@@ -77,8 +80,7 @@ class PlanarRun {
     for (int v = 0; v < 2; ++v) {
       const PlanarBodyState& b = v == 0 ? setup.bullet : setup.target;
       y_.segment<6>(6 * v) << b.x_m, b.y_m, b.psi_rad, b.u_mps, b.v_mps, b.r_radps;
-      v0_[v][0] = std::cos(b.psi_rad) * b.u_mps - std::sin(b.psi_rad) * b.v_mps;
-      v0_[v][1] = std::sin(b.psi_rad) * b.u_mps + std::cos(b.psi_rad) * b.v_mps;
+      v0_[v] = core::BodyToInertial(b.psi_rad, b.u_mps, b.v_mps);
       if (dyn_.effects().RollingOn()) {
         mode_.roll[v] = b.u_mps > 0.0   ? RollMode::kForward
                         : b.u_mps < 0.0 ? RollMode::kBackward
@@ -231,28 +233,13 @@ class PlanarRun {
     return dyn_.Evaluate(Integrator::Dense(step, t), mode_).event[index];
   }
 
-  /// Illinois regula falsi on [t0, t1] with g(t0) > 0 >= g(t1); returns a time where g <= 0.
+  /// The event's root on the step [t0, t1] with g(t0) > 0 >= g(t1) (illinois.h); returns a time
+  /// where g <= 0.
   double LocateRoot(const Integrator::Step& step, int index, double g0, double g1) const {
-    double a = step.t0_s, b = step.t0_s + step.h_s;
-    double ga = g0, gb = g1;
-    int side = 0;
-    for (int it = 0; it < 100 && b - a > kRootTimeTolerance_s; ++it) {
-      double c = (a * gb - b * ga) / (gb - ga);
-      if (!(c > a && c < b)) c = 0.5 * (a + b);
-      const double gc = EventValue(step, index, c);
-      if (gc > 0.0) {
-        a = c;
-        ga = gc;
-        if (side == -1) gb *= 0.5;
-        side = -1;
-      } else {
-        b = c;
-        gb = gc;
-        if (side == 1) ga *= 0.5;
-        side = 1;
-      }
-    }
-    return b;
+    IllinoisBracket bracket{step.t0_s, g0, step.t0_s + step.h_s, g1};
+    ShrinkIllinois([&](double t) { return EventValue(step, index, t); }, bracket,
+                   kRootTimeTolerance_s, kMaxRootEvaluations);
+    return bracket.b;
   }
 
   void AddEvent(double t, const std::string& what) { traj_.events.push_back({t, what}); }
@@ -371,10 +358,9 @@ class PlanarRun {
   }
 
   double DeltaV(int v) const {
-    const double psi = y_[6 * v + 2], u = y_[6 * v + 3], vl = y_[6 * v + 4];
-    const double vx = std::cos(psi) * u - std::sin(psi) * vl;
-    const double vy = std::sin(psi) * u + std::cos(psi) * vl;
-    return std::hypot(vx - v0_[v][0], vy - v0_[v][1]);
+    const core::PlanarVector now =
+        core::BodyToInertial(y_[6 * v + 2], y_[6 * v + 3], y_[6 * v + 4]);
+    return std::hypot(now.x - v0_[v].x, now.y - v0_[v].y);
   }
 
   void Track(double, const PlanarEvaluation& e) {
@@ -451,7 +437,7 @@ class PlanarRun {
   PlanarDynamics dyn_;
   PlanarState y_;
   PlanarMode mode_;
-  double v0_[2][2] = {{0, 0}, {0, 0}};  // starting inertial velocities [m/s]
+  core::PlanarVector v0_[2];  // starting inertial velocities [m/s]
   core::Trajectory& traj_;
   long next_sample_ = 0;
   bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass

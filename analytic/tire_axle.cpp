@@ -1,10 +1,9 @@
 // Table 1 of the paper, solved in closed form for each pair of axle modes: see tire_axle.h.
 #include "analytic/tire_axle.h"
 
+#include "core/units.h"
+
 namespace sideswipe::analytic {
-namespace {
-constexpr double kGravity_mps2 = 9.80665;  // standard gravity, model.md "Vehicle"
-}  // namespace
 
 AxleModel AxleModel::FromVehicle(const core::VehicleParams& vehicle, double mu_tire) {
   AxleModel m;
@@ -12,7 +11,7 @@ AxleModel AxleModel::FromVehicle(const core::VehicleParams& vehicle, double mu_t
   m.yaw_inertia_kgm2 = vehicle.yaw_inertia_kgm2;
   m.a_m = vehicle.cg_to_front_axle_m;
   m.b_m = vehicle.CgToRearAxle_m();
-  const double weight_N = vehicle.mass_kg * kGravity_mps2;
+  const double weight_N = vehicle.mass_kg * core::units::kG_mps2;
   const double wheelbase_m = m.a_m + m.b_m;
   m.front_limit_N = mu_tire * weight_N * m.b_m / wheelbase_m;  // eq. 4a
   m.rear_limit_N = mu_tire * weight_N * m.a_m / wheelbase_m;   // eq. 4b

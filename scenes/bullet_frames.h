@@ -1,6 +1,7 @@
-// Frames of the Bullet scene and their conversion to the rig's frames (model.md "Frames and
-// signs"). Bullet works y-up; the rig is x forward, y right, z down (SAE). The mapping used
-// everywhere in scenes/, for the inertial frame and for each chassis' body frame alike:
+// Frames of the scene3d model (the Bullet engine's axes) and their conversion to the rig's frames
+// (model.md "Frames and signs"). Bullet works y-up; the rig is x forward, y right, z down (SAE).
+// The mapping used everywhere in scenes/, for the inertial frame and for each chassis' body frame
+// alike:
 //   Bullet (X, Y, Z) = rig (x, -z, y),   rig (x, y, z) = Bullet (X, Z, -Y).
 // It is right-handed (x cross -z = y), so a rig heading psi (clockwise from above, x toward y) is a
 // Bullet rotation of -psi about +Y. A chassis' local axes are X forward, Y up, Z right.

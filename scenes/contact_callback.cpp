@@ -19,12 +19,13 @@ constexpr double kCornerEdgeTolerance_m = 0.01;
 
 VehicleContact::VehicleContact(PhysicsWorld& world, SceneVehicle& bullet, SceneVehicle& target,
                                const analytic::ContactPairGeometry& geometry,
-                               const core::ContactParams& params, const StickSettings& stick)
+                               const core::ContactParams& params, const StickSettings& stick,
+                               const core::EffectsParams& effects)
     : world_(world),
       bullet_(bullet),
       target_(target),
       geometry_(geometry),
-      law_(analytic::MakeForceLaw(params.law)),
+      law_(analytic::ContactLaw::Of(params.law, effects)),
       friction_(params.mu_slide),
       stick_(stick) {
   world.dispatcher().SetNoResponsePair(&bullet.body(), &target.body());
@@ -129,7 +130,8 @@ void VehicleContact::PreTick(double dt) {
   tangent = (tangent - n_in * tangent.dot(n_in)).normalized();
   const double slip_mps = rel.dot(tangent);
   const double overlap_rate_mps = rel.dot(n_in);
-  const double raw_normal_N = law_->Force_N(overlap_m, overlap_rate_mps);
+  const double raw_normal_N = law_.Force_N(overlap_m, overlap_rate_mps);
+  law_.Commit(overlap_m);
   reading_.overlap_m = overlap_m;
   reading_.overlap_rate_mps = overlap_rate_mps;
   reading_.slip_mps = slip_mps;

@@ -10,14 +10,16 @@
 //   (mean of the points on the target's side, the corner's projection on it) and the corner point
 //   C on the bullet. One force law evaluation on d: the stiffness does not change with the point
 //   count.
-// - Normal force F_n = max(law(d, dd/dt), 0) from analytic/force_law.h, along the side's inward
-//   normal; tangential force along the side from analytic/stick_slip_friction.h: sliding
-//   F_t = mu_slide F_n against the relative motion of C over the target's material point at P;
-//   stick regularised: when sliding stops (the relative tangential velocity v_t changes sign) a
-//   tangential spring-damper F_t = k_t z + c_t v_t is anchored there (z: relative displacement
-//   since), k_t = m_eff (2 pi f_s)^2 and c_t = 2 zeta_s (2 pi f_s) m_eff with m_eff the pair's
-//   effective tangential mass at the contact; when |F_t| would exceed mu_slide F_n the contact
-//   slides again in the direction of that force.
+// - Normal force F_n = max(law(d, dd/dt), 0) from analytic/contact_law.h, the planar model's law
+//   with the scene's contact-law effects (damping, progressive stiffness, hysteresis), along the
+//   side's inward normal; the law's hysteresis memory (deepest overlap) is committed once per step,
+//   after the force, and it unloads along its line whenever d is below that memory; tangential
+//   force along the side from analytic/stick_slip_friction.h: sliding F_t = mu_slide F_n against
+//   the relative motion of C over the target's material point at P; stick regularised: when sliding
+//   stops (the relative tangential velocity v_t changes sign) a tangential spring-damper F_t = k_t
+//   z + c_t v_t is anchored there (z: relative displacement since), k_t = m_eff (2 pi f_s)^2 and
+//   c_t = 2 zeta_s (2 pi f_s) m_eff with m_eff the pair's effective tangential mass at the contact;
+//   when |F_t| would exceed mu_slide F_n the contact slides again in the direction of that force.
 // - The force on the target acts at P, its negative on the bullet at C (linear momentum is
 //   conserved by the contact; the couple F_t*d is the geometry's, as in the planar model).
 // - The contact opens when F_n reaches zero and ends for good when P leaves the struck side
@@ -29,7 +31,7 @@
 #include <vector>
 
 #include "analytic/contact_geometry.h"
-#include "analytic/force_law.h"
+#include "analytic/contact_law.h"
 #include "analytic/stick_slip_friction.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
@@ -67,10 +69,11 @@ struct ContactEvent {
 class VehicleContact {
  public:
   /// Registers itself as a pre-tick hook of `world`; `geometry` names the struck side and its
-  /// ends (analytic/impact_setup.h).
+  /// ends (analytic/impact_setup.h); `effects` adds its contact-law effects to the law of
+  /// `params` (its other effects are not the contact's).
   VehicleContact(PhysicsWorld& world, SceneVehicle& bullet, SceneVehicle& target,
                  const analytic::ContactPairGeometry& geometry, const core::ContactParams& params,
-                 const StickSettings& stick);
+                 const StickSettings& stick, const core::EffectsParams& effects = {});
 
   const ContactReading& reading() const { return reading_; }
   const std::vector<ContactEvent>& events() const { return events_; }
@@ -88,6 +91,8 @@ class VehicleContact {
   double max_position_m() const { return max_position_m_; }
   double peak_normal_force_N() const { return peak_normal_N_; }
   double peak_overlap_m() const { return peak_overlap_m_; }
+  /// The contact law with its memory.
+  const analytic::ContactLaw& law() const { return law_; }
   /// The last force applied to the target, world frame [N] (tests).
   const btVector3& last_force_on_target_N() const { return force_on_target_N_; }
 
@@ -101,7 +106,7 @@ class VehicleContact {
   SceneVehicle& bullet_;
   SceneVehicle& target_;
   analytic::ContactPairGeometry geometry_;
-  std::unique_ptr<analytic::ForceLaw> law_;
+  analytic::ContactLaw law_;
   analytic::StickSlipFriction friction_;
   StickSettings stick_;
   Mode mode_ = Mode::kOpen;

@@ -19,8 +19,10 @@ constexpr double kImpulseTolerance_N_s = 1e-9;
 void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
   btRigidBody& chassis = *getRigidBody();
   const int n = std::min(getNumWheels(), kMaxWheels);
-  std::array<btVector3, kMaxWheels> axle, rel_pos;
+  const bool rolling = rolling_c_rr_ > 0.0;
+  std::array<btVector3, kMaxWheels> axle, forward, rel_pos;
   std::array<double, kMaxWheels> mass_kg{}, limit_N_s{}, accumulated_N_s{};
+  std::array<double, kMaxWheels> forward_mass_kg{}, forward_limit_N_s{}, forward_N_s{};
   std::array<bool, kMaxWheels> on_ground{};
   for (int i = 0; i < n; ++i) {
     btWheelInfo& wheel = getWheelInfo(i);
@@ -31,23 +33,39 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     btVector3 a = wheel.m_raycastInfo.m_wheelAxleWS;
     a -= normal * a.dot(normal);
     axle[i] = a.normalized();
-    rel_pos[i] = wheel.m_raycastInfo.m_contactPointWS - chassis.getCenterOfMassPosition();
-    mass_kg[i] =
-        1.0 / chassis.computeImpulseDenominator(wheel.m_raycastInfo.m_contactPointWS, axle[i]);
-    limit_N_s[i] = std::max(0.0, static_cast<double>(wheel.m_wheelsSuspensionForce)) * time_step_s *
-                   wheel.m_frictionSlip;
+    const btVector3& contact = wheel.m_raycastInfo.m_contactPointWS;
+    rel_pos[i] = contact - chassis.getCenterOfMassPosition();
+    mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, axle[i]);
+    const double load_N_s =
+        std::max(0.0, static_cast<double>(wheel.m_wheelsSuspensionForce)) * time_step_s;
+    limit_N_s[i] = load_N_s * wheel.m_frictionSlip;
+    if (rolling) {
+      forward[i] = normal.cross(axle[i]).normalized();
+      forward_mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, forward[i]);
+      forward_limit_N_s[i] = load_N_s * rolling_c_rr_;
+    }
   }
+  // One wheel direction's Coulomb step: the impulse that would stop the contact point's velocity
+  // along `dir`, accumulated and clamped to the limit; returns the change applied [N s].
+  auto solve = [&](const btVector3& dir, const btVector3& at, double mass, double limit,
+                   double& accumulated) {
+    const double velocity_mps = chassis.getVelocityInLocalPoint(at).dot(dir);
+    const double clamped = std::clamp(accumulated - velocity_mps * mass, -limit, limit);
+    const double change = clamped - accumulated;
+    if (change != 0.0) chassis.applyImpulse(dir * change, at);
+    accumulated = clamped;
+    return std::abs(change);
+  };
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     double largest_change = 0.0;
     for (int i = 0; i < n; ++i) {
       if (!on_ground[i]) continue;
-      const double lateral_mps = chassis.getVelocityInLocalPoint(rel_pos[i]).dot(axle[i]);
-      const double wanted = accumulated_N_s[i] - lateral_mps * mass_kg[i];
-      const double clamped = std::clamp(wanted, -limit_N_s[i], limit_N_s[i]);
-      const double change = clamped - accumulated_N_s[i];
-      if (change != 0.0) chassis.applyImpulse(axle[i] * change, rel_pos[i]);
-      accumulated_N_s[i] = clamped;
-      largest_change = std::max(largest_change, std::abs(change));
+      largest_change = std::max(
+          largest_change, solve(axle[i], rel_pos[i], mass_kg[i], limit_N_s[i], accumulated_N_s[i]));
+      if (rolling) {
+        largest_change = std::max(largest_change, solve(forward[i], rel_pos[i], forward_mass_kg[i],
+                                                        forward_limit_N_s[i], forward_N_s[i]));
+      }
     }
     if (largest_change < kImpulseTolerance_N_s) break;
   }

@@ -1,15 +1,19 @@
 // Lateral tire forces of the 3-D vehicles (paper eq. 4 and Table 1, per wheel): every wheel on the
 // ground grips sideways (its contact point gets no lateral velocity) as long as the lateral force
 // it needs stays within mu_tire times its current load (btRaycastVehicle's friction slip times
-// its suspension force); beyond that it slides at that limit. Free rolling: no longitudinal tire
-// force at all (no engine, brake or rolling resistance).
+// its suspension force); beyond that it slides at that limit. No engine or brake. Rolling
+// resistance (the scene's effect rolling_resistance_c_rr, docs/measured-data.md "The effects") is
+// a longitudinal Coulomb force at each wheel's contact point, c_rr times the wheel's current load:
+// it holds a wheel whose contact point would roll slower than the limit allows (static, the planar
+// model's rest mode) and opposes the rolling at that limit otherwise. Without it (c_rr = 0) no
+// longitudinal tire force acts at all.
 // Why not btRaycastVehicle's own updateFriction: it removes only 20 % of each wheel's lateral
 // velocity per step (contactDamping 0.2 in resolveSingleBilateral), wheel by wheel, so a gripping
 // car creeps sideways and yaws under a steady push at a rate proportional to the step; in the O3
 // cross-validation that lowered the peak target a_x by 4.9 % at a 1 ms step, 2.6 % at 0.5 ms and
 // 1.4 % at 0.25 ms. Here the four lateral impulses are solved together by projected Gauss-Seidel
 // (each wheel's accumulated impulse clamped to its friction limit), which converges to the
-// rigid-grip Coulomb solution.
+// rigid-grip Coulomb solution. The longitudinal impulses join the same sweeps.
 #pragma once
 
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
@@ -19,8 +23,13 @@ namespace sideswipe::scenes {
 class CoulombGripVehicle : public btRaycastVehicle {
  public:
   using btRaycastVehicle::btRaycastVehicle;
-  /// Applies the lateral tire impulses of one step `time_step_s` [s] to the chassis.
+  /// Applies the tire impulses (lateral, and rolling resistance) of one step `time_step_s` [s].
   void updateFriction(btScalar time_step_s) override;
+  /// Rolling-resistance coefficient c_rr [-], >= 0 (0: free rolling).
+  void set_rolling_resistance(double c_rr) { rolling_c_rr_ = c_rr; }
+
+ private:
+  double rolling_c_rr_ = 0.0;
 };
 
 }  // namespace sideswipe::scenes

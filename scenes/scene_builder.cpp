@@ -35,7 +35,7 @@ SuspensionTuning SuspensionOf(const core::Scenario& s) {
   return {s.scene3d.suspension_frequency_hz, s.scene3d.suspension_damping_ratio};
 }
 
-BulletScene::BulletScene(const core::Scenario& s) : setup_(analytic::PlaceVehicles(s)) {
+Scene3d::Scene3d(const core::Scenario& s) : setup_(analytic::PlaceVehicles(s)) {
   const SuspensionTuning suspension = SuspensionOf(s);
   CheckResolved(s, "stick_frequency_hz", s.scene3d.stick_frequency_hz);
   CheckResolved(s,
@@ -47,13 +47,14 @@ BulletScene::BulletScene(const core::Scenario& s) : setup_(analytic::PlaceVehicl
   if (s.bullet_corner_offset_m[0] != 0.0 || s.bullet_corner_offset_m[1] != 0.0) {
     corner = ExtendedCorner{setup_.geometry.corner_x_m, setup_.geometry.corner_y_m};
   }
+  const double c_rr = s.effects.rolling_resistance_c_rr;
   bullet_ = std::make_unique<SceneVehicle>(*world_, s.bullet, suspension, s.tires.mu, setup_.bullet,
-                                           corner);
-  target_ =
-      std::make_unique<SceneVehicle>(*world_, s.target, suspension, s.tires.mu, setup_.target);
+                                           corner, c_rr);
+  target_ = std::make_unique<SceneVehicle>(*world_, s.target, suspension, s.tires.mu, setup_.target,
+                                           std::nullopt, c_rr);
   contact_ = std::make_unique<VehicleContact>(
       *world_, *bullet_, *target_, setup_.geometry, s.contact,
-      StickSettings{s.scene3d.stick_frequency_hz, s.scene3d.stick_damping_ratio});
+      StickSettings{s.scene3d.stick_frequency_hz, s.scene3d.stick_damping_ratio}, s.effects);
 }
 
 }  // namespace sideswipe::scenes

@@ -2,7 +2,10 @@
 // model places them (analytic/impact_setup.h: the target's CG at the rig's origin heading +x, the
 // bullet's striking corner on the target's side at the initial contact point, both at their
 // starting velocities) and the contact callback between them. The [scene3d] mode picks the
-// suspension: rigid (stiff, the planar model's flat-riding bodies) or suspension (car-like).
+// suspension: rigid (stiff, the planar model's flat-riding bodies) or suspension (car-like). The
+// scene's [effects] act here: rolling resistance in the wheels' force solve, the contact-law
+// effects in the contact's law; sprung-mass compliance is what the suspension itself is, and the
+// model layer refuses it (src/models/model_run.cpp).
 #pragma once
 
 #include <memory>
@@ -18,11 +21,11 @@ namespace sideswipe::scenes {
 /// Suspension of `scenario`'s mode (the same tuning for both vehicles).
 SuspensionTuning SuspensionOf(const core::Scenario& scenario);
 
-class BulletScene {
+class Scene3d {
  public:
   /// Builds the scene. Throws core::InputError on a configuration that cannot make contact or
   /// settings the fixed step cannot resolve (stick or suspension too fast for the step).
-  explicit BulletScene(const core::Scenario& scenario);
+  explicit Scene3d(const core::Scenario& scenario);
 
   PhysicsWorld& world() { return *world_; }
   SceneVehicle& bullet() { return *bullet_; }

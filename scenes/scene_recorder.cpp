@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/body_velocity.h"
+
 namespace sideswipe::scenes {
 namespace {
 
@@ -38,7 +40,7 @@ double VelocityAt(const std::vector<std::array<double, 4>>& v, double sample_hz,
 
 }  // namespace
 
-SceneRecorder::SceneRecorder(BulletScene& scene, double sample_hz, core::Trajectory& out)
+SceneRecorder::SceneRecorder(Scene3d& scene, double sample_hz, core::Trajectory& out)
     : scene_(scene), out_(out) {
   steps_per_sample_ = std::max(1L, std::lround(1.0 / (sample_hz * scene.world().time_step_s())));
   out_.model = "scene3d";
@@ -47,6 +49,8 @@ SceneRecorder::SceneRecorder(BulletScene& scene, double sample_hz, core::Traject
   out_.samples.clear();
   out_.events.clear();
   out_.key = core::KeyInstants{};
+  out_.target_crush.clear();
+  out_.bullet_crush.clear();
   scene.world().AddPreTickHook([this](double) {
     if (scene_.world().steps() % steps_per_sample_ == 0) Sample(scene_.world().time_s());
   });
@@ -95,9 +99,9 @@ void SceneRecorder::Finish(const std::string& end_reason, int steps) {
       if (hi == lo) continue;
       const double ax = (inertial_v_[hi][2 * v] - inertial_v_[lo][2 * v]) / span;
       const double ay = (inertial_v_[hi][2 * v + 1] - inertial_v_[lo][2 * v + 1]) / span;
-      const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
-      s.ax_mps2 = c * ax + sn * ay;
-      s.ay_mps2 = -sn * ax + c * ay;
+      const core::PlanarVector a_body = core::InertialToBody(s.psi_rad, ax, ay);
+      s.ax_mps2 = a_body.x;
+      s.ay_mps2 = a_body.y;
       const double r_hi = v == 0 ? samples[hi].bullet.r_radps : samples[hi].target.r_radps;
       const double r_lo = v == 0 ? samples[lo].bullet.r_radps : samples[lo].target.r_radps;
       s.yaw_accel_radps2 = (r_hi - r_lo) / span;

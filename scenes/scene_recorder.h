@@ -1,4 +1,4 @@
-// Records the 3-D scene into the rig's core::Trajectory (model "bullet"): at every sample instant
+// Records the 3-D scene into the rig's core::Trajectory (model "scene3d"): at every sample instant
 // (a pre-tick hook, so the contact reading belongs to the recorded state) the poses, body
 // velocities, roll, pitch and heave of both vehicles, the contact (overlap, forces in the target
 // frame, position along the side, height above the ground) and the axle slip states. Accelerations
@@ -19,7 +19,7 @@ namespace sideswipe::scenes {
 class SceneRecorder {
  public:
   /// Registers a pre-tick hook on `scene`'s world that samples at `sample_hz` [Hz] into `out`.
-  SceneRecorder(BulletScene& scene, double sample_hz, core::Trajectory& out);
+  SceneRecorder(Scene3d& scene, double sample_hz, core::Trajectory& out);
 
   /// Time of the latest sample [s] (-1 before the first).
   double last_sample_t_s() const { return last_t_s_; }
@@ -29,7 +29,7 @@ class SceneRecorder {
  private:
   void Sample(double t);
 
-  BulletScene& scene_;
+  Scene3d& scene_;
   core::Trajectory& out_;
   long steps_per_sample_ = 1;
   double last_t_s_ = -1.0;

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/body_velocity.h"
 #include "core/errors.h"
 #include "core/units.h"
 #include "scenes/lateral_tire_solver.h"
@@ -46,7 +47,7 @@ void* GroundOnlyRaycaster::castRay(const btVector3& from, const btVector3& to,
 SceneVehicle::SceneVehicle(PhysicsWorld& world, const core::VehicleParams& p,
                            const SuspensionTuning& suspension, double mu_tire,
                            const analytic::PlanarBodyState& start,
-                           const std::optional<ExtendedCorner>& corner)
+                           const std::optional<ExtendedCorner>& corner, double rolling_c_rr)
     : world_(world), params_(p) {
   Check(suspension.frequency_hz > 0.0, p, "suspension frequency must be positive");
   Check(p.wheel_radius_m < p.cg_height_m, p, "wheel_radius_m must be below cg_height_m");
@@ -78,12 +79,10 @@ SceneVehicle::SceneVehicle(PhysicsWorld& world, const core::VehicleParams& p,
   info.m_angularDamping = 0.0;
   info.m_friction = 0.0;
   body_ = std::make_unique<btRigidBody>(info);
-  const double cos_psi = std::cos(start.psi_rad), sin_psi = std::sin(start.psi_rad);
   body_->setWorldTransform(btTransform(HeadingToBullet(start.psi_rad),
                                        RigToBullet(start.x_m, start.y_m, -p.cg_height_m)));
-  const double vx = cos_psi * start.u_mps - sin_psi * start.v_mps;
-  const double vy = sin_psi * start.u_mps + cos_psi * start.v_mps;
-  body_->setLinearVelocity(RigToBullet(vx, vy, 0.0));
+  const core::PlanarVector v0 = core::BodyToInertial(start.psi_rad, start.u_mps, start.v_mps);
+  body_->setLinearVelocity(RigToBullet(v0.x, v0.y, 0.0));
   body_->setAngularVelocity(RigToBullet(0.0, 0.0, start.r_radps));
   world.AddBody(*body_);
 
@@ -91,7 +90,9 @@ SceneVehicle::SceneVehicle(PhysicsWorld& world, const core::VehicleParams& p,
   // compressed by g / omega^2, the wheel centre is one radius above the ground.
   raycaster_ = std::make_unique<GroundOnlyRaycaster>(world.ground());
   btRaycastVehicle::btVehicleTuning tuning;
-  vehicle_ = std::make_unique<CoulombGripVehicle>(tuning, body_.get(), raycaster_.get());
+  auto vehicle = std::make_unique<CoulombGripVehicle>(tuning, body_.get(), raycaster_.get());
+  vehicle->set_rolling_resistance(rolling_c_rr);
+  vehicle_ = std::move(vehicle);
   // Right index 0 picks the axle column of the wheel basis; up index 1 is the chassis' Y (up).
   // The forward index only orients the cosmetic wheel spin and the speed read-out (unused).
   vehicle_->setCoordinateSystem(0, 1, 2);
@@ -135,9 +136,8 @@ RigVehicleState SceneVehicle::State() const {
   const btVector3& w = body_->getAngularVelocity();
   s.inertial_vx_mps = v.x();
   s.inertial_vy_mps = v.z();
-  const double c = std::cos(s.attitude.psi_rad), sn = std::sin(s.attitude.psi_rad);
-  s.planar = {o.x(), o.z(), s.attitude.psi_rad, c * v.x() + sn * v.z(), -sn * v.x() + c * v.z(),
-              -w.y()};
+  const core::PlanarVector body_v = core::InertialToBody(s.attitude.psi_rad, v.x(), v.z());
+  s.planar = {o.x(), o.z(), s.attitude.psi_rad, body_v.x, body_v.y, -w.y()};
   s.heave_m = o.y() - params_.cg_height_m;
   for (int i = 0; i < vehicle_->getNumWheels(); ++i) {
     const btWheelInfo& wheel = vehicle_->getWheelInfo(i);

@@ -2,9 +2,10 @@
 // placed so that the rigid body's origin is the CG of the vehicle file (a compound shape offsets
 // the box: on the Taurus its centre is 0.44 m behind the CG), with its mass and a diagonal inertia
 // tensor (roll, yaw, pitch inertia of the vehicle file), riding on a btRaycastVehicle: four wheels
-// at the real track and wheelbase, free rolling (no engine force, no brake, no rolling
-// resistance), lateral tire force limited by mu_tire times the wheel's current load (Bullet's
-// friction slip), the tire force applied at the ground (roll influence 1).
+// at the real track and wheelbase, no engine force or brake, lateral tire force limited by mu_tire
+// times the wheel's current load (Bullet's friction slip), rolling resistance c_rr times that load
+// when the scene asks for it (lateral_tire_solver.h), the tire forces applied at the ground (roll
+// influence 1).
 // Suspension: each wheel's spring carries its static share of the weight (front W*b/(2L), rear
 // W*a/(2L)) at natural frequency f, so k_i = m_i (2 pi f)^2 with m_i = load_i / g and every wheel
 // deflects g / (2 pi f)^2 at rest (the body rides level); damping c_i = 2 zeta (2 pi f) m_i.
@@ -66,11 +67,13 @@ class SceneVehicle {
  public:
   /// Builds the vehicle at rest height, level, at planar pose and velocity `start` (rig frames),
   /// and adds it to `world`. `mu_tire` is the tire-ground friction coefficient [-]. With
-  /// `corner`, the chassis box reaches out to that extended corner.
+  /// `corner`, the chassis box reaches out to that extended corner. `rolling_c_rr` is the
+  /// rolling-resistance coefficient [-] (0: free rolling).
   SceneVehicle(PhysicsWorld& world, const core::VehicleParams& params,
                const SuspensionTuning& suspension, double mu_tire,
                const analytic::PlanarBodyState& start,
-               const std::optional<ExtendedCorner>& corner = std::nullopt);
+               const std::optional<ExtendedCorner>& corner = std::nullopt,
+               double rolling_c_rr = 0.0);
   ~SceneVehicle();
   SceneVehicle(const SceneVehicle&) = delete;
   SceneVehicle& operator=(const SceneVehicle&) = delete;

@@ -5,7 +5,7 @@
 
 #include "analytic/planar_model.h"
 #include "core/errors.h"
-#include "scenes/bullet_model.h"
+#include "scenes/scene3d_model.h"
 
 namespace sideswipe::models {
 namespace {
@@ -44,7 +44,13 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
   return on;
 }
 
-/// Why `kind` cannot apply `effect`, or empty when it can.
+/// Why `kind` cannot apply `effect`, or empty when it can. What each model applies:
+///   spring   every effect (the planar dynamics and the spring contact's law);
+///   smac     rolling resistance and sprung-mass compliance (the shared planar dynamics); not the
+///            contact-law effects: the crush contact has its own force and restitution law;
+///   scene3d  the contact-law effects (the contact callback's law) and rolling resistance (the
+///            wheels' force solve); not sprung-mass compliance, which approximates in the plane
+///            what the 3-D bodies' suspensions already are.
 std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
   switch (kind) {
     case ModelKind::kSpring:
@@ -53,18 +59,16 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
       if (effect.contact_law) {
         return "the smac model's crush contact has its own force and restitution law, so it "
                "cannot apply " +
-               std::string(effect.what) + "; run it with --model spring";
+               std::string(effect.what) + "; run it with --model spring or --model scene3d";
       }
-      return "the smac model does not apply " + std::string(effect.what) +
-             " yet; run it with --model spring";
+      return "";
     case ModelKind::kScene3d:
       if (effect.sprung_mass) {
         return "the scene3d model's bodies already ride on their suspensions, which is what "
                "sprung-mass compliance approximates in the plane; leave it off there, or run "
-               "--model spring";
+               "--model spring or --model smac";
       }
-      return "the scene3d model does not apply " + std::string(effect.what) +
-             " yet; run it with --model spring";
+      return "";
   }
   return "";
 }
@@ -96,7 +100,7 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
       break;
     }
     case ModelKind::kScene3d:
-      out = scenes::SimulateBullet(scenario);
+      scenes::SimulateScene3dInto(scenario, out);
       break;
   }
   out.model = ModelName(kind);

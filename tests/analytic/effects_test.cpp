@@ -1,18 +1,18 @@
 // Verifies the five effect extensions of the planar model (spec/measured-data.md "The effects"):
-// each law in isolation, and what it does to a run of a staged test, switched on from the scene's
-// [effects] keys through --set.
+// each law in isolation (the contact-law ones in contact_law_test.cpp), and what it does to a run
+// of a staged test, switched on from the scene's [effects] keys through --set.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "analytic/contact_hysteresis.h"
 #include "analytic/planar_model.h"
 #include "analytic/rolling_resistance.h"
 #include "analytic/sprung_mass.h"
 #include "core/errors.h"
 #include "core/trajectory_summary.h"
+#include "core/units.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
@@ -21,7 +21,7 @@ namespace {
 using testing::LoadTest;
 
 constexpr double kLawTolerance = 1e-9;  // closed-form laws: rounding only
-constexpr double kG = 9.80665;
+constexpr double kG = core::units::kG_mps2;
 
 int CountEvents(const core::Trajectory& t, const std::string& what) {
   return static_cast<int>(std::count_if(t.events.begin(), t.events.end(), [&](const auto& e) {
@@ -54,35 +54,6 @@ TEST(EffectsScene, KeysLoadAndValidate) {
   EXPECT_FALSE(LoadTest("O3").effects.AnyOn());
   EXPECT_THROW(LoadTest("O3", {"effects.ku_over_k=0.5"}), core::InputError);
   EXPECT_THROW(LoadTest("O3", {"effects.rolling_resistance_c_rr=-0.1"}), core::InputError);
-}
-
-TEST(ContactLaw, DampingAddsRateTermAndCanGoNegative) {
-  const EffectContactLaw law{.k1_N_per_m = 2e4, .c_N_s_per_m = 1500.0};
-  EXPECT_NEAR(law.Force_N(0.01, 0.3, 0.0), 2e4 * 0.01 + 1500.0 * 0.3, kLawTolerance);
-  // Unclamped: a fast unloading pulls the sum below zero with d > 0 (the contact then opens).
-  EXPECT_LT(law.Force_N(0.01, -0.5, 0.0), 0.0);
-}
-
-TEST(ContactLaw, ProgressiveIsQuadratic) {
-  const EffectContactLaw law{.k1_N_per_m = 2e4, .k2_N_per_m2 = 3e5};
-  for (double d : {0.0, 0.01, 0.05}) {
-    EXPECT_NEAR(law.Force_N(d, 0.0, 0.0), 2e4 * d + 3e5 * d * d, kLawTolerance);
-  }
-}
-
-TEST(ContactLaw, HysteresisUnloadsAlongSteeperLineToPermanentSet) {
-  const EffectContactLaw law{.k1_N_per_m = 2e4, .ku_over_k = 4.0};
-  const double d_max = 0.04;
-  const double d_p = d_max * (1.0 - 1.0 / 4.0);
-  EXPECT_NEAR(law.PermanentSet_m(d_max), d_p, kLawTolerance);
-  // Loading beyond d_max: k*d.
-  EXPECT_NEAR(law.Force_N(0.05, 0.1, d_max), 2e4 * 0.05, kLawTolerance);
-  // Continuous at d_max; zero at the permanent set; slope k_u in between (loading or reloading).
-  EXPECT_NEAR(law.Force_N(d_max, -0.1, d_max), 2e4 * d_max, kLawTolerance);
-  EXPECT_NEAR(law.Force_N(d_p, -0.1, d_max), 0.0, 1e-9);
-  EXPECT_NEAR(law.Force_N(0.035, 0.1, d_max) - law.Force_N(0.034, -0.1, d_max), 4.0 * 2e4 * 0.001,
-              1e-6);
-  EXPECT_LT(law.Force_N(0.02, 0.0, d_max), 0.0);
 }
 
 TEST(SprungMass, ConstantsFromFrequencyAndDampingRatio) {

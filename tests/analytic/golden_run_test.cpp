@@ -12,13 +12,14 @@
 
 #include "analytic/planar_model.h"
 #include "core/trajectory_summary.h"
+#include "core/units.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
 namespace {
 
-constexpr double kG_mps2 = 9.80665;
-constexpr double kKph_mps = 1.0 / 3.6;
+using core::units::kG_mps2;
+using core::units::kKph_mps;
 // Same code and data: only compiler and optimisation level may move the last digits, and the
 // golden values carry 10 significant digits.
 constexpr double kRelativeTolerance = 1e-6;

@@ -9,6 +9,7 @@
 
 #include "analytic/planar_model.h"
 #include "core/trajectory_summary.h"
+#include "core/units.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
@@ -59,7 +60,7 @@ TEST(SmacModel, PaperFindingMorePeakAxLessDamageThanTheTests) {
   for (const char* id : ids) {
     const core::Scenario sc = LoadTest(id);
     const core::Summary s = RunSmac(sc);
-    ax_error += s.target.peak_ax_mps2 / 9.80665 / *sc.measured.peak_ax_g - 1.0;
+    ax_error += s.target.peak_ax_mps2 / core::units::kG_mps2 / *sc.measured.peak_ax_g - 1.0;
     length_error += s.contact.damage_length_m / *sc.measured.damage_length_m - 1.0;
   }
   EXPECT_GT(ax_error / 4.0, 0.0);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/units.h"
+
 namespace sideswipe::analytic {
 namespace {
 
@@ -17,8 +19,8 @@ AxleModel Skylark() {
   m.yaw_inertia_kgm2 = 2175.0;
   m.a_m = 0.998;
   m.b_m = 1.628;
-  m.front_limit_N = 0.6 * 1338.0 * 9.80665 * m.b_m / (m.a_m + m.b_m);
-  m.rear_limit_N = 0.6 * 1338.0 * 9.80665 * m.a_m / (m.a_m + m.b_m);
+  m.front_limit_N = 0.6 * 1338.0 * core::units::kG_mps2 * m.b_m / (m.a_m + m.b_m);
+  m.rear_limit_N = 0.6 * 1338.0 * core::units::kG_mps2 * m.a_m / (m.a_m + m.b_m);
   return m;
 }
 
@@ -80,8 +82,8 @@ TEST(TireAxle, LimitsFollowEquation4) {
   v.cg_to_front_axle_m = 1.0;
   const AxleModel m = AxleModel::FromVehicle(v, 0.6);
   // eq. 4a: mu*W*b/L with b = 1.5; eq. 4b: mu*W*a/L.
-  EXPECT_NEAR(m.front_limit_N, 0.6 * 1000.0 * 9.80665 * 1.5 / 2.5, 1e-9);
-  EXPECT_NEAR(m.rear_limit_N, 0.6 * 1000.0 * 9.80665 * 1.0 / 2.5, 1e-9);
+  EXPECT_NEAR(m.front_limit_N, 0.6 * 1000.0 * core::units::kG_mps2 * 1.5 / 2.5, 1e-9);
+  EXPECT_NEAR(m.rear_limit_N, 0.6 * 1000.0 * core::units::kG_mps2 * 1.0 / 2.5, 1e-9);
   EXPECT_TRUE(AxleModel::FromVehicle(v, 0.0).TiresOff());
 }
 

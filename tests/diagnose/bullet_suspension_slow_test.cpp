@@ -11,7 +11,7 @@
 #include "core/scenario_loader.h"
 #include "diagnose/diagnosis.h"
 #include "diagnose/synthetic_data.h"
-#include "scenes/bullet_model.h"
+#include "scenes/scene3d_model.h"
 
 namespace sideswipe::diagnose {
 namespace {
@@ -20,7 +20,7 @@ TEST(BulletSuspension, DiagnosedAgainstPlanarBase) {
   MeasuredCase measured;
   measured.scenario = core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/O4.toml",
                                          {"scene3d.mode=\"suspension\""});
-  const core::Trajectory bullet = scenes::SimulateBullet(measured.scenario);
+  const core::Trajectory bullet = scenes::SimulateScene3d(measured.scenario);
   SynthOptions o;
   o.seed = 71;
   measured.series = core::ParseMeasuredCsv(

@@ -12,7 +12,7 @@
 #include "analytic/contact_geometry.h"
 #include "analytic/impact_setup.h"
 #include "core/scenario_loader.h"
-#include "scenes/bullet_model.h"
+#include "scenes/scene3d_model.h"
 #include "scenes/scene_builder.h"
 
 namespace sideswipe::scenes {
@@ -27,7 +27,7 @@ constexpr double kGeometryTolerance_m = 1e-3;
 
 TEST(ContactCallbackTest, ForcesConserveMomentumWithTiresOff) {
   const core::Scenario s = core::LoadScenario(kO3, {"tires.mu=0"});
-  BulletScene scene(s);
+  Scene3d scene(s);
   auto momentum = [&]() {
     const btVector3 p = scene.bullet().body().getLinearVelocity() * s.bullet.mass_kg +
                         scene.target().body().getLinearVelocity() * s.target.mass_kg;
@@ -47,7 +47,7 @@ TEST(ContactCallbackTest, ForcesConserveMomentumWithTiresOff) {
 void ExpectContactAtCornerProjection(const std::string& scene_file) {
   const core::Scenario s = core::LoadScenario(scene_file);
   const analytic::ImpactSetup setup = analytic::PlaceVehicles(s);
-  const core::Trajectory t = SimulateBullet(s);
+  const core::Trajectory t = SimulateScene3d(s);
   int checked = 0;
   for (const core::Sample& sample : t.samples) {
     if (sample.contact.state == core::ContactState::kOpen || sample.t_s > 1.5) continue;
@@ -73,7 +73,7 @@ TEST(ContactCallbackTest, ExtendedCornerOfTheMSeriesIsTheContact) {
 
 TEST(ContactCallbackTest, ContactHeightIsTheMiddleOfTheCommonHeightRange) {
   const core::Scenario s = core::LoadScenario(kO3);
-  const core::Trajectory t = SimulateBullet(s);
+  const core::Trajectory t = SimulateScene3d(s);
   const double lo = std::max(s.bullet.ground_clearance_m, s.target.ground_clearance_m);
   const double hi = std::min(s.bullet.ground_clearance_m + s.bullet.body_height_m,
                              s.target.ground_clearance_m + s.target.body_height_m);

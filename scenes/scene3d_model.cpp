@@ -1,5 +1,5 @@
-// The Bullet model's run loop: see bullet_model.h.
-#include "scenes/bullet_model.h"
+// The scene3d model's run loop: see scene3d_model.h.
+#include "scenes/scene3d_model.h"
 
 #include <cmath>
 #include <sstream>
@@ -23,9 +23,8 @@ bool Finite(const RigVehicleState& s) {
 
 }  // namespace
 
-core::Trajectory SimulateBullet(const core::Scenario& scenario) {
-  BulletScene scene(scenario);
-  core::Trajectory out;
+void SimulateScene3dInto(const core::Scenario& scenario, core::Trajectory& out) {
+  Scene3d scene(scenario);
   SceneRecorder recorder(scene, scenario.solver.output_hz, out);
   const core::SolverParams& sp = scenario.solver;
   out.samples.reserve(static_cast<std::size_t>(sp.end_time_s * sp.output_hz) + 2);
@@ -36,7 +35,7 @@ core::Trajectory SimulateBullet(const core::Scenario& scenario) {
     const RigVehicleState b = scene.bullet().State(), t = scene.target().State();
     if (!Finite(b) || !Finite(t)) {
       std::ostringstream msg;
-      msg << "bullet model: the state became non-finite near t = " << scene.world().time_s()
+      msg << "scene3d model: the state became non-finite near t = " << scene.world().time_s()
           << " s";
       throw core::ModelError(msg.str());
     }
@@ -56,6 +55,11 @@ core::Trajectory SimulateBullet(const core::Scenario& scenario) {
     }
   }
   recorder.Finish(end_reason, static_cast<int>(scene.world().steps()));
+}
+
+core::Trajectory SimulateScene3d(const core::Scenario& scenario) {
+  core::Trajectory out;
+  SimulateScene3dInto(scenario, out);
   return out;
 }
 

@@ -1,4 +1,4 @@
-// Verifies the issue-5 cross-validation on all seven staged tests: the Bullet scene in rigid mode
+// Verifies the issue-5 cross-validation on all seven staged tests: the scene3d model in rigid mode
 // against the planar model, same k, within the tolerances of cross_validation.h.
 #include <gtest/gtest.h>
 
