@@ -117,6 +117,7 @@ endif()
 if(SIDESWIPE_BUILD_TESTS)
   enable_testing()
   include(GoogleTest)
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test-tmp)
   file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*)
   foreach(_dir ${_test_dirs})
     if(NOT IS_DIRECTORY ${_dir})
@@ -156,9 +157,12 @@ if(SIDESWIPE_BUILD_TESTS)
         target_compile_definitions(${_exe} PRIVATE SIDESWIPE_BINARY="$<TARGET_FILE:sideswipe>")
         add_dependencies(${_exe} sideswipe)
       endif()
+      # Scratch files go under this build folder (TMPDIR), so two checkouts testing at once never
+      # share a scratch folder.
       gtest_discover_tests(${_exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                            DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                           PROPERTIES LABELS ${_kind})
+                           PROPERTIES LABELS ${_kind}
+                           ENVIRONMENT "TMPDIR=${PROJECT_BINARY_DIR}/test-tmp")
     endforeach()
   endforeach()
 endif()
