@@ -87,7 +87,18 @@ target_link_libraries(sideswipe_core PRIVATE tomlplusplus::tomlplusplus nlohmann
 sideswipe_add_library(analytic analytic sideswipe_core)
 # Later folders (architecture.md): each is built once it holds a .cpp file.
 sideswipe_add_library(scenes scenes sideswipe_analytic PkgConfig::BULLET)
-sideswipe_add_library(render render sideswipe_core PkgConfig::OSMESA PNG::PNG)
+sideswipe_add_library(render render sideswipe_core PNG::PNG ${CMAKE_DL_LIBS})
+# The renderer's OpenGL part (render/gl/): a module opened at run time by the first FrameRenderer,
+# so only the commands that draw load libOSMesa and with it libLLVM (about 80 ms and 50 MB at
+# start-up otherwise). Every executable that links the renderer depends on it being built.
+file(GLOB _gl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/render/gl/*.cpp)
+add_library(sideswipe_gl MODULE ${_gl_sources})
+target_link_libraries(sideswipe_gl PRIVATE sideswipe_render PkgConfig::OSMESA)
+# The module links these two static libraries into a shared object.
+set_target_properties(sideswipe_core sideswipe_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(sideswipe_gl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(sideswipe_render PRIVATE
+                           SIDESWIPE_GL_MODULE_PATH="$<TARGET_FILE:sideswipe_gl>")
 # The one entry point that runs a model (src/models/): the only caller of the planar integrator
 # and of the Bullet scene outside analytic/ and scenes/.
 sideswipe_add_library(models src/models sideswipe_analytic sideswipe_scenes)
@@ -106,6 +117,7 @@ if(TARGET sideswipe_analytic AND SIDESWIPE_CLI_SOURCES
   target_compile_definitions(sideswipe PRIVATE
                              SIDESWIPE_VERSION="${SIDESWIPE_VERSION_STRING}")
   set_target_properties(sideswipe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  add_dependencies(sideswipe sideswipe_gl)
 else()
   message(WARNING "sideswipe: analytic/planar_model.cpp or src/cli/ sources missing; the sideswipe "
                   "executable and tests/cli are not built")
@@ -153,6 +165,7 @@ if(SIDESWIPE_BUILD_TESTS)
                             nlohmann_json::nlohmann_json)
       target_compile_definitions(${_exe} PRIVATE
                                  SIDESWIPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+      add_dependencies(${_exe} sideswipe_gl)
       if(TARGET sideswipe)
         target_compile_definitions(${_exe} PRIVATE SIDESWIPE_BINARY="$<TARGET_FILE:sideswipe>")
         add_dependencies(${_exe} sideswipe)
@@ -175,6 +188,7 @@ if(SIDESWIPE_BUILD_BENCH)
     add_executable(bench_${_name} ${_bench})
     target_link_libraries(bench_${_name} PRIVATE ${SIDESWIPE_LIBRARIES}
                           benchmark::benchmark benchmark::benchmark_main)
+    add_dependencies(bench_${_name} sideswipe_gl)
   endforeach()
 endif()
 

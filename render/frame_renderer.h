@@ -1,6 +1,9 @@
 // Draws frames: one or more panels (a snapshot seen by a camera, with its HUD) side by side in one
 // RGBA image, through an OSMesa context with a 4x multisampled framebuffer. The same panels give
-// the same pixels on every call (llvmpipe is deterministic for a fixed frame size).
+// the same pixels on every call (llvmpipe is deterministic for a fixed frame size). The OpenGL part
+// lives in the module libsideswipe_gl (render/gl/), opened when the first renderer is made: a
+// command that never draws never loads libOSMesa and libLLVM (docs/architecture.md "The renderer
+// module").
 #pragma once
 
 #include <memory>
@@ -38,9 +41,13 @@ struct RendererOptions {
   Rgb8 background{16, 16, 18};  ///< Colour between panels.
 };
 
+class FrameDrawer;
+
 class FrameRenderer {
  public:
   /// A renderer for `width_px` x `height_px` frames; creates its OSMesa context (one per thread).
+  /// Throws core::ModelError when the renderer module cannot be loaded (its path and the loader's
+  /// reason in the message) or OSMesa cannot make the context.
   FrameRenderer(int width_px, int height_px, const RendererOptions& options = {});
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
@@ -55,8 +62,7 @@ class FrameRenderer {
   int height() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<FrameDrawer> drawer_;
 };
 
 }  // namespace sideswipe::render

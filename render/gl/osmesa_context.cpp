@@ -1,5 +1,5 @@
 // OSMesa context (see osmesa_context.h).
-#include "render/osmesa_context.h"
+#include "render/gl/osmesa_context.h"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
