@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "core/body_velocity.h"
 #include "core/errors.h"
@@ -15,10 +17,11 @@ namespace {
 void RefuseContactLawEffects(const core::Scenario& scenario) {
   const core::EffectsParams& e = scenario.effects;
   if (!e.ContactLawOn()) return;
-  const char* key = e.DampingOn()       ? "effects.contact_damping_N_s_per_m"
-                    : e.ProgressiveOn() ? "effects.progressive_k2_N_per_m2"
-                                        : "effects.hysteresis_ku_over_k";
-  throw core::InputError(scenario.source_file + ": " + key, "on",
+  const auto [key, value] =
+      e.DampingOn()       ? std::pair{"contact_damping_N_s_per_m", e.contact_damping_N_s_per_m}
+      : e.ProgressiveOn() ? std::pair{"progressive_stiffness_N_per_m2", e.progressive_k2_N_per_m2}
+                          : std::pair{"ku_over_k", e.hysteresis_ku_over_k};
+  throw core::InputError(scenario.source_file + ": effects." + key, std::to_string(value),
                          "0 (off) with the crush contact, whose force law is its own");
 }
 

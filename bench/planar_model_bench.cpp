@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "analytic/planar_model.h"
 #include "bench/bench_data.h"
 #include "core/scenario_loader.h"
 #include "core/trajectory_summary.h"
+#include "models/model_run.h"
 
 namespace {
 
@@ -21,10 +21,10 @@ constexpr double kRefinement = 100.0;
 void BM_PlanarO3To3s(benchmark::State& state) {
   const core::Scenario scenario = core::LoadScenario(
       bench::TestScene("O3"), {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3"});
-  const analytic::PlanarOptions options{.record_forces = false};
+  const models::RunOptions options{.record_forces = false};
   core::Trajectory trajectory;
   for (auto _ : state) {
-    analytic::SimulatePlanarInto(scenario, options, trajectory);
+    models::Run(scenario, models::ModelKind::kSpring, trajectory, options);
     benchmark::DoNotOptimize(trajectory.key.max_position_m);
   }
   const double peak = core::Summarize(trajectory, scenario).target.peak_ax_mps2;
@@ -34,7 +34,7 @@ void BM_PlanarO3To3s(benchmark::State& state) {
   fine.solver.abs_tolerance /= kRefinement;
   fine.solver.max_steps *= static_cast<int>(kRefinement);
   core::Trajectory reference;
-  analytic::SimulatePlanarInto(fine, options, reference);
+  models::Run(fine, models::ModelKind::kSpring, reference, options);
   const double peak_fine = core::Summarize(reference, fine).target.peak_ax_mps2;
   state.counters["peak_ax_rel_diff"] = std::abs(peak - peak_fine) / std::abs(peak_fine);
   state.counters["steps"] = trajectory.key.steps;

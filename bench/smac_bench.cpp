@@ -2,28 +2,19 @@
 // summary samples only (the studies' setting) and with forces recorded; target at most 5 ms.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
-#include <string>
-
-#include "analytic/planar_model.h"
+#include "bench/bench_data.h"
 #include "core/scenario_loader.h"
+#include "models/model_run.h"
 
 namespace {
 
-sideswipe::core::Scenario LoadO3() {
-  const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path();
-  return sideswipe::core::LoadScenario((root / "data" / "tests" / "O3.toml").string(),
-                                       {"smac.ray_spacing_deg=2"});
-}
-
 void BM_SmacO3(benchmark::State& state) {
-  const sideswipe::core::Scenario scenario = LoadO3();
-  sideswipe::analytic::PlanarOptions options;
-  options.contact_model = sideswipe::analytic::ContactModel::kSmac;
-  options.record_forces = state.range(0) != 0;
+  const sideswipe::core::Scenario scenario =
+      sideswipe::core::LoadScenario(sideswipe::bench::TestScene("O3"), {"smac.ray_spacing_deg=2"});
+  const sideswipe::models::RunOptions options{.record_forces = state.range(0) != 0};
   sideswipe::core::Trajectory trajectory;
   for (auto _ : state) {
-    sideswipe::analytic::SimulatePlanarInto(scenario, options, trajectory);
+    sideswipe::models::Run(scenario, sideswipe::models::ModelKind::kSmac, trajectory, options);
     benchmark::DoNotOptimize(trajectory.samples.data());
   }
   state.counters["steps"] = trajectory.key.steps;

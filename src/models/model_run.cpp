@@ -30,12 +30,11 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
         {"contact_damping_N_s_per_m", e.contact_damping_N_s_per_m, "contact damping", true, false});
   }
   if (e.ProgressiveOn()) {
-    on.push_back({"progressive_k2_N_per_m2", e.progressive_k2_N_per_m2, "progressive stiffness",
-                  true, false});
+    on.push_back({"progressive_stiffness_N_per_m2", e.progressive_k2_N_per_m2,
+                  "progressive stiffness", true, false});
   }
   if (e.HysteresisOn()) {
-    on.push_back(
-        {"hysteresis_ku_over_k", e.hysteresis_ku_over_k, "contact hysteresis", true, false});
+    on.push_back({"ku_over_k", e.hysteresis_ku_over_k, "contact hysteresis", true, false});
   }
   if (e.SprungOn()) {
     on.push_back(

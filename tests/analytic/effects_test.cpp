@@ -145,5 +145,55 @@ TEST(SprungMassRun, StiffBodyTendsToRigidAndSoftBodyChangesTheEarlyPulse) {
   EXPECT_GT(diff, 0.1);
 }
 
+core::Trajectory RunSmac(const core::Scenario& s) {
+  PlanarOptions options;
+  options.contact_model = ContactModel::kSmac;
+  return SimulatePlanar(s, options);
+}
+
+TEST(SmacEffectsRun, RollingResistanceTakesEnergyOutOfTheCrushModel) {
+  const core::Scenario base_scene = LoadTest("O3");
+  const core::Scenario scene = LoadTest("O3", {"effects.rolling_resistance_c_rr=0.015"});
+  const core::Trajectory base = RunSmac(base_scene);
+  const core::Trajectory run = RunSmac(scene);
+  const core::Summary base_sum = core::Summarize(base, base_scene);
+  const core::Summary sum = core::Summarize(run, scene);
+  // The shared planar dynamics apply it: the target is pushed against c_rr*W and gains less
+  // delta-V (by several percent), and the pair comes to rest on the rolling-mode events.
+  EXPECT_LT(sum.target.delta_v_mps, 0.97 * base_sum.target.delta_v_mps);
+  EXPECT_GE(CountEvents(run, "comes to rest"), 1);
+  EXPECT_EQ(CountEvents(base, "comes to rest"), 0);
+  // Before the crush force builds up, the bullet decelerates at c_rr*g more than without.
+  const std::size_t i = 5;  // 5 ms
+  EXPECT_NEAR(run.samples[i].bullet.ax_mps2 - base.samples[i].bullet.ax_mps2, -0.015 * kG,
+              0.05 * 0.015 * kG);
+  EXPECT_FALSE(run.target_crush.empty());
+}
+
+TEST(SmacEffectsRun, SprungMassChangesTheCrushModelsEarlyPulse) {
+  const core::Trajectory base = RunSmac(LoadTest("O3"));
+  const core::Trajectory soft = RunSmac(LoadTest("O3", {"effects.sprung_frequency_hz=2"}));
+  // The body moves away from the push on its suspension: the body accelerometer reads a
+  // different lateral pulse than the rigid body's within the first 0.3 s.
+  double diff = 0.0;
+  for (std::size_t i = 0; i < 300 && i < soft.samples.size(); ++i) {
+    diff =
+        std::max(diff, std::abs(soft.samples[i].target.ay_mps2 - base.samples[i].target.ay_mps2));
+  }
+  EXPECT_GT(diff, 0.1);
+  // A very stiff body tends to the rigid one (delta-V within 2 %).
+  const core::Scenario stiff = LoadTest("O3", {"effects.sprung_frequency_hz=60"});
+  EXPECT_NEAR(core::Summarize(RunSmac(stiff), stiff).target.delta_v_mps,
+              core::Summarize(base, LoadTest("O3")).target.delta_v_mps,
+              0.02 * core::Summarize(base, LoadTest("O3")).target.delta_v_mps);
+}
+
+TEST(SmacEffectsRun, TheCrushContactRefusesTheContactLawEffects) {
+  for (const char* set : {"effects.contact_damping_N_s_per_m=3000",
+                          "effects.progressive_stiffness_N_per_m2=1e6", "effects.ku_over_k=4"}) {
+    EXPECT_THROW(RunSmac(LoadTest("O3", {set})), core::InputError) << set;
+  }
+}
+
 }  // namespace
 }  // namespace sideswipe::analytic

@@ -77,10 +77,14 @@ TEST(ContactCallbackTest, ContactHeightIsTheMiddleOfTheCommonHeightRange) {
   const double lo = std::max(s.bullet.ground_clearance_m, s.target.ground_clearance_m);
   const double hi = std::min(s.bullet.ground_clearance_m + s.bullet.body_height_m,
                              s.target.ground_clearance_m + s.target.body_height_m);
+  int checked = 0;
   for (const core::Sample& sample : t.samples) {
     if (sample.contact.state == core::ContactState::kOpen || sample.t_s > 1.0) continue;
     EXPECT_NEAR(sample.contact.height_m, 0.5 * (lo + hi), 0.005) << sample.t_s;
+    ++checked;
   }
+  // The contact is active for most of the first second on O3 (common velocity near 0.72 s).
+  EXPECT_GT(checked, 500);
 }
 
 }  // namespace
