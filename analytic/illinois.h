@@ -3,8 +3,9 @@
 // residual is halved, so the bracket shrinks from both sides and convergence is superlinear where
 // plain regula falsi stalls; Dowell & Jarratt 1971, BIT 11:168). A point that falls outside the
 // open bracket (round-off, a flat residual) is replaced by the midpoint. The planar model locates
-// its events with it (planar_model.cpp); the studies' monotone root problems bracket first, then
-// call it (src/studies/root_finding.h).
+// its events with it (planar_model.cpp). src/studies/root_finding.cpp runs the same iteration
+// after its bracketing; with its bracket ordered (a < b) it can call this one and give identical
+// iterates.
 #pragma once
 
 #include <utility>

@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/trajectory_summary.h"
 #include "core/units.h"
+#include "tests/contact_opening.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
@@ -117,15 +118,8 @@ TEST(HysteresisRun, UnloadingEventAndOpeningAtPermanentSet) {
   ASSERT_GE(CountEvents(run, "overlap peaks"), 1);
   // When the contact opens by unloading, the overlap is at the permanent set, not zero.
   ASSERT_TRUE(run.key.separated);
-  double overlap_at_open = -1.0;
-  for (std::size_t i = 1; i < run.samples.size(); ++i) {
-    if (run.samples[i - 1].contact.state != core::ContactState::kOpen &&
-        run.samples[i].contact.state == core::ContactState::kOpen) {
-      overlap_at_open = run.samples[i - 1].contact.overlap_m;
-      break;
-    }
-  }
-  EXPECT_GT(overlap_at_open, 0.5 * (1.0 - 1.0 / 4.0) * run.key.peak_overlap_m);
+  EXPECT_GT(testing::OverlapWhereContactOpens_m(run),
+            0.5 * (1.0 - 1.0 / 4.0) * run.key.peak_overlap_m);
 }
 
 TEST(SprungMassRun, StiffBodyTendsToRigidAndSoftBodyChangesTheEarlyPulse) {

@@ -12,7 +12,7 @@ namespace {
 
 class CrossValidationTest : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(CrossValidationTest, RigidBulletMatchesPlanar) {
+TEST_P(CrossValidationTest, RigidScene3dMatchesPlanar) {
   const core::Scenario s =
       core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" + GetParam() + ".toml");
   ExpectWithinTolerances(CrossValidate(s));

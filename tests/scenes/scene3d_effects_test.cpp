@@ -14,14 +14,16 @@
 // applied twice.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/trajectory_summary.h"
 #include "core/units.h"
 #include "models/model_run.h"
+#include "tests/contact_opening.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::scenes {
@@ -33,56 +35,66 @@ using testing::LoadTest;
 /// Allowed |3-D change - planar change| over |planar change| [-] (see the file comment).
 constexpr double kChangeTolerance = 0.05;
 
-struct Changes {
-  double planar = 0.0;   ///< Relative change of the quantity in the spring model [-].
-  double scene3d = 0.0;  ///< The same in the scene3d model [-].
+/// One run and its summary.
+struct Outcome {
+  core::Trajectory trajectory;
+  core::Summary summary;
 };
 
+/// A model's runs of O3 without and with an effect.
 struct EffectRuns {
-  core::Summary base, with;
-  core::Trajectory base_run, with_run;
+  Outcome base, with;
 };
 
 EffectRuns RunBoth(ModelKind kind, const std::vector<std::string>& effect) {
-  const core::Scenario base = LoadTest("O3");
-  const core::Scenario with = LoadTest("O3", effect);
   EffectRuns r;
-  r.base_run = models::Run(base, kind);
-  r.with_run = models::Run(with, kind);
-  r.base = core::Summarize(r.base_run, base);
-  r.with = core::Summarize(r.with_run, with);
+  for (auto [set, out] :
+       {std::pair{std::vector<std::string>{}, &r.base}, std::pair{effect, &r.with}}) {
+    const core::Scenario s = LoadTest("O3", set);
+    out->trajectory = models::Run(s, kind);
+    out->summary = core::Summarize(out->trajectory, s);
+  }
   return r;
 }
 
-double Change(double base, double with) { return (with - base) / std::abs(base); }
+using Quantity = std::function<double(const Outcome&)>;
 
-void ExpectSameChange(const Changes& c, double smallest_planar_change, const char* what) {
-  EXPECT_GT(std::abs(c.planar), smallest_planar_change) << what << ": the effect must show";
-  EXPECT_NEAR(c.scene3d, c.planar, kChangeTolerance * std::abs(c.planar))
-      << what << ": planar " << c.planar << ", scene3d " << c.scene3d;
+/// Relative change of `q` from the base run to the effect's run [-].
+double Change(const EffectRuns& r, const Quantity& q) {
+  return (q(r.with) - q(r.base)) / std::abs(q(r.base));
+}
+
+/// The effect changes `q` by more than `smallest_change` in the planar model, and by the same
+/// within kChangeTolerance in the 3-D one.
+void ExpectSameChange(const EffectRuns& planar, const EffectRuns& scene3d, const Quantity& q,
+                      double smallest_change, const char* what) {
+  const double p = Change(planar, q), b = Change(scene3d, q);
+  EXPECT_GT(std::abs(p), smallest_change) << what << ": the effect must show";
+  EXPECT_NEAR(b, p, kChangeTolerance * std::abs(p))
+      << what << ": planar " << p << ", scene3d " << b;
+}
+
+double PeakTargetAx(const Outcome& o) { return o.summary.target.peak_ax_mps2; }
+double TargetDeltaV(const Outcome& o) { return o.summary.target.delta_v_mps; }
+double BulletDeltaV(const Outcome& o) { return o.summary.bullet.delta_v_mps; }
+double TimeToCommonVelocity(const Outcome& o) {
+  return o.summary.contact.time_to_common_velocity_s;
 }
 
 TEST(Scene3dEffectsTest, ContactDampingChangesTheResultAsInThePlanarModel) {
   const std::vector<std::string> effect = {"effects.contact_damping_N_s_per_m=3000"};
   const EffectRuns p = RunBoth(ModelKind::kSpring, effect);
   const EffectRuns b = RunBoth(ModelKind::kScene3d, effect);
-  ExpectSameChange({Change(p.base.target.peak_ax_mps2, p.with.target.peak_ax_mps2),
-                    Change(b.base.target.peak_ax_mps2, b.with.target.peak_ax_mps2)},
-                   0.03, "peak target a_x");
-  ExpectSameChange(
-      {Change(p.base.contact.time_to_common_velocity_s, p.with.contact.time_to_common_velocity_s),
-       Change(b.base.contact.time_to_common_velocity_s, b.with.contact.time_to_common_velocity_s)},
-      0.05, "time to common velocity");
+  ExpectSameChange(p, b, PeakTargetAx, 0.03, "peak target a_x");
+  ExpectSameChange(p, b, TimeToCommonVelocity, 0.05, "time to common velocity");
   // Delta-V at common velocity is momentum exchange, which a damper does not change much: both
   // models change it by less than the cross-validation's delta-V tolerance (3 %), together.
-  const Changes dv{Change(p.base.target.delta_v_mps, p.with.target.delta_v_mps),
-                   Change(b.base.target.delta_v_mps, b.with.target.delta_v_mps)};
-  EXPECT_LT(std::abs(dv.planar), 0.03);
-  EXPECT_NEAR(dv.scene3d, dv.planar, 0.01) << "target delta-V";
+  EXPECT_LT(std::abs(Change(p, TargetDeltaV)), 0.03);
+  EXPECT_NEAR(Change(b, TargetDeltaV), Change(p, TargetDeltaV), 0.01) << "target delta-V";
   // The damper acts from first contact: within 2 ms the 3-D contact force is larger than without.
-  ASSERT_GT(b.with_run.samples.size(), 3u);
-  EXPECT_GT(b.with_run.samples[2].contact.normal_force_N,
-            1.5 * b.base_run.samples[2].contact.normal_force_N);
+  ASSERT_GT(b.with.trajectory.samples.size(), 3u);
+  EXPECT_GT(b.with.trajectory.samples[2].contact.normal_force_N,
+            1.5 * b.base.trajectory.samples[2].contact.normal_force_N);
 }
 
 TEST(Scene3dEffectsTest, RollingResistanceChangesTheResultAsInThePlanarModel) {
@@ -90,32 +102,26 @@ TEST(Scene3dEffectsTest, RollingResistanceChangesTheResultAsInThePlanarModel) {
   const std::vector<std::string> effect = {"effects.rolling_resistance_c_rr=0.015"};
   const EffectRuns p = RunBoth(ModelKind::kSpring, effect);
   const EffectRuns b = RunBoth(ModelKind::kScene3d, effect);
-  ExpectSameChange({Change(p.base.target.delta_v_mps, p.with.target.delta_v_mps),
-                    Change(b.base.target.delta_v_mps, b.with.target.delta_v_mps)},
-                   0.05, "target delta-V");
-  ExpectSameChange({Change(p.base.bullet.delta_v_mps, p.with.bullet.delta_v_mps),
-                    Change(b.base.bullet.delta_v_mps, b.with.bullet.delta_v_mps)},
-                   0.05, "bullet delta-V");
-  ExpectSameChange({Change(p.base.target.peak_ax_mps2, p.with.target.peak_ax_mps2),
-                    Change(b.base.target.peak_ax_mps2, b.with.target.peak_ax_mps2)},
-                   0.05, "peak target a_x");
+  ExpectSameChange(p, b, TargetDeltaV, 0.05, "target delta-V");
+  ExpectSameChange(p, b, BulletDeltaV, 0.05, "bullet delta-V");
+  ExpectSameChange(p, b, PeakTargetAx, 0.05, "peak target a_x");
   // Before the contact pushes hard, the rolling bullet decelerates at c_rr*g more than without
   // (the wheels' loads sum to its weight), within 5 %: the recorder's central differences.
   const std::size_t i = 5;  // 5 ms
-  EXPECT_NEAR(b.with_run.samples[i].bullet.ax_mps2 - b.base_run.samples[i].bullet.ax_mps2,
-              -c_rr * core::units::kG_mps2, 0.05 * c_rr * core::units::kG_mps2);
+  EXPECT_NEAR(
+      b.with.trajectory.samples[i].bullet.ax_mps2 - b.base.trajectory.samples[i].bullet.ax_mps2,
+      -c_rr * core::units::kG_mps2, 0.05 * c_rr * core::units::kG_mps2);
 }
 
 TEST(Scene3dEffectsTest, ProgressiveStiffnessStiffensTheContactAsInThePlanarModel) {
   const std::vector<std::string> effect = {"effects.progressive_stiffness_N_per_m2=1e6"};
   const EffectRuns p = RunBoth(ModelKind::kSpring, effect);
   const EffectRuns b = RunBoth(ModelKind::kScene3d, effect);
-  ExpectSameChange({Change(p.base_run.key.peak_overlap_m, p.with_run.key.peak_overlap_m),
-                    Change(b.base_run.key.peak_overlap_m, b.with_run.key.peak_overlap_m)},
-                   0.02, "peak overlap");
-  ExpectSameChange({Change(p.base_run.key.peak_normal_force_N, p.with_run.key.peak_normal_force_N),
-                    Change(b.base_run.key.peak_normal_force_N, b.with_run.key.peak_normal_force_N)},
-                   0.02, "peak normal force");
+  ExpectSameChange(
+      p, b, [](const Outcome& o) { return o.trajectory.key.peak_overlap_m; }, 0.02, "peak overlap");
+  ExpectSameChange(
+      p, b, [](const Outcome& o) { return o.trajectory.key.peak_normal_force_N; }, 0.02,
+      "peak normal force");
 }
 
 TEST(Scene3dEffectsTest, HysteresisOpensTheContactAtThePermanentSet) {
@@ -125,15 +131,8 @@ TEST(Scene3dEffectsTest, HysteresisOpensTheContactAtThePermanentSet) {
   ASSERT_TRUE(t.key.separated);
   // Where the contact opens by unloading, the overlap is near the permanent set
   // d_max*(1 - k/k_u) of the linear law, not zero (half of it at least, as in the planar test).
-  double overlap_at_open_m = -1.0;
-  for (std::size_t i = 1; i < t.samples.size(); ++i) {
-    if (t.samples[i - 1].contact.state != core::ContactState::kOpen &&
-        t.samples[i].contact.state == core::ContactState::kOpen) {
-      overlap_at_open_m = t.samples[i - 1].contact.overlap_m;
-      break;
-    }
-  }
-  EXPECT_GT(overlap_at_open_m, 0.5 * (1.0 - 1.0 / ku_over_k) * t.key.peak_overlap_m);
+  EXPECT_GT(testing::OverlapWhereContactOpens_m(t),
+            0.5 * (1.0 - 1.0 / ku_over_k) * t.key.peak_overlap_m);
 }
 
 }  // namespace
