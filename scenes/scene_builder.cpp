@@ -36,6 +36,11 @@ SuspensionTuning SuspensionOf(const core::Scenario& s) {
 }
 
 Scene3d::Scene3d(const core::Scenario& s) : setup_(analytic::PlaceVehicles(s)) {
+  if (s.effects.SprungOn()) {
+    throw core::InputError(s.source_file + ": effects.sprung_frequency_hz",
+                           std::to_string(s.effects.sprung_frequency_hz) + " Hz",
+                           "0 (off) in the 3-D scene, whose bodies ride on their suspensions");
+  }
   const SuspensionTuning suspension = SuspensionOf(s);
   CheckResolved(s, "stick_frequency_hz", s.scene3d.stick_frequency_hz);
   CheckResolved(s,

@@ -4,8 +4,8 @@
 // starting velocities) and the contact callback between them. The [scene3d] mode picks the
 // suspension: rigid (stiff, the planar model's flat-riding bodies) or suspension (car-like). The
 // scene's [effects] act here: rolling resistance in the wheels' force solve, the contact-law
-// effects in the contact's law; sprung-mass compliance is what the suspension itself is, and the
-// model layer refuses it (src/models/model_run.cpp).
+// effects in the contact's law; sprung-mass compliance is what the suspension itself is: the model
+// layer refuses it (src/models/model_run.cpp), and so does the scene for a direct caller.
 #pragma once
 
 #include <memory>
@@ -23,8 +23,9 @@ SuspensionTuning SuspensionOf(const core::Scenario& scenario);
 
 class Scene3d {
  public:
-  /// Builds the scene. Throws core::InputError on a configuration that cannot make contact or
-  /// settings the fixed step cannot resolve (stick or suspension too fast for the step).
+  /// Builds the scene. Throws core::InputError on a configuration that cannot make contact,
+  /// settings the fixed step cannot resolve (stick or suspension too fast for the step) or
+  /// sprung-mass compliance switched on.
   explicit Scene3d(const core::Scenario& scenario);
 
   PhysicsWorld& world() { return *world_; }

@@ -106,6 +106,10 @@ TEST(SceneBuilderTest, StickTooFastForTheStepIsRefusedNamingTheKey) {
   }
 }
 
+TEST(SceneBuilderTest, SprungMassComplianceIsRefusedNotDropped) {
+  EXPECT_THROW(Scene3d(LoadTest("O3", {"effects.sprung_frequency_hz=2"})), core::InputError);
+}
+
 TEST(SceneBuilderTest, TheContactLawCarriesTheScenesContactEffects) {
   const Scene3d plain(LoadTest("O3"));
   EXPECT_FALSE(plain.contact().law().HasMemory());
