@@ -93,6 +93,9 @@ sideswipe_add_library(render render sideswipe_core PkgConfig::OSMESA PNG::PNG)
 sideswipe_add_library(models src/models sideswipe_analytic sideswipe_scenes)
 sideswipe_add_library(studies src/studies sideswipe_models NLopt::nlopt)
 sideswipe_add_library(diagnose src/diagnose sideswipe_models sideswipe_studies NLopt::nlopt)
+# Markdown, CSV and plots from the results values of studies/ and diagnose/; runs no model.
+sideswipe_add_library(report src/report sideswipe_studies sideswipe_diagnose)
+target_link_libraries(sideswipe_report PRIVATE nlohmann_json::nlohmann_json)
 
 # --- The `sideswipe` executable (needs the planar model). --------------------------------------
 file(GLOB SIDESWIPE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

@@ -16,6 +16,7 @@
 
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
+#include "core/csv_table.h"
 #include "core/errors.h"
 #include "core/units.h"
 #include "render/digitize_kinematics.h"
@@ -110,20 +111,28 @@ core::Trajectory ReadTimeseries(const std::string& path) {
 }
 
 std::string DigitizedCsv(const render::DigitizedRun& run) {
-  std::string csv =
-      "# sideswipe digitize: CG and heading from the roof markers (image frame: x along columns, "
-      "y along rows, origin at the top-left corner), velocities by local quadratic fit\n"
-      "t_s,bullet_found_bool,bullet_x_m,bullet_y_m,bullet_psi_deg,bullet_vx_kph,bullet_vy_kph,"
-      "target_found_bool,target_x_m,target_y_m,target_psi_deg,target_vx_kph,target_vy_kph\n";
-  for (std::size_t k = 0; k < run.t_s.size(); ++k) {
-    csv += Format("%.6f", run.t_s[k]);
-    for (const render::DigitizedTrack* t : {&run.bullet, &run.target}) {
-      csv += Format(",%d,%.6f,%.6f,%.5f,%.5f,%.5f", t->found[k] ? 1 : 0, t->x_m[k], t->y_m[k],
-                    t->psi_rad[k] / kDeg_rad, t->u_mps[k] / kKph_mps, t->v_mps[k] / kKph_mps);
-    }
-    csv += "\n";
+  std::vector<core::CsvColumn<std::size_t>> columns = {
+      {"t_s", [&run](std::size_t k) { return core::CsvNumber(run.t_s[k], "%.6f"); }}};
+  for (const render::DigitizedTrack* t : {&run.bullet, &run.target}) {
+    const std::string p = t == &run.bullet ? "bullet_" : "target_";
+    columns.insert(
+        columns.end(),
+        {{p + "found_bool", [t](std::size_t k) { return t->found[k] ? "1" : "0"; }},
+         {p + "x_m", [t](std::size_t k) { return core::CsvNumber(t->x_m[k], "%.6f"); }},
+         {p + "y_m", [t](std::size_t k) { return core::CsvNumber(t->y_m[k], "%.6f"); }},
+         {p + "psi_deg",
+          [t](std::size_t k) { return core::CsvNumber(t->psi_rad[k] / kDeg_rad, "%.5f"); }},
+         {p + "vx_kph",
+          [t](std::size_t k) { return core::CsvNumber(t->u_mps[k] / kKph_mps, "%.5f"); }},
+         {p + "vy_kph",
+          [t](std::size_t k) { return core::CsvNumber(t->v_mps[k] / kKph_mps, "%.5f"); }}});
   }
-  return csv;
+  std::vector<std::size_t> rows(run.t_s.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = k;
+  return "# sideswipe digitize: CG and heading from the roof markers (image frame: x along "
+         "columns, "
+         "y along rows, origin at the top-left corner), velocities by local quadratic fit\n" +
+         core::CsvTable<std::size_t>(std::move(columns)).Text(rows);
 }
 
 }  // namespace

@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
   CLI::App* reproduce_cmd =
       app.add_subcommand("reproduce", "Run the paper's staged tests and write the report");
   reproduce_cmd->add_option("--out", reproduce.out_dir, "Output folder")->capture_default_str();
-  reproduce_cmd->add_option("--bench-dir", reproduce.bench_dir,
-                            "Build folder whose bench_* programs to run into the report");
+  reproduce_cmd->add_option("--benchmarks", reproduce.benchmarks,
+                            "Google Benchmark JSON file, or folder of them, to tabulate "
+                            "(scripts/run writes results/bench/)");
   reproduce_cmd->add_option("--data", reproduce.data_dir, "Data folder (holds tests/, vehicles/)")
       ->capture_default_str();
   reproduce_cmd

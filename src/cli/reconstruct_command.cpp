@@ -13,8 +13,8 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "report/study_plots.h"
 #include "studies/reconstruction.h"
-#include "studies/study_plots.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -89,7 +89,7 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
                         {"mass_fraction", Format("%g", o.mass_fraction)},
                         {"yaw_inertia_fraction", Format("%g", o.yaw_inertia_fraction)},
                         {"contact_half_range_m", Format("%g", o.contact_point_half_range_m)}});
-  const auto plot_error = studies::PlotReconstructionHistogram(dir, "closing_speed_histogram", r);
+  const auto plot_error = report::PlotReconstructionHistogram(dir, "closing_speed_histogram", r);
   std::cout << markdown;
   std::cout << Format("(test's own closing speed %.2f km/h; %d simulations)\n",
                       scenario.impact.approach_speed_mps / kKph_mps, r.evaluations);

@@ -1,23 +1,27 @@
-// The reproduce subcommand (see reproduce_command.h). All scenes are loaded and validated first,
-// so a bad file stops the command before any output is written.
+// The reproduce subcommand (see reproduce_command.h): loads and validates every input first (a bad
+// file stops the command before any output is written), then computes, renders and reports.
 #include "cli/reproduce_command.h"
 
 #include <algorithm>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 
-#include "cli/reproduce_report.h"
-#include "cli/reproduce_studies.h"
+#include "cli/progress_bar.h"
+#include "cli/render_command.h"
 #include "cli/scene_run.h"
-#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
-#include "models/model_run.h"
+#include "diagnose/reproduction.h"
+#include "report/animation_section.h"
+#include "report/report.h"
 
 namespace sideswipe::cli {
+namespace {
 
-int RunReproduce(const ReproduceOptions& options) {
-  namespace fs = std::filesystem;
+namespace fs = std::filesystem;
+
+std::vector<core::Scenario> LoadTests(const ReproduceOptions& options) {
   const fs::path tests_dir = fs::path(options.data_dir) / "tests";
   std::error_code ec;
   if (!fs::is_directory(tests_dir, ec)) {
@@ -38,50 +42,81 @@ int RunReproduce(const ReproduceOptions& options) {
   for (const fs::path& file : scene_files) {
     scenarios.push_back(core::LoadScenario(file.string(), options.sets));
   }
+  return scenarios;
+}
 
-  if (!options.bench_dir.empty() && !fs::is_directory(options.bench_dir, ec)) {
-    throw core::InputError("--bench-dir", "'" + options.bench_dir + "'",
-                           "an existing build folder holding bench_* programs");
+/// Draws the report's animation from the results' runs (report/animation_section.h); nullopt when
+/// its test did not run. A render failure becomes the outcome's message.
+std::optional<report::RenderedAnimation> RenderAnimation(const studies::ReproductionResults& r,
+                                                         const fs::path& out) {
+  const report::AnimationSettings& a = report::kAnimation;
+  const SceneRun* spring = r.Run(a.test_id);
+  if (!spring) return std::nullopt;
+  const studies::CrushRun* crush = r.Crush(a.test_id);
+  RenderJob job;
+  job.runs = {spring};
+  if (crush && crush->run) job.runs.push_back(&*crush->run);
+  job.fps = a.fps;
+  job.width_px = a.width_px;
+  job.height_px = a.height_px;
+  job.end_s = a.end_s;
+  job.out = out / a.file;
+  job.progress = false;
+  report::RenderedAnimation outcome;
+  outcome.with_crush = job.runs.size() > 1;
+  try {
+    std::filesystem::create_directories(out);
+    const RenderResult rendered = RenderRuns(job);
+    outcome.frames = rendered.frames;
+    outcome.poster_t_s = rendered.poster_t_s;
+  } catch (const std::exception& e) {
+    outcome.error = e.what();
+  }
+  return outcome;
+}
+
+}  // namespace
+
+int RunReproduce(const ReproduceOptions& options) {
+  const std::vector<core::Scenario> scenarios = LoadTests(options);
+  report::ReportInput input;
+  if (!options.benchmarks.empty()) {
+    input.benchmarks = report::LoadBenchmarkResults(options.benchmarks);
   }
 
-  ReproduceResults results;
-  results.version = Version();
-  results.data_dir = options.data_dir;
-  results.out_dir = options.out_dir;
+  studies::ReproductionOptions run;
+  run.version = Version();
+  run.data_dir = options.data_dir;
+  std::string stage_shown;
+  ProgressBar bar("studies");
+  run.studies.progress = [&](const std::string& stage, int done, int total) {
+    if (stage.rfind("reconstruct", 0) == 0) {
+      if (stage_shown != stage) std::cerr << "  " << stage << "\n";
+      stage_shown = stage;
+      bar.Update(done, total);
+      return;
+    }
+    if (done < total && stage != stage_shown) std::cerr << "  " << stage << "\n";
+    stage_shown = stage;
+  };
+  std::cerr << "studies: " << scenarios.size()
+            << " tests; tuning, families, sensitivity, reconstruction, crush model, 3-D scene, "
+               "diagnosis\n";
+  const diagnose::Reproduction results = diagnose::RunReproduction(scenarios, run);
+  bar.Finish();
+  for (const studies::FailedRun& f : results.studies.failures) {
+    std::cerr << "  " << f.id << " failed: " << f.message << "\n";
+  }
+
   const fs::path out(options.out_dir);
-  fs::create_directories(out, ec);
-  if (ec) throw core::InputError(out.string() + ": cannot create folder (" + ec.message() + ")");
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const core::Scenario& scenario = scenarios[i];
-    std::cerr << "[" << i + 1 << "/" << scenarios.size() << "] " << scenario.id << " ("
-              << scene_files[i].string() << ")\n";
-    try {
-      SceneRun run = RunScene(scenario, models::ModelKind::kSpring);
-      // results/ keeps each test's summary; its 1 kHz time history (2 MB a test) comes from
-      // `sideswipe simulate data/tests/<id>.toml`, and its plots from the report's sections.
-      WriteRunOutputs(out / scenario.id, run, /*with_timeseries=*/false);
-      results.runs.push_back(std::move(run));
-    } catch (const core::ModelError& e) {
-      std::cerr << "  " << scenario.id << " failed: " << e.what() << "\n";
-      results.failures.emplace_back(scenario.id, e.what());
-    }
-  }
-  RunReproduceStudies(scenarios, out, results);
-  if (!options.bench_dir.empty()) {
-    std::cerr << "benchmarks (" << options.bench_dir << ")\n";
-    results.benchmarks = RunBenchmarks(options.bench_dir);
-    std::string csv = "program,benchmark,real_time,cpu_time,time_unit,counters\n";
-    for (const BenchmarkFigure& f : results.benchmarks) {
-      csv += f.program + ",\"" + f.name + "\"," + Format("%.6g,%.6g,", f.real_time, f.cpu_time) +
-             f.unit + ",\"" + f.counters + "\"\n";
-    }
-    core::WriteFileAtomically(out / "benchmarks.csv", csv);
-  }
-  core::WriteFileAtomically(out / "REPORT.md", BuildReport(results));
-  core::WriteFileAtomically(out / "summary_table.csv", SummaryTableCsv(results));
+  std::cerr << "rendering the animation\n";
+  input.animation = RenderAnimation(results.studies, out);
+  input.results = &results;
+  std::cerr << "writing the report\n";
+  report::WriteReport(out, std::move(input));
   std::cerr << "wrote " << (out / "REPORT.md").string() << ", "
             << (out / "summary_table.csv").string() << "\n";
-  return results.failures.empty() ? 0 : 3;
+  return results.studies.failures.empty() ? 0 : 3;
 }
 
 }  // namespace sideswipe::cli

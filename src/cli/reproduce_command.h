@@ -1,6 +1,8 @@
-// `sideswipe reproduce [--out results] [--data data] [--set path=value ...]`: runs every staged
-// test of DATA/tests at its scene stiffness and writes OUT/REPORT.md, OUT/summary_table.csv and,
-// per test, OUT/<id>/timeseries.csv and OUT/<id>/summary.json. Progress goes to stderr.
+// `sideswipe reproduce [--out results] [--data data] [--benchmarks FILE_OR_DIR] [--set ...]`:
+// runs every study of the staged tests of DATA/tests into one results value
+// (diagnose/reproduction.h), renders the animation from its runs, and has the report module
+// (report/report.h) write OUT/REPORT.md, its CSV tables and plots. Runs no benchmark: the table
+// comes from the benchmark programs' own JSON output (scripts/run). Progress goes to stderr.
 #pragma once
 
 #include <string>
@@ -12,7 +14,7 @@ struct ReproduceOptions {
   std::string out_dir = "results";  ///< Output folder.
   std::string data_dir = "data";    ///< Data folder holding tests/ and vehicles/.
   std::vector<std::string> sets;    ///< Overrides applied to every test.
-  std::string bench_dir;            ///< Build folder whose bench_* programs to run ("": none).
+  std::string benchmarks;           ///< Google Benchmark JSON file or folder of them ("": none).
 };
 
 /// Runs the subcommand; returns 0, or 3 when a run failed with a ModelError (the report is still

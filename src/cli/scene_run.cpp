@@ -1,14 +1,8 @@
 // Shared run of one scene (see scene_run.h).
 #include "cli/scene_run.h"
 
-#include <cstdarg>
-#include <cstdio>
-
-#include "core/crush_profile_io.h"
-#include "core/errors.h"
-#include "core/trajectory_io.h"
 #include "core/units.h"
-#include "models/model_run.h"
+#include "report/run_outputs.h"
 
 #ifndef SIDESWIPE_VERSION
 #define SIDESWIPE_VERSION "unknown"
@@ -21,44 +15,8 @@ using core::units::kKph_mps;
 
 std::string Version() { return SIDESWIPE_VERSION; }
 
-std::string Format(const char* format, ...) {
-  va_list args;
-  va_start(args, format);
-  va_list copy;
-  va_copy(copy, args);
-  const int size = std::vsnprintf(nullptr, 0, format, copy);
-  va_end(copy);
-  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
-  std::vsnprintf(text.data(), text.size() + 1, format, args);
-  va_end(args);
-  return text;
-}
-
-SceneRun RunScene(const core::Scenario& scenario, models::ModelKind model) {
-  SceneRun run;
-  run.scenario = scenario;
-  models::Run(scenario, model, run.trajectory);
-  run.summary = core::Summarize(run.trajectory, scenario);
-  return run;
-}
-
 void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run, bool with_timeseries) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
-  if (with_timeseries) core::WriteTimeseriesCsv(dir / "timeseries.csv", run.trajectory);
-  core::WriteSummaryJson(dir / "summary.json", run.summary, run.scenario, run.trajectory,
-                         Version());
-  if (!run.trajectory.target_crush.empty()) {
-    const std::string side =
-        run.scenario.impact.struck_side == core::StruckSide::kLeft ? "left" : "right";
-    core::WriteCrushProfileCsv(dir / "target_crush.csv", run.trajectory.target_crush,
-                               run.trajectory.model, "target's struck " + side + " side");
-  }
-  if (!run.trajectory.bullet_crush.empty()) {
-    core::WriteCrushProfileCsv(dir / "bullet_crush.csv", run.trajectory.bullet_crush,
-                               run.trajectory.model, "bullet's striking corner");
-  }
+  report::WriteRunOutputs(dir, run, Version(), with_timeseries);
 }
 
 namespace {

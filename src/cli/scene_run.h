@@ -5,26 +5,17 @@
 #include <filesystem>
 #include <string>
 
-#include "core/scenario.h"
-#include "core/trajectory.h"
-#include "core/trajectory_summary.h"
-#include "models/model_kind.h"
+#include "core/text_format.h"
+#include "studies/scene_run.h"
 
 namespace sideswipe::cli {
 
 /// The rig's version string, recorded in every output's provenance.
 std::string Version();
 
-/// Everything one run produced.
-struct SceneRun {
-  core::Scenario scenario;
-  core::Trajectory trajectory;
-  core::Summary summary;
-};
-
-/// Simulates `scenario` with `model` through the one entry point (models/model_run.h) and
-/// summarizes the result.
-SceneRun RunScene(const core::Scenario& scenario, models::ModelKind model);
+/// One run and its summary (studies/scene_run.h).
+using studies::RunScene;
+using studies::SceneRun;
 
 /// Writes `dir`/summary.json and, with `with_timeseries`, `dir`/timeseries.csv (creating `dir`);
 /// for the crush model also `dir`/target_crush.csv and `dir`/bullet_crush.csv (the crush profiles).
@@ -34,7 +25,7 @@ void WriteRunOutputs(const std::filesystem::path& dir, const SceneRun& run,
 /// A few lines for a human: peaks in g, delta-V in km/h, times, lengths, measured beside them.
 std::string HumanSummary(const SceneRun& run);
 
-/// printf-style formatting into a std::string.
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+/// printf-style formatting into a std::string (core/text_format.h).
+using core::Format;
 
 }  // namespace sideswipe::cli

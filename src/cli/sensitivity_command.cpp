@@ -8,8 +8,8 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
+#include "report/study_plots.h"
 #include "studies/sensitivity.h"
-#include "studies/study_plots.h"
 #include "studies/study_run.h"
 
 namespace sideswipe::cli {
@@ -30,7 +30,7 @@ int RunSensitivity(const SensitivityCommandOptions& options) {
                             "# Sensitivity of " + scenario.id + "\n\n" + markdown);
   core::WriteFileAtomically(dir / "sensitivity.csv", studies::SensitivityCsv(study));
   WriteStudyProvenance(dir, "sensitivity", scenario, {});
-  const auto plot_error = studies::PlotTornado(dir, "tornado", study);
+  const auto plot_error = report::PlotTornado(dir, "tornado", study);
   std::cout << markdown;
   std::cout << study.evaluations << " simulations; wrote " << (dir / "sensitivity.md").string()
             << ", " << (dir / "sensitivity.csv").string();

@@ -11,8 +11,8 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "report/study_plots.h"
 #include "studies/speed_for_angle.h"
-#include "studies/study_plots.h"
 #include "studies/study_run.h"
 
 namespace sideswipe::cli {
@@ -47,7 +47,7 @@ int RunSweep(const SweepCommandOptions& options) {
        {"tune_first", options.tune ? "true" : "false"},
        {"k_lbf_per_in", Format("%.6g", family.k_N_per_m / core::units::kLbfPerIn_N_per_m)},
        {"target_sliding_m", Format("%.6g", family.target_sliding_m)}});
-  const auto plot_error = studies::PlotSpeedAngleFamilies(dir, "speed_angle", {family});
+  const auto plot_error = report::PlotSpeedAngleFamilies(dir, "speed_angle", {family});
 
   std::cout << Format("%s: speed for the measured sliding distance %.3f m at k = %.1f lbf/in%s\n",
                       scenario.id.c_str(), family.target_sliding_m,

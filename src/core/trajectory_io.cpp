@@ -4,11 +4,11 @@
 #include "core/trajectory_io.h"
 
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "core/atomic_file.h"
+#include "core/csv_table.h"
 #include "core/units.h"
 
 namespace sideswipe::core {
@@ -19,49 +19,58 @@ using units::kDeg_rad;
 using units::kG_mps2;
 using units::kKph_mps;
 
-constexpr const char* kVehicleColumns[] = {"x_m",
-                                           "y_m",
-                                           "psi_deg",
-                                           "vx_kph",
-                                           "vy_kph",
-                                           "yaw_rate_dps",
-                                           "ax_g",
-                                           "ay_g",
-                                           "yaw_accel_dps2",
-                                           "front_axle_force_N",
-                                           "rear_axle_force_N",
-                                           "front_axle_slip_bool",
-                                           "rear_axle_slip_bool",
-                                           "roll_deg",
-                                           "pitch_deg",
-                                           "heave_m"};
-constexpr const char* kContactColumns[] = {
-    "contact_overlap_m",  "contact_fn_N",     "contact_ft_N",       "contact_s_m",
-    "contact_state_enum", "contact_height_m", "contact_max_crush_m"};
+/// A time-history cell: ten significant digits.
+std::string Cell(double value) { return CsvNumber(value, "%.10g"); }
 
-void AppendNumber(std::string& line, double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, ",%.10g", value);
-  line += buffer;
-}
-
-void AppendVehicle(std::string& line, const VehicleSample& v) {
-  AppendNumber(line, v.x_m);
-  AppendNumber(line, v.y_m);
-  AppendNumber(line, v.psi_rad / kDeg_rad);
-  AppendNumber(line, v.u_mps / kKph_mps);
-  AppendNumber(line, v.v_mps / kKph_mps);
-  AppendNumber(line, v.r_radps / kDeg_rad);
-  AppendNumber(line, v.ax_mps2 / kG_mps2);
-  AppendNumber(line, v.ay_mps2 / kG_mps2);
-  AppendNumber(line, v.yaw_accel_radps2 / kDeg_rad);
-  AppendNumber(line, v.front_axle_force_N);
-  AppendNumber(line, v.rear_axle_force_N);
-  AppendNumber(line, v.front_axle == AxleState::kSlip ? 1.0 : 0.0);
-  AppendNumber(line, v.rear_axle == AxleState::kSlip ? 1.0 : 0.0);
-  AppendNumber(line, v.roll_rad / kDeg_rad);
-  AppendNumber(line, v.pitch_rad / kDeg_rad);
-  AppendNumber(line, v.heave_m);
+/// The columns of timeseries.csv: time, the bullet's, the target's, then the contact's.
+const CsvTable<Sample>& TimeseriesTable() {
+  static const CsvTable<Sample> table = [] {
+    using Vehicle = double (*)(const VehicleSample&);
+    std::vector<CsvColumn<Sample>> columns = {{"t_s", [](const Sample& s) { return Cell(s.t_s); }}};
+    const std::pair<const char*, Vehicle> vehicle_columns[] = {
+        {"x_m", [](const VehicleSample& v) { return v.x_m; }},
+        {"y_m", [](const VehicleSample& v) { return v.y_m; }},
+        {"psi_deg", [](const VehicleSample& v) { return v.psi_rad / kDeg_rad; }},
+        {"vx_kph", [](const VehicleSample& v) { return v.u_mps / kKph_mps; }},
+        {"vy_kph", [](const VehicleSample& v) { return v.v_mps / kKph_mps; }},
+        {"yaw_rate_dps", [](const VehicleSample& v) { return v.r_radps / kDeg_rad; }},
+        {"ax_g", [](const VehicleSample& v) { return v.ax_mps2 / kG_mps2; }},
+        {"ay_g", [](const VehicleSample& v) { return v.ay_mps2 / kG_mps2; }},
+        {"yaw_accel_dps2", [](const VehicleSample& v) { return v.yaw_accel_radps2 / kDeg_rad; }},
+        {"front_axle_force_N", [](const VehicleSample& v) { return v.front_axle_force_N; }},
+        {"rear_axle_force_N", [](const VehicleSample& v) { return v.rear_axle_force_N; }},
+        {"front_axle_slip_bool",
+         [](const VehicleSample& v) { return v.front_axle == AxleState::kSlip ? 1.0 : 0.0; }},
+        {"rear_axle_slip_bool",
+         [](const VehicleSample& v) { return v.rear_axle == AxleState::kSlip ? 1.0 : 0.0; }},
+        {"roll_deg", [](const VehicleSample& v) { return v.roll_rad / kDeg_rad; }},
+        {"pitch_deg", [](const VehicleSample& v) { return v.pitch_rad / kDeg_rad; }},
+        {"heave_m", [](const VehicleSample& v) { return v.heave_m; }},
+    };
+    for (const bool target : {false, true}) {
+      for (const auto& [name, value] : vehicle_columns) {
+        columns.push_back(
+            {std::string(target ? "target_" : "bullet_") + name, [target, value](const Sample& s) {
+               return Cell(value(target ? s.target : s.bullet));
+             }});
+      }
+    }
+    const std::pair<const char*, double (*)(const ContactSample&)> contact_columns[] = {
+        {"contact_overlap_m", [](const ContactSample& c) { return c.overlap_m; }},
+        {"contact_fn_N", [](const ContactSample& c) { return c.normal_force_N; }},
+        {"contact_ft_N", [](const ContactSample& c) { return c.tangent_force_N; }},
+        {"contact_s_m", [](const ContactSample& c) { return c.position_m; }},
+        {"contact_state_enum",
+         [](const ContactSample& c) { return static_cast<double>(static_cast<int>(c.state)); }},
+        {"contact_height_m", [](const ContactSample& c) { return c.height_m; }},
+        {"contact_max_crush_m", [](const ContactSample& c) { return c.max_crush_m; }},
+    };
+    for (const auto& [name, value] : contact_columns) {
+      columns.push_back({name, [value](const Sample& s) { return Cell(value(s.contact)); }});
+    }
+    return CsvTable<Sample>(std::move(columns));
+  }();
+  return table;
 }
 
 /// A number, or null when it is not finite (JSON has no NaN).
@@ -189,38 +198,20 @@ json VehicleSummaryJson(const VehicleSummary& v) {
 }  // namespace
 
 std::string TimeseriesCsvHeader() {
-  std::string header = "t_s";
-  for (const char* prefix : {"bullet_", "target_"}) {
-    for (const char* column : kVehicleColumns) header += std::string(",") + prefix + column;
-  }
-  for (const char* column : kContactColumns) header += std::string(",") + column;
+  std::string header = TimeseriesTable().HeaderLine();
+  header.pop_back();  // the newline
   return header;
 }
 
 void WriteTimeseriesCsv(const std::filesystem::path& path, const Trajectory& trajectory) {
+  const CsvTable<Sample>& table = TimeseriesTable();
   WriteFileAtomically(path, [&](std::ostream& out) {
     out << "# sideswipe time history, model " << trajectory.model << ", " << trajectory.sample_hz
         << " Hz, accelerations unfiltered (CG, body frame)\n"
         << "# axle *_slip_bool: 1 slipping, 0 gripping; contact_state_enum: 0 open, 1 sliding, "
            "2 stuck; contact forces on the target (fn into its side, ft along its +x)\n"
-        << TimeseriesCsvHeader() << "\n";
-    std::string line;
-    for (const Sample& s : trajectory.samples) {
-      char t[32];
-      std::snprintf(t, sizeof t, "%.10g", s.t_s);
-      line = t;
-      AppendVehicle(line, s.bullet);
-      AppendVehicle(line, s.target);
-      AppendNumber(line, s.contact.overlap_m);
-      AppendNumber(line, s.contact.normal_force_N);
-      AppendNumber(line, s.contact.tangent_force_N);
-      AppendNumber(line, s.contact.position_m);
-      AppendNumber(line, static_cast<double>(static_cast<int>(s.contact.state)));
-      AppendNumber(line, s.contact.height_m);
-      AppendNumber(line, s.contact.max_crush_m);
-      line += '\n';
-      out << line;
-    }
+        << table.HeaderLine();
+    for (const Sample& s : trajectory.samples) out << table.Line(s);
   });
 }
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
-#include "studies/gnuplot_plot.h"
+#include "core/gnuplot_plot.h"
 
 namespace sideswipe::diagnose {
 namespace {
@@ -186,18 +186,18 @@ std::string WriteDiagnosis(const DiagnosisResult& r, const std::filesystem::path
         dat << t << " " << ch.value[i] * f << " " << r.base_grid.At(ch.channel, t) * f << " "
             << r.final_grid.At(ch.channel, t) * f << "\n";
       }
-      studies::GnuplotPlot plot;
+      core::GnuplotPlot plot;
       plot.dir = dir;
       plot.name = "overlay_" + col;
       plot.data_files = {{"overlay_" + col + ".dat", dat.str()}};
-      plot.script = "set title " + studies::GnuplotQuote(r.case_id + ": " + col) +
-                    "\nset xlabel 't [s]'\nset ylabel " + studies::GnuplotQuote(unit) +
+      plot.script = "set title " + core::GnuplotQuote(r.case_id + ": " + col) +
+                    "\nset xlabel 't [s]'\nset ylabel " + core::GnuplotQuote(unit) +
                     "\nset grid\nplot 'overlay_" + col +
                     ".dat' u 1:2 w l lc rgb '#999999' t 'data (offset removed)', '' u 1:3 w l lw "
                     "2 lc rgb '#1f77b4' t 'base model', '' u 1:4 w l lw 2 dt 2 lc rgb '#d62728' "
                     "t " +
-                    studies::GnuplotQuote("final: " + r.effect) + "\n";
-      if (auto err = studies::RenderGnuplot(plot)) problems += *err + "\n";
+                    core::GnuplotQuote("final: " + r.effect) + "\n";
+      if (auto err = core::RenderGnuplot(plot)) problems += *err + "\n";
       md << "![" << col << "](overlay_" << col << ".png)\n";
     }
   } else {

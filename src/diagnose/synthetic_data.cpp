@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/butterworth_filter.h"
+#include "core/csv_table.h"
 #include "diagnose/effect_library.h"
 #include "diagnose/model_channels.h"
 
@@ -90,18 +91,20 @@ std::string NoisyCsv(ChannelGrid grid, const std::vector<MeasuredChannel>& chann
   out << "\n# seed " << options.seed << ", white noise x" << options.noise_scale
       << (options.offset ? ", constant offsets" : ", no offsets") << ", zero-phase low-pass "
       << s.solver.filter_hz << " Hz, sampled " << fs << " Hz, t = 0 at first contact\n";
-  out << "t_s";
-  for (MeasuredChannel c : channels) out << "," << core::ChannelColumn(c);
-  out << "\n";
-  out.precision(8);
-  const std::size_t n = grid.values[static_cast<int>(channels.front())].size();
-  for (std::size_t i = 0; i < n; ++i) {
-    out << grid.t0_s + static_cast<double>(i) * grid.dt_s;
-    for (MeasuredChannel c : channels) {
-      out << "," << grid.values[static_cast<int>(c)][i] / core::ChannelToSi(c);
-    }
-    out << "\n";
+  // One column per channel, in the channel's measured-data.md unit, 8 significant digits.
+  std::vector<core::CsvColumn<std::size_t>> columns = {
+      {"t_s", [&grid](std::size_t i) {
+         return core::CsvNumber(grid.t0_s + static_cast<double>(i) * grid.dt_s, "%.8g");
+       }}};
+  for (MeasuredChannel c : channels) {
+    columns.push_back({core::ChannelColumn(c), [&grid, c](std::size_t i) {
+                         return core::CsvNumber(
+                             grid.values[static_cast<int>(c)][i] / core::ChannelToSi(c), "%.8g");
+                       }});
   }
+  std::vector<std::size_t> rows(grid.values[static_cast<int>(channels.front())].size());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+  out << core::CsvTable<std::size_t>(std::move(columns)).Text(rows);
   return out.str();
 }
 

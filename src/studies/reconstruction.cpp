@@ -12,6 +12,7 @@
 #include <random>
 #include <thread>
 
+#include "core/csv_table.h"
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
@@ -212,24 +213,33 @@ ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructO
 }
 
 std::string ReconstructSamplesCsv(const ReconstructResult& r) {
-  std::string csv =
-      "sample,solved,k_N_per_m,angle_rad,mu_slide,mu_tire,bullet_mass_kg,target_mass_kg,"
-      "bullet_yaw_inertia_kgm2,target_yaw_inertia_kgm2,contact_point_x_m,patch_width_m,"
-      "approach_speed_mps,closing_speed_mps,target_delta_v_mps,peak_target_ax_mps2,evaluations\n";
-  char line[512];
-  for (std::size_t i = 0; i < r.samples.size(); ++i) {
-    const ReconstructSample& s = r.samples[i];
-    std::snprintf(line, sizeof line,
-                  "%zu,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                  "%.17g,%.17g,%.17g,%d\n",
-                  i, s.solved ? "true" : "false", s.k_N_per_m, s.angle_rad, s.mu_slide, s.mu_tire,
-                  s.bullet_mass_kg, s.target_mass_kg, s.bullet_yaw_inertia_kgm2,
-                  s.target_yaw_inertia_kgm2, s.contact_point_x_m, s.patch_width_m,
-                  s.approach_speed_mps, s.closing_speed_mps, s.target_delta_v_mps,
-                  s.peak_target_ax_mps2, s.evaluations);
-    csv += line;
-  }
-  return csv;
+  // Samples in full precision, so that a run can be re-made from its row.
+  using Row = std::pair<std::size_t, const ReconstructSample*>;
+  auto number = [](double ReconstructSample::*field) {
+    return [field](const Row& row) { return core::CsvNumber(row.second->*field, "%.17g"); };
+  };
+  const core::CsvTable<Row> table({
+      {"sample", [](const Row& row) { return std::to_string(row.first); }},
+      {"solved", [](const Row& row) { return core::CsvBool(row.second->solved); }},
+      {"k_N_per_m", number(&ReconstructSample::k_N_per_m)},
+      {"angle_rad", number(&ReconstructSample::angle_rad)},
+      {"mu_slide", number(&ReconstructSample::mu_slide)},
+      {"mu_tire", number(&ReconstructSample::mu_tire)},
+      {"bullet_mass_kg", number(&ReconstructSample::bullet_mass_kg)},
+      {"target_mass_kg", number(&ReconstructSample::target_mass_kg)},
+      {"bullet_yaw_inertia_kgm2", number(&ReconstructSample::bullet_yaw_inertia_kgm2)},
+      {"target_yaw_inertia_kgm2", number(&ReconstructSample::target_yaw_inertia_kgm2)},
+      {"contact_point_x_m", number(&ReconstructSample::contact_point_x_m)},
+      {"patch_width_m", number(&ReconstructSample::patch_width_m)},
+      {"approach_speed_mps", number(&ReconstructSample::approach_speed_mps)},
+      {"closing_speed_mps", number(&ReconstructSample::closing_speed_mps)},
+      {"target_delta_v_mps", number(&ReconstructSample::target_delta_v_mps)},
+      {"peak_target_ax_mps2", number(&ReconstructSample::peak_target_ax_mps2)},
+      {"evaluations", [](const Row& row) { return std::to_string(row.second->evaluations); }},
+  });
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < r.samples.size(); ++i) rows.emplace_back(i, &r.samples[i]);
+  return table.Text(rows);
 }
 
 std::string ReconstructMarkdown(const ReconstructResult& r) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "core/csv_table.h"
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "core/units.h"
@@ -230,30 +231,66 @@ std::string SensitivityMarkdown(const SensitivityStudy& study) {
   return md;
 }
 
+namespace {
+
+/// One line of the sensitivity table: the baseline, or one column (direct or re-tuned) of one end
+/// of one input.
+struct SensitivityRow {
+  std::string input;   ///< "baseline" or the quoted input name.
+  std::string end;     ///< "", "low" or "high".
+  std::string value;   ///< The input's value there ("" for the baseline).
+  std::string column;  ///< "tuned", "direct" or "retuned".
+  double k_N_per_m = 0.0;
+  SensitivityOutputs outputs;
+  double changes[4] = {0.0, 0.0, 0.0, 0.0};  ///< Relative change of each output [-].
+};
+
+}  // namespace
+
 std::string SensitivityCsv(const SensitivityStudy& study) {
-  std::string csv =
-      "input,end,value,column,k_lbf_per_in,target_peak_ax_mps2,target_delta_v_mps,"
-      "sliding_distance_m,time_to_common_velocity_s,change_peak_ax,change_delta_v,"
-      "change_sliding_distance,change_time_to_common_velocity\n";
-  csv += "baseline,,,tuned," + Text("%.6g", study.tuned_k_N_per_m / kLbfPerIn_N_per_m);
-  for (int i = 0; i < 4; ++i) csv += Text(",%.6g", OutputValue(study.baseline, i));
-  csv += ",0,0,0,0\n";
+  std::vector<SensitivityRow> rows;
+  rows.push_back({"baseline", "", "", "tuned", study.tuned_k_N_per_m, study.baseline, {}});
   for (const SensitivityInput& input : study.inputs) {
     for (const bool high : {false, true}) {
       const SensitivityCase& c = high ? input.high : input.low;
       for (const bool retuned : {false, true}) {
         const std::optional<SensitivityOutputs>& o = retuned ? c.retuned : c.direct;
         if (!o) continue;
-        const double k_N_per_m = retuned ? c.retuned_k_N_per_m.value_or(0.0) : c.direct_k_N_per_m;
-        csv += "\"" + input.name + "\"," + (high ? "high," : "low,") + c.value_text + "," +
-               (retuned ? "retuned" : "direct") + Text(",%.6g", k_N_per_m / kLbfPerIn_N_per_m);
-        for (int i = 0; i < 4; ++i) csv += Text(",%.6g", OutputValue(*o, i));
-        for (int i = 0; i < 4; ++i) csv += Text(",%.6g", RelativeChange(study, o, i).value_or(0));
-        csv += "\n";
+        SensitivityRow row{core::CsvQuoted(input.name),
+                           high ? "high" : "low",
+                           c.value_text,
+                           retuned ? "retuned" : "direct",
+                           retuned ? c.retuned_k_N_per_m.value_or(0.0) : c.direct_k_N_per_m,
+                           *o,
+                           {}};
+        for (int i = 0; i < 4; ++i) row.changes[i] = RelativeChange(study, o, i).value_or(0);
+        rows.push_back(std::move(row));
       }
     }
   }
-  return csv;
+  using Row = SensitivityRow;
+  std::vector<core::CsvColumn<Row>> columns = {
+      {"input", [](const Row& r) { return r.input; }},
+      {"end", [](const Row& r) { return r.end; }},
+      {"value", [](const Row& r) { return r.value; }},
+      {"column", [](const Row& r) { return r.column; }},
+      {"k_lbf_per_in",
+       [](const Row& r) { return core::CsvNumber(r.k_N_per_m / kLbfPerIn_N_per_m); }},
+  };
+  constexpr const char* kOutputColumns[4] = {"target_peak_ax_mps2", "target_delta_v_mps",
+                                             "sliding_distance_m", "time_to_common_velocity_s"};
+  constexpr const char* kChangeColumns[4] = {"change_peak_ax", "change_delta_v",
+                                             "change_sliding_distance",
+                                             "change_time_to_common_velocity"};
+  for (int i = 0; i < 4; ++i) {
+    columns.push_back({kOutputColumns[i],
+                       [i](const Row& r) { return core::CsvNumber(OutputValue(r.outputs, i)); }});
+  }
+  for (int i = 0; i < 4; ++i) {
+    columns.push_back(
+        {kChangeColumns[i], [i](const Row& r) { return core::CsvNumber(r.changes[i]); }});
+  }
+  return core::CsvTable<Row>(std::move(columns)).Text(rows);
 }
 
 }  // namespace sideswipe::studies

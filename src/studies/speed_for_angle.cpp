@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/csv_table.h"
 #include "core/errors.h"
 #include "studies/root_finding.h"
 #include "studies/stiffness_tuning.h"
@@ -152,23 +153,27 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
 }
 
 std::string SpeedAngleCsv(const SpeedAngleFamily& family) {
-  std::string csv =
-      "angle_deg,approach_speed_kph,closing_speed_kph,sliding_distance_m,evaluations,solved,"
-      "note\n";
-  char line[256];
-  for (const SpeedSolution& s : family.points) {
-    if (s.solved) {
-      std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%d,true,\n",
-                    s.approach_angle_rad / kDeg_rad, s.approach_speed_mps / kKph_mps,
-                    s.closing_speed_mps / kKph_mps, s.sliding_distance_m, s.evaluations);
-    } else {
-      std::snprintf(line, sizeof line, "%.6g,,,%.6g,%d,false,\"%s\"\n",
-                    s.approach_angle_rad / kDeg_rad, s.sliding_distance_m, s.evaluations,
-                    s.note.c_str());
-    }
-    csv += line;
-  }
-  return csv;
+  // Speeds are empty and the note says why where no speed reproduces the sliding distance.
+  auto solved = [](double (*value)(const SpeedSolution&)) {
+    return [value](const SpeedSolution& s) {
+      return s.solved ? core::CsvNumber(value(s)) : std::string();
+    };
+  };
+  const core::CsvTable<SpeedSolution> table({
+      {"angle_deg",
+       [](const SpeedSolution& s) { return core::CsvNumber(s.approach_angle_rad / kDeg_rad); }},
+      {"approach_speed_kph",
+       solved([](const SpeedSolution& s) { return s.approach_speed_mps / kKph_mps; })},
+      {"closing_speed_kph",
+       solved([](const SpeedSolution& s) { return s.closing_speed_mps / kKph_mps; })},
+      {"sliding_distance_m",
+       [](const SpeedSolution& s) { return core::CsvNumber(s.sliding_distance_m); }},
+      {"evaluations", [](const SpeedSolution& s) { return std::to_string(s.evaluations); }},
+      {"solved", [](const SpeedSolution& s) { return core::CsvBool(s.solved); }},
+      {"note",
+       [](const SpeedSolution& s) { return s.solved ? std::string() : core::CsvQuoted(s.note); }},
+  });
+  return table.Text(family.points);
 }
 
 }  // namespace sideswipe::studies

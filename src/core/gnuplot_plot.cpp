@@ -1,5 +1,5 @@
 // gnuplot plots written atomically (see gnuplot_plot.h).
-#include "studies/gnuplot_plot.h"
+#include "core/gnuplot_plot.h"
 
 #include <sys/wait.h>
 
@@ -10,7 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 
-namespace sideswipe::studies {
+namespace sideswipe::core {
 namespace {
 
 /// `text` single-quoted for /bin/sh.
@@ -82,4 +82,4 @@ std::optional<std::string> RenderGnuplot(const GnuplotPlot& plot) {
   return std::nullopt;
 }
 
-}  // namespace sideswipe::studies
+}  // namespace sideswipe::core

@@ -13,23 +13,23 @@
 #include "studies/sensitivity.h"
 #include "studies/speed_for_angle.h"
 
-namespace sideswipe::studies {
+namespace sideswipe::report {
 
 /// `<dir>/<name>.png` (+ .gp, .dat): approach speed [km/h] against angle [deg], one line per
 /// family, each test's own angle and speed marked. Returns a message when plotting failed.
-std::optional<std::string> PlotSpeedAngleFamilies(const std::filesystem::path& dir,
-                                                  const std::string& name,
-                                                  const std::vector<SpeedAngleFamily>& families);
+std::optional<std::string> PlotSpeedAngleFamilies(
+    const std::filesystem::path& dir, const std::string& name,
+    const std::vector<studies::SpeedAngleFamily>& families);
 
 /// `<dir>/<name>.png`: tornado plot, one panel per output, relative change [%] at the low and high
 /// end of each input, direct and re-tuned bars.
 std::optional<std::string> PlotTornado(const std::filesystem::path& dir, const std::string& name,
-                                       const SensitivityStudy& study);
+                                       const studies::SensitivityStudy& study);
 
 /// `<dir>/<name>.png`: histogram of the solved samples' closing speed [km/h] with the 5/50/95
 /// percentiles.
 std::optional<std::string> PlotReconstructionHistogram(const std::filesystem::path& dir,
                                                        const std::string& name,
-                                                       const ReconstructResult& result);
+                                                       const studies::ReconstructResult& result);
 
-}  // namespace sideswipe::studies
+}  // namespace sideswipe::report

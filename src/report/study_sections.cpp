@@ -1,23 +1,24 @@
-// The studies' part of `reproduce` (see reproduce_studies.h). Sections read only `results`; the
-// files they link are written by RunReproduceStudies.
-#include "cli/reproduce_studies.h"
+// The studies' sections of the report (see study_sections.h). Sections read only the input; the
+// files they link are written by WriteStudyFiles.
+#include "report/study_sections.h"
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
-#include <numeric>
 
-#include "cli/progress_bar.h"
 #include "core/atomic_file.h"
 #include "core/butterworth_filter.h"
+#include "core/csv_table.h"
+#include "core/gnuplot_plot.h"
+#include "core/text_format.h"
 #include "core/units.h"
-#include "studies/gnuplot_plot.h"
-#include "studies/study_plots.h"
+#include "report/study_plots.h"
 #include "studies/study_run.h"
 
-namespace sideswipe::cli {
+namespace sideswipe::report {
 namespace {
 
+using core::CsvNumber;
+using core::Format;
 using core::units::kG_mps2;
 using core::units::kKph_mps;
 using core::units::kLbfPerIn_N_per_m;
@@ -49,6 +50,13 @@ struct Quantity {
   double model;
   std::optional<double> measured;
 };
+
+/// Column stems and error names of the quantities in tuned_comparison.csv, in QuantitiesOf order.
+constexpr std::size_t kQuantityCount = 4;
+constexpr const char* kQuantityCsvStems[kQuantityCount] = {"peak_ax_g", "peak_ay_g", "delta_v_kph",
+                                                           "duration_s"};
+constexpr const char* kQuantityErrorNames[kQuantityCount] = {"peak_ax_error", "peak_ay_error",
+                                                             "delta_v_error", "duration_error"};
 
 std::vector<Quantity> QuantitiesOf(const TunedTest& t) {
   const core::MeasuredValues& m = t.scenario.measured;
@@ -95,16 +103,14 @@ std::pair<double, double> InertialVelocity(const core::VehicleSample& v) {
           std::sin(v.psi_rad) * v.u_mps + std::cos(v.psi_rad) * v.v_mps};
 }
 
-void Warn(ReproduceResults& results, const std::optional<std::string>& error) {
-  if (!error) return;
-  std::cerr << "sideswipe: warning: " << *error << "\n";
-  results.plot_warnings.push_back(*error);
+void Warn(std::vector<std::string>& warnings, const std::optional<std::string>& error) {
+  if (error) warnings.push_back(*error);
 }
 
 /// Time histories of one tuned test: target a_x (raw and 40 Hz filtered) and both vehicles'
 /// inertial velocities.
 void PlotTimeHistories(const TunedTest& t, const std::filesystem::path& dir,
-                       ReproduceResults& results) {
+                       std::vector<std::string>& warnings) {
   const core::Trajectory& traj = t.trajectory;
   std::vector<double> ax;
   for (const core::Sample& s : traj.samples) ax.push_back(s.target.ax_mps2);
@@ -127,14 +133,14 @@ void PlotTimeHistories(const TunedTest& t, const std::filesystem::path& dir,
   const std::string id = t.id;
   const std::string dat = id + "_history.dat";
   const core::MeasuredValues& m = t.scenario.measured;
-  studies::GnuplotPlot ax_plot;
+  core::GnuplotPlot ax_plot;
   ax_plot.dir = dir;
   ax_plot.name = id + "_target_ax";
   ax_plot.data_files = {{dat, data}};
   std::string s = "set title " +
-                  studies::GnuplotQuote(Format("%s: target a_x, model at tuned k = %.0f lbf/in "
-                                               "(cf. paper Figs. 9-10)",
-                                               id.c_str(), t.tune.k_N_per_m / kLbfPerIn_N_per_m)) +
+                  core::GnuplotQuote(Format("%s: target a_x, model at tuned k = %.0f lbf/in "
+                                            "(cf. paper Figs. 9-10)",
+                                            id.c_str(), t.tune.k_N_per_m / kLbfPerIn_N_per_m)) +
                   "\nset xlabel 'time from first contact [s]'\nset ylabel 'a_x [g]'\nset grid\n"
                   "set key top right\nset offsets 0, 0, graph 0.2, 0\n";
   std::string extra;
@@ -147,37 +153,34 @@ void PlotTimeHistories(const TunedTest& t, const std::filesystem::path& dir,
                 *m.duration_s, *m.duration_s);
     s += Format("set label 'measured dt' at %.6g, graph 0.05 offset 0.5,0\n", *m.duration_s);
   }
-  s += "plot " + studies::GnuplotQuote(dat) +
-       " using 1:2 with lines lc rgb '#9ecae1' title 'model, raw', " + studies::GnuplotQuote(dat) +
+  s += "plot " + core::GnuplotQuote(dat) +
+       " using 1:2 with lines lc rgb '#9ecae1' title 'model, raw', " + core::GnuplotQuote(dat) +
        " using 1:3 with lines lw 2 lc rgb '#08519c' title 'model, 40 Hz filtered'" + extra + "\n";
   ax_plot.script = s;
-  Warn(results, studies::RenderGnuplot(ax_plot));
+  Warn(warnings, core::RenderGnuplot(ax_plot));
 
-  studies::GnuplotPlot v_plot;
+  core::GnuplotPlot v_plot;
   v_plot.dir = dir;
   v_plot.name = id + "_velocities";
   v_plot.script =
       "set title " +
-      studies::GnuplotQuote(id + ": velocities in the target's initial frame (cf. paper Fig. 11)") +
+      core::GnuplotQuote(id + ": velocities in the target's initial frame (cf. paper Fig. 11)") +
       "\nset xlabel 'time from first contact [s]'\nset ylabel 'velocity [km/h]'\nset grid\n"
       "set key right center\n" +
       Format("set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 3 lc rgb '#555555'\n",
              t.summary.contact.time_to_common_velocity_s,
              t.summary.contact.time_to_common_velocity_s) +
-      "plot " + studies::GnuplotQuote(dat) +
-      " using 1:4 with lines lw 2 lc rgb '#a63603' title 'bullet v_x', " +
-      studies::GnuplotQuote(dat) +
-      " using 1:5 with lines dt 2 lc rgb '#a63603' title 'bullet v_y', " +
-      studies::GnuplotQuote(dat) +
-      " using 1:6 with lines lw 2 lc rgb '#08519c' title 'target v_x', " +
-      studies::GnuplotQuote(dat) +
+      "plot " + core::GnuplotQuote(dat) +
+      " using 1:4 with lines lw 2 lc rgb '#a63603' title 'bullet v_x', " + core::GnuplotQuote(dat) +
+      " using 1:5 with lines dt 2 lc rgb '#a63603' title 'bullet v_y', " + core::GnuplotQuote(dat) +
+      " using 1:6 with lines lw 2 lc rgb '#08519c' title 'target v_x', " + core::GnuplotQuote(dat) +
       " using 1:7 with lines dt 2 lc rgb '#08519c' title 'target v_y'\n";
-  Warn(results, studies::RenderGnuplot(v_plot));
+  Warn(warnings, core::RenderGnuplot(v_plot));
 }
 
 /// Predicted against measured peak a_x of all tests (cf. paper Fig. 10's summary).
 void PlotPeakScatter(const studies::PaperReproduction& r, const std::filesystem::path& dir,
-                     ReproduceResults& results) {
+                     std::vector<std::string>& warnings) {
   std::string data = "# measured_peak_ax_g model_peak_ax_g id\n";
   double top = 0.0;
   for (const TunedTest& t : r.tests) {
@@ -186,7 +189,7 @@ void PlotPeakScatter(const studies::PaperReproduction& r, const std::filesystem:
     data += Format("%.6g %.6g %s\n", *t.scenario.measured.peak_ax_g, model, t.id.c_str());
     top = std::max({top, model, *t.scenario.measured.peak_ax_g});
   }
-  studies::GnuplotPlot plot;
+  core::GnuplotPlot plot;
   plot.dir = dir;
   plot.name = "peak_ax_scatter";
   plot.width_px = 700;
@@ -201,81 +204,153 @@ void PlotPeakScatter(const studies::PaperReproduction& r, const std::filesystem:
                 "'#777777' title '+/- 10 %', 0.9*x with lines dt 2 lc rgb '#777777' notitle, "
                 "'peak_ax_scatter.dat' using 1:2 with points pt 7 ps 1.5 lc rgb '#08519c' "
                 "title 'tests', '' using 1:2:3 with labels offset 1.2,0.6 notitle\n";
-  Warn(results, studies::RenderGnuplot(plot));
+  Warn(warnings, core::RenderGnuplot(plot));
+}
+
+/// A measured or derived cell of the study tables: "-" when missing (the tables' convention).
+std::string CsvOpt(const std::optional<double>& x, double scale = 1.0) {
+  return Opt(x, "%.6g", scale);
+}
+
+std::optional<double> Magnitude(const std::optional<double>& x) {
+  return x ? std::optional<double>(std::abs(*x)) : std::nullopt;
 }
 
 std::string TunedComparisonCsv(const studies::PaperReproduction& r) {
-  std::string csv =
-      "id,tuned,k_lbf_per_in,k_N_per_m,tune_iterations,sliding_distance_m,"
-      "target_sliding_m,peak_ax_g_model,peak_ax_g_measured,peak_ax_error,peak_ay_g_model,"
-      "peak_ay_g_measured,peak_ay_error,delta_v_kph_model,delta_v_kph_measured,delta_v_error,"
-      "duration_s_model,duration_s_measured,duration_error,error\n";
-  for (const TunedTest& t : r.tests) {
-    if (!t.tuned) {
-      csv += t.id + ",false,,,,,,,,,,,,,,,,,,\"" + t.error + "\"\n";
-      continue;
-    }
-    csv += t.id + Format(",true,%.6g,%.6g,%d,%.6g,%.6g", t.tune.k_N_per_m / kLbfPerIn_N_per_m,
-                         t.tune.k_N_per_m, t.tune.iterations, t.tune.sliding_distance_m,
-                         t.tune.target_sliding_m);
-    for (const Quantity& q : QuantitiesOf(t)) {
-      const auto e = RelativeError(q.model, q.measured);
-      csv += Format(",%.6g,", q.model) + Opt(q.measured, "%.6g") + "," + Opt(e, "%.6g");
-    }
-    csv += ",\n";
+  using Column = core::CsvColumn<TunedTest>;
+  // Every cell but id, tuned and error is empty for a test that could not be tuned.
+  auto tuned = [](std::function<std::string(const TunedTest&)> cell) {
+    return [cell](const TunedTest& t) { return t.tuned ? cell(t) : std::string(); };
+  };
+  std::vector<Column> columns = {
+      {"id", [](const TunedTest& t) { return t.id; }},
+      {"tuned", [](const TunedTest& t) { return core::CsvBool(t.tuned); }},
+      {"k_lbf_per_in",
+       tuned([](const TunedTest& t) { return CsvNumber(t.tune.k_N_per_m / kLbfPerIn_N_per_m); })},
+      {"k_N_per_m", tuned([](const TunedTest& t) { return CsvNumber(t.tune.k_N_per_m); })},
+      {"tune_iterations",
+       tuned([](const TunedTest& t) { return std::to_string(t.tune.iterations); })},
+      {"sliding_distance_m",
+       tuned([](const TunedTest& t) { return CsvNumber(t.tune.sliding_distance_m); })},
+      {"target_sliding_m",
+       tuned([](const TunedTest& t) { return CsvNumber(t.tune.target_sliding_m); })},
+  };
+  for (std::size_t q = 0; q < kQuantityCount; ++q) {
+    const std::string stem = kQuantityCsvStems[q];
+    columns.push_back({stem + "_model", tuned([q](const TunedTest& t) {
+                         return CsvNumber(QuantitiesOf(t)[q].model);
+                       })});
+    columns.push_back({stem + "_measured", tuned([q](const TunedTest& t) {
+                         return CsvOpt(QuantitiesOf(t)[q].measured);
+                       })});
+    columns.push_back({kQuantityErrorNames[q], tuned([q](const TunedTest& t) {
+                         const Quantity x = QuantitiesOf(t)[q];
+                         return CsvOpt(RelativeError(x.model, x.measured));
+                       })});
   }
-  return csv;
+  columns.push_back({"error", [](const TunedTest& t) {
+                       return t.tuned ? std::string() : core::CsvQuoted(t.error);
+                     }});
+  return core::CsvTable<TunedTest>(std::move(columns)).Text(r.tests);
+}
+
+/// The tuned tests with Table 4 forces.
+std::vector<const TunedTest*> WithBumperForces(const studies::PaperReproduction& r) {
+  std::vector<const TunedTest*> tests;
+  for (const TunedTest& t : r.tests) {
+    if (t.tuned && (t.scenario.measured.bullet_fx_N || t.scenario.measured.target_fx_N)) {
+      tests.push_back(&t);
+    }
+  }
+  return tests;
 }
 
 std::string BumperForcesCsv(const studies::PaperReproduction& r) {
-  std::string csv =
-      "id,bullet_fx_N_model,bullet_fx_N_measured,bullet_fy_N_model,bullet_fy_N_measured,"
-      "target_fx_N_model,target_fx_N_measured,target_fy_N_model,target_fy_N_measured\n";
+  using Column = core::CsvColumn<TunedTest>;
+  const core::CsvTable<TunedTest> table(std::vector<Column>{
+      {"id", [](const TunedTest& t) { return t.id; }},
+      {"bullet_fx_N_model", [](const TunedTest& t) { return CsvNumber(t.forces.bullet_fx_N); }},
+      {"bullet_fx_N_measured",
+       [](const TunedTest& t) { return CsvOpt(Magnitude(t.scenario.measured.bullet_fx_N)); }},
+      {"bullet_fy_N_model", [](const TunedTest& t) { return CsvNumber(t.forces.bullet_fy_N); }},
+      {"bullet_fy_N_measured",
+       [](const TunedTest& t) { return CsvOpt(Magnitude(t.scenario.measured.bullet_fy_N)); }},
+      {"target_fx_N_model", [](const TunedTest& t) { return CsvNumber(t.forces.target_fx_N); }},
+      {"target_fx_N_measured",
+       [](const TunedTest& t) { return CsvOpt(Magnitude(t.scenario.measured.target_fx_N)); }},
+      {"target_fy_N_model", [](const TunedTest& t) { return CsvNumber(t.forces.target_fy_N); }},
+      {"target_fy_N_measured",
+       [](const TunedTest& t) { return CsvOpt(Magnitude(t.scenario.measured.target_fy_N)); }},
+  });
+  return table.Text(WithBumperForces(r));
+}
+
+std::vector<const TunedTest*> TunedOnly(const studies::PaperReproduction& r) {
+  std::vector<const TunedTest*> tests;
   for (const TunedTest& t : r.tests) {
-    const core::MeasuredValues& m = t.scenario.measured;
-    if (!t.tuned || !(m.bullet_fx_N || m.target_fx_N)) continue;
-    auto mag = [](const std::optional<double>& x) {
-      return x ? std::optional<double>(std::abs(*x)) : std::nullopt;
-    };
-    csv += t.id + Format(",%.6g,", t.forces.bullet_fx_N) + Opt(mag(m.bullet_fx_N), "%.6g") +
-           Format(",%.6g,", t.forces.bullet_fy_N) + Opt(mag(m.bullet_fy_N), "%.6g") +
-           Format(",%.6g,", t.forces.target_fx_N) + Opt(mag(m.target_fx_N), "%.6g") +
-           Format(",%.6g,", t.forces.target_fy_N) + Opt(mag(m.target_fy_N), "%.6g") + "\n";
+    if (t.tuned) tests.push_back(&t);
   }
-  return csv;
+  return tests;
 }
 
 std::string DeltaVBoundCsv(const studies::PaperReproduction& r) {
-  std::string csv =
-      "id,closing_speed_x_kph,momentum_bound_kph,delta_v_kph_model,delta_v_kph_measured,"
-      "model_over_bound,measured_over_bound\n";
-  for (const TunedTest& t : r.tests) {
-    if (!t.tuned) continue;
-    const double bound = t.momentum_bound_dv_mps;
-    const double model = t.summary.target.delta_v_mps;
-    const auto meas = t.scenario.measured.delta_v_mps;
-    csv += t.id +
-           Format(",%.6g,%.6g,%.6g,", studies::ClosingSpeedAlongTargetX_mps(t.scenario) / kKph_mps,
-                  bound / kKph_mps, model / kKph_mps) +
-           Opt(meas, "%.6g", kKph_mps) + Format(",%.6g,", model / bound) +
-           (meas ? Format("%.6g", *meas / bound) : std::string()) + "\n";
-  }
-  return csv;
+  using Column = core::CsvColumn<TunedTest>;
+  const core::CsvTable<TunedTest> table(std::vector<Column>{
+      {"id", [](const TunedTest& t) { return t.id; }},
+      {"closing_speed_x_kph",
+       [](const TunedTest& t) {
+         return CsvNumber(studies::ClosingSpeedAlongTargetX_mps(t.scenario) / kKph_mps);
+       }},
+      {"momentum_bound_kph",
+       [](const TunedTest& t) { return CsvNumber(t.momentum_bound_dv_mps / kKph_mps); }},
+      {"delta_v_kph_model",
+       [](const TunedTest& t) { return CsvNumber(t.summary.target.delta_v_mps / kKph_mps); }},
+      {"delta_v_kph_measured",
+       [](const TunedTest& t) { return CsvOpt(t.scenario.measured.delta_v_mps, kKph_mps); }},
+      {"model_over_bound",
+       [](const TunedTest& t) {
+         return CsvNumber(t.summary.target.delta_v_mps / t.momentum_bound_dv_mps);
+       }},
+      {"measured_over_bound",
+       [](const TunedTest& t) {
+         const auto meas = t.scenario.measured.delta_v_mps;
+         return meas ? CsvNumber(*meas / t.momentum_bound_dv_mps) : std::string();
+       }},
+  });
+  return table.Text(TunedOnly(r));
 }
 
+/// One point of one speed-angle family.
+struct FamilyPoint {
+  const studies::SpeedAngleFamily* family;
+  const studies::SpeedSolution* point;
+};
+
 std::string FamiliesCsv(const studies::PaperReproduction& r) {
-  std::string csv = "id,k_lbf_per_in,angle_deg,approach_speed_kph,solved,note\n";
+  std::vector<FamilyPoint> points;
   for (const studies::SpeedAngleFamily& f : r.families) {
-    for (const studies::SpeedSolution& s : f.points) {
-      csv += f.scene_id +
-             Format(",%.6g,%.6g,", f.k_N_per_m / kLbfPerIn_N_per_m,
-                    s.approach_angle_rad / core::units::kDeg_rad) +
-             (s.solved ? Format("%.6g,true,", s.approach_speed_mps / kKph_mps)
-                       : ",false,\"" + s.note + "\"") +
-             "\n";
-    }
+    for (const studies::SpeedSolution& s : f.points) points.push_back({&f, &s});
   }
-  return csv;
+  using Column = core::CsvColumn<FamilyPoint>;
+  const core::CsvTable<FamilyPoint> table(std::vector<Column>{
+      {"id", [](const FamilyPoint& p) { return p.family->scene_id; }},
+      {"k_lbf_per_in",
+       [](const FamilyPoint& p) { return CsvNumber(p.family->k_N_per_m / kLbfPerIn_N_per_m); }},
+      {"angle_deg",
+       [](const FamilyPoint& p) {
+         return CsvNumber(p.point->approach_angle_rad / core::units::kDeg_rad);
+       }},
+      {"approach_speed_kph",
+       [](const FamilyPoint& p) {
+         return p.point->solved ? CsvNumber(p.point->approach_speed_mps / kKph_mps) : std::string();
+       }},
+      {"solved", [](const FamilyPoint& p) { return core::CsvBool(p.point->solved); }},
+      {"note",
+       [](const FamilyPoint& p) {
+         return p.point->solved ? std::string() : core::CsvQuoted(p.point->note);
+       }},
+  });
+  return table.Text(points);
 }
 
 /// How far the estimated inputs can move a test's tuned peak a_x toward the measured value:
@@ -306,44 +381,25 @@ const TunedTest* FindTest(const studies::PaperReproduction& r, const std::string
 
 }  // namespace
 
-void RunReproduceStudies(const std::vector<core::Scenario>& scenarios,
-                         const std::filesystem::path& out, ReproduceResults& results) {
-  results.paper = core::LoadPaperReference(results.data_dir + "/reference/paper_results.toml");
-  std::string stage_shown;
-  ProgressBar bar("studies");
-  studies::PaperReproductionOptions options;
-  options.progress = [&](const std::string& stage, int done, int total) {
-    if (stage.rfind("reconstruct", 0) == 0) {
-      if (stage_shown != stage) std::cerr << "  " << stage << "\n";
-      stage_shown = stage;
-      bar.Update(done, total);
-      return;
-    }
-    if (done < total && stage != stage_shown) std::cerr << "  " << stage << "\n";
-    stage_shown = stage;
-  };
-  std::cerr << "studies: tuning each test, families, sensitivity, reconstruction\n";
-  auto reproduction = std::make_shared<studies::PaperReproduction>(
-      studies::RunPaperReproduction(scenarios, options));
-  bar.Finish();
-  const studies::PaperReproduction& r = *reproduction;
-
-  std::cerr << "studies: writing tables and plots\n";
+std::vector<std::string> WriteStudyFiles(const ReportInput& input,
+                                         const std::filesystem::path& out) {
+  std::vector<std::string> warnings;
+  if (!input.studies().reproduction) return warnings;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
   core::WriteFileAtomically(out / "tuned_comparison.csv", TunedComparisonCsv(r));
   core::WriteFileAtomically(out / "bumper_forces.csv", BumperForcesCsv(r));
   core::WriteFileAtomically(out / "delta_v_bound.csv", DeltaVBoundCsv(r));
   core::WriteFileAtomically(out / "speed_angle_families.csv", FamiliesCsv(r));
   const std::filesystem::path plots = out / kPlotDir;
   for (const TunedTest& t : r.tests) {
-    if (t.tuned) PlotTimeHistories(t, plots, results);
+    if (t.tuned) PlotTimeHistories(t, plots, warnings);
   }
-  PlotPeakScatter(r, plots, results);
-  Warn(results, studies::PlotSpeedAngleFamilies(plots, "speed_angle_families", r.families));
+  PlotPeakScatter(r, plots, warnings);
+  Warn(warnings, PlotSpeedAngleFamilies(plots, "speed_angle_families", r.families));
   if (r.sensitivity) {
     core::WriteFileAtomically(out / ("sensitivity_" + r.sensitivity->scene_id + ".csv"),
                               studies::SensitivityCsv(*r.sensitivity));
-    Warn(results,
-         studies::PlotTornado(plots, "tornado_" + r.sensitivity->scene_id, *r.sensitivity));
+    Warn(warnings, PlotTornado(plots, "tornado_" + r.sensitivity->scene_id, *r.sensitivity));
   }
   for (const studies::SensitivityStudy& s : r.miss_sensitivities) {
     core::WriteFileAtomically(out / ("sensitivity_" + s.scene_id + ".csv"),
@@ -353,24 +409,24 @@ void RunReproduceStudies(const std::vector<core::Scenario>& scenarios,
     core::WriteFileAtomically(
         out / ("reconstruction_" + r.reconstruction->scene_id + "_samples.csv"),
         studies::ReconstructSamplesCsv(*r.reconstruction));
-    Warn(results, studies::PlotReconstructionHistogram(
-                      plots, "reconstruction_" + r.reconstruction->scene_id, *r.reconstruction));
+    Warn(warnings, PlotReconstructionHistogram(
+                       plots, "reconstruction_" + r.reconstruction->scene_id, *r.reconstruction));
   }
-  results.studies = std::move(reproduction);
+  return warnings;
 }
 
-void AppendTunedStiffnessSection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies) return;
-  const studies::PaperReproduction& r = *results.studies;
+void AppendTunedStiffnessSection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction) return;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
+  const std::optional<core::PaperReference>& paper = input.studies().paper;
   md += "## Tuned stiffness\n\n";
   md +=
       "Each test's k tuned so that the model's sliding distance equals the measured damage "
       "length minus the patch width within 1 mm (bracketing, then Illinois regula falsi; "
       "`sideswipe tune`). Everything below the overview tables uses these k.\n\n";
   std::string paper_text = "-";
-  if (results.paper) {
-    paper_text = Format("%.0f-%.0f", results.paper->tuned_k_min_lbf_per_in,
-                        results.paper->tuned_k_max_lbf_per_in);
+  if (paper) {
+    paper_text = Format("%.0f-%.0f", paper->tuned_k_min_lbf_per_in, paper->tuned_k_max_lbf_per_in);
   }
   md +=
       "| test | tuned k lbf/in | k N/m | paper lbf/in | runs | sliding m (target) |\n"
@@ -386,11 +442,10 @@ void AppendTunedStiffnessSection(const ReproduceResults& results, std::string& m
     ++tuned;
     const double k = t.tune.k_N_per_m / kLbfPerIn_N_per_m;
     all_in = all_in && k >= kAcceptKMin_lbf_per_in && k <= kAcceptKMax_lbf_per_in;
-    const std::string paper = (results.paper && t.id == "O3")
-                                  ? Format("%.0f", results.paper->tuned_k_O3_lbf_per_in)
-                                  : paper_text;
+    const std::string paper_k =
+        (paper && t.id == "O3") ? Format("%.0f", paper->tuned_k_O3_lbf_per_in) : paper_text;
     md += Format("| %s | %.1f | %.0f | %s | %d | %.4f (%.4f) |\n", t.id.c_str(), k,
-                 t.tune.k_N_per_m, paper.c_str(), t.tune.iterations, t.tune.sliding_distance_m,
+                 t.tune.k_N_per_m, paper_k.c_str(), t.tune.iterations, t.tune.sliding_distance_m,
                  t.tune.target_sliding_m);
   }
   md += Format("\n**Acceptance (k within %.0f-%.0f lbf/in for all seven): %s** (%d tuned).\n\n",
@@ -398,9 +453,10 @@ void AppendTunedStiffnessSection(const ReproduceResults& results, std::string& m
   md += "Table: `tuned_comparison.csv`.\n\n";
 }
 
-void AppendTunedComparisonSection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies) return;
-  const studies::PaperReproduction& r = *results.studies;
+void AppendTunedComparisonSection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction) return;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
+  const std::optional<core::PaperReference>& paper = input.studies().paper;
   md += "## Predicted against measured, at the tuned k\n\n";
   md +=
       "Target peaks filtered as the test data were (40 Hz zero-phase); delta-V at the first "
@@ -426,15 +482,14 @@ void AppendTunedComparisonSection(const ReproduceResults& results, std::string& 
   for (int q = 0; q < 4; ++q) md += " | " + Opt(MeanErrors(r, q).second, "%.1f %%", 0.01) + " |";
   md += "\n\n";
   const auto [ax_mean, ax_abs] = MeanErrors(r, 0);
-  std::string paper;
-  if (results.paper) {
-    paper = Format(" (paper: mean %+.0f %%, mean absolute %.0f %%)",
-                   100 * results.paper->peak_ax_mean_error,
-                   100 * results.paper->peak_ax_mean_abs_error);
+  std::string paper_note;
+  if (paper) {
+    paper_note = Format(" (paper: mean %+.0f %%, mean absolute %.0f %%)",
+                        100 * paper->peak_ax_mean_error, 100 * paper->peak_ax_mean_abs_error);
   }
   md += "**Acceptance (mean absolute peak a_x error at most 10 %): " +
         std::string(ax_abs && *ax_abs <= kAcceptPeakAxMeanAbs ? "met" : "NOT met") + "**: mean " +
-        Pct(ax_mean) + ", mean absolute " + Opt(ax_abs, "%.1f %%", 0.01) + paper + ".\n\n";
+        Pct(ax_mean) + ", mean absolute " + Opt(ax_abs, "%.1f %%", 0.01) + paper_note + ".\n\n";
   md += "![peak a_x, model against measured](plots/peak_ax_scatter.png)\n\n";
 
   // Misses and how much of them the estimated inputs can account for.
@@ -472,13 +527,14 @@ void AppendTunedComparisonSection(const ReproduceResults& results, std::string& 
           t.id + "_velocities.png)\n";
   }
   md += "\n";
-  for (const std::string& w : results.plot_warnings) md += "- plot warning: " + w + "\n";
-  if (!results.plot_warnings.empty()) md += "\n";
+  for (const std::string& w : input.plot_warnings) md += "- plot warning: " + w + "\n";
+  if (!input.plot_warnings.empty()) md += "\n";
 }
 
-void AppendBumperForceSection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies) return;
-  const studies::PaperReproduction& r = *results.studies;
+void AppendBumperForceSection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction) return;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
+  const std::optional<core::PaperReference>& paper = input.studies().paper;
   md += "## Peak bumper forces (Table 4)\n\n";
   md +=
       "Instrumented-bumper tests: peak magnitudes of the inter-vehicle force along each "
@@ -505,20 +561,19 @@ void AppendBumperForceSection(const ReproduceResults& results, std::string& md) 
   }
   if (!any) md += "| (no test has Table 4 forces) | | | | | | | |\n";
   md += "\n";
-  if (results.paper) {
+  if (paper) {
     md += Format(
         "Paper (Fig. 12): peak lateral force error %+.1f %% (M2), %+.1f %% (M4); friction "
         "fitted from the bumper forces %.2f (M2), %.2f (M4) against the model's "
         "mu_slide 0.5. Table: `bumper_forces.csv`.\n\n",
-        100 * results.paper->peak_lateral_force_error_M2,
-        100 * results.paper->peak_lateral_force_error_M4, results.paper->mu_slide_M2,
-        results.paper->mu_slide_M4);
+        100 * paper->peak_lateral_force_error_M2, 100 * paper->peak_lateral_force_error_M4,
+        paper->mu_slide_M2, paper->mu_slide_M4);
   }
 }
 
-void AppendModelLimitsSection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies) return;
-  const studies::PaperReproduction& r = *results.studies;
+void AppendModelLimitsSection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction) return;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
   md += "## Where the planar model cannot follow the tests\n\n";
   md += "These are the inputs of the discrepancy workflow.\n\n";
   md +=
@@ -578,9 +633,9 @@ void AppendModelLimitsSection(const ReproduceResults& results, std::string& md) 
       "slower settling. See the duration column of the comparison above.\n\n";
 }
 
-void AppendSpeedAngleSection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies) return;
-  const studies::PaperReproduction& r = *results.studies;
+void AppendSpeedAngleSection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction) return;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
   md += "## Speed for angle (Fig. 13)\n\n";
   md +=
       "For each approach angle, the approach speed that reproduces the measured sliding "
@@ -609,9 +664,10 @@ void AppendSpeedAngleSection(const ReproduceResults& results, std::string& md) {
   md += "\nTable: `speed_angle_families.csv`.\n\n";
 }
 
-void AppendSensitivitySection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies || !results.studies->sensitivity) return;
-  const studies::SensitivityStudy& s = *results.studies->sensitivity;
+void AppendSensitivitySection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction || !input.studies().reproduction->sensitivity) return;
+  const studies::SensitivityStudy& s = *input.studies().reproduction->sensitivity;
+  const std::optional<core::PaperReference>& paper = input.studies().paper;
   md += "## Sensitivity (" + s.scene_id + ")\n\n";
   const auto& k_input = s.inputs.front();
   if (k_input.low.direct && k_input.high.direct) {
@@ -623,12 +679,12 @@ void AppendSensitivitySection(const ReproduceResults& results, std::string& md) 
         "k from 100 to 150 lbf/in at the test's speed: peak a_x %+.1f %%, sliding "
         "distance (so damage length) %+.1f %%",
         100 * (ax_hi - ax_lo) / std::abs(ax_lo), 100 * (sl_hi - sl_lo) / sl_lo);
-    if (results.paper) {
+    if (paper) {
       md += Format(
           "; the paper reports about %+.0f %% on peak accelerations and damage lengths: "
           "a stiffer spring stops the sliding sooner, so the damage length falls (the "
           "paper's \"damage lengths\" read as a slip, model.md)",
-          100 * results.paper->k_100_to_150_effect);
+          100 * paper->k_100_to_150_effect);
     }
     md += ".\n\n";
   }
@@ -637,9 +693,9 @@ void AppendSensitivitySection(const ReproduceResults& results, std::string& md) 
         ".csv`.\n\n";
 }
 
-void AppendReconstructionSection(const ReproduceResults& results, std::string& md) {
-  if (!results.studies) return;
-  const studies::PaperReproduction& r = *results.studies;
+void AppendReconstructionSection(const ReportInput& input, std::string& md) {
+  if (!input.studies().reproduction) return;
+  const studies::PaperReproduction& r = *input.studies().reproduction;
   md += "## Reconstruction example\n\n";
   if (!r.reconstruction) {
     md += "Not run: " + r.reconstruction_error + "\n\n";
@@ -662,4 +718,4 @@ void AppendReconstructionSection(const ReproduceResults& results, std::string& m
         ".png)\n\nSamples: `reconstruction_" + rec.scene_id + "_samples.csv`.\n\n";
 }
 
-}  // namespace sideswipe::cli
+}  // namespace sideswipe::report

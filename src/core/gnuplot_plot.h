@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace sideswipe::studies {
+namespace sideswipe::core {
 
 /// One plot: its files are `<dir>/<name>.png`, `<dir>/<name>.gp` and the data files.
 struct GnuplotPlot {
@@ -32,4 +32,4 @@ std::optional<std::string> RenderGnuplot(const GnuplotPlot& plot);
 /// `text` as a gnuplot single-quoted string literal.
 std::string GnuplotQuote(const std::string& text);
 
-}  // namespace sideswipe::studies
+}  // namespace sideswipe::core

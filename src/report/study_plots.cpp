@@ -1,15 +1,28 @@
 // gnuplot scripts of the studies' plots (see study_plots.h).
-#include "studies/study_plots.h"
+#include "report/study_plots.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "core/gnuplot_plot.h"
 #include "core/units.h"
-#include "studies/gnuplot_plot.h"
 
-namespace sideswipe::studies {
+namespace sideswipe::report {
 namespace {
+
+using core::GnuplotPlot;
+using core::GnuplotQuote;
+using core::RenderGnuplot;
+using studies::kSensitivityOutputNames;
+using studies::Percentiles;
+using studies::ReconstructResult;
+using studies::ReconstructSample;
+using studies::RelativeChange;
+using studies::SensitivityInput;
+using studies::SensitivityStudy;
+using studies::SpeedAngleFamily;
+using studies::SpeedSolution;
 
 using core::units::kDeg_rad;
 using core::units::kKph_mps;
@@ -202,4 +215,4 @@ std::optional<std::string> PlotReconstructionHistogram(const std::filesystem::pa
   return RenderGnuplot(plot);
 }
 
-}  // namespace sideswipe::studies
+}  // namespace sideswipe::report

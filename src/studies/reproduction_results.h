@@ -1,0 +1,74 @@
+// What `sideswipe reproduce` computes before anything is written: the staged tests at their scene
+// stiffness, the paper reproduction (tuning, comparisons, families, sensitivity, reconstruction),
+// the crush model on every test (the EDSMAC comparison; its O3 run is also the animation's second
+// panel), the 3-D cross-validation and roll study. A plain value: the report (src/report/) only
+// formats it. The diagnosis cases sit beside it in diagnose/reproduction.h (diagnose builds on
+// studies, so a studies value cannot hold them).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/paper_reference.h"
+#include "core/scenario.h"
+#include "studies/paper_reproduction.h"
+#include "studies/scene3d_cross_validation.h"
+#include "studies/scene_run.h"
+
+namespace sideswipe::studies {
+
+/// A run that stopped with a ModelError: the test and the message.
+struct FailedRun {
+  std::string id;
+  std::string message;
+};
+
+/// The crush model's run of one test, or why there is none.
+struct CrushRun {
+  std::string id;
+  std::optional<SceneRun> run;
+  std::string error;     ///< Why it did not run (empty when it ran).
+  bool refused = false;  ///< The model refused the scene (InputError) rather than failing.
+};
+
+struct ReproductionResults {
+  std::string version;              ///< Rig version.
+  std::string data_dir;             ///< Folder the tests were read from.
+  std::vector<SceneRun> runs;       ///< Spring model at the scene stiffness: the successful runs.
+  std::vector<FailedRun> failures;  ///< Tests whose spring run failed.
+  /// The paper's own results (DATA/reference/paper_results.toml), when the file exists.
+  std::optional<core::PaperReference> paper;
+  std::optional<PaperReproduction> reproduction;  ///< The studies, when they ran.
+  std::vector<CrushRun> crush;     ///< The crush model on each successful run, same order.
+  Scene3dCrossValidation scene3d;  ///< The 3-D scene on each successful run.
+
+  /// The spring run of test `id`, or nullptr.
+  const SceneRun* Run(const std::string& id) const {
+    for (const SceneRun& r : runs) {
+      if (r.scenario.id == id) return &r;
+    }
+    return nullptr;
+  }
+  /// The crush run of test `id`, or nullptr when it was not attempted.
+  const CrushRun* Crush(const std::string& id) const {
+    for (const CrushRun& r : crush) {
+      if (r.id == id) return &r;
+    }
+    return nullptr;
+  }
+};
+
+/// Settings of RunReproductionStudies.
+struct ReproductionOptions {
+  std::string version;               ///< Recorded in the results.
+  std::string data_dir;              ///< Where the paper reference is read (DATA/reference/...).
+  PaperReproductionOptions studies;  ///< Its `progress` also gets the other stages.
+};
+
+/// Runs every study on `scenarios` (the staged tests, loaded and validated). Never throws a
+/// ModelError: a failed run carries its message. Throws InputError for a bad paper reference.
+ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& scenarios,
+                                           const ReproductionOptions& options);
+
+}  // namespace sideswipe::studies

@@ -1,0 +1,54 @@
+// Every study of `reproduce` into one value (see reproduction_results.h).
+#include "core/errors.h"
+#include "studies/reproduction_results.h"
+
+namespace sideswipe::studies {
+namespace {
+
+void Progress(const ReproductionOptions& options, const std::string& stage, int done, int total) {
+  if (options.studies.progress) options.studies.progress(stage, done, total);
+}
+
+}  // namespace
+
+ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& scenarios,
+                                           const ReproductionOptions& options) {
+  ReproductionResults results;
+  results.version = options.version;
+  results.data_dir = options.data_dir;
+  results.paper = core::LoadPaperReference(options.data_dir + "/reference/paper_results.toml");
+  const int n = static_cast<int>(scenarios.size());
+  for (int i = 0; i < n; ++i) {
+    const core::Scenario& scenario = scenarios[static_cast<std::size_t>(i)];
+    Progress(options, "spring " + scenario.id, i, n);
+    try {
+      results.runs.push_back(RunScene(scenario, models::ModelKind::kSpring));
+    } catch (const core::ModelError& e) {
+      results.failures.push_back({scenario.id, e.what()});
+    }
+  }
+  results.reproduction = RunPaperReproduction(scenarios, options.studies);
+
+  std::vector<core::Scenario> ran;
+  for (const SceneRun& run : results.runs) ran.push_back(run.scenario);
+  for (std::size_t i = 0; i < ran.size(); ++i) {
+    Progress(options, "crush model " + ran[i].id, static_cast<int>(i),
+             static_cast<int>(ran.size()));
+    CrushRun crush;
+    crush.id = ran[i].id;
+    try {
+      crush.run = RunScene(ran[i], models::ModelKind::kSmac);
+    } catch (const core::InputError& e) {
+      crush.error = e.what();
+      crush.refused = true;
+    } catch (const core::ModelError& e) {
+      crush.error = e.what();
+    }
+    results.crush.push_back(std::move(crush));
+  }
+  Progress(options, "3-D scene cross-validation", 0, 1);
+  results.scene3d = RunScene3dCrossValidation(ran);
+  return results;
+}
+
+}  // namespace sideswipe::studies
