@@ -77,7 +77,7 @@ void AppendRollStudy(const studies::RollStudy& r, std::string& markdown) {
 
 void AppendScene3dSection(const ReportInput& input, std::string& markdown) {
   const studies::Scene3dCrossValidation& v = input.studies().scene3d;
-  const studies::Scene3dTolerances& tol = v.tolerances;
+  const scenes::CrossValidationTolerances& tol = v.tolerances;
   markdown += "## Bullet 3-D scene: cross-validation and roll study\n\n";
   markdown += Format(
       "Rigid mode (suspension so stiff that roll and pitch stay under 0.1 deg) against the "
@@ -85,7 +85,7 @@ void AppendScene3dSection(const ReportInput& input, std::string& markdown) {
       "Tolerances: peak target a_x %.0f %%, delta-V %.0f %%, sliding distance %.0f %%, time to "
       "common velocity %.0f %%.\n\n",
       100 * tol.peak_ax, 100 * tol.delta_v, 100 * tol.sliding_distance,
-      100 * tol.time_to_common_velocity);
+      100 * tol.common_velocity_time);
   markdown +=
       "| test | peak target a_x g | target delta-V km/h | bullet delta-V km/h | sliding "
       "m | time to common velocity s | largest roll deg | within |\n"

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/atomic_file.h"
+#include "core/body_velocity.h"
 #include "core/butterworth_filter.h"
 #include "core/csv_table.h"
 #include "core/gnuplot_plot.h"
@@ -97,12 +98,6 @@ std::optional<double> FirstTargetSlip_s(const core::Trajectory& trajectory) {
   return std::nullopt;
 }
 
-/// Inertial velocity (x, y) of a vehicle sample [m/s].
-std::pair<double, double> InertialVelocity(const core::VehicleSample& v) {
-  return {std::cos(v.psi_rad) * v.u_mps - std::sin(v.psi_rad) * v.v_mps,
-          std::sin(v.psi_rad) * v.u_mps + std::cos(v.psi_rad) * v.v_mps};
-}
-
 void Warn(std::vector<std::string>& warnings, const std::optional<std::string>& error) {
   if (error) warnings.push_back(*error);
 }
@@ -125,8 +120,8 @@ void PlotTimeHistories(const TunedTest& t, const std::filesystem::path& dir,
   for (std::size_t i = 0; i < traj.samples.size(); ++i) {
     const core::Sample& s = traj.samples[i];
     if (s.t_s > t_end) break;
-    const auto [bx, by] = InertialVelocity(s.bullet);
-    const auto [tx, ty] = InertialVelocity(s.target);
+    const auto [bx, by] = core::BodyToInertial(s.bullet.psi_rad, s.bullet.u_mps, s.bullet.v_mps);
+    const auto [tx, ty] = core::BodyToInertial(s.target.psi_rad, s.target.u_mps, s.target.v_mps);
     data += Format("%.4f %.6g %.6g %.6g %.6g %.6g %.6g\n", s.t_s, ax[i] / kG_mps2,
                    ax_f[i] / kG_mps2, bx / kKph_mps, by / kKph_mps, tx / kKph_mps, ty / kKph_mps);
   }

@@ -27,7 +27,7 @@ double EarlyMeanForce_N(const core::Trajectory& t, double window_s) {
 }
 
 bool Within(double planar, double scene3d, double tolerance) {
-  return std::abs(scene3d - planar) / std::abs(planar) < tolerance;
+  return scenes::RelativeDifference(planar, scene3d) < tolerance;
 }
 
 RollStudy RunRollStudy(const core::Scenario& rigid_scene, const core::Summary& planar,
@@ -75,7 +75,7 @@ RollStudy RunRollStudy(const core::Scenario& rigid_scene, const core::Summary& p
 
 }  // namespace
 
-bool WithinTolerances(const Scene3dCheck& c, const Scene3dTolerances& tol) {
+bool WithinTolerances(const Scene3dCheck& c, const scenes::CrossValidationTolerances& tol) {
   return c.error.empty() && c.scene3d.contact.reached_common_velocity &&
          Within(c.planar.target.peak_ax_mps2, c.scene3d.target.peak_ax_mps2, tol.peak_ax) &&
          Within(c.planar.target.delta_v_mps, c.scene3d.target.delta_v_mps, tol.delta_v) &&
@@ -83,7 +83,7 @@ bool WithinTolerances(const Scene3dCheck& c, const Scene3dTolerances& tol) {
          Within(c.planar.contact.sliding_distance_m, c.scene3d.contact.sliding_distance_m,
                 tol.sliding_distance) &&
          Within(c.planar.contact.time_to_common_velocity_s,
-                c.scene3d.contact.time_to_common_velocity_s, tol.time_to_common_velocity);
+                c.scene3d.contact.time_to_common_velocity_s, tol.common_velocity_time);
 }
 
 Scene3dCrossValidation RunScene3dCrossValidation(const std::vector<core::Scenario>& scenarios,

@@ -1,8 +1,9 @@
 // The Bullet 3-D scene checked against the planar model (issue 5): every staged test in rigid mode
 // (suspension so stiff that roll and pitch stay under 0.1 deg) beside the planar model at the same
 // k, within the tolerances below; and the roll study in suspension mode on a slow and a fast test
-// (target roll, the drop of the striking corner's trace on the door, the early-contact force and
-// the peaks against the planar model). Plain values; the report formats them.
+// (tolerances: scenes/cross_validation_tolerances.h; target roll, the drop of the striking corner's
+// trace on the door, the early-contact force and the peaks against the planar model). Plain values;
+// the report formats them.
 //
 // Trace drop: the damage trace is drawn on the target's door by the bullet's striking corner. A
 // point of that corner at a fixed height on the bullet rises by heave_b - c_y sin(roll_b) +
@@ -18,16 +19,9 @@
 
 #include "core/scenario.h"
 #include "core/trajectory_summary.h"
+#include "scenes/cross_validation_tolerances.h"
 
 namespace sideswipe::studies {
-
-/// Relative tolerances of the rigid-mode cross-validation [-].
-struct Scene3dTolerances {
-  double peak_ax = 0.05;
-  double delta_v = 0.03;  ///< Of each vehicle.
-  double sliding_distance = 0.05;
-  double time_to_common_velocity = 0.10;
-};
 
 /// One test in rigid mode: the planar model and the 3-D scene at the same k.
 struct Scene3dCheck {
@@ -57,13 +51,14 @@ struct RollStudy {
 };
 
 struct Scene3dCrossValidation {
-  Scene3dTolerances tolerances;
+  scenes::CrossValidationTolerances tolerances = scenes::kCrossValidation;
   std::vector<Scene3dCheck> checks;  ///< In test order.
   std::vector<RollStudy> roll;       ///< The roll-study tests that ran in rigid mode.
 };
 
 /// Whether a check is within every tolerance (and the 3-D run reached a common velocity).
-bool WithinTolerances(const Scene3dCheck& check, const Scene3dTolerances& tolerances);
+bool WithinTolerances(const Scene3dCheck& check,
+                      const scenes::CrossValidationTolerances& tolerances);
 
 /// Runs the cross-validation on `scenarios` (each at its scene stiffness) and the roll study on
 /// `roll_tests` among them. Never throws a ModelError: a failed run carries its message.
