@@ -1,6 +1,6 @@
 // End-to-end check of `sideswipe reproduce`, the main job (about 3 minutes on 2 cores, hence slow):
 // on the shipped data it exits 0 and writes REPORT.md and summary_table.csv with one row per staged
-// test of the paper, each test's summary, and no benchmark table without --bench-dir.
+// test of the paper, each test's summary, and no benchmark table without --benchmarks.
 #include <gtest/gtest.h>
 
 #include <filesystem>
