@@ -1,14 +1,38 @@
 // Cell formatters of the CSV writer (see csv_table.h).
 #include "core/csv_table.h"
 
+#include <charconv>
+#include <cstdlib>
+
 #include "core/text_format.h"
 
 namespace sideswipe::core {
+namespace {
 
-std::string CsvNumber(double value, const char* format) { return Format(format, value); }
+/// The precision of a "%.<N>g" format, or -1 for any other format.
+int GeneralPrecision(const char* format) {
+  if (format[0] != '%' || format[1] != '.') return -1;
+  char* end = nullptr;
+  const long precision = std::strtol(format + 2, &end, 10);
+  if (end == format + 2 || end[0] != 'g' || end[1] != '\0' || precision > 17) return -1;
+  return static_cast<int>(precision);
+}
+
+}  // namespace
+
+std::string CsvNumber(double value, const char* format) {
+  // "%.<N>g" through std::to_chars, which the standard defines to give printf's characters for
+  // that precision, at a fraction of vsnprintf's cost (a time history has 300,000 cells).
+  const int precision = GeneralPrecision(format);
+  if (precision < 0) return Format(format, value);
+  char text[64];
+  const std::to_chars_result r =
+      std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
+  return std::string(text, r.ptr);
+}
 
 std::string CsvNumber(const std::optional<double>& value, const char* format) {
-  return value ? Format(format, *value) : std::string();
+  return value ? CsvNumber(*value, format) : std::string();
 }
 
 std::string CsvBool(bool value) { return value ? "true" : "false"; }

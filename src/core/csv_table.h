@@ -39,6 +39,7 @@ class CsvTable {
   /// One row's line, "\n"-terminated.
   std::string Line(const Row& row) const {
     std::string line;
+    line.reserve(16 * columns_.size());
     for (std::size_t i = 0; i < columns_.size(); ++i) {
       if (i) line += ',';
       line += columns_[i].cell(row);
