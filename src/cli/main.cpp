@@ -8,6 +8,7 @@
 
 #include "cli/compare_command.h"
 #include "cli/diagnose_command.h"
+#include "cli/diagnose_series.h"
 #include "cli/digitize_command.h"
 #include "cli/reconstruct_command.h"
 #include "cli/render_command.h"
@@ -85,9 +86,27 @@ int main(int argc, char** argv) {
   cli::DiagnoseCommandOptions diagnose;
   CLI::App* diagnose_cmd = app.add_subcommand(
       "diagnose", "Find where model and data disagree and name the missing effect");
-  diagnose_cmd->add_option("scene", diagnose.scene, "Scene TOML file")->required();
-  diagnose_cmd->add_option("--measured", diagnose.measured,
-                           "Measured time series CSV (without: the scene's measured scalars)");
+  cli::DiagnoseSeriesOptions diagnose_series;
+  diagnose_cmd->add_option("scene", diagnose_series.scenes, "Scene TOML file (several: --series)")
+      ->required();
+  diagnose_cmd->add_option("--measured", diagnose_series.measured,
+                           "Measured time series CSV (without: the scene's measured scalars); "
+                           "with --series one per scene, '-' for scalars only");
+  diagnose_cmd->add_flag("--series", diagnose_series.enabled,
+                         "Diagnose the scenes together: shared parameters fitted once");
+  diagnose_cmd
+      ->add_option("--speed-sigma-kph", diagnose_series.speed_sigma_kph,
+                   "--series: 1-sigma uncertainty of the nominal closing speeds [km/h]")
+      ->capture_default_str();
+  diagnose_cmd
+      ->add_option("--patch-sigma-m", diagnose_series.patch_sigma_m,
+                   "--series: 1-sigma uncertainty of the contact-patch widths [m]")
+      ->capture_default_str();
+  diagnose_cmd
+      ->add_option(
+          "--terms", diagnose_series.terms,
+          "--series: terms the search may add (k_per_test, mu_slide_per_pair, effect names)")
+      ->delimiter(',');
   diagnose_cmd
       ->add_option("--set", diagnose.sets, "Override a scene value, section.key=value (repeatable)")
       ->allow_extra_args(false);
@@ -225,7 +244,7 @@ int main(int argc, char** argv) {
     if (*reconstruct_cmd) return cli::RunReconstruct(reconstruct);
     if (*render_cmd) return cli::RunRender(render);
     if (*digitize_cmd) return cli::RunDigitize(digitize);
-    if (*diagnose_cmd) return cli::RunDiagnose(diagnose);
+    if (*diagnose_cmd) return cli::RunDiagnoseOrSeries(diagnose_series, diagnose);
     if (*synth_cmd) return cli::RunSynth(synth);
   } catch (const core::InputError& e) {
     std::cerr << "sideswipe: error: " << e.what() << "\n";

@@ -1,0 +1,199 @@
+// The --series option of the diagnose subcommand (see diagnose_series.h).
+#include "cli/diagnose_series.h"
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/scene_run.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/paper_reference.h"
+#include "diagnose/series.h"
+#include "diagnose/series_report.h"
+
+namespace sideswipe::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json ParametersJson(const std::vector<diagnose::SeriesParameter>& ps) {
+  json out = json::array();
+  for (const diagnose::SeriesParameter& p : ps) {
+    json j = {{"name", p.name}, {"scope", p.scope}, {"value", p.value}, {"at_bound", p.at_bound}};
+    if (p.sigma > 0.0) {
+      j["nominal"] = p.nominal;
+      j["sigma"] = p.sigma;
+    }
+    out.push_back(j);
+  }
+  return out;
+}
+
+json SeriesJson(const diagnose::SeriesResult& r) {
+  json j;
+  j["verdict"] = r.verdict;
+  j["terms"] = r.terms;
+  j["effects"] = r.model.effects;
+  j["k_per_test"] = r.model.k_per_test;
+  j["mu_slide_per_pair"] = r.model.mu_per_pair;
+  j["bumper_pairs"] = r.pairs;
+  j["parameters"] = ParametersJson(r.parameters);
+  j["chi2_base"] = r.chi2_base;
+  j["chi2_final"] = r.chi2_final;
+  j["data_count"] = r.data_count;
+  j["free_parameters"] = r.free_parameters;
+  j["chi2_limit_95"] = r.chi2_limit;
+  j["leave_one_out_base"] = r.loo_base;
+  j["leave_one_out_final"] = r.loo_final;
+  j["speed_sigma_kph"] = r.speed_sigma_kph;
+  j["patch_sigma_m"] = r.patch_sigma_m;
+  j["seconds"] = r.seconds;
+  j["model_runs"] = r.model_runs;
+  json candidates = json::array();
+  for (const diagnose::SeriesCandidate& c : r.candidates) {
+    candidates.push_back({{"round", c.round},
+                          {"term", c.term},
+                          {"shared", ParametersJson(c.shared)},
+                          {"chi2", c.chi2},
+                          {"free_parameters", c.free_parameters},
+                          {"delta_bic", c.delta_bic},
+                          {"leave_one_out_current", c.loo_current},
+                          {"leave_one_out", c.loo},
+                          {"justified", c.justified},
+                          {"verdict", c.verdict}});
+  }
+  j["candidates"] = candidates;
+  json tests = json::array();
+  for (const diagnose::SeriesTestResult& t : r.tests) {
+    json rows = json::array();
+    for (const diagnose::SeriesQuantityRow& row : t.rows) {
+      const diagnose::ScalarQuantity& q = row.quantity;
+      rows.push_back({{"quantity", q.name},
+                      {"unit", q.unit},
+                      {"measured", q.measured * q.to_unit},
+                      {"uncertainty", q.uncertainty * q.to_unit},
+                      {"paper_model", row.paper * q.to_unit},
+                      {"series_model", row.fitted * q.to_unit},
+                      {"predicted", row.predicted * q.to_unit},
+                      {"predicted_is_prediction", row.predicted_valid}});
+    }
+    tests.push_back({{"id", t.id},
+                     {"bumper_pair", t.pair},
+                     {"mode", t.mode},
+                     {"k_paper_N_per_m", t.k_paper_N_per_m},
+                     {"k_N_per_m", t.k_N_per_m},
+                     {"closing_speed_nominal_kph", t.speed_nominal_kph},
+                     {"closing_speed_fitted_kph", t.speed_fitted_kph},
+                     {"chi2_paper_model", t.chi2_paper},
+                     {"chi2_series_model", t.chi2_fitted},
+                     {"chi2_predicted", t.chi2_predicted},
+                     {"momentum_bound_nominal_kph", t.bound_nominal_mps * 3.6},
+                     {"momentum_bound_fitted_kph", t.bound_fitted_mps * 3.6},
+                     {"delta_v_peak_paper_model_kph", t.delta_v_peak_paper_mps * 3.6},
+                     {"delta_v_peak_series_model_kph", t.delta_v_peak_fitted_mps * 3.6},
+                     {"separated", t.separated},
+                     {"bullet_final_u_mps", t.bullet_final_u_mps},
+                     {"quantities", rows}});
+  }
+  j["tests"] = tests;
+  json errors = json::array();
+  for (const diagnose::SeriesErrorSummary& e : diagnose::SeriesErrors(r)) {
+    json row = {{"quantity", e.quantity},
+                {"tests", e.tests},
+                {"paper_model_mean", e.paper_mean},
+                {"paper_model_mean_abs", e.paper_abs},
+                {"series_mean", e.fitted_mean},
+                {"series_mean_abs", e.fitted_abs},
+                {"leave_one_out_mean", e.predicted_mean},
+                {"leave_one_out_mean_abs", e.predicted_abs},
+                {"leave_one_out_tests", e.predicted_tests}};
+    if (e.goal) row["goal_mean_abs"] = *e.goal;
+    errors.push_back(row);
+  }
+  j["mean_errors"] = errors;
+  return j;
+}
+
+}  // namespace
+
+int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOptions single) {
+  if (!series.enabled) {
+    if (series.scenes.size() != 1) {
+      throw core::InputError("diagnose", std::to_string(series.scenes.size()) + " scenes",
+                             "one scene (several only with --series)");
+    }
+    if (series.measured.size() > 1) {
+      throw core::InputError("--measured", std::to_string(series.measured.size()) + " files",
+                             "at most one CSV (one per scene only with --series)");
+    }
+    single.scene = series.scenes.front();
+    single.measured = series.measured.empty() ? "" : series.measured.front();
+    return RunDiagnose(single);
+  }
+  if (series.scenes.size() < 2) {
+    throw core::InputError("diagnose --series", std::to_string(series.scenes.size()) + " scene",
+                           "at least two scenes (a series fits what the tests share)");
+  }
+  if (!series.measured.empty() && series.measured.size() != series.scenes.size()) {
+    throw core::InputError("--measured",
+                           std::to_string(series.measured.size()) + " files for " +
+                               std::to_string(series.scenes.size()) + " scenes",
+                           "one CSV per scene in the scenes' order (\"-\" for scalars only), "
+                           "or none");
+  }
+  if (single.max_rounds < 1) {
+    throw core::InputError("--max-rounds", std::to_string(single.max_rounds), "at least 1");
+  }
+  std::vector<diagnose::MeasuredCase> cases;
+  for (std::size_t i = 0; i < series.scenes.size(); ++i) {
+    const std::string csv =
+        series.measured.empty() || series.measured[i] == "-" ? std::string() : series.measured[i];
+    cases.push_back(diagnose::LoadMeasuredCase(series.scenes[i], csv, single.sets));
+    if (cases.back().series) {
+      for (const std::string& w : cases.back().series->warnings) {
+        std::cerr << "sideswipe: warning: " << w << "\n";
+      }
+    }
+  }
+  diagnose::SeriesOptions o;
+  o.speed_sigma_kph = series.speed_sigma_kph;
+  o.patch_sigma_m = series.patch_sigma_m;
+  o.terms = series.terms;
+  o.max_rounds = single.max_rounds;
+  o.parallel = !single.serial;
+  const diagnose::SeriesResult r = diagnose::DiagnoseSeries(cases, o);
+
+  // The paper's own figures, when the scenes sit in a data folder that has them.
+  const fs::path reference =
+      fs::path(series.scenes.front()).parent_path() / ".." / "reference" / "paper_results.toml";
+  const std::optional<core::PaperReference> paper = core::LoadPaperReference(reference.string());
+  const fs::path dir = single.out_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw core::InputError("--out", single.out_dir, "a folder that can be created");
+  core::WriteFileAtomically(dir / "series.json", SeriesJson(r).dump(2) + "\n");
+  core::WriteFileAtomically(dir / "REPORT.md",
+                            diagnose::SeriesMarkdown(r, "#", paper ? &*paper : nullptr));
+
+  std::string terms;
+  for (const std::string& t : r.terms) terms += (terms.empty() ? "" : ", ") + t;
+  std::cout << Format(
+      "series of %zu: %s; terms: %s; chi2 %.1f (95 %% limit %.1f); %ld model "
+      "runs, %.1f s\n",
+      r.tests.size(), r.verdict == "explained" ? "explained" : "UNEXPLAINED",
+      terms.empty() ? "none" : terms.c_str(), r.chi2_final, r.chi2_limit, r.model_runs, r.seconds);
+  for (const diagnose::SeriesErrorSummary& e : diagnose::SeriesErrors(r)) {
+    std::cout << Format(
+        "  %-13s mean abs error: paper's model %5.1f %%, series %5.1f %%, "
+        "leave-one-out %5.1f %%%s\n",
+        e.quantity.c_str(), 100 * e.paper_abs, 100 * e.fitted_abs, 100 * e.predicted_abs,
+        e.goal ? Format(" (goal %.0f %%)", 100 * *e.goal).c_str() : "");
+  }
+  std::cout << Format("  wrote %s/series.json and %s/REPORT.md\n", single.out_dir.c_str(),
+                      single.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace sideswipe::cli

@@ -1,0 +1,725 @@
+// The series-wide diagnosis: see series.h and docs/series.md.
+#include "diagnose/series.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <future>
+#include <nlopt.hpp>
+#include <optional>
+
+#include "core/errors.h"
+#include "core/trajectory_summary.h"
+#include "core/units.h"
+#include "diagnose/effect_fit.h"
+#include "diagnose/effect_library.h"
+#include "diagnose/gap.h"
+#include "diagnose/model_channels.h"
+#include "models/model_run.h"
+#include "studies/stiffness_tuning.h"
+
+namespace sideswipe::diagnose {
+namespace {
+
+constexpr double kKph = core::units::kKph_mps;
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+/// How one case scores a model: noise-weighted chi2 of its time series, or the sum of z^2 over
+/// its measured scalars (z = (model - measured) / uncertainty).
+struct CaseScorer {
+  core::Scenario scene;                 ///< Nominal scene as loaded.
+  std::string pair;                     ///< Bumper-pair key.
+  std::vector<ScalarQuantity> scalars;  ///< Measured scalars (damage widened by the patch).
+  std::optional<SeriesData> data;       ///< Time series, when given.
+  double count = 0.0;                   ///< Data count (effective samples or scalars).
+  std::atomic<long>* runs = nullptr;
+
+  /// chi2 of `s`; `skip` names a scalar left out (the one a prediction was tuned to).
+  double Chi2(const core::Scenario& s, const std::string& skip = "") const {
+    thread_local core::Trajectory scratch;
+    ++*runs;
+    if (data) return diagnose::Chi2(*data, ModelChannels(s, data->grid, scratch), Subset::kAll);
+    const std::vector<double> m = ModelScalars(s, scalars, scratch);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < m.size(); ++j) {
+      if (scalars[j].name == skip) continue;
+      const double z = (m[j] - scalars[j].measured) / scalars[j].uncertainty;
+      sum += z * z;
+    }
+    return sum;
+  }
+};
+
+/// One fitted number: its bounds, which tests it acts on, and how it is written into a scene.
+struct Slot {
+  SeriesParameter parameter;  ///< Name, scope, start (value), prior (nominal, sigma).
+  double lo = 0.0, hi = 1.0;
+  bool log_scale = false;
+  std::vector<int> tests;  ///< Indices of the cases it acts on.
+  std::string effect;      ///< Library effect it belongs to ("" : k or speed).
+  int effect_index = 0;    ///< Index among the effect's parameters.
+};
+
+double FromUnit(const Slot& p, double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  if (p.log_scale) return std::exp(std::log(p.lo) + x * (std::log(p.hi) - std::log(p.lo)));
+  return p.lo + x * (p.hi - p.lo);
+}
+
+double ToUnit(const Slot& p, double v) {
+  v = std::clamp(v, p.lo, p.hi);
+  if (p.log_scale) return (std::log(v) - std::log(p.lo)) / (std::log(p.hi) - std::log(p.lo));
+  return (v - p.lo) / (p.hi - p.lo);
+}
+
+/// The parameters of a series model over a set of active cases.
+struct Layout {
+  SeriesModel model;
+  std::vector<int> active;  ///< Case indices in the fit.
+  std::vector<Slot> slots;
+};
+
+bool Has(const std::vector<int>& v, int i) { return std::find(v.begin(), v.end(), i) != v.end(); }
+
+/// Writes the slots' values into the scene of case `i` (from its nominal scene).
+core::Scenario SceneOf(const CaseScorer& c, int i, const Layout& layout,
+                       const std::vector<double>& values) {
+  core::Scenario s = c.scene;
+  for (const std::string& effect : layout.model.effects) {
+    const EffectSpec& spec = FindEffect(effect);
+    std::vector<double> v(spec.params.size(), 0.0);
+    for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+      const Slot& slot = layout.slots[j];
+      if (slot.effect == effect) v[static_cast<std::size_t>(slot.effect_index)] = values[j];
+    }
+    ApplyEffect(s, effect, v);
+  }
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    const Slot& slot = layout.slots[j];
+    if (!slot.effect.empty() || !Has(slot.tests, i)) continue;
+    if (slot.parameter.name == "k_N_per_m") SetStiffness(s, values[j]);
+    if (slot.parameter.name == "closing_speed_kph") s.impact.approach_speed_mps = values[j] * kKph;
+    if (slot.parameter.name == "mu_slide") s.contact.mu_slide = values[j];
+  }
+  return s;
+}
+
+struct FitResult {
+  std::vector<double> values;  ///< Per slot [units of the slots].
+  double chi2 = kFailedObjective;
+};
+
+/// Total chi2 of the active cases plus the prior terms.
+double SeriesChi2(const std::vector<CaseScorer>& cases, const Layout& layout,
+                  const std::vector<double>& values) {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    const SeriesParameter& p = layout.slots[j].parameter;
+    if (p.sigma > 0.0) sum += std::pow((values[j] - p.nominal) / p.sigma, 2);
+  }
+  for (int i : layout.active) {
+    sum += cases[static_cast<std::size_t>(i)].Chi2(
+        SceneOf(cases[static_cast<std::size_t>(i)], i, layout, values));
+    if (!std::isfinite(sum)) return kFailedObjective;
+  }
+  return sum;
+}
+
+/// Bounded derivative-free minimisation of SeriesChi2 from the given starts (unit-cube vectors;
+/// each is scored, the best `local_runs` refined by LN_BOBYQA).
+FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
+              const std::vector<std::vector<double>>& starts, int budget, int local_runs) {
+  const std::size_t n = layout.slots.size();
+  FitResult best;
+  std::vector<double> best_x;
+  int evaluations = 0;
+  auto score = [&](const std::vector<double>& x) {
+    std::vector<double> v(n);
+    for (std::size_t j = 0; j < n; ++j) v[j] = FromUnit(layout.slots[j], x[j]);
+    double f = kFailedObjective;
+    try {
+      f = SeriesChi2(cases, layout, v);
+    } catch (const std::exception&) {
+      f = kFailedObjective;
+    }
+    ++evaluations;
+    if (f < best.chi2) {
+      best.chi2 = f;
+      best.values = v;
+      best_x = x;
+    }
+    return f;
+  };
+  std::vector<std::pair<double, std::vector<double>>> scored;
+  for (const std::vector<double>& x : starts) scored.push_back({score(x), x});
+  std::sort(scored.begin(), scored.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  using Score = decltype(score);
+  const int runs = std::clamp(local_runs, 1, static_cast<int>(scored.size()));
+  for (int run = 0; run < runs && n > 0; ++run) {
+    const int left = (budget - evaluations) / (runs - run);
+    if (left <= static_cast<int>(2 * n + 2)) break;
+    nlopt::opt opt(n == 1 ? nlopt::LN_SBPLX : nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_min_objective(
+        [](unsigned m, const double* x, double*, void* d) {
+          return (*static_cast<Score*>(d))(std::vector<double>(x, x + m));
+        },
+        &score);
+    opt.set_maxeval(left);
+    opt.set_xtol_abs(1e-4);
+    opt.set_initial_step(std::vector<double>(n, 0.06));
+    std::vector<double> x = scored[static_cast<std::size_t>(run)].second;
+    double f = 0.0;
+    try {
+      opt.optimize(x, f);
+    } catch (const std::exception&) {
+      // Budget or round-off stop: the best point seen is kept.
+    }
+  }
+  if (best.values.empty()) {
+    for (std::size_t j = 0; j < n; ++j) best.values.push_back(layout.slots[j].parameter.value);
+  }
+  return best;
+}
+
+/// The slots of `model` over `active` cases; starting values from `previous` (same name and
+/// scope) when it has them, else from the paper's tuned k, the nominal speeds and the middle of
+/// an effect's range.
+Layout MakeLayout(const std::vector<CaseScorer>& cases, const SeriesModel& model,
+                  const std::vector<int>& active, const std::vector<SeriesParameter>& previous,
+                  const std::vector<double>& k_paper, const SeriesOptions& options) {
+  Layout layout{model, active, {}};
+  auto start = [&](const std::string& name, const std::string& scope, double fallback) {
+    for (const SeriesParameter& p : previous) {
+      if (p.name == name && p.scope == scope) return p.value;
+    }
+    return fallback;
+  };
+  for (const std::string& effect : model.effects) {
+    const EffectSpec& spec = FindEffect(effect);
+    for (std::size_t j = 0; j < spec.params.size(); ++j) {
+      const EffectParam& e = spec.params[j];
+      const double mid = e.log_scale ? std::sqrt(e.lo * e.hi) : 0.5 * (e.lo + e.hi);
+      Slot s;
+      s.parameter = {e.name, "series", start(e.name, "series", mid), mid, 0.0};
+      s.lo = e.lo;
+      s.hi = e.hi;
+      s.log_scale = e.log_scale;
+      s.tests = active;
+      s.effect = effect;
+      s.effect_index = static_cast<int>(j);
+      layout.slots.push_back(s);
+    }
+  }
+  auto stiffness = [&](const std::string& scope, const std::vector<int>& tests) {
+    double log_sum = 0.0;
+    for (int i : tests) log_sum += std::log(k_paper[static_cast<std::size_t>(i)]);
+    const double k0 = std::exp(log_sum / static_cast<double>(tests.size()));
+    // A test's k starts from its pair's when the previous model had k per pair.
+    const std::string pair = "pair " + cases[static_cast<std::size_t>(tests.front())].pair;
+    Slot s;
+    s.parameter = {"k_N_per_m", scope, start("k_N_per_m", scope, start("k_N_per_m", pair, k0)), k0,
+                   0.0};
+    s.lo = k0 / 4.0;
+    s.hi = k0 * 4.0;
+    s.log_scale = true;
+    s.tests = tests;
+    layout.slots.push_back(s);
+  };
+  std::vector<std::pair<std::string, std::vector<int>>> pairs;
+  for (int i : active) {
+    const std::string& p = cases[static_cast<std::size_t>(i)].pair;
+    auto it = std::find_if(pairs.begin(), pairs.end(), [&](const auto& e) { return e.first == p; });
+    if (it == pairs.end()) {
+      pairs.push_back({p, {i}});
+    } else {
+      it->second.push_back(i);
+    }
+  }
+  if (model.k_per_test) {
+    for (int i : active) stiffness("test " + cases[static_cast<std::size_t>(i)].scene.id, {i});
+  } else {
+    for (const auto& [p, tests] : pairs) stiffness("pair " + p, tests);
+  }
+  if (model.mu_per_pair) {
+    for (const auto& [p, tests] : pairs) {
+      const double mu0 = cases[static_cast<std::size_t>(tests.front())].scene.contact.mu_slide;
+      Slot s;
+      s.parameter = {"mu_slide", "pair " + p, start("mu_slide", "pair " + p, mu0), mu0,
+                     options.mu_slide_sigma};
+      s.lo = 0.25;
+      s.hi = 0.9;
+      s.tests = tests;
+      layout.slots.push_back(s);
+    }
+  }
+  for (int i : active) {
+    const core::Scenario& sc = cases[static_cast<std::size_t>(i)].scene;
+    const double v0 = sc.impact.approach_speed_mps / kKph;
+    const std::string scope = "test " + sc.id;
+    Slot s;
+    s.parameter = {"closing_speed_kph", scope, start("closing_speed_kph", scope, v0), v0,
+                   options.speed_sigma_kph};
+    s.lo = std::max(0.3 * v0, v0 - 5.0 * options.speed_sigma_kph);
+    s.hi = v0 + 5.0 * options.speed_sigma_kph;
+    s.tests = {i};
+    layout.slots.push_back(s);
+  }
+  return layout;
+}
+
+std::vector<double> StartVector(const Layout& layout) {
+  std::vector<double> x;
+  for (const Slot& s : layout.slots) x.push_back(ToUnit(s, s.parameter.value));
+  return x;
+}
+
+/// Starts for a fit: the layout's own start, and a grid over the parameters of `new_effect`,
+/// each point with the stiffnesses scaled by a few factors (a compliant body in series with the
+/// contact spring asks for a stiffer spring, so a grid point at the old k would score unfairly).
+std::vector<std::vector<double>> Starts(const Layout& layout, const std::string& new_effect) {
+  const std::vector<double> x0 = StartVector(layout);
+  std::vector<std::vector<double>> starts{x0};
+  std::vector<std::size_t> idx;
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    if (!new_effect.empty() && layout.slots[j].effect == new_effect) idx.push_back(j);
+  }
+  if (idx.empty()) return starts;
+  std::vector<std::vector<double>> grid;
+  if (idx.size() == 1) {
+    for (double a : {0.1, 0.3, 0.5, 0.7, 0.9}) grid.push_back({a});
+  } else {
+    for (double a : {0.05, 0.2, 0.35, 0.5, 0.7, 0.9}) {
+      for (double b : {0.15, 0.45, 0.8}) grid.push_back({a, b});
+    }
+  }
+  for (double factor : {1.0, 1.4, 2.0, 2.8}) {
+    for (const std::vector<double>& g : grid) {
+      std::vector<double> x = x0;
+      for (std::size_t j = 0; j < idx.size(); ++j) x[idx[j]] = g[j];
+      for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+        const Slot& slot = layout.slots[j];
+        if (slot.parameter.name == "k_N_per_m") x[j] = ToUnit(slot, slot.parameter.value * factor);
+      }
+      starts.push_back(x);
+    }
+  }
+  return starts;
+}
+
+std::vector<SeriesParameter> ParametersOf(const Layout& layout, const std::vector<double>& v) {
+  std::vector<SeriesParameter> out;
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    SeriesParameter p = layout.slots[j].parameter;
+    p.value = v[j];
+    const double x = ToUnit(layout.slots[j], v[j]);
+    p.at_bound = x < 1e-3 || x > 1.0 - 1e-3;
+    out.push_back(p);
+  }
+  return out;
+}
+
+int FreeParameters(const Layout& layout) { return static_cast<int>(layout.slots.size()); }
+
+/// A fitted series model.
+struct Fitted {
+  Layout layout;
+  FitResult fit;
+  std::vector<SeriesParameter> parameters;
+};
+
+Fitted FitModel(const std::vector<CaseScorer>& cases, const SeriesModel& model,
+                const std::vector<int>& active, const std::vector<SeriesParameter>& previous,
+                const std::vector<double>& k_paper, const SeriesOptions& options,
+                const std::string& new_effect, int budget, int local_runs) {
+  Fitted f;
+  f.layout = MakeLayout(cases, model, active, previous, k_paper, options);
+  f.fit = Fit(cases, f.layout, Starts(f.layout, new_effect), budget, local_runs);
+  f.parameters = ParametersOf(f.layout, f.fit.values);
+  return f;
+}
+
+/// The held-out prediction of case `j` from a model fitted without it: shared and per-pair
+/// values from `fitted`, the nominal speed, and (k per test) k tuned to its damage length.
+struct Prediction {
+  core::Scenario scene;
+  double chi2 = 0.0;
+  std::string tuned_to;  ///< Scalar the prediction was tuned to ("" : none).
+};
+
+Prediction Predict(const std::vector<CaseScorer>& cases, int j, const Fitted& fitted,
+                   std::atomic<long>& runs) {
+  const CaseScorer& c = cases[static_cast<std::size_t>(j)];
+  Prediction p;
+  p.scene = c.scene;
+  Layout layout = fitted.layout;
+  std::vector<double> values = fitted.fit.values;
+  // Carry the pair's stiffness over to the held-out case.
+  bool has_k = false;
+  for (Slot& s : layout.slots) {
+    if (s.parameter.scope == "pair " + c.pair) {
+      s.tests.push_back(j);
+      has_k = has_k || s.parameter.name == "k_N_per_m";
+    }
+  }
+  p.scene = SceneOf(c, j, layout, values);
+  if (!has_k) {
+    // k per test, or a pair no other test shares: k tuned to the damage length, as the paper did.
+    if (c.scene.measured.SlidingDistance_m()) {
+      try {
+        const studies::TuneResult t = studies::TuneStiffness(p.scene);
+        runs += t.iterations;
+        SetStiffness(p.scene, t.k_N_per_m);
+        p.tuned_to = "damage_length";
+      } catch (const core::ModelError&) {
+        // No k reaches the damage: keep the scene's own k.
+      }
+    }
+  }
+  p.chi2 = c.Chi2(p.scene, p.tuned_to);
+  return p;
+}
+
+struct LeaveOneOut {
+  double score = 0.0;
+  std::vector<Prediction> predictions;  ///< Per case.
+};
+
+LeaveOneOut LeaveOneTestOut(const std::vector<CaseScorer>& cases, const Fitted& full,
+                            const std::vector<double>& k_paper, const SeriesOptions& options,
+                            std::atomic<long>& runs, bool parallel) {
+  const int n = static_cast<int>(cases.size());
+  auto fold = [&](int j) {
+    std::vector<int> active;
+    for (int i : full.layout.active) {
+      if (i != j) active.push_back(i);
+    }
+    const Fitted f = FitModel(cases, full.layout.model, active, full.parameters, k_paper, options,
+                              "", options.heldout_evaluations, 1);
+    return Predict(cases, j, f, runs);
+  };
+  LeaveOneOut out;
+  out.predictions.resize(static_cast<std::size_t>(n));
+  if (parallel) {
+    std::vector<std::future<Prediction>> futures;
+    for (int j = 0; j < n; ++j) futures.push_back(std::async(std::launch::async, fold, j));
+    for (int j = 0; j < n; ++j) out.predictions[static_cast<std::size_t>(j)] = futures[j].get();
+  } else {
+    for (int j = 0; j < n; ++j) out.predictions[static_cast<std::size_t>(j)] = fold(j);
+  }
+  for (const Prediction& p : out.predictions) out.score += p.chi2;
+  return out;
+}
+
+std::vector<double> Values(const CaseScorer& c, const core::Scenario& s) {
+  thread_local core::Trajectory scratch;
+  return ModelScalars(s, c.scalars, scratch);
+}
+
+double MeanAbsZ(const std::vector<ScalarQuantity>& q, const std::vector<double>& m,
+                const std::string& skip = "") {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    if (q[j].name == skip) continue;
+    sum += std::abs(m[j] - q[j].measured) / q[j].uncertainty;
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
+}  // namespace
+
+std::string BumperPairKey(const core::Scenario& s) {
+  const bool front = s.impact.bullet_corner == core::StrikingEnd::kFront;
+  char offset[64];
+  std::snprintf(offset, sizeof offset, "%+.2f/%+.2f m", s.bullet_corner_offset_m[0],
+                s.bullet_corner_offset_m[1]);
+  return std::string(front ? "front" : "rear") + " corner " + offset + " on the " +
+         (s.impact.struck_side == core::StruckSide::kLeft ? "left" : "right") + " side";
+}
+
+double Chi2Quantile95(double dof) {
+  if (dof <= 0.0) return 0.0;
+  const double z = 1.6448536269514722;  // standard normal 95 % point
+  const double a = 2.0 / (9.0 * dof);
+  return dof * std::pow(1.0 - a + z * std::sqrt(a), 3);
+}
+
+SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
+                            const SeriesOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (measured.size() < 2) {
+    throw core::InputError("diagnose --series", std::to_string(measured.size()) + " scene(s)",
+                           "at least two scenes (a series fits what the tests share)");
+  }
+  if (!(options.speed_sigma_kph > 0.0) || !(options.patch_sigma_m >= 0.0) ||
+      !(options.mu_slide_sigma > 0.0)) {
+    throw core::InputError("series options",
+                           "speed sigma " + Fixed(options.speed_sigma_kph, 3) + " km/h, patch " +
+                               Fixed(options.patch_sigma_m, 3) + " m",
+                           "positive speed and friction sigmas and a patch sigma of at least 0");
+  }
+  std::vector<std::string> terms = options.terms;
+  if (terms.empty()) {
+    terms = {kPerTestStiffness, kPerPairFriction};
+    for (const EffectSpec& e : EffectLibrary()) terms.push_back(e.name);
+  }
+  for (const std::string& t : terms) {
+    bool known = t == kPerTestStiffness || t == kPerPairFriction;
+    for (const EffectSpec& e : EffectLibrary()) known = known || e.name == t;
+    if (!known) {
+      throw core::InputError("--terms", t,
+                             std::string(kPerTestStiffness) + ", " + kPerPairFriction +
+                                 " or a library effect (rolling_resistance, contact_damping, "
+                                 "progressive_stiffness, contact_hysteresis, "
+                                 "sprung_mass_compliance)");
+    }
+  }
+  SeriesResult r;
+  r.speed_sigma_kph = options.speed_sigma_kph;
+  r.patch_sigma_m = options.patch_sigma_m;
+  std::atomic<long> runs{0};
+  std::vector<CaseScorer> cases(measured.size());
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    CaseScorer& c = cases[i];
+    c.scene = measured[i].scenario;
+    c.runs = &runs;
+    if (c.scene.contact.law.kind != core::ForceLawSpec::Kind::kLinear) {
+      throw core::InputError(c.scene.source_file + ": contact.law", "a non-linear law",
+                             "the linear spring (the base model the series extends)");
+    }
+    if (c.scene.effects.AnyOn()) {
+      throw core::InputError(c.scene.source_file + ": [effects]", "an effect switched on",
+                             "the base model (the series adds effects itself)");
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (cases[k].scene.id == c.scene.id) {
+        throw core::InputError("diagnose --series", "scene id " + c.scene.id + " twice",
+                               "each test once");
+      }
+    }
+    c.pair = BumperPairKey(c.scene);
+    c.scalars = MeasuredScalars(c.scene);
+    for (ScalarQuantity& q : c.scalars) {
+      if (q.name == "damage_length")
+        q.uncertainty = std::hypot(q.uncertainty, options.patch_sigma_m);
+    }
+    if (measured[i].series) {
+      const SeriesData raw = PrepareSeries(*measured[i].series, c.scene.solver.filter_hz, nullptr);
+      core::Trajectory scratch;
+      const ChannelGrid pre = ModelChannels(c.scene, raw.grid, scratch);
+      c.data = PrepareSeries(*measured[i].series, c.scene.solver.filter_hz, &pre);
+      if (c.data->channels.empty()) {
+        throw core::InputError(measured[i].series->source, "no samples in 0..1.5 s",
+                               "at least one channel with samples after first contact");
+      }
+      c.count = EffectiveCount(*c.data);
+    } else {
+      if (c.scalars.empty()) {
+        throw core::InputError(c.scene.source_file + ": [measured]", "no measured scalars",
+                               "a time series (--measured FILE.csv) or measured scalars");
+      }
+      c.count = static_cast<double>(c.scalars.size());
+    }
+    if (std::find(r.pairs.begin(), r.pairs.end(), c.pair) == r.pairs.end())
+      r.pairs.push_back(c.pair);
+  }
+  const int n = static_cast<int>(cases.size());
+  std::vector<int> all;
+  for (int i = 0; i < n; ++i) all.push_back(i);
+  r.data_count = n;  // the speed priors
+  for (const CaseScorer& c : cases) r.data_count += c.count;
+
+  // The paper's model: k per test tuned to the damage length, nominal speeds, no effect.
+  std::vector<double> k_paper(static_cast<std::size_t>(n));
+  std::vector<core::Scenario> paper(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    core::Scenario s = cases[static_cast<std::size_t>(i)].scene;
+    if (s.measured.SlidingDistance_m()) {
+      try {
+        const studies::TuneResult t = studies::TuneStiffness(s);
+        runs += t.iterations;
+        SetStiffness(s, t.k_N_per_m);
+      } catch (const core::ModelError&) {
+        // No k reaches the damage: the scene's own k stands for the paper's.
+      }
+    }
+    k_paper[static_cast<std::size_t>(i)] = s.contact.law.stiffness_N_per_m;
+    paper[static_cast<std::size_t>(i)] = s;
+  }
+
+  const double log_n = std::log(r.data_count);
+  SeriesModel model;
+  Fitted current =
+      FitModel(cases, model, all, {}, k_paper, options, "", options.fit_evaluations, 2);
+  r.chi2_base = current.fit.chi2;
+  LeaveOneOut loo_current =
+      LeaveOneTestOut(cases, current, k_paper, options, runs, options.parallel);
+  r.loo_base = loo_current.score;
+
+  for (int round = 1; round <= options.max_rounds; ++round) {
+    std::vector<std::string> open;
+    for (const std::string& t : terms) {
+      const bool added = std::find(r.terms.begin(), r.terms.end(), t) != r.terms.end();
+      if (!added) open.push_back(t);
+    }
+    if (open.empty()) break;
+    struct Outcome {
+      SeriesCandidate candidate;
+      Fitted fitted;
+      LeaveOneOut loo;
+    };
+    auto evaluate = [&, round](const std::string& term) {
+      Outcome o;
+      SeriesModel m = current.layout.model;
+      std::string new_effect;
+      if (term == kPerTestStiffness) {
+        m.k_per_test = true;
+      } else if (term == kPerPairFriction) {
+        m.mu_per_pair = true;
+      } else {
+        m.effects.push_back(term);
+        new_effect = term;
+      }
+      o.fitted = FitModel(cases, m, all, current.parameters, k_paper, options, new_effect,
+                          options.fit_evaluations, 2);
+      SeriesCandidate& c = o.candidate;
+      c.round = round;
+      c.term = term;
+      c.chi2 = o.fitted.fit.chi2;
+      c.free_parameters = FreeParameters(o.fitted.layout);
+      const int dp = c.free_parameters - FreeParameters(current.layout);
+      c.delta_bic = dp * log_n + c.chi2;  // less the current chi2, once it is polished
+      c.loo_current = loo_current.score;
+      for (const SeriesParameter& p : o.fitted.parameters) {
+        if (p.scope == "series") c.shared.push_back(p);
+      }
+      return o;
+    };
+    // The current model refitted from its own values beside the candidates: each candidate is a
+    // fresh fit, so a current model that had not quite converged would make any term look good.
+    auto polish = [&] {
+      return FitModel(cases, current.layout.model, all, current.parameters, k_paper, options, "",
+                      options.fit_evaluations / 2, 1);
+    };
+    std::future<Fitted> polished;
+    if (options.parallel) polished = std::async(std::launch::async, polish);
+    std::vector<Outcome> outcomes;
+    if (options.parallel) {
+      std::vector<std::future<Outcome>> futures;
+      for (const std::string& t : open) {
+        futures.push_back(std::async(std::launch::async, evaluate, t));
+      }
+      for (auto& f : futures) outcomes.push_back(f.get());
+    } else {
+      for (const std::string& t : open) outcomes.push_back(evaluate(t));
+    }
+    const Fitted refit = options.parallel ? polished.get() : polish();
+    if (refit.fit.chi2 < current.fit.chi2) current = refit;
+    for (Outcome& o : outcomes) {
+      SeriesCandidate& c = o.candidate;
+      c.delta_bic -= current.fit.chi2;
+      c.verdict = "dBIC " + Fixed(c.delta_bic, 1) + " above -" + Fixed(kScalarBicThreshold, 0);
+    }
+    // The leave-one-test-out check, in the order of dBIC, until a term passes it: the first that
+    // does is the justified term of lowest BIC.
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      if (outcomes[i].candidate.delta_bic < -kScalarBicThreshold) order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return outcomes[a].candidate.delta_bic < outcomes[b].candidate.delta_bic;
+    });
+    int best = -1;
+    for (std::size_t i : order) {
+      Outcome& o = outcomes[i];
+      SeriesCandidate& c = o.candidate;
+      if (best >= 0) {
+        c.verdict = "not checked: a term of lower BIC passed first";
+        continue;
+      }
+      o.loo = LeaveOneTestOut(cases, o.fitted, k_paper, options, runs, options.parallel);
+      c.loo = o.loo.score;
+      c.justified = c.loo < loo_current.score;
+      c.verdict = c.justified ? "justified" : "leave-one-test-out score does not improve";
+      if (c.justified) best = static_cast<int>(i);
+    }
+    for (const Outcome& o : outcomes) r.candidates.push_back(o.candidate);
+    if (best < 0) break;
+    Outcome& w = outcomes[static_cast<std::size_t>(best)];
+    r.terms.push_back(w.candidate.term);
+    current = w.fitted;
+    loo_current = w.loo;
+  }
+
+  r.model = current.layout.model;
+  r.parameters = current.parameters;
+  r.chi2_final = current.fit.chi2;
+  r.free_parameters = FreeParameters(current.layout);
+  double priors = 0.0;  // the friction priors count as data like the speed priors
+  for (const SeriesParameter& p : r.parameters) {
+    if (p.sigma > 0.0 && p.name != "closing_speed_kph") priors += 1.0;
+  }
+  r.data_count += priors;
+  r.chi2_limit = Chi2Quantile95(r.data_count - r.free_parameters);
+  r.verdict = r.chi2_final <= r.chi2_limit ? "explained" : "unexplained";
+  r.loo_final = loo_current.score;
+
+  for (int i = 0; i < n; ++i) {
+    const CaseScorer& c = cases[static_cast<std::size_t>(i)];
+    const Prediction& pred = loo_current.predictions[static_cast<std::size_t>(i)];
+    SeriesTestResult t;
+    t.id = c.scene.id;
+    t.pair = c.pair;
+    t.mode = c.data ? "time series" : "scalars";
+    const core::Scenario fitted = SceneOf(c, i, current.layout, current.fit.values);
+    t.k_paper_N_per_m = k_paper[static_cast<std::size_t>(i)];
+    t.k_N_per_m = fitted.contact.law.stiffness_N_per_m;
+    t.speed_nominal_kph = c.scene.impact.approach_speed_mps / kKph;
+    t.speed_fitted_kph = fitted.impact.approach_speed_mps / kKph;
+    t.chi2_paper = c.Chi2(paper[static_cast<std::size_t>(i)]);
+    t.chi2_fitted = c.Chi2(fitted);
+    t.chi2_predicted = pred.chi2;
+    const std::vector<double> vp = Values(c, paper[static_cast<std::size_t>(i)]);
+    const std::vector<double> vf = Values(c, fitted);
+    const std::vector<double> vq = Values(c, pred.scene);
+    t.gap_paper = MeanAbsZ(c.scalars, vp);
+    t.gap_fitted = MeanAbsZ(c.scalars, vf);
+    t.gap_predicted = MeanAbsZ(c.scalars, vq, pred.tuned_to);
+    for (std::size_t j = 0; j < c.scalars.size(); ++j) {
+      t.rows.push_back({c.scalars[j], vp[j], vf[j], vq[j], c.scalars[j].name != pred.tuned_to});
+    }
+    const double share = c.scene.bullet.mass_kg / (c.scene.bullet.mass_kg + c.scene.target.mass_kg);
+    const double cos_angle = std::cos(c.scene.impact.approach_angle_rad);
+    t.bound_nominal_mps = share * c.scene.impact.approach_speed_mps * cos_angle;
+    t.bound_fitted_mps = share * fitted.impact.approach_speed_mps * cos_angle;
+    core::Scenario s = fitted;
+    s.solver.end_time_s = std::min(s.solver.end_time_s, 3.0);
+    const core::Trajectory traj = models::Run(s, models::ModelKind::kSpring);
+    const core::Summary sum = core::Summarize(traj, s);
+    t.separated = sum.contact.separated;
+    t.delta_v_peak_fitted_mps = sum.target.delta_v_peak_mps;
+    core::Scenario sp = paper[static_cast<std::size_t>(i)];
+    sp.solver.end_time_s = s.solver.end_time_s;
+    t.delta_v_peak_paper_mps =
+        core::Summarize(models::Run(sp, models::ModelKind::kSpring), sp).target.delta_v_peak_mps;
+    t.bullet_final_u_mps = traj.samples.back().bullet.u_mps;
+    r.tests.push_back(t);
+  }
+  r.model_runs = runs.load();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace sideswipe::diagnose

@@ -1,0 +1,145 @@
+// The series-wide diagnosis (issue 12 item 4; docs/series.md): several measured cases of one
+// vehicle pair diagnosed together, so that what the tests share is fitted once.
+//  - Shared by the series: the parameters of each added library effect (a vehicle's body-on-wheels
+//    frequency and damping, the contact law's damping, k2 or k_u/k, the tires' rolling
+//    resistance).
+//  - Per bumper pair (the striking corner on the struck side; the paper's series M and O): the
+//    contact stiffness k, unless the evidence asks for k per test (as the paper tuned it), and,
+//    when the evidence asks for it, the inter-vehicle friction mu_slide (with a prior about the
+//    scenes' value: Table 4 measured it in two tests).
+//  - Per test, uncertain inputs: the closing speed, known only nominally, is fitted with a
+//    Gaussian prior (nominal value, stated sigma), so that its prior term enters the chi2; the
+//    contact-patch width (the paper gives only its range) widens the damage-length uncertainty.
+// Each case scores the model with its time series (noise-weighted chi2 of gap.h) where it has
+// one, else with its measured scalars (scalar_case.h). Terms are added greedily: a term is
+// justified when the series dBIC is below -kScalarBicThreshold and the leave-one-test-out score
+// (fit on the others, predict the held-out test at its nominal speed; its k from its pair, or
+// tuned to its damage length when k is per test) improves. The verdict compares the final chi2
+// with the 95 % point of chi2 for its degrees of freedom.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+#include "diagnose/diagnosis.h"
+#include "diagnose/measured_case.h"
+#include "diagnose/scalar_case.h"
+
+namespace sideswipe::diagnose {
+
+inline constexpr double kSeriesSpeedSigma_kph = 0.5;  ///< Nominal closing speed, 1 sigma (est.).
+inline constexpr double kSeriesPatchSigma_m = 0.03;   ///< Patch width 0.10-0.20 m, 1 sigma (est.).
+/// Prior sigma of a bumper pair's fitted mu_slide about the scenes' value (Table 4 fitted 0.40 and
+/// 0.52 for the instrumented pair; the paper assumed 0.5) [-] (estimate).
+inline constexpr double kSeriesMuSlideSigma = 0.1;
+inline constexpr const char* kPerTestStiffness = "k_per_test";  ///< Name of that term.
+/// Term: the inter-vehicle friction fitted per bumper pair (the paper assumed 0.5 from the two
+/// instrumented tests' 0.40 and 0.52).
+inline constexpr const char* kPerPairFriction = "mu_slide_per_pair";
+
+struct SeriesOptions {
+  double speed_sigma_kph = kSeriesSpeedSigma_kph;
+  double patch_sigma_m = kSeriesPatchSigma_m;
+  double mu_slide_sigma = kSeriesMuSlideSigma;
+  /// Terms the search may add: kPerTestStiffness, kPerPairFriction and library effect names
+  /// (default: all).
+  std::vector<std::string> terms;
+  int max_rounds = 3;             ///< Terms added at most.
+  int fit_evaluations = 800;      ///< Series evaluations (one run of every case) per fit.
+  int heldout_evaluations = 160;  ///< Per leave-one-out refit.
+  bool parallel = true;           ///< Candidates and folds on several threads.
+};
+
+/// One fitted parameter of the series model.
+struct SeriesParameter {
+  std::string name;   ///< e.g. "fs_hz", "k_N_per_m", "closing_speed_kph".
+  std::string scope;  ///< "series", "pair <key>" or "test <id>".
+  double value = 0.0;
+  double nominal = 0.0;   ///< Prior mean (closing speeds) or starting value.
+  double sigma = 0.0;     ///< Prior sigma (0: no prior).
+  bool at_bound = false;  ///< The fit ended at a bound of its range.
+};
+
+/// A model of the series: which terms are on.
+struct SeriesModel {
+  std::vector<std::string> effects;  ///< Library effects, shared by the series.
+  bool k_per_test = false;           ///< Stiffness per test instead of per bumper pair.
+  bool mu_per_pair = false;          ///< Friction mu_slide fitted per bumper pair.
+};
+
+struct SeriesCandidate {
+  int round = 1;
+  std::string term;  ///< kPerTestStiffness or an effect name.
+  double chi2 = 0.0;
+  int free_parameters = 0;
+  double delta_bic = 0.0;
+  double loo_current = 0.0;  ///< Leave-one-out score of the current model.
+  double loo = 0.0;          ///< With the term.
+  bool justified = false;
+  std::string verdict;
+  std::vector<SeriesParameter> shared;  ///< The fitted shared parameters.
+};
+
+/// One quantity of one test: measured, the paper's model, the series model, its prediction.
+struct SeriesQuantityRow {
+  ScalarQuantity quantity;      ///< Measured value and uncertainty [SI].
+  double paper = 0.0;           ///< Paper's model: k tuned to the damage, nominal speed [SI].
+  double fitted = 0.0;          ///< Final series model with this test in the fit [SI].
+  double predicted = 0.0;       ///< Final model fitted without this test [SI].
+  bool predicted_valid = true;  ///< False when the quantity fixed the prediction (damage, k/test).
+};
+
+struct SeriesTestResult {
+  std::string id;
+  std::string pair;              ///< Bumper pair key.
+  std::string mode;              ///< "time series" or "scalars".
+  double k_paper_N_per_m = 0.0;  ///< k tuned to the damage length (paper's procedure).
+  double k_N_per_m = 0.0;        ///< Final model.
+  double speed_nominal_kph = 0.0;
+  double speed_fitted_kph = 0.0;
+  double chi2_paper = 0.0, chi2_fitted = 0.0, chi2_predicted = 0.0;
+  double gap_paper = 0.0, gap_fitted = 0.0, gap_predicted = 0.0;  ///< Mean |z| (scalars).
+  std::vector<SeriesQuantityRow> rows;  ///< Scalars (time-series cases: their scene's scalars).
+  /// Momentum bound of the target's delta-V along its x, m_b / (m_b + m_t) * V cos(angle), at
+  /// the nominal and the fitted closing speed [m/s].
+  double bound_nominal_mps = 0.0, bound_fitted_mps = 0.0;
+  /// The largest |delta-V| of the target over the run (an integrated accelerometer's reading),
+  /// paper's model and final model [m/s].
+  double delta_v_peak_paper_mps = 0.0, delta_v_peak_fitted_mps = 0.0;
+  bool separated = false;           ///< Final model: contact opened before the end.
+  double bullet_final_u_mps = 0.0;  ///< Final model: bullet forward speed at the end.
+};
+
+struct SeriesResult {
+  std::vector<std::string> pairs;           ///< Bumper pair keys.
+  SeriesModel model;                        ///< Final.
+  std::vector<std::string> terms;           ///< Terms added, in order.
+  std::vector<SeriesParameter> parameters;  ///< Final: shared, per pair, per test.
+  std::vector<SeriesCandidate> candidates;
+  std::vector<SeriesTestResult> tests;
+  double chi2_base = 0.0;  ///< Series base: k per pair, speeds fitted, no effect.
+  double chi2_final = 0.0;
+  double data_count = 0.0;                 ///< Scalars + effective time-series samples + priors.
+  int free_parameters = 0;                 ///< Final.
+  double chi2_limit = 0.0;                 ///< 95 % point of chi2 for data_count - free_parameters.
+  std::string verdict;                     ///< "explained" or "unexplained".
+  double loo_base = 0.0, loo_final = 0.0;  ///< Sum of held-out chi2.
+  double speed_sigma_kph = 0.0, patch_sigma_m = 0.0;
+  double seconds = 0.0;
+  long model_runs = 0;
+};
+
+/// Diagnoses `cases` together. Throws InputError for fewer than two cases, a case with neither
+/// time series nor scalars, or an unknown term.
+SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& cases,
+                            const SeriesOptions& options = {});
+
+/// The bumper-pair key of a scene: the bullet's striking corner (with its offset) and the struck
+/// side of the target, e.g. "front corner +0.20/+0.20 m on the right side".
+std::string BumperPairKey(const core::Scenario& scenario);
+
+/// The 95 % point of chi2 with `dof` degrees of freedom (Wilson-Hilferty).
+double Chi2Quantile95(double dof);
+
+}  // namespace sideswipe::diagnose

@@ -1,0 +1,101 @@
+// Proof of the series diagnosis (src/diagnose/series.h) on a synthetic series: the seven staged
+// tests made measured-like from known parameters (series_synthetic.h): one body-on-wheels
+// compliance shared by every test, a stiffness per bumper pair unlike the scenes' own, true
+// closing speeds off the nominal ones by up to 0.6 sigma, and Gaussian noise of the Table 3
+// uncertainties on the five scalars. The diagnosis, told only the nominal scenes and scalars, must
+// name the shared effect, recover its frequency, call the series explained, and predict each
+// held-out test within the noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "../shipped_scenes.h"
+#include "core/units.h"
+#include "diagnose/effect_library.h"
+#include "diagnose/series.h"
+#include "diagnose/series_synthetic.h"
+
+namespace sideswipe::diagnose {
+namespace {
+
+constexpr double kTruthFs_hz = 1.0;
+constexpr double kTruthZeta = 0.15;
+constexpr double kTruthKM_lbf_per_in = 150.0;  // modified corner, series M
+constexpr double kTruthKO_lbf_per_in = 125.0;  // original corner, series O
+// True minus nominal closing speed per test, km/h (within 0.6 sigma of the 0.5 km/h prior).
+constexpr double kSpeedOffsets_kph[] = {0.2, -0.3, 0.1, 0.3, -0.1, 0.0, -0.2};
+// Five scalars per test pin the frequency only through the sizes of peak a_y, duration and
+// delta-V, and it trades off against the damping ratio along a valley: the seed used here gives
+// 1.27 Hz for the true 1.0 Hz. A fit caught in the wrong valley (the stiff-body minimum near
+// 2.5 Hz that a grid without stiffness factors fell into) is far outside 35 %.
+constexpr double kFsTolerance = 0.35;
+// A held-out test is predicted at its nominal speed with the others' fit: its z values carry the
+// noise (1 sigma), the speed offset (up to 0.6 sigma on delta-V and damage) and the fit's own
+// uncertainty; RMS z of 2 is still the noise, a missed effect gives 4 and more.
+constexpr double kHeldOutRmsZ = 2.0;
+
+const SeriesResult& Result() {
+  static const SeriesResult r = [] {
+    std::vector<MeasuredCase> cases;
+    for (std::size_t i = 0; i < testing::kStagedTests.size(); ++i) {
+      const core::Scenario nominal = testing::LoadTest(testing::kStagedTests[i]);
+      core::Scenario truth = nominal;
+      ApplyEffect(truth, "sprung_mass_compliance", {kTruthFs_hz, kTruthZeta});
+      const bool m = nominal.id.front() == 'M';
+      SetStiffness(
+          truth, (m ? kTruthKM_lbf_per_in : kTruthKO_lbf_per_in) * core::units::kLbfPerIn_N_per_m);
+      truth.impact.approach_speed_mps += kSpeedOffsets_kph[i] * core::units::kKph_mps;
+      cases.push_back({WithSyntheticScalars(nominal, truth, 4100 + i), std::nullopt});
+    }
+    SeriesOptions o;
+    o.terms = {kPerTestStiffness, "contact_damping", "sprung_mass_compliance"};
+    o.max_rounds = 2;
+    return DiagnoseSeries(cases, o);
+  }();
+  return r;
+}
+
+TEST(SeriesSynthetic, NamesTheSharedEffect) {
+  const SeriesResult& r = Result();
+  ASSERT_FALSE(r.terms.empty()) << "nothing added";
+  EXPECT_EQ(r.terms.front(), "sprung_mass_compliance");
+  for (const std::string& t : r.terms) {
+    EXPECT_NE(t, "contact_damping") << "an effect the truth does not have was added";
+  }
+  EXPECT_EQ(r.verdict, "explained") << "chi2 " << r.chi2_final << " limit " << r.chi2_limit;
+}
+
+TEST(SeriesSynthetic, RecoversTheSharedFrequency) {
+  const SeriesResult& r = Result();
+  double fs = 0.0;
+  for (const SeriesParameter& p : r.parameters) {
+    if (p.name == "fs_hz") {
+      EXPECT_EQ(p.scope, "series");
+      fs = p.value;
+    }
+  }
+  EXPECT_NEAR(fs, kTruthFs_hz, kFsTolerance * kTruthFs_hz);
+}
+
+TEST(SeriesSynthetic, LeaveOneOutPredictsWithinTheNoise) {
+  const SeriesResult& r = Result();
+  ASSERT_EQ(r.tests.size(), testing::kStagedTests.size());
+  for (const SeriesTestResult& t : r.tests) {
+    double sum = 0.0;
+    int n = 0;
+    for (const SeriesQuantityRow& row : t.rows) {
+      if (!row.predicted_valid) continue;
+      const double z = (row.predicted - row.quantity.measured) / row.quantity.uncertainty;
+      sum += z * z;
+      ++n;
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_LT(std::sqrt(sum / n), kHeldOutRmsZ) << t.id;
+  }
+  // And far better than the base model without the effect predicts them.
+  EXPECT_LT(r.loo_final, 0.5 * r.loo_base);
+}
+
+}  // namespace
+}  // namespace sideswipe::diagnose

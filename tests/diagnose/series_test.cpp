@@ -1,0 +1,96 @@
+// The series diagnosis (src/diagnose/series.h) on what it must refuse, and its small parts: the
+// chi2 quantile of the verdict, the bumper-pair key, the synthetic scalars; and the command line
+// `diagnose --series`, whose bad input must exit 2 naming what is wrong.
+#include "diagnose/series.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../cli/cli_test_fixture.h"
+#include "../shipped_scenes.h"
+#include "core/errors.h"
+#include "core/units.h"
+#include "diagnose/series_synthetic.h"
+
+namespace sideswipe::diagnose {
+namespace {
+
+using sideswipe::testing::LoadTest;
+
+TEST(SeriesParts, Chi2QuantileMatchesTables) {
+  // Tabulated 95 % points of chi2: 18.307 (10 dof), 43.773 (30 dof), 124.342 (100 dof). The
+  // Wilson-Hilferty approximation is within 0.2 % from 10 dof up.
+  EXPECT_NEAR(Chi2Quantile95(10.0), 18.307, 0.002 * 18.307);
+  EXPECT_NEAR(Chi2Quantile95(30.0), 43.773, 0.002 * 43.773);
+  EXPECT_NEAR(Chi2Quantile95(100.0), 124.342, 0.002 * 124.342);
+  EXPECT_EQ(Chi2Quantile95(0.0), 0.0);
+}
+
+TEST(SeriesParts, BumperPairsOfThePaperSeries) {
+  // The M tests share the modified corner on the right side, the O tests the original corner on
+  // the left side: two pairs.
+  EXPECT_EQ(BumperPairKey(LoadTest("M2")), BumperPairKey(LoadTest("M6")));
+  EXPECT_EQ(BumperPairKey(LoadTest("O2")), BumperPairKey(LoadTest("O6")));
+  EXPECT_NE(BumperPairKey(LoadTest("M4")), BumperPairKey(LoadTest("O4")));
+}
+
+TEST(SeriesParts, SyntheticScalarsWithoutNoiseAreTheTruthsValues) {
+  const core::Scenario nominal = LoadTest("O4");
+  core::Scenario truth = nominal;
+  truth.impact.approach_speed_mps += 0.3 * core::units::kKph_mps;
+  const core::Scenario exact = WithSyntheticScalars(nominal, truth, 1, 0.0);
+  const core::Scenario noisy = WithSyntheticScalars(nominal, truth, 1, 1.0);
+  ASSERT_TRUE(exact.measured.delta_v_mps && exact.measured.damage_length_m);
+  // A faster bullet: more delta-V than the base model at the nominal speed gives (Table 3's
+  // O4 is 3.4 km/h measured; the model's is about 2.7 km/h at 6.4 km/h).
+  EXPECT_GT(*exact.measured.delta_v_mps, 2.0 * core::units::kKph_mps);
+  EXPECT_FALSE(exact.measured.bullet_fx_N.has_value());
+  // The noise is of the size of the uncertainties: a few sigma at most.
+  EXPECT_LT(std::abs(*noisy.measured.delta_v_mps - *exact.measured.delta_v_mps),
+            5.0 * 0.3 * core::units::kKph_mps);
+  EXPECT_NE(*noisy.measured.delta_v_mps, *exact.measured.delta_v_mps);
+  // The scene keeps its nominal speed: the diagnosis is not told the truth.
+  EXPECT_EQ(exact.impact.approach_speed_mps, nominal.impact.approach_speed_mps);
+}
+
+TEST(SeriesInput, OneCaseIsRefused) {
+  MeasuredCase c{LoadTest("O3"), std::nullopt};
+  EXPECT_THROW(DiagnoseSeries({c}), core::InputError);
+}
+
+TEST(SeriesInput, UnknownTermIsRefused) {
+  SeriesOptions o;
+  o.terms = {"snagging"};
+  MeasuredCase a{LoadTest("O3"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
+  try {
+    DiagnoseSeries({a, b}, o);
+    FAIL() << "an unknown term was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("snagging"), std::string::npos) << e.what();
+  }
+}
+
+class SeriesCli : public sideswipe::testing::CliTest {};
+
+TEST_F(SeriesCli, OneSceneExitsTwo) {
+  EXPECT_EQ(Run("diagnose --series " + ShippedScene("O3") + " --out '" + dir_.string() + "/s'"), 2);
+  EXPECT_NE(err_.find("at least two scenes"), std::string::npos) << err_;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "s" / "series.json"));
+}
+
+TEST_F(SeriesCli, MeasuredCountMismatchExitsTwo) {
+  EXPECT_EQ(Run("diagnose --series " + ShippedScene("O3") + " " + ShippedScene("O4") +
+                " --measured a.csv --out '" + dir_.string() + "/s'"),
+            2);
+  EXPECT_NE(err_.find("--measured"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("1 files for 2 scenes"), std::string::npos) << err_;
+}
+
+TEST_F(SeriesCli, SeveralScenesWithoutSeriesExitTwo) {
+  EXPECT_EQ(Run("diagnose " + ShippedScene("O3") + " " + ShippedScene("O4")), 2);
+  EXPECT_NE(err_.find("--series"), std::string::npos) << err_;
+}
+
+}  // namespace
+}  // namespace sideswipe::diagnose
