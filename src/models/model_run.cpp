@@ -1,11 +1,12 @@
 // The one entry point (see model_run.h).
 #include "models/model_run.h"
 
+#include <cmath>
 #include <string>
 
 #include "analytic/planar_model.h"
 #include "core/errors.h"
-#include "scenes/bullet_model.h"
+#include "scenes/scene3d_model.h"
 
 namespace sideswipe::models {
 namespace {
@@ -44,7 +45,13 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
   return on;
 }
 
-/// Why `kind` cannot apply `effect`, or empty when it can.
+/// Why `kind` cannot apply `effect`, or empty when it can. What each model applies:
+///   spring   every effect (the planar dynamics and the spring contact's law);
+///   smac     rolling resistance and sprung-mass compliance (the shared planar dynamics); not the
+///            contact-law effects: the crush contact has its own force and restitution law;
+///   scene3d  the contact-law effects (the contact callback's law) and rolling resistance (the
+///            wheels' force solve); not sprung-mass compliance, which approximates in the plane
+///            what the 3-D bodies' suspensions already are.
 std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
   switch (kind) {
     case ModelKind::kSpring:
@@ -53,18 +60,16 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
       if (effect.contact_law) {
         return "the smac model's crush contact has its own force and restitution law, so it "
                "cannot apply " +
-               std::string(effect.what) + "; run it with --model spring";
+               std::string(effect.what) + "; run it with --model spring or --model scene3d";
       }
-      return "the smac model does not apply " + std::string(effect.what) +
-             " yet; run it with --model spring";
+      return "";
     case ModelKind::kScene3d:
       if (effect.sprung_mass) {
         return "the scene3d model's bodies already ride on their suspensions, which is what "
                "sprung-mass compliance approximates in the plane; leave it off there, or run "
-               "--model spring";
+               "--model spring or --model smac";
       }
-      return "the scene3d model does not apply " + std::string(effect.what) +
-             " yet; run it with --model spring";
+      return "";
   }
   return "";
 }
@@ -72,6 +77,18 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
 }  // namespace
 
 void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
+  if (kind == ModelKind::kScene3d) {
+    // The recorder samples every 1/output_hz on the fixed step: the step must divide it.
+    const double step_s = scenario.scene3d.time_step_s;
+    const double steps_per_sample = 1.0 / (scenario.solver.output_hz * step_s);
+    if (!(steps_per_sample >= 1.0 - 1e-9) ||
+        std::abs(steps_per_sample - std::round(steps_per_sample)) > 1e-6) {
+      throw core::InputError(
+          scenario.source_file + ": scene3d.time_step_s", std::to_string(step_s) + " s",
+          "a fixed step that divides the output interval 1/solver.output_hz = " +
+              std::to_string(1.0 / scenario.solver.output_hz) + " s for --model scene3d");
+    }
+  }
   for (const RequestedEffect& effect : RequestedEffects(scenario.effects)) {
     const std::string why = Refusal(kind, effect);
     if (!why.empty()) {
@@ -96,7 +113,7 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
       break;
     }
     case ModelKind::kScene3d:
-      out = scenes::SimulateBullet(scenario);
+      scenes::SimulateScene3dInto(scenario, out);
       break;
   }
   out.model = ModelName(kind);
