@@ -9,6 +9,7 @@
 #include "cli/report_animation.h"
 #include "cli/report_bullet.h"
 #include "cli/report_diagnosis.h"
+#include "cli/report_series.h"
 #include "cli/report_smac.h"
 #include "cli/reproduce_studies.h"
 #include "core/units.h"
@@ -133,7 +134,7 @@ std::vector<ReportSection> ReportSections() {
           AppendSensitivitySection,    AppendReconstructionSection, AppendOverviewSection,
           AppendPerTestSection,        AppendConventionsSection,    AppendAnimationSection,
           AppendSmacComparisonSection, AppendBulletSceneSection,    AppendBenchmarkSection,
-          AppendDiagnosisSection};
+          AppendDiagnosisSection,      AppendSeriesSection};
 }
 
 std::string BuildReport(const ReproduceResults& results) {

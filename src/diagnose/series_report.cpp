@@ -81,9 +81,12 @@ std::string CandidateLine(const SeriesResult& r, const std::string& term) {
   if (!c) return "`" + term + "` was not tried";
   bool added = false;
   for (const std::string& t : r.terms) added = added || t == term;
-  return "`" + term + "` " + (added ? "**added**" : "not added") + " (" + Params(c->shared) +
-         F("; dBIC %.1f; leave-one-out %.1f -> %.1f; %s)", c->delta_bic, c->loo_current, c->loo,
-           c->verdict.c_str());
+  // The last round that tried it: the term's own evidence there.
+  return "`" + term + "` " + (added ? "**added**" : "not added") + F(" (round %d: ", c->round) +
+         Params(c->shared) + F("; dBIC %.1f", c->delta_bic) +
+         (c->loo > 0.0 ? F("; leave-one-out %.1f -> %.1f", c->loo_current, c->loo)
+                       : std::string()) +
+         "; " + c->verdict + ")";
 }
 
 const SeriesTestResult* TestOf(const SeriesResult& r, const std::string& id) {
@@ -339,6 +342,19 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "- Bumper pair or test: k per pair against k per test is decided by the dBIC row of "
       "`k_per_test` above; the paper's paint (O2, O4) and the instrumented corner (series M) "
       "are not separable from a pair difference with three and four tests.\n";
+  std::string mu;
+  for (const SeriesParameter& p : r.parameters) {
+    if (p.name == "mu_slide") mu += (mu.empty() ? "" : ", ") + F("%.2f (", p.value) + p.scope + ")";
+  }
+  if (!mu.empty()) {
+    md += "- Friction against what it stands in for: the series fits mu_slide " + mu + ";" +
+          (paper ? F(" the instrumented bumper measured %.2f (M2) and %.2f (M4) (Table 4).",
+                     paper->mu_slide_M2, paper->mu_slide_M4)
+                 : std::string()) +
+          " A friction well above the measured one raises the pulse and delta-V the way a "
+          "missing push along x would (restitution of the bumper's pocketing, a faster bullet); "
+          "the scalars cannot tell these apart.\n";
+  }
   double peak_paper = 0.0, peak_fitted = 0.0;
   int peak_n = 0;
   for (const SeriesTestResult& t : r.tests) {
