@@ -4,10 +4,13 @@
 // CLI renders the animation from its runs afterwards.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/scenario.h"
 #include "diagnose/reproduction_diagnosis.h"
+#include "diagnose/series.h"
 #include "studies/reproduction_results.h"
 
 namespace sideswipe::diagnose {
@@ -15,6 +18,10 @@ namespace sideswipe::diagnose {
 struct Reproduction {
   studies::ReproductionResults studies;
   ReproductionDiagnosis diagnosis;
+  /// The staged tests diagnosed as one series on their measured scalars (docs/series.md), or
+  /// nothing with the reason in `series_error`.
+  std::optional<SeriesResult> series;
+  std::string series_error;
 };
 
 /// Runs every study of `reproduce` on `scenarios`, then the diagnoses (progress through

@@ -10,6 +10,7 @@
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
 #include "report/scene3d_section.h"
+#include "report/series_section.h"
 #include "report/staged_tests_section.h"
 #include "report/study_sections.h"
 
@@ -33,6 +34,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendScene3dSection, nullptr},
       {AppendBenchmarkSection, WriteBenchmarkFiles},
       {AppendDiagnosisSection, WriteDiagnosisFiles},
+      {AppendSeriesSection, nullptr},
   };
 }
 
