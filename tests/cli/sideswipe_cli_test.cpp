@@ -158,6 +158,23 @@ TEST_F(SideswipeCliTest, SetBeforeSceneTakesOneValue) {
   EXPECT_NE(json.find("\"stiffness_N_per_m\": 21015.2"), std::string::npos);
 }
 
+TEST_F(SideswipeCliTest, EveryModelOptionRefusesBulletAndSuggestsScene3d) {
+  // Whichever subcommands take --model (their --help says so), "bullet" is refused before any
+  // output: the bullet is the striking vehicle, the engine's model is scene3d.
+  int with_model = 0;
+  for (const char* cmd : kSubcommands) {
+    ASSERT_EQ(Run(std::string(cmd) + " --help"), 0) << cmd;
+    if (out_.find("--model ") == std::string::npos) continue;
+    ++with_model;
+    const std::string out =
+        out_.find("--out ") == std::string::npos ? "" : " --out '" + Out().string() + "'";
+    EXPECT_EQ(Run(std::string(cmd) + " " + ShippedScene("O3") + " --model bullet" + out), 2) << cmd;
+    EXPECT_NE(err_.find("scene3d"), std::string::npos) << cmd << ": " << err_;
+    EXPECT_FALSE(fs::exists(Out())) << cmd;
+  }
+  EXPECT_GE(with_model, 2);  // simulate and render at least
+}
+
 // --- Every subcommand, one fact each -------------------------------------------------------------
 
 TEST_F(SideswipeCliTest, SimulateScene3dAgreesWithThePlanarPeak) {
