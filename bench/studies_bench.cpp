@@ -2,7 +2,9 @@
 // test (<= 0.3 s), a 10,000-sample reconstruction on 2 threads (<= 20 s) and the computation of
 // `reproduce` without renders or 3-D parts (<= 60 s): the seven runs at the scene stiffness and
 // every study of the report (tuning, full runs, speed-angle families, sensitivity, 2000-sample
-// reconstruction). Report writing and gnuplot are left out (time them with the CLI).
+// reconstruction). Report writing and gnuplot are left out (time them with the CLI). The
+// EDSMAC-speed study of the report and the smac tuning have their own figures (the reproduce
+// figure leaves the former out, so that it keeps measuring the same work).
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -10,6 +12,8 @@
 #include "analytic/planar_model.h"
 #include "bench/bench_data.h"
 #include "core/scenario_loader.h"
+#include "studies/edsmac_speed.h"
+#include "studies/model_tuning.h"
 #include "studies/paper_reproduction.h"
 #include "studies/reconstruction.h"
 #include "studies/speed_for_angle.h"
@@ -33,6 +37,32 @@ void BM_TuneO3(benchmark::State& state) {
   state.counters["simulations"] = iterations;
 }
 BENCHMARK(BM_TuneO3)->Unit(benchmark::kMillisecond);
+
+void BM_TuneSmacO3(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(bench::TestScene("O3"));
+  studies::ModelTuneOptions options;
+  options.model = models::ModelKind::kSmac;
+  core::Trajectory scratch;
+  int iterations = 0;
+  for (auto _ : state) {
+    const studies::ModelTuneResult r = studies::TuneModel(scenario, options, scratch);
+    iterations = r.iterations;
+    benchmark::DoNotOptimize(r.value);
+  }
+  state.counters["simulations"] = iterations;
+}
+BENCHMARK(BM_TuneSmacO3)->Unit(benchmark::kMillisecond);
+
+void BM_EdsmacSpeedStudy(benchmark::State& state) {
+  std::vector<core::Scenario> scenarios;
+  for (const std::string& id : kTests)
+    scenarios.push_back(core::LoadScenario(bench::TestScene(id)));
+  for (auto _ : state) {
+    const studies::EdsmacSpeedStudy r = studies::RunEdsmacSpeedStudy(scenarios);
+    benchmark::DoNotOptimize(r.mean_smac_over_test);
+  }
+}
+BENCHMARK(BM_EdsmacSpeedStudy)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 void BM_Sweep26AnglesO3(benchmark::State& state) {
   const core::Scenario scenario = core::LoadScenario(bench::TestScene("O3"));
@@ -72,7 +102,9 @@ void BM_ReproduceWithoutRenders(benchmark::State& state) {
     for (const core::Scenario& s : scenarios) {
       benchmark::DoNotOptimize(analytic::SimulatePlanar(s).samples.size());
     }
-    const studies::PaperReproduction r = studies::RunPaperReproduction(scenarios, {});
+    studies::PaperReproductionOptions options;
+    options.edsmac_speed = false;  // BM_EdsmacSpeedStudy
+    const studies::PaperReproduction r = studies::RunPaperReproduction(scenarios, options);
     benchmark::DoNotOptimize(r.tests.size());
   }
 }

@@ -72,13 +72,19 @@ int main(int argc, char** argv) {
 
   cli::TuneCommandOptions tune;
   CLI::App* tune_cmd =
-      app.add_subcommand("tune", "Stiffness k that reproduces the measured sliding distance");
+      app.add_subcommand("tune", "What the model tunes (k; smac: a Kv scale) to match the damage");
   tune_cmd->add_option("scene", tune.scene, "Scene TOML file")->required();
+  tune_cmd->add_option("--model", tune.model, "Model: spring, smac or scene3d")
+      ->capture_default_str();
   tune_cmd->add_option("--set", tune.sets, "Override a scene value, section.key=value (repeatable)")
       ->allow_extra_args(false);
   tune_cmd->add_option("--k-min-lbf-per-in", tune.k_min_lbf_per_in, "Softest allowed k [lbf/in]")
       ->capture_default_str();
   tune_cmd->add_option("--k-max-lbf-per-in", tune.k_max_lbf_per_in, "Stiffest allowed k [lbf/in]")
+      ->capture_default_str();
+  tune_cmd->add_option("--kv-scale-min", tune.kv_scale_min, "smac: softest scale on both Kv")
+      ->capture_default_str();
+  tune_cmd->add_option("--kv-scale-max", tune.kv_scale_max, "smac: stiffest scale on both Kv")
       ->capture_default_str();
   tune_cmd->add_flag("--json", tune.json, "Print one JSON object");
 
@@ -116,6 +122,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "Approach speed that reproduces the measured sliding distance, for each angle");
   sweep_cmd->add_option("scene", sweep.scene, "Scene TOML file")->required();
+  sweep_cmd->add_option("--model", sweep.model, "Model: spring, smac or scene3d")
+      ->capture_default_str();
   sweep_cmd->add_option("--set", sweep.sets, "Override a scene value, section.key=value")
       ->allow_extra_args(false);
   sweep_cmd->add_option("--angles", sweep.angles, "Angles first:last:step [deg]")
@@ -131,6 +139,8 @@ int main(int argc, char** argv) {
   CLI::App* sensitivity_cmd = app.add_subcommand(
       "sensitivity", "How the outputs move with each uncertain input (k held and re-tuned)");
   sensitivity_cmd->add_option("scene", sensitivity.scene, "Scene TOML file")->required();
+  sensitivity_cmd->add_option("--model", sensitivity.model, "Model: spring or scene3d")
+      ->capture_default_str();
   sensitivity_cmd->add_option("--set", sensitivity.sets, "Override a scene value")
       ->allow_extra_args(false);
   sensitivity_cmd->add_option("--out", sensitivity.out_dir,
@@ -140,35 +150,26 @@ int main(int argc, char** argv) {
   CLI::App* reconstruct_cmd = app.add_subcommand(
       "reconstruct", "Closing-speed interval that the damage allows (Monte Carlo)");
   reconstruct_cmd->add_option("scene", reconstruct.scene, "Scene TOML file")->required();
+  reconstruct_cmd->add_option("--model", reconstruct.model, "Model: spring, smac or scene3d")
+      ->capture_default_str();
   reconstruct_cmd->add_option("--set", reconstruct.sets, "Override a scene value")
       ->allow_extra_args(false);
-  reconstruct_cmd->add_option("--angle-deg", reconstruct.angle_deg, "Approach angle lo:hi [deg]")
-      ->capture_default_str();
-  reconstruct_cmd->add_option("--k-lbf-per-in", reconstruct.k_lbf_per_in, "Stiffness lo:hi")
-      ->capture_default_str();
-  reconstruct_cmd->add_option("--patch-width-m", reconstruct.patch_width_m, "Patch width lo:hi")
-      ->capture_default_str();
-  reconstruct_cmd
-      ->add_option("--mu-slide-half-range", reconstruct.mu_slide_half_range,
-                   "mu_slide = scene +/- this")
-      ->capture_default_str();
-  reconstruct_cmd
-      ->add_option("--mu-tire-half-range", reconstruct.mu_tire_half_range,
-                   "mu_tire = scene +/- this")
-      ->capture_default_str();
-  reconstruct_cmd
-      ->add_option("--mass-fraction", reconstruct.mass_fraction, "Masses = scene * (1 +/- this)")
-      ->capture_default_str();
-  reconstruct_cmd
-      ->add_option("--yaw-inertia-fraction", reconstruct.yaw_inertia_fraction,
-                   "Yaw inertias = scene * (1 +/- this)")
-      ->capture_default_str();
-  reconstruct_cmd
-      ->add_option("--contact-half-range-m", reconstruct.contact_half_range_m,
-                   "Initial contact point = scene +/- this [m]")
-      ->capture_default_str();
-  reconstruct_cmd->add_option("--samples", reconstruct.samples, "Monte Carlo samples")
-      ->capture_default_str();
+  // Each range flag replaces that input's range of the scene's [uncertainty] section.
+  reconstruct_cmd->add_option("--angle-deg", reconstruct.angle_deg, "Approach angle lo:hi [deg]");
+  reconstruct_cmd->add_option("--k-lbf-per-in", reconstruct.k_lbf_per_in, "Stiffness lo:hi");
+  reconstruct_cmd->add_option("--patch-width-m", reconstruct.patch_width_m, "Patch width lo:hi");
+  reconstruct_cmd->add_option("--mu-slide-half-range", reconstruct.mu_slide_half_range,
+                              "mu_slide = scene +/- this");
+  reconstruct_cmd->add_option("--mu-tire-half-range", reconstruct.mu_tire_half_range,
+                              "mu_tire = scene +/- this");
+  reconstruct_cmd->add_option("--mass-fraction", reconstruct.mass_fraction,
+                              "Masses = scene * (1 +/- this)");
+  reconstruct_cmd->add_option("--yaw-inertia-fraction", reconstruct.yaw_inertia_fraction,
+                              "Yaw inertias = scene * (1 +/- this)");
+  reconstruct_cmd->add_option("--contact-half-range-m", reconstruct.contact_half_range_m,
+                              "Initial contact point = scene +/- this [m]");
+  reconstruct_cmd->add_option("--samples", reconstruct.samples,
+                              "Monte Carlo samples (default 1000; scene3d 200)");
   reconstruct_cmd->add_option("--seed", reconstruct.seed, "Seed (reproducible results)")
       ->capture_default_str();
   reconstruct_cmd->add_option("--threads", reconstruct.threads, "Worker threads")

@@ -3,6 +3,7 @@
 #include "cli/reconstruct_command.h"
 
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <stdexcept>
 
@@ -12,15 +13,30 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
+#include "core/uncertainty_section.h"
 #include "core/units.h"
+#include "models/model_kind.h"
+#include "models/model_run.h"
 #include "studies/reconstruction.h"
 #include "studies/study_plots.h"
+#include "studies/uncertain_inputs.h"
 
 namespace sideswipe::cli {
 namespace {
 
-/// Parses "lo:hi" (or a single value, lo = hi) of `flag`, scaled by `to_si`.
-studies::UniformRange ParseRange(const std::string& text, const std::string& flag, double to_si) {
+/// Parses a number of `flag`.
+double ParseNumber(const std::string& text, const std::string& flag) {
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw core::InputError(flag, "\"" + text + "\"", "a number");
+}
+
+/// Parses "lo:hi" (or a single value, lo = hi) of `flag`.
+std::pair<double, double> ParseInterval(const std::string& text, const std::string& flag) {
   const std::size_t colon = text.find(':');
   const std::string lo_text = text.substr(0, colon);
   const std::string hi_text = colon == std::string::npos ? lo_text : text.substr(colon + 1);
@@ -28,35 +44,66 @@ studies::UniformRange ParseRange(const std::string& text, const std::string& fla
     std::size_t used_lo = 0, used_hi = 0;
     const double lo = std::stod(lo_text, &used_lo);
     const double hi = std::stod(hi_text, &used_hi);
-    if (used_lo == lo_text.size() && used_hi == hi_text.size() && lo <= hi) {
-      return {lo * to_si, hi * to_si};
-    }
+    if (used_lo == lo_text.size() && used_hi == hi_text.size() && lo <= hi) return {lo, hi};
   } catch (const std::exception&) {
   }
   throw core::InputError(flag, "\"" + text + "\"", "lo:hi with lo <= hi, e.g. 10:20");
 }
 
+/// The ranges the flags give, replacing the scene's [uncertainty] for those inputs.
+studies::RangeOverrides FlagRanges(const ReconstructCommandOptions& o) {
+  using Form = core::UncertainRange::Form;
+  studies::RangeOverrides ranges;
+  auto add = [&ranges](const std::string& key, Form form, double a, double b,
+                       const std::string& flag) {
+    ranges.insert(core::MakeUncertainRange(key, form, a, b, flag));
+  };
+  auto interval = [&](const std::string& text, const std::string& key, const std::string& flag) {
+    if (text.empty()) return;
+    const auto [lo, hi] = ParseInterval(text, flag);
+    add(key, Form::kInterval, lo, hi, flag);
+  };
+  auto each = [&](const std::string& text, std::initializer_list<const char*> keys, Form form,
+                  const std::string& flag) {
+    if (text.empty()) return;
+    const double value = ParseNumber(text, flag);
+    for (const char* key : keys) add(key, form, value, value, flag);
+  };
+  interval(o.k_lbf_per_in, "contact.stiffness_lbf_per_in", "--k-lbf-per-in");
+  interval(o.angle_deg, "impact.approach_angle_deg", "--angle-deg");
+  interval(o.patch_width_m, "measured.patch_width_m", "--patch-width-m");
+  each(o.mu_slide_half_range, {"contact.mu_slide"}, Form::kPlusMinus, "--mu-slide-half-range");
+  each(o.mu_tire_half_range, {"tires.mu"}, Form::kPlusMinus, "--mu-tire-half-range");
+  each(o.mass_fraction, {"bullet.mass_kg", "target.mass_kg"}, Form::kFraction, "--mass-fraction");
+  each(o.yaw_inertia_fraction, {"bullet.yaw_inertia_kgm2", "target.yaw_inertia_kgm2"},
+       Form::kFraction, "--yaw-inertia-fraction");
+  each(o.contact_half_range_m, {"impact.contact_point_x_m"}, Form::kPlusMinus,
+       "--contact-half-range-m");
+  return ranges;
+}
+
+/// Samples when --samples is not given: fewer with the 3-D scene, whose runs cost about 0.1 s.
+constexpr int kDefaultSamples = 1000;
+constexpr int kDefaultSamplesScene3d = 200;
+
 }  // namespace
 
 int RunReconstruct(const ReconstructCommandOptions& options) {
-  using core::units::kDeg_rad;
-  using core::units::kG_mps2;
   using core::units::kKph_mps;
-  using core::units::kLbfPerIn_N_per_m;
+  const models::ModelKind model = models::ParseModelKind(options.model, "--model");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
   studies::ReconstructOptions o;
-  o.samples = options.samples;
+  o.solve.model = model;
+  o.samples = options.samples != kSamplesUnset       ? options.samples
+              : model == models::ModelKind::kScene3d ? kDefaultSamplesScene3d
+                                                     : kDefaultSamples;
   o.seed = options.seed;
   o.threads = options.threads;
-  o.angle_rad = ParseRange(options.angle_deg, "--angle-deg", kDeg_rad);
-  o.k_N_per_m = ParseRange(options.k_lbf_per_in, "--k-lbf-per-in", kLbfPerIn_N_per_m);
-  o.patch_width_m = ParseRange(options.patch_width_m, "--patch-width-m", 1.0);
-  o.mu_slide_half_range = options.mu_slide_half_range;
-  o.mu_tire_half_range = options.mu_tire_half_range;
-  o.mass_fraction = options.mass_fraction;
-  o.yaw_inertia_fraction = options.yaw_inertia_fraction;
-  o.contact_point_half_range_m = options.contact_half_range_m;
+  o.ranges = FlagRanges(options);
   o.Validate();
+  models::RequireCanRun(scenario, model);
+  // Every range is checked against the model before any run.
+  studies::StudyInputs(scenario, o.ranges, model, "reconstruct");
   if (!scenario.measured.damage_length_m) {
     throw core::InputError(scenario.source_file + ": measured.damage_length", "nothing",
                            "the measured damage length, the evidence `reconstruct` matches");
@@ -77,18 +124,16 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
   core::WriteFileAtomically(dir / "reconstruction.md",
                             "# Reconstruction of " + scenario.id + "\n\n" + markdown);
   core::WriteFileAtomically(dir / "samples.csv", studies::ReconstructSamplesCsv(r));
-  WriteStudyProvenance(dir, "reconstruct", scenario,
-                       {{"samples", std::to_string(o.samples)},
-                        {"seed", std::to_string(o.seed)},
-                        {"threads", std::to_string(o.threads)},
-                        {"angle_deg", JsonString(options.angle_deg)},
-                        {"k_lbf_per_in", JsonString(options.k_lbf_per_in)},
-                        {"patch_width_m", JsonString(options.patch_width_m)},
-                        {"mu_slide_half_range", Format("%g", o.mu_slide_half_range)},
-                        {"mu_tire_half_range", Format("%g", o.mu_tire_half_range)},
-                        {"mass_fraction", Format("%g", o.mass_fraction)},
-                        {"yaw_inertia_fraction", Format("%g", o.yaw_inertia_fraction)},
-                        {"contact_half_range_m", Format("%g", o.contact_point_half_range_m)}});
+  std::vector<std::pair<std::string, std::string>> provenance = {
+      {"model", JsonString(models::ModelName(model))},
+      {"samples", std::to_string(o.samples)},
+      {"seed", std::to_string(o.seed)},
+      {"threads", std::to_string(o.threads)}};
+  for (const studies::StudyInput& input : r.inputs) {
+    provenance.push_back(
+        {"range " + input.path, JsonString(input.range.written + " (" + input.range.origin + ")")});
+  }
+  WriteStudyProvenance(dir, "reconstruct", scenario, provenance);
   const auto plot_error = studies::PlotReconstructionHistogram(dir, "closing_speed_histogram", r);
   std::cout << markdown;
   std::cout << Format("(test's own closing speed %.2f km/h; %d simulations)\n",

@@ -9,6 +9,7 @@
 #include "cli/report_animation.h"
 #include "cli/report_bullet.h"
 #include "cli/report_diagnosis.h"
+#include "cli/report_edsmac_speed.h"
 #include "cli/report_smac.h"
 #include "cli/reproduce_studies.h"
 #include "core/units.h"
@@ -132,8 +133,8 @@ std::vector<ReportSection> ReportSections() {
           AppendBumperForceSection,    AppendModelLimitsSection,    AppendSpeedAngleSection,
           AppendSensitivitySection,    AppendReconstructionSection, AppendOverviewSection,
           AppendPerTestSection,        AppendConventionsSection,    AppendAnimationSection,
-          AppendSmacComparisonSection, AppendBulletSceneSection,    AppendBenchmarkSection,
-          AppendDiagnosisSection};
+          AppendSmacComparisonSection, AppendEdsmacSpeedSection,    AppendBulletSceneSection,
+          AppendBenchmarkSection,      AppendDiagnosisSection};
 }
 
 std::string BuildReport(const ReproduceResults& results) {

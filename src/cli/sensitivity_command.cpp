@@ -4,10 +4,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/scene_run.h"
 #include "cli/study_provenance.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
+#include "models/model_kind.h"
+#include "models/model_run.h"
 #include "studies/sensitivity.h"
 #include "studies/study_plots.h"
 #include "studies/study_run.h"
@@ -15,13 +18,16 @@
 namespace sideswipe::cli {
 
 int RunSensitivity(const SensitivityCommandOptions& options) {
+  const models::ModelKind model = models::ParseModelKind(options.model, "--model");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
+  studies::RequireCanVary(model, "contact.stiffness", "sensitivity");  // it re-tunes k
+  models::RequireCanRun(scenario, model);
   studies::MeasuredSlidingDistance_m(scenario);  // InputError before any output
   studies::RequireTunableLaw(scenario, "sensitivity");
   const std::filesystem::path dir = options.out_dir.empty()
                                         ? std::filesystem::path("out") / scenario.id / "sensitivity"
                                         : std::filesystem::path(options.out_dir);
-  const studies::SensitivityStudy study = studies::RunSensitivity(scenario);
+  const studies::SensitivityStudy study = studies::RunSensitivity(scenario, model);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
@@ -29,7 +35,8 @@ int RunSensitivity(const SensitivityCommandOptions& options) {
   core::WriteFileAtomically(dir / "sensitivity.md",
                             "# Sensitivity of " + scenario.id + "\n\n" + markdown);
   core::WriteFileAtomically(dir / "sensitivity.csv", studies::SensitivityCsv(study));
-  WriteStudyProvenance(dir, "sensitivity", scenario, {});
+  WriteStudyProvenance(dir, "sensitivity", scenario,
+                       {{"model", JsonString(models::ModelName(model))}});
   const auto plot_error = studies::PlotTornado(dir, "tornado", study);
   std::cout << markdown;
   std::cout << study.evaluations << " simulations; wrote " << (dir / "sensitivity.md").string()

@@ -13,6 +13,7 @@ namespace sideswipe::cli {
 struct SensitivityCommandOptions {
   std::string scene;              ///< Scene TOML file.
   std::vector<std::string> sets;  ///< --set overrides.
+  std::string model = "spring";   ///< --model: spring or scene3d (smac has no k to re-tune).
   std::string out_dir;            ///< Output folder ("" = out/<id>/sensitivity).
 };
 

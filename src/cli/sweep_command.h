@@ -13,6 +13,7 @@ namespace sideswipe::cli {
 struct SweepCommandOptions {
   std::string scene;              ///< Scene TOML file.
   std::vector<std::string> sets;  ///< --set overrides.
+  std::string model = "spring";   ///< --model: spring, smac (speed brackets) or scene3d.
   std::string angles = "5:30:1";  ///< first:last:step [deg].
   bool tune = false;              ///< Tune k at the scene's own angle first.
   double speed_min_kph = 0.5;     ///< Slowest speed searched [km/h].

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -141,6 +143,37 @@ struct EffectsParams {
   bool AnyOn() const { return RollingOn() || ContactLawOn() || SprungOn(); }
 };
 
+/// One uncertain input of a scene's [uncertainty] section (docs/measured-data.md "Uncertainty"):
+/// the range the studies draw it from (reconstruct) or move it to (sensitivity). Keyed by the
+/// input's --set path; every bound is SI.
+struct UncertainRange {
+  enum class Form {
+    kInterval,   ///< [lo, hi] as written: `"impact.approach_angle_deg" = [10.0, 20.0]`.
+    kPlusMinus,  ///< The scene's value + [lo, hi] with lo = -hi: `{ plus_minus = 0.1 }`.
+    kFraction,   ///< The scene's value * [lo, hi] with lo = 1 - f: `{ plus_minus_percent = 5 }`.
+  };
+  Form form = Form::kInterval;
+  double lo = 0.0;             ///< Lower bound (interval), offset (plus-minus) or factor [SI or -].
+  double hi = 0.0;             ///< Upper bound, offset or factor [SI or -].
+  std::string written;         ///< The key and value as written, for messages and provenance.
+  std::string origin;          ///< File (or flag) the range came from.
+  bool from_defaults = false;  ///< Came from the defaults file, not the scene or a flag.
+  /// Lowest and highest value around the scene's `value` [SI].
+  double Low(double value) const {
+    return form == Form::kInterval ? lo : form == Form::kPlusMinus ? value + lo : value * lo;
+  }
+  double High(double value) const {
+    return form == Form::kInterval ? hi : form == Form::kPlusMinus ? value + hi : value * hi;
+  }
+};
+
+/// The [uncertainty] section after the defaults file it names and the scene's own keys.
+struct UncertaintyParams {
+  /// By input path without unit suffix, e.g. "impact.approach_angle", "bullet.mass".
+  std::map<std::string, UncertainRange, std::less<>> inputs;
+  std::string defaults_file;  ///< The defaults file the scene named ("" for none).
+};
+
 struct Scenario {
   std::string id;           ///< Short name, e.g. "O3".
   std::string title;        ///< Free text.
@@ -158,6 +191,7 @@ struct Scenario {
   Scene3dParams scene3d;
   SmacParams smac;
   EffectsParams effects;
+  UncertaintyParams uncertainty;
 };
 
 }  // namespace sideswipe::core

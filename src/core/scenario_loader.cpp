@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/scene_schema.h"
+#include "core/uncertainty_section.h"
 #include "core/units.h"
 
 namespace sideswipe::core {
@@ -158,8 +160,7 @@ Sections ReadScene(const std::string& path) {
     if (const toml::table* table = node.as_table()) {
       if (IsIn(key, ReservedSections())) continue;
       if (!IsIn(key, SceneSections())) {
-        throw InputError(path + ": [" + key + "]", "an unknown section",
-                         "one of " + SectionList() + " (reserved, ignored: " + "uncertainty)");
+        throw InputError(path + ": [" + key + "]", "an unknown section", "one of " + SectionList());
       }
       for (const auto& [sub_key, sub_node] : *table) {
         const std::string sub(sub_key.str());
@@ -208,6 +209,10 @@ void ApplyOverride(Sections& sections, const std::string& override_text) {
   const std::string section_name = dot == std::string::npos ? "" : path.substr(0, dot);
   const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
   if (IsIn(section_name, ReservedSections())) return;
+  if (section_name == "uncertainty") {
+    throw InputError("--set: " + path, "a range of [uncertainty]",
+                     "a scene value; the studies' own flags replace [uncertainty] ranges");
+  }
   auto it = sections.find(section_name);
   if (it == sections.end()) {
     throw InputError("--set: " + path, "unknown section \"" + section_name + "\"",
@@ -568,6 +573,35 @@ ForceLawSpec ForceLawFrom(const ResolvedSection& c, const std::string& path) {
   return law;
 }
 
+/// Adds to the scene's [smac] entries those of the defaults file it names, for every quantity the
+/// scene does not give itself (the file's keys are checked like the scene's).
+void MergeSmacDefaults(Section& smac, const std::string& scene_path) {
+  const auto named = std::find_if(smac.entries.begin(), smac.entries.end(),
+                                  [](const Entry& e) { return e.key == "defaults"; });
+  if (named == smac.entries.end() || named->value.type != Value::Type::kString) return;
+  const fs::path file = (fs::path(scene_path).parent_path() / named->value.text).lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw InputError(named->Where(), named->value.repr,
+                     "an existing file of [smac] defaults (" + file.string() + " not found)");
+  }
+  Sections defaults = ReadScene(file.string());
+  std::set<std::string, std::less<>> given;
+  for (const Entry& e : smac.entries) {
+    const KeyMatch match = MatchKey("smac", e.key);
+    if (match.spec != nullptr) given.insert(std::string(match.spec->Group()));
+  }
+  for (Entry& e : defaults.at("smac").entries) {
+    const KeyMatch match = MatchKey("smac", e.key);
+    if (match.spec != nullptr && match.spec->base == "defaults") {
+      throw InputError(e.Where(), e.value.repr, "no defaults key inside a defaults file");
+    }
+    if (match.spec == nullptr || !given.contains(std::string(match.spec->Group()))) {
+      smac.entries.push_back(std::move(e));
+    }
+  }
+}
+
 }  // namespace
 
 VehicleParams LoadVehicle(const std::string& path) {
@@ -676,7 +710,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
         "a step that divides the output interval " + FormatNumber(1.0 / p.output_hz) + " s");
   }
 
-  // [smac]: optional; once given, every key is required (its values live in data/, not in code).
+  // [smac]: optional; once given, every key is required (its values live in data/, not in code):
+  // the scene's own, then those of the defaults file it names (data/smac/edsmac_defaults.toml).
+  MergeSmacDefaults(sections.at("smac"), path);
   const ResolvedSection smac = ResolveSection(sections.at("smac"), "smac", path, "smac");
   SmacParams& c = s.smac;
   c.given = !sections.at("smac").entries.empty();
@@ -709,6 +745,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
   fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
+  s.uncertainty = LoadUncertainty(path);  // [uncertainty]: core/uncertainty_section.h
   return s;
 }
 

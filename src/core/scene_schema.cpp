@@ -140,6 +140,8 @@ const KeySpec kSchema[] = {
 
   // [smac]: the EDSMAC-style crush contact model (analytic/smac_contact.h). All keys are required
   // once the section is given (checked by the loader); restitution C1, C2 keep EDSMAC's inch units.
+  {.section = "smac", .base = "defaults", .type = VT::kString,
+   .doc = "file whose [smac] keys apply where the scene gives none, relative to the scene"},
   {.section = "smac", .base = "ray_spacing", .kind = QK::kAngle, .range = Range::kClosed,
    .lo = kPi / 180.0, .hi = 5.0 * kPi / 180.0, .doc = "angle between outline rays (EDSMAC 1-5 deg)"},
   {.section = "smac", .base = "bullet_kv", .kind = QK::kQuadraticStiffness,
@@ -176,10 +178,11 @@ const KeySpec kSchema[] = {
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 10> kSections{"bullet", "target",   "impact", "contact",
-                                                     "tires",  "measured", "solver", "scene3d",
-                                                     "smac",   "effects"};
-constexpr std::array<std::string_view, 1> kReserved{"uncertainty"};
+// [uncertainty] is read by core/uncertainty_section.cpp (its keys are --set paths, not rows here).
+constexpr std::array<std::string_view, 11> kSections{"bullet", "target",   "impact",     "contact",
+                                                     "tires",  "measured", "solver",     "scene3d",
+                                                     "smac",   "effects",  "uncertainty"};
+constexpr std::array<std::string_view, 0> kReserved{};
 
 bool InSection(const KeySpec& spec, std::string_view section) {
   if (spec.section == section) return true;

@@ -125,6 +125,13 @@ PaperReproduction RunPaperReproduction(const std::vector<core::Scenario>& scenar
   } else {
     out.reconstruction_error = "no test " + options.reconstruction_test + " in the data";
   }
+
+  // The speed at which smac reproduces the measured damage (at the scenes' own stiffnesses).
+  if (options.edsmac_speed) {
+    progress("EDSMAC speed", 0, 1);
+    out.edsmac_speed = RunEdsmacSpeedStudy(scenarios, options.edsmac_speed_options);
+    progress("EDSMAC speed", 1, 1);
+  }
   return out;
 }
 

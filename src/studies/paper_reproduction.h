@@ -3,7 +3,8 @@
 // target a_x, a_y, delta-V at first common velocity, time to common velocity against the pulse
 // duration dt) and Table 4 (peak bumper forces of M2 and M4 in each vehicle's frame); the momentum
 // bound on the target's delta-V; the speed-angle family of every test (Fig. 13); the sensitivity
-// study of one test and of every test whose peak a_x misses; a reconstruction example. The
+// study of one test and of every test whose peak a_x misses; a reconstruction example; the speed
+// that the smac crush model needs to reproduce the damage of the O series (edsmac_speed.h). The
 // `reproduce` subcommand turns it into report sections, tables and plots.
 //
 // Momentum bound: the tires exert no longitudinal force (model.md "Tires"), so along the target's
@@ -22,6 +23,7 @@
 #include "core/scenario.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
+#include "studies/edsmac_speed.h"
 #include "studies/reconstruction.h"
 #include "studies/sensitivity.h"
 #include "studies/speed_for_angle.h"
@@ -62,11 +64,13 @@ struct TunedTest {
 
 /// Settings of RunPaperReproduction.
 struct PaperReproductionOptions {
-  AngleRange angles;                       ///< Speed-angle family range (5:30:1 deg).
-  std::string sensitivity_test = "O3";     ///< Test of the sensitivity table.
-  double miss_threshold = 0.10;            ///< |peak a_x error| above which a test "misses" [-].
-  std::string reconstruction_test = "O4";  ///< Test of the reconstruction example.
-  ReconstructOptions reconstruction;       ///< 2000 samples, angle 10-20 deg, 2 threads.
+  AngleRange angles;                        ///< Speed-angle family range (5:30:1 deg).
+  std::string sensitivity_test = "O3";      ///< Test of the sensitivity table.
+  double miss_threshold = 0.10;             ///< |peak a_x error| above which a test "misses" [-].
+  std::string reconstruction_test = "O4";   ///< Test of the reconstruction example.
+  ReconstructOptions reconstruction;        ///< 2000 samples, the scene's ranges, 2 threads.
+  bool edsmac_speed = true;                 ///< Run the EDSMAC-speed study (edsmac_speed.h).
+  EdsmacSpeedOptions edsmac_speed_options;  ///< O2, O3, O4, O6 at 15 deg.
   /// Progress: (stage, done, total) on the calling thread.
   std::function<void(const std::string&, int, int)> progress;
   PaperReproductionOptions() { reconstruction.samples = 2000; }
@@ -82,6 +86,8 @@ struct PaperReproduction {
   std::vector<std::string> sensitivity_errors;  ///< Studies that failed, with the message.
   std::optional<ReconstructResult> reconstruction;
   std::string reconstruction_error;  ///< Why the example failed, if it did.
+  /// The smac speed for the measured damage against the test's and the spring model's.
+  std::optional<EdsmacSpeedStudy> edsmac_speed;
   PaperReproductionOptions options;
 };
 

@@ -15,15 +15,15 @@
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
+#include "models/model_run.h"
+#include "studies/damage_match.h"
 #include "studies/study_run.h"
 
 namespace sideswipe::studies {
 namespace {
 
-using core::units::kDeg_rad;
 using core::units::kG_mps2;
 using core::units::kKph_mps;
-using core::units::kLbfPerIn_N_per_m;
 
 /// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
 std::uint64_t SplitMix64(std::uint64_t x) {
@@ -45,50 +45,51 @@ std::string Text(const char* format, double value) {
   return text;
 }
 
-ReconstructSample RunSample(const core::Scenario& scenario, const ReconstructOptions& o,
-                            double damage_length_m, std::uint64_t index,
-                            core::Trajectory& scratch) {
-  std::mt19937_64 rng(SplitMix64(SplitMix64(o.seed) ^ index));
-  ReconstructSample s;
-  s.k_N_per_m = Uniform(rng, o.k_N_per_m.lo, o.k_N_per_m.hi);
-  s.angle_rad = Uniform(rng, o.angle_rad.lo, o.angle_rad.hi);
-  s.mu_slide = std::max(0.0, Uniform(rng, scenario.contact.mu_slide - o.mu_slide_half_range,
-                                     scenario.contact.mu_slide + o.mu_slide_half_range));
-  s.mu_tire = std::max(0.0, Uniform(rng, scenario.tires.mu - o.mu_tire_half_range,
-                                    scenario.tires.mu + o.mu_tire_half_range));
-  s.bullet_mass_kg =
-      scenario.bullet.mass_kg * Uniform(rng, 1.0 - o.mass_fraction, 1.0 + o.mass_fraction);
-  s.target_mass_kg =
-      scenario.target.mass_kg * Uniform(rng, 1.0 - o.mass_fraction, 1.0 + o.mass_fraction);
-  s.bullet_yaw_inertia_kgm2 =
-      scenario.bullet.yaw_inertia_kgm2 *
-      Uniform(rng, 1.0 - o.yaw_inertia_fraction, 1.0 + o.yaw_inertia_fraction);
-  s.target_yaw_inertia_kgm2 =
-      scenario.target.yaw_inertia_kgm2 *
-      Uniform(rng, 1.0 - o.yaw_inertia_fraction, 1.0 + o.yaw_inertia_fraction);
-  s.contact_point_x_m = scenario.impact.contact_point_x_m +
-                        Uniform(rng, -o.contact_point_half_range_m, o.contact_point_half_range_m);
-  s.patch_width_m = Uniform(rng, o.patch_width_m.lo, o.patch_width_m.hi);
+/// One draw of `input` around the scene's `value` [SI]: uniform in the range; a plus-minus range
+/// is drawn between its ends and a fraction as the value times a uniform factor.
+double Draw(std::mt19937_64& rng, const StudyInput& input, double value) {
+  const core::UncertainRange& r = input.range;
+  double x = r.form == core::UncertainRange::Form::kFraction
+                 ? value * Uniform(rng, r.lo, r.hi)
+                 : Uniform(rng, r.Low(value), r.High(value));
+  // Every input but the contact point is a non-negative quantity (friction may reach 0).
+  if (input.path != "impact.contact_point_x") x = std::max(0.0, x);
+  return x;
+}
 
+ReconstructSample RunSample(const core::Scenario& scenario, const ReconstructResult& result,
+                            std::uint64_t index, core::Trajectory& scratch) {
+  const ReconstructOptions& o = result.options;
+  std::mt19937_64 rng(SplitMix64(SplitMix64(o.seed) ^ index));
   core::Scenario trial = scenario;
-  trial.contact.law.stiffness_N_per_m = s.k_N_per_m;
-  trial.impact.approach_angle_rad = s.angle_rad;
-  trial.contact.mu_slide = s.mu_slide;
-  trial.tires.mu = s.mu_tire;
-  trial.bullet.mass_kg = s.bullet_mass_kg;
-  trial.target.mass_kg = s.target_mass_kg;
-  trial.bullet.yaw_inertia_kgm2 = s.bullet_yaw_inertia_kgm2;
-  trial.target.yaw_inertia_kgm2 = s.target_yaw_inertia_kgm2;
-  trial.impact.contact_point_x_m = s.contact_point_x_m;
-  trial.measured.patch_width_m = s.patch_width_m;
-  const double target_sliding_m = damage_length_m - s.patch_width_m;
-  if (!(target_sliding_m > 0.0)) return s;
-  const SpeedSolution solution =
-      SolveSpeedForSlidingDistance(trial, target_sliding_m, o.solve, scratch);
+  for (std::size_t i = 0; i < result.inputs.size(); ++i) {
+    SetInput(trial, result.inputs[i].path, Draw(rng, result.inputs[i], result.scene_values[i]));
+  }
+  ReconstructSample s;
+  s.k_N_per_m = trial.contact.law.stiffness_N_per_m;
+  s.angle_rad = trial.impact.approach_angle_rad;
+  s.mu_slide = trial.contact.mu_slide;
+  s.mu_tire = trial.tires.mu;
+  s.bullet_mass_kg = trial.bullet.mass_kg;
+  s.target_mass_kg = trial.target.mass_kg;
+  s.bullet_yaw_inertia_kgm2 = trial.bullet.yaw_inertia_kgm2;
+  s.target_yaw_inertia_kgm2 = trial.target.yaw_inertia_kgm2;
+  s.contact_point_x_m = trial.impact.contact_point_x_m;
+  s.patch_width_m = trial.measured.patch_width_m.value_or(0.0);
+
+  const double target_m = MeasureOf(o.solve.model) == DamageMeasure::kCrushedExtent
+                              ? result.damage_length_m
+                              : result.damage_length_m - s.patch_width_m;
+  if (!(target_m > 0.0)) return s;
+  const SpeedSolution solution = SolveSpeedForSlidingDistance(trial, target_m, o.solve, scratch);
   s.evaluations = solution.evaluations;
   if (!solution.solved) return s;
-  // The solver's last run is the converged one: `scratch` holds it.
+  // The solver's last run is not always the chosen speed (a bracket's middle, a step): run it.
   trial.impact.approach_speed_mps = solution.approach_speed_mps;
+  if (o.solve.model == models::ModelKind::kSmac) {
+    models::Run(trial, o.solve.model, scratch, models::RunOptions{.record_forces = false});
+    ++s.evaluations;
+  }
   const core::Summary summary = core::Summarize(scratch, trial);
   s.solved = true;
   s.approach_speed_mps = solution.approach_speed_mps;
@@ -110,33 +111,8 @@ Percentiles PercentilesOf(const std::vector<ReconstructSample>& samples,
 }  // namespace
 
 void ReconstructOptions::Validate() const {
-  auto range = [](const UniformRange& r, const std::string& flag, double lo_limit,
-                  const std::string& unit) {
-    if (!(r.lo >= lo_limit) || !(r.hi >= r.lo) || !std::isfinite(r.hi)) {
-      throw core::InputError(flag, Text("%g", r.lo) + ":" + Text("%g", r.hi),
-                             "lo:hi with " + Text("%g", lo_limit) + " <= lo <= hi " + unit);
-    }
-  };
   if (samples < 1) throw core::InputError("--samples", std::to_string(samples), "at least 1");
   if (threads < 1) throw core::InputError("--threads", std::to_string(threads), "at least 1");
-  range(k_N_per_m, "--k-lbf-per-in", 1e-9, "(stiffness)");
-  range(angle_rad, "--angle-deg", 1e-9, "(degrees, below 180)");
-  if (!(angle_rad.hi < 180.0 * kDeg_rad)) {
-    throw core::InputError("--angle-deg", Text("%g", angle_rad.hi / kDeg_rad), "below 180 deg");
-  }
-  range(patch_width_m, "--patch-width-m", 0.0, "(m)");
-  for (const auto& [value, flag] :
-       {std::pair{mu_slide_half_range, "--mu-slide-half-range"},
-        std::pair{mu_tire_half_range, "--mu-tire-half-range"},
-        std::pair{contact_point_half_range_m, "--contact-half-range-m"}}) {
-    if (!(value >= 0.0)) throw core::InputError(flag, Text("%g", value), "a non-negative value");
-  }
-  for (const auto& [value, flag] : {std::pair{mass_fraction, "--mass-fraction"},
-                                    std::pair{yaw_inertia_fraction, "--yaw-inertia-fraction"}}) {
-    if (!(value >= 0.0 && value < 1.0)) {
-      throw core::InputError(flag, Text("%g", value), "a fraction in [0, 1)");
-    }
-  }
 }
 
 double Percentile(std::vector<double> values, double q) {
@@ -150,7 +126,8 @@ double Percentile(std::vector<double> values, double q) {
 
 ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructOptions& options) {
   options.Validate();
-  RequireTunableLaw(scenario, "reconstruct");
+  if (options.solve.model != models::ModelKind::kSmac) RequireTunableLaw(scenario, "reconstruct");
+  models::RequireCanRun(scenario, options.solve.model);
   KeepFreedHeapMemory();
   if (!scenario.measured.damage_length_m) {
     throw core::InputError(scenario.source_file + ": measured.damage_length", "nothing",
@@ -161,6 +138,14 @@ ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructO
   result.scene_id = scenario.id;
   result.options = options;
   result.options.progress = nullptr;
+  // smac: each sample takes the step of the crushed extent nearest the measured length (one
+  // solve); the bracket's edges would triple the runs without moving the percentiles by more
+  // than the step.
+  result.options.solve.find_bracket = false;
+  result.inputs = StudyInputs(scenario, options.ranges, options.solve.model, "reconstruct");
+  for (const StudyInput& input : result.inputs) {
+    result.scene_values.push_back(InputValue(scenario, input.path));
+  }
   result.damage_length_m = *scenario.measured.damage_length_m;
   const int n = options.samples;
   result.samples.resize(static_cast<std::size_t>(n));
@@ -176,8 +161,8 @@ ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructO
       const int i = next.fetch_add(1);
       if (i >= n) break;
       try {
-        result.samples[static_cast<std::size_t>(i)] = RunSample(
-            scenario, options, result.damage_length_m, static_cast<std::uint64_t>(i), scratch);
+        result.samples[static_cast<std::size_t>(i)] =
+            RunSample(scenario, result, static_cast<std::uint64_t>(i), scratch);
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -234,21 +219,18 @@ std::string ReconstructSamplesCsv(const ReconstructResult& r) {
 
 std::string ReconstructMarkdown(const ReconstructResult& r) {
   const ReconstructOptions& o = r.options;
-  std::string md =
-      "Evidence: damage length " + Text("%.2f m", r.damage_length_m) + " on " + r.scene_id + ". " +
-      std::to_string(o.samples) + " samples, seed " + std::to_string(o.seed) +
-      "; inputs uniform: k " + Text("%.0f", o.k_N_per_m.lo / kLbfPerIn_N_per_m) + "-" +
-      Text("%.0f lbf/in", o.k_N_per_m.hi / kLbfPerIn_N_per_m) + ", approach angle " +
-      Text("%.1f", o.angle_rad.lo / kDeg_rad) + "-" + Text("%.1f deg", o.angle_rad.hi / kDeg_rad) +
-      ", mu_slide and mu_tire " + Text("+/- %.2f", o.mu_slide_half_range) + " / " +
-      Text("+/- %.2f", o.mu_tire_half_range) + ", masses " +
-      Text("+/- %.0f %%", 100 * o.mass_fraction) + ", yaw inertias " +
-      Text("+/- %.0f %%", 100 * o.yaw_inertia_fraction) + ", contact point " +
-      Text("+/- %.2f m", o.contact_point_half_range_m) + ", patch width " +
-      Text("%.2f", o.patch_width_m.lo) + "-" + Text("%.2f m", o.patch_width_m.hi) + ". Solved " +
-      std::to_string(r.solved) + " of " + std::to_string(o.samples) + " (speed range " +
-      Text("%.1f", o.solve.speed_min_mps / kKph_mps) + "-" +
-      Text("%.1f km/h", o.solve.speed_max_mps / kKph_mps) + ").\n\n";
+  std::string ranges;
+  for (std::size_t i = 0; i < r.inputs.size(); ++i) {
+    ranges += std::string(i ? ", " : "") + DisplayOf(r.inputs[i].path).name + " " +
+              RangeText(r.inputs[i], r.scene_values[i]);
+  }
+  std::string md = "Evidence: damage length " + Text("%.2f m", r.damage_length_m) + " on " +
+                   r.scene_id + " (model " + models::ModelName(o.solve.model) + ", matching its " +
+                   MeasureName(MeasureOf(o.solve.model)) + "). " + std::to_string(o.samples) +
+                   " samples, seed " + std::to_string(o.seed) + "; inputs uniform: " + ranges +
+                   ". Solved " + std::to_string(r.solved) + " of " + std::to_string(o.samples) +
+                   " (speed range " + Text("%.1f", o.solve.speed_min_mps / kKph_mps) + "-" +
+                   Text("%.1f km/h", o.solve.speed_max_mps / kKph_mps) + ").\n\n";
   md += "| quantity | 5 % | 50 % | 95 % |\n|---|---|---|---|\n";
   md += Text("| closing speed km/h | %.2f", r.closing_speed_mps.p5 / kKph_mps) +
         Text(" | %.2f", r.closing_speed_mps.p50 / kKph_mps) +

@@ -1,12 +1,14 @@
 // Monte Carlo reconstruction of the closing speed from a measured damage length (issue 3; the
 // paper's conclusion that damage alone does not fix the speed, Discussion and Fig. 13, turned into
-// an interval). Each sample draws the uncertain inputs independently and uniformly in their ranges
-// (k 100-150 lbf/in by default: the paper's tuned range for this pair of cars, since k cannot be
-// tuned when the speed is the unknown; approach angle; mu_slide; mu_tire; each mass; each yaw
-// inertia; the initial contact point; the patch width, which sets the sliding distance matched),
-// then solves the approach speed that reproduces the sliding distance (speed_for_angle.h) and
-// records closing speed, target delta-V at first common velocity and target peak a_x. Reported:
-// 5/50/95 percentiles (linear interpolation between order statistics, Hyndman & Fan type 7).
+// an interval). Each sample draws the uncertain inputs of the scene's [uncertainty] section
+// independently and uniformly in their ranges (data/uncertainty/defaults.toml: k 100-150 lbf/in,
+// the paper's tuned range for this pair of cars, since k cannot be tuned when the speed is the
+// unknown; approach angle; mu_slide; mu_tire; each mass; each yaw inertia; the initial contact
+// point; the patch width, which sets the sliding distance matched), then solves the approach speed
+// that reproduces the model's damage measure (damage_match.h, speed_for_angle.h; with smac the
+// step of the crushed extent nearest the measured length) and records closing speed, target
+// delta-V at first common velocity and target peak a_x. Reported: 5/50/95 percentiles (linear
+// interpolation between order statistics, Hyndman & Fan type 7).
 //
 // Reproducibility: sample i draws from std::mt19937_64 seeded by SplitMix64 of (seed, i), with
 // uniforms built from the top 53 bits, so the samples (and every figure) are bit-identical for any
@@ -21,30 +23,18 @@
 #include "core/scenario.h"
 #include "core/units.h"
 #include "studies/speed_for_angle.h"
+#include "studies/uncertain_inputs.h"
 
 namespace sideswipe::studies {
 
-/// A closed interval sampled uniformly [unit of the quantity].
-struct UniformRange {
-  double lo = 0.0;
-  double hi = 0.0;
-};
-
-/// Settings of a reconstruction. Relative half-ranges apply around the scene's values.
+/// Settings of a reconstruction. The ranges drawn are the scene's [uncertainty] section
+/// (uncertain_inputs.h), replaced by `ranges` (the command's flags).
 struct ReconstructOptions {
-  int samples = 1000;      ///< Monte Carlo samples, > 0.
-  std::uint64_t seed = 1;  ///< Seed of the sample streams.
-  int threads = 2;         ///< Worker threads, >= 1.
-  UniformRange k_N_per_m{100.0 * core::units::kLbfPerIn_N_per_m,
-                         150.0 * core::units::kLbfPerIn_N_per_m};  ///< Stiffness [N/m].
-  UniformRange angle_rad{10.0 * core::units::kDeg_rad, 20.0 * core::units::kDeg_rad};  ///< [rad].
-  double mu_slide_half_range = 0.1;         ///< mu_slide = scene +/- this [-].
-  double mu_tire_half_range = 0.1;          ///< mu_tire = scene +/- this [-].
-  double mass_fraction = 0.05;              ///< Each mass = scene * (1 +/- this) [-].
-  double yaw_inertia_fraction = 0.15;       ///< Each yaw inertia = scene * (1 +/- this) [-].
-  double contact_point_half_range_m = 0.1;  ///< Initial contact x = scene +/- this [m].
-  UniformRange patch_width_m{0.10, 0.20};   ///< Patch width [m] (the tests' range).
-  SpeedSolveOptions solve;                  ///< Speed solve of each sample.
+  int samples = 1000;       ///< Monte Carlo samples, > 0.
+  std::uint64_t seed = 1;   ///< Seed of the sample streams.
+  int threads = 2;          ///< Worker threads, >= 1.
+  RangeOverrides ranges;    ///< Ranges that replace the scene's, by input path.
+  SpeedSolveOptions solve;  ///< Speed solve of each sample; also holds the model.
   /// Called on the calling thread about every 0.1 s with (samples done, samples in total).
   std::function<void(int, int)> progress;
   /// Throws InputError naming the option when a value is out of range.
@@ -82,6 +72,8 @@ double Percentile(std::vector<double> values, double q);
 struct ReconstructResult {
   std::string scene_id;
   ReconstructOptions options;
+  std::vector<StudyInput> inputs;          ///< The inputs drawn and their ranges.
+  std::vector<double> scene_values;        ///< The scene's value of each input [SI].
   double damage_length_m = 0.0;            ///< Measured damage length used [m].
   std::vector<ReconstructSample> samples;  ///< In sample order.
   int solved = 0;                          ///< Samples with a speed in range.

@@ -128,6 +128,19 @@ RootResult SolveMonotoneRoot(const MonotoneRootProblem& p) {
   // --- Illinois regula falsi on [xa, xb] (fa and fb of opposite signs).
   // ---------------------------
   int retained = 0;  // +1: a was kept last time, -1: b was kept.
+  auto record_bracket = [&]() {
+    result.bracketed = true;
+    const bool a_negative = fa < 0.0;
+    result.x_negative = a_negative ? xa : xb;
+    result.x_positive = a_negative ? xb : xa;
+  };
+  double fa_true = fa, fb_true = fb;  // f at the ends, before any Illinois halving.
+  auto record_values = [&]() {
+    result.f_negative = fa < 0.0 ? fa_true : fb_true;
+    result.f_positive = fa < 0.0 ? fb_true : fa_true;
+  };
+  record_bracket();
+  record_values();
   while (result.evaluations < p.max_evaluations) {
     if (std::abs(xb - xa) <= p.x_tolerance) return done(RootResult::Status::kBracketCollapsed);
     double x = (xa * fb - xb * fa) / (fb - fa);
@@ -143,14 +156,18 @@ RootResult SolveMonotoneRoot(const MonotoneRootProblem& p) {
     if ((fx < 0.0) == (fb < 0.0)) {
       xb = x;
       fb = fx;
+      fb_true = fx;
       if (retained == +1) fa *= 0.5;
       retained = +1;
     } else {
       xa = x;
       fa = fx;
+      fa_true = fx;
       if (retained == -1) fb *= 0.5;
       retained = -1;
     }
+    record_bracket();
+    record_values();
   }
   return done(RootResult::Status::kBudgetExhausted);
 }

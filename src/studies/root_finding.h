@@ -50,6 +50,11 @@ struct RootResult {
   double x = 0.0;       ///< Best x found (the range end for kBelowRange / kAboveRange).
   double f = 0.0;       ///< f(x).
   int evaluations = 0;  ///< Calls of f, bracketing included.
+  /// The last bracket of the sign change, once one was found (`bracketed`): the x where f < 0 and
+  /// the x where f > 0, with f there. A staircase f ends on both sides of its step.
+  bool bracketed = false;
+  double x_negative = 0.0, f_negative = 0.0;
+  double x_positive = 0.0, f_positive = 0.0;
   bool converged() const { return status == Status::kConverged; }
 };
 

@@ -11,6 +11,7 @@
 #include "core/units.h"
 #include "studies/stiffness_tuning.h"
 #include "studies/study_run.h"
+#include "studies/uncertain_inputs.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -18,17 +19,6 @@ namespace {
 using core::units::kG_mps2;
 using core::units::kKph_mps;
 using core::units::kLbfPerIn_N_per_m;
-
-/// The paper's stiffness range of its sensitivity remark [lbf/in].
-constexpr double kPaperKLow_lbf_per_in = 100.0;
-constexpr double kPaperKHigh_lbf_per_in = 150.0;
-/// Issue 3's ranges of the uncertain inputs.
-constexpr double kMuHalfRange = 0.1;              ///< mu_slide and mu_tire +/- [-].
-constexpr double kMassFraction = 0.05;            ///< Masses +/- [-].
-constexpr double kYawInertiaFraction = 0.15;      ///< Yaw inertias +/- [-].
-constexpr double kContactPointHalfRange_m = 0.1;  ///< Initial contact point +/- [m].
-constexpr double kPatchLow_m = 0.10;              ///< Patch width range of the tests [m].
-constexpr double kPatchHigh_m = 0.20;
 
 std::string Text(const char* format, double value) {
   char text[64];
@@ -51,61 +41,36 @@ struct InputSpec {
   bool retune = true;
 };
 
-std::vector<InputSpec> Inputs(const core::Scenario& s) {
+/// The inputs of the scene's [uncertainty] but the approach angle: the staged tests set it, and
+/// the reconstruction draws it. The stiffness has no re-tuned column (it is what tuning sets); the
+/// patch width acts only through re-tuning (it changes the sliding distance matched).
+std::vector<InputSpec> Inputs(const core::Scenario& s, models::ModelKind model) {
   std::vector<InputSpec> inputs;
-  auto k = [](double lbf) {
-    return [lbf](core::Scenario& x) { x.contact.law.stiffness_N_per_m = lbf * kLbfPerIn_N_per_m; };
-  };
-  inputs.push_back({"stiffness k [lbf/in]", "100 -> 150 (paper)", "100", "150",
-                    k(kPaperKLow_lbf_per_in), k(kPaperKHigh_lbf_per_in), true, false});
-  auto mu_slide = [](double v) { return [v](core::Scenario& x) { x.contact.mu_slide = v; }; };
-  const double ms = s.contact.mu_slide;
-  inputs.push_back({"mu_slide", Text("%.2f +/- 0.1", ms), Text("%.2f", ms - kMuHalfRange),
-                    Text("%.2f", ms + kMuHalfRange), mu_slide(std::max(0.0, ms - kMuHalfRange)),
-                    mu_slide(ms + kMuHalfRange)});
-  auto mu_tire = [](double v) { return [v](core::Scenario& x) { x.tires.mu = v; }; };
-  const double mt = s.tires.mu;
-  inputs.push_back({"mu_tire", Text("%.2f +/- 0.1", mt), Text("%.2f", mt - kMuHalfRange),
-                    Text("%.2f", mt + kMuHalfRange), mu_tire(std::max(0.0, mt - kMuHalfRange)),
-                    mu_tire(mt + kMuHalfRange)});
-  auto scaled = [](double core::VehicleParams::*field, bool bullet, double factor) {
-    return [field, bullet, factor](core::Scenario& x) {
-      core::VehicleParams& v = bullet ? x.bullet : x.target;
-      v.*field *= factor;
+  for (const StudyInput& input : StudyInputs(s, {}, model, "sensitivity")) {
+    if (input.path == "impact.approach_angle") continue;
+    const InputDisplay display = DisplayOf(input.path);
+    const double value = InputValue(s, input.path);
+    const double low = input.range.form == core::UncertainRange::Form::kFraction
+                           ? value * input.range.lo
+                           : input.range.Low(value);
+    const double high = input.range.form == core::UncertainRange::Form::kFraction
+                            ? value * input.range.hi
+                            : input.range.High(value);
+    auto set = [path = input.path](double v) {
+      return [path, v](core::Scenario& x) { SetInput(x, path, v); };
     };
-  };
-  for (const bool bullet : {true, false}) {
-    const core::VehicleParams& v = bullet ? s.bullet : s.target;
-    const std::string who = bullet ? "bullet" : "target";
-    inputs.push_back({who + " mass [kg]", Text("%.0f +/- 5 %%", v.mass_kg),
-                      Text("%.0f", v.mass_kg * (1 - kMassFraction)),
-                      Text("%.0f", v.mass_kg * (1 + kMassFraction)),
-                      scaled(&core::VehicleParams::mass_kg, bullet, 1 - kMassFraction),
-                      scaled(&core::VehicleParams::mass_kg, bullet, 1 + kMassFraction)});
+    // Friction cannot go below 0; the text keeps the range's own end.
+    const bool clamp = input.path != "impact.contact_point_x";
+    InputSpec spec{display.name,
+                   RangeText(input, value),
+                   display.Text(low),
+                   display.Text(high),
+                   set(clamp ? std::max(0.0, low) : low),
+                   set(clamp ? std::max(0.0, high) : high)};
+    spec.direct = input.path != "measured.patch_width";
+    spec.retune = input.path != "contact.stiffness";
+    inputs.push_back(std::move(spec));
   }
-  for (const bool bullet : {true, false}) {
-    const core::VehicleParams& v = bullet ? s.bullet : s.target;
-    const std::string who = bullet ? "bullet" : "target";
-    inputs.push_back(
-        {who + " yaw inertia [kg m^2]", Text("%.0f +/- 15 %%", v.yaw_inertia_kgm2),
-         Text("%.0f", v.yaw_inertia_kgm2 * (1 - kYawInertiaFraction)),
-         Text("%.0f", v.yaw_inertia_kgm2 * (1 + kYawInertiaFraction)),
-         scaled(&core::VehicleParams::yaw_inertia_kgm2, bullet, 1 - kYawInertiaFraction),
-         scaled(&core::VehicleParams::yaw_inertia_kgm2, bullet, 1 + kYawInertiaFraction)});
-  }
-  auto contact = [](double x_m) {
-    return [x_m](core::Scenario& x) { x.impact.contact_point_x_m = x_m; };
-  };
-  const double cx = s.impact.contact_point_x_m;
-  inputs.push_back(
-      {"initial contact point x [m]", Text("%+.2f +/- 0.1", cx),
-       Text("%+.2f", cx - kContactPointHalfRange_m), Text("%+.2f", cx + kContactPointHalfRange_m),
-       contact(cx - kContactPointHalfRange_m), contact(cx + kContactPointHalfRange_m)});
-  auto patch = [](double w_m) {
-    return [w_m](core::Scenario& x) { x.measured.patch_width_m = w_m; };
-  };
-  inputs.push_back({"patch width [m]", "0.10 - 0.20 (tests)", "0.10", "0.20", patch(kPatchLow_m),
-                    patch(kPatchHigh_m), false, true});
   return inputs;
 }
 
@@ -124,18 +89,23 @@ double OutputValue(const SensitivityOutputs& o, int index) {
   }
 }
 
-SensitivityStudy RunSensitivity(const core::Scenario& scenario) {
+SensitivityStudy RunSensitivity(const core::Scenario& scenario, models::ModelKind model) {
+  RequireCanVary(model, "contact.stiffness", "sensitivity");  // it re-tunes k
   core::Trajectory scratch;
   SensitivityStudy study;
   study.scene_id = scenario.id;
-  const TuneResult tuned = TuneStiffness(scenario, TuneOptions{}, scratch);
+  study.model = model;
+  TuneOptions tune_options;
+  tune_options.model = model;
+  const std::vector<InputSpec> inputs = Inputs(scenario, model);
+  const TuneResult tuned = TuneStiffness(scenario, tune_options, scratch);
   study.evaluations += tuned.iterations;
   study.tuned_k_N_per_m = tuned.k_N_per_m;
   const core::Scenario base = WithStiffness(scenario, tuned.k_N_per_m);
-  study.baseline = OutputsOf(SimulateSummary(base, scratch));
+  study.baseline = OutputsOf(SimulateSummary(base, model, scratch));
   ++study.evaluations;
 
-  for (const InputSpec& spec : Inputs(scenario)) {
+  for (const InputSpec& spec : inputs) {
     SensitivityInput input{spec.name, spec.range_text, {}, {}};
     for (const bool high : {false, true}) {
       SensitivityCase& c = high ? input.high : input.low;
@@ -144,15 +114,16 @@ SensitivityStudy RunSensitivity(const core::Scenario& scenario) {
       (high ? spec.set_high : spec.set_low)(moved);
       c.direct_k_N_per_m = moved.contact.law.stiffness_N_per_m;
       if (spec.direct) {
-        c.direct = OutputsOf(SimulateSummary(moved, scratch));
+        c.direct = OutputsOf(SimulateSummary(moved, model, scratch));
         ++study.evaluations;
       }
       if (spec.retune) {
         try {
-          const TuneResult retuned = TuneStiffness(moved, TuneOptions{}, scratch);
+          const TuneResult retuned = TuneStiffness(moved, tune_options, scratch);
           study.evaluations += retuned.iterations + 1;
           c.retuned_k_N_per_m = retuned.k_N_per_m;
-          c.retuned = OutputsOf(SimulateSummary(WithStiffness(moved, retuned.k_N_per_m), scratch));
+          c.retuned =
+              OutputsOf(SimulateSummary(WithStiffness(moved, retuned.k_N_per_m), model, scratch));
         } catch (const core::ModelError& e) {
           c.note = e.what();
         }

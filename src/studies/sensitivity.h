@@ -1,7 +1,8 @@
 // One-at-a-time sensitivity of the model's outputs to its uncertain inputs (paper, Discussion:
 // "an increase in stiffness from 100 lbf/in to 150 lbf/in generally increased peak accelerations
-// ... by about 15 %"; issue 3). Baseline: the scene at its tuned stiffness. Each input is moved to
-// a low and a high value and four outputs are recorded (target peak a_x, target delta-V at first
+// ... by about 15 %"; issue 3). Baseline: the scene at its tuned stiffness. Each input of the
+// scene's [uncertainty] section (data/uncertainty/defaults.toml) is moved to the low and high end
+// of its range and four outputs are recorded (target peak a_x, target delta-V at first
 // common velocity, sliding distance, time to common velocity), in two columns:
 //  - direct: k held at its tuned value (the effect of the input alone);
 //  - re-tuned: k tuned again so the sliding distance still matches the damage (what a user who
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/scenario.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::studies {
 
@@ -52,14 +54,18 @@ struct SensitivityInput {
 
 struct SensitivityStudy {
   std::string scene_id;
+  models::ModelKind model = models::ModelKind::kSpring;
   double tuned_k_N_per_m = 0.0;  ///< Baseline stiffness [N/m].
   SensitivityOutputs baseline;   ///< Outputs at the tuned k.
   std::vector<SensitivityInput> inputs;
   int evaluations = 0;  ///< Simulations run.
 };
 
-/// Runs the study on `scenario` (tuned first). Throws InputError / ModelError as TuneStiffness.
-SensitivityStudy RunSensitivity(const core::Scenario& scenario);
+/// Runs the study on `scenario` with `model` (spring or scene3d; tuned first) over the inputs of
+/// its [uncertainty] section but the approach angle (uncertain_inputs.h). Throws InputError (no
+/// ranges, smac: it has no k to re-tune) / ModelError as TuneStiffness.
+SensitivityStudy RunSensitivity(const core::Scenario& scenario,
+                                models::ModelKind model = models::ModelKind::kSpring);
 
 /// Relative change of output `index` from the baseline, or nullopt [-].
 std::optional<double> RelativeChange(const SensitivityStudy& study,

@@ -6,7 +6,10 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "studies/damage_match.h"
+#include "studies/model_tuning.h"
 #include "studies/root_finding.h"
+#include "studies/staircase_root.h"
 #include "studies/stiffness_tuning.h"
 #include "studies/study_run.h"
 
@@ -29,17 +32,71 @@ std::string Kph(double v_mps) {
   return text;
 }
 
+/// The smac speed solve: the crushed extent is a staircase in speed (staircase_root.h).
+SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double target_m,
+                                    const SpeedSolveOptions& options, core::Trajectory& scratch,
+                                    std::optional<double> speed_guess_mps) {
+  core::Scenario trial = scenario;
+  trial.impact.approach_speed_mps = speed_guess_mps.value_or(scenario.impact.approach_speed_mps);
+  SimulateDamage_m(trial, options.model, scratch);
+  StaircaseProblem p;
+  p.half_window_m = HalfRayWidth_m(scratch, trial);
+  p.measure_m = [&](double v_mps) {
+    trial.impact.approach_speed_mps = v_mps;
+    return SimulateDamage_m(trial, options.model, scratch);
+  };
+  p.target_m = target_m;
+  p.increasing = true;
+  p.x_min = options.speed_min_mps;
+  p.x_max = options.speed_max_mps;
+  p.x_guess = trial.impact.approach_speed_mps;
+  p.x_resolution = kSpeedResolution_mps;
+  p.tolerance_m = options.tolerance_m;
+  p.find_window = options.find_bracket;
+  p.max_evaluations = options.max_evaluations;
+  const StaircaseResult r = SolveStaircase(p);
+
+  SpeedSolution s;
+  s.approach_angle_rad = scenario.impact.approach_angle_rad;
+  s.approach_speed_mps = r.x;
+  s.speed_lo_mps = r.x_lo;
+  s.speed_hi_mps = r.x_hi;
+  s.sliding_distance_m = r.measure_m;
+  s.evaluations = r.evaluations + 1;
+  s.solved = r.solved();
+  trial.impact.approach_speed_mps = r.x;
+  s.closing_speed_mps = ClosingSpeed_mps(trial);
+  switch (r.status) {
+    case StaircaseResult::Status::kRoot:
+    case StaircaseResult::Status::kWindow:
+    case StaircaseResult::Status::kStepOnly:
+      break;
+    case StaircaseResult::Status::kAboveRange:
+      s.note = "needs more than " + Kph(options.speed_max_mps);
+      break;
+    case StaircaseResult::Status::kBelowRange:
+      s.note = "needs less than " + Kph(options.speed_min_mps);
+      break;
+    default:
+      s.note = StaircaseStatusName(r.status);
+  }
+  return s;
+}
+
 }  // namespace
 
 SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, double target_sliding_m,
                                            const SpeedSolveOptions& options,
                                            core::Trajectory& scratch,
                                            std::optional<double> speed_guess_mps) {
+  if (options.model == models::ModelKind::kSmac) {
+    return SolveSpeedOnStaircase(scenario, target_sliding_m, options, scratch, speed_guess_mps);
+  }
   core::Scenario trial = scenario;
   MonotoneRootProblem problem;
   problem.f = [&](double v_mps) {
     trial.impact.approach_speed_mps = v_mps;
-    return SimulateSlidingDistance_m(trial, scratch) - target_sliding_m;
+    return SimulateDamage_m(trial, options.model, scratch) - target_sliding_m;
   };
   problem.increasing = true;
   problem.x_min = options.speed_min_mps;
@@ -65,6 +122,7 @@ SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, doubl
   s.solved = root.converged();
   trial.impact.approach_speed_mps = root.x;
   s.closing_speed_mps = ClosingSpeed_mps(trial);
+  s.speed_lo_mps = s.speed_hi_mps = root.x;
   switch (root.status) {
     case RootResult::Status::kConverged:
       break;
@@ -122,19 +180,24 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
                                     core::Trajectory& scratch) {
   SpeedAngleFamily family;
   family.scene_id = scenario.id;
-  family.target_sliding_m = MeasuredSlidingDistance_m(scenario);
+  family.model = options.solve.model;
+  family.target_sliding_m = MeasuredDamage_m(scenario, family.model);
   family.scene_angle_rad = scenario.impact.approach_angle_rad;
   family.scene_speed_mps = scenario.impact.approach_speed_mps;
   core::Scenario base = scenario;
   if (options.tune_first) {
-    const TuneResult tuned = TuneStiffness(scenario, TuneOptions{}, scratch);
-    base.contact.law.stiffness_N_per_m = tuned.k_N_per_m;
+    ModelTuneOptions tune;
+    tune.model = family.model;
+    const ModelTuneResult tuned = TuneModel(scenario, tune, scratch);
+    base = WithTuned(scenario, tuned);
+    if (family.model == models::ModelKind::kSmac) family.kv_scale = tuned.value;
     family.k_tuned = true;
     family.evaluations += tuned.iterations;
   }
   family.k_N_per_m = base.contact.law.stiffness_N_per_m;
   std::optional<double> guess;
-  for (const double angle_rad : options.angles.Angles_rad()) {
+  const std::vector<double> angles = options.angles.Angles_rad();
+  for (const double angle_rad : angles) {
     core::Scenario trial = base;
     trial.impact.approach_angle_rad = angle_rad;
     SpeedSolution s =
@@ -142,6 +205,8 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
     family.evaluations += s.evaluations;
     if (s.solved) guess = s.approach_speed_mps;
     family.points.push_back(std::move(s));
+    if (options.progress)
+      options.progress(static_cast<int>(family.points.size()), static_cast<int>(angles.size()));
   }
   return family;
 }
@@ -152,21 +217,31 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
 }
 
 std::string SpeedAngleCsv(const SpeedAngleFamily& family) {
+  const bool smac = family.model == models::ModelKind::kSmac;
   std::string csv =
       "angle_deg,approach_speed_kph,closing_speed_kph,sliding_distance_m,evaluations,solved,"
-      "note\n";
+      "note";
+  csv += smac ? ",speed_lo_kph,speed_hi_kph\n" : "\n";
   char line[256];
   for (const SpeedSolution& s : family.points) {
     if (s.solved) {
-      std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%d,true,\n",
+      std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%d,true,",
                     s.approach_angle_rad / kDeg_rad, s.approach_speed_mps / kKph_mps,
                     s.closing_speed_mps / kKph_mps, s.sliding_distance_m, s.evaluations);
     } else {
-      std::snprintf(line, sizeof line, "%.6g,,,%.6g,%d,false,\"%s\"\n",
+      std::snprintf(line, sizeof line, "%.6g,,,%.6g,%d,false,\"%s\"",
                     s.approach_angle_rad / kDeg_rad, s.sliding_distance_m, s.evaluations,
                     s.note.c_str());
     }
     csv += line;
+    if (smac && s.solved) {
+      std::snprintf(line, sizeof line, ",%.6g,%.6g", s.speed_lo_mps / kKph_mps,
+                    s.speed_hi_mps / kKph_mps);
+      csv += line;
+    } else if (smac) {
+      csv += ",,";
+    }
+    csv += "\n";
   }
   return csv;
 }

@@ -6,6 +6,7 @@
 // outside a sane range (0.5-60 km/h by default) give a no-solution row, not an error.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/scenario.h"
 #include "core/trajectory.h"
 #include "core/units.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::studies {
 
@@ -22,6 +24,11 @@ struct SpeedSolveOptions {
   double speed_max_mps = 60.0 * core::units::kKph_mps;  ///< Fastest speed searched [m/s].
   double tolerance_m = 1e-3;                            ///< Sliding distance tolerance [m].
   int max_evaluations = 40;                             ///< Simulation budget per angle.
+  /// Model run. spring and scene3d match the sliding distance; smac its crushed extent, whose
+  /// staircase gives a bracket of speeds (damage_match.h, staircase_root.h).
+  models::ModelKind model = models::ModelKind::kSpring;
+  /// smac: locate both edges of the bracket (two more solves); off: the step nearest the target.
+  bool find_bracket = true;
 };
 
 /// One solved (or unsolvable) approach speed.
@@ -33,6 +40,10 @@ struct SpeedSolution {
   double sliding_distance_m = 0.0;  ///< Model sliding distance at that speed [m].
   int evaluations = 0;              ///< Simulations run.
   std::string note;                 ///< Why there is no solution ("" when solved).
+  /// smac without a 1 mm root: the speeds [m/s] that give the measured damage length within half
+  /// a ray's width (approach_speed_mps is their middle); both equal the speed otherwise.
+  double speed_lo_mps = 0.0, speed_hi_mps = 0.0;
+  bool bracketed() const { return speed_hi_mps > speed_lo_mps; }
 };
 
 /// The approach speed of `scenario` (its own angle and speed as first guess, unless
@@ -58,9 +69,11 @@ AngleRange ParseAngleRange(const std::string& text, const std::string& flag);
 /// The whole family of one scene.
 struct SpeedAngleFamily {
   std::string scene_id;
-  double k_N_per_m = 0.0;             ///< Stiffness used [N/m].
+  models::ModelKind model = models::ModelKind::kSpring;
+  double k_N_per_m = 0.0;             ///< Stiffness used [N/m] (spring, scene3d).
+  double kv_scale = 1.0;              ///< Scale on both Kv used (smac) [-].
   bool k_tuned = false;               ///< k was tuned at the scene's own angle first.
-  double target_sliding_m = 0.0;      ///< Sliding distance matched [m].
+  double target_sliding_m = 0.0;      ///< Measure matched [m] (smac: the damage length).
   double scene_angle_rad = 0.0;       ///< The test's own angle [rad].
   double scene_speed_mps = 0.0;       ///< The test's own speed [m/s].
   std::vector<SpeedSolution> points;  ///< One per angle, in order.
@@ -70,8 +83,10 @@ struct SpeedAngleFamily {
 /// Settings of a sweep.
 struct SweepOptions {
   AngleRange angles;
-  bool tune_first = false;  ///< Tune k at the scene's own angle and speed first.
-  SpeedSolveOptions solve;
+  bool tune_first = false;  ///< Tune k (smac: the Kv scale) at the scene's angle and speed first.
+  SpeedSolveOptions solve;  ///< Also holds the model.
+  /// Called after each angle with (angles done, angles in total), e.g. for a progress bar.
+  std::function<void(int, int)> progress;
 };
 
 /// Solves every angle of `options.angles` for `scenario`. Throws InputError when the scene has no
@@ -83,7 +98,7 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
 SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepOptions& options);
 
 /// CSV of a family: angle_deg, approach_speed_kph, closing_speed_kph, sliding_distance_m,
-/// evaluations, solved, note.
+/// evaluations, solved, note; for smac also speed_lo_kph, speed_hi_kph (the bracket) at the end.
 std::string SpeedAngleCsv(const SpeedAngleFamily& family);
 
 }  // namespace sideswipe::studies

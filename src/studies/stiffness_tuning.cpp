@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "studies/damage_match.h"
 #include "studies/root_finding.h"
 #include "studies/study_run.h"
 
@@ -32,6 +33,7 @@ std::string Metres(double x_m) {
 
 TuneResult TuneStiffness(const core::Scenario& scenario, const TuneOptions& options,
                          core::Trajectory& scratch) {
+  RequireCanVary(options.model, "contact.stiffness", "tune");
   RequireTunableLaw(scenario, "tune");
   if (!(options.k_min_N_per_m > 0.0) || !(options.k_max_N_per_m > options.k_min_N_per_m)) {
     throw core::InputError("--k-min/--k-max",
@@ -40,10 +42,13 @@ TuneResult TuneStiffness(const core::Scenario& scenario, const TuneOptions& opti
   }
   const double target_m = options.target_sliding_m.value_or(MeasuredSlidingDistance_m(scenario));
   core::Scenario trial = scenario;
+  int runs = 0;
   MonotoneRootProblem problem;
   problem.f = [&](double k_N_per_m) {
     trial.contact.law.stiffness_N_per_m = k_N_per_m;
-    return SimulateSlidingDistance_m(trial, scratch) - target_m;
+    const double measure_m = SimulateDamage_m(trial, options.model, scratch);
+    if (options.on_run) options.on_run(++runs);
+    return measure_m - target_m;
   };
   problem.increasing = false;
   problem.x_min = options.k_min_N_per_m;

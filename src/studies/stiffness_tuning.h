@@ -7,11 +7,13 @@
 // or shorter than at the stiffest, has no solution and is reported with the value at that end.
 #pragma once
 
+#include <functional>
 #include <optional>
 
 #include "core/scenario.h"
 #include "core/trajectory.h"
 #include "core/units.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::studies {
 
@@ -23,6 +25,11 @@ struct TuneOptions {
   /// Sliding distance to match [m]; unset: the scene's damage length - patch width.
   std::optional<double> target_sliding_m;
   int max_evaluations = 60;  ///< Simulation budget.
+  /// Model run: spring or scene3d (both have the spring contact of eq. 1); smac has no k and is
+  /// refused (its tuning is kv_tuning.h).
+  models::ModelKind model = models::ModelKind::kSpring;
+  /// Called after each run with the runs so far (a progress bar for the 3-D scene).
+  std::function<void(int)> on_run;
 };
 
 /// Result of TuneStiffness.

@@ -25,6 +25,28 @@ core::Summary SimulateSummary(const core::Scenario& scenario, core::Trajectory& 
   return core::Summarize(scratch, scenario);
 }
 
+core::Summary SimulateSummary(const core::Scenario& scenario, models::ModelKind model,
+                              core::Trajectory& scratch) {
+  models::Run(scenario, model, scratch, models::RunOptions{.record_forces = false});
+  return core::Summarize(scratch, scenario);
+}
+
+bool CanVary(models::ModelKind model, const std::string& path) {
+  if (model != models::ModelKind::kSmac) return true;
+  return path != "contact.stiffness" && path != "contact.mu_slide" &&
+         path != "measured.patch_width";
+}
+
+void RequireCanVary(models::ModelKind model, const std::string& path, const std::string& command) {
+  if (CanVary(model, path)) return;
+  throw core::InputError(
+      "--model " + models::ModelName(model), path,
+      "an input that model has: `" + command + "` cannot vary " + path + " with the " +
+          models::ModelName(model) +
+          " model (the crush model has no spring stiffness, uses smac.mu as its friction and "
+          "matches the damage length itself); use --model spring or scene3d, or drop it");
+}
+
 void RequireTunableLaw(const core::Scenario& scenario, const std::string& command) {
   using Kind = core::ForceLawSpec::Kind;
   const Kind kind = scenario.contact.law.kind;

@@ -9,6 +9,7 @@
 #include "core/scenario.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::studies {
 
@@ -18,6 +19,20 @@ double SimulateSlidingDistance_m(const core::Scenario& scenario, core::Trajector
 
 /// Runs `scenario` into `scratch` (kinematics only) and returns the full summary.
 core::Summary SimulateSummary(const core::Scenario& scenario, core::Trajectory& scratch);
+
+/// Runs `scenario` with `model` into `scratch` (kinematics only) and returns the full summary.
+core::Summary SimulateSummary(const core::Scenario& scenario, models::ModelKind model,
+                              core::Trajectory& scratch);
+
+/// Whether `model` has the input `path` ("contact.stiffness", "measured.patch_width", ... as in
+/// core::UncertainInputPaths) that a study varies: the crush model has no spring stiffness, its own
+/// friction (smac.mu) instead of contact.mu_slide, and matches the damage length itself, so the
+/// patch width plays no part in it.
+bool CanVary(models::ModelKind model, const std::string& path);
+
+/// Throws InputError naming the model and the parameter when !CanVary(model, path); `command`
+/// names the study.
+void RequireCanVary(models::ModelKind model, const std::string& path, const std::string& command);
 
 /// Throws InputError unless the contact law has a stiffness that tuning can vary (linear or
 /// spring-dashpot); `command` names the subcommand in the message.

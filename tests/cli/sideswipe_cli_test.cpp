@@ -32,14 +32,26 @@ class SideswipeCliTest : public sideswipe::testing::CliTest {
       EXPECT_NE(at, std::string::npos) << a;
       if (at != std::string::npos) text.replace(at, a.size(), b);
     };
+    if (!from.empty()) replace(from, to);
     replace("../vehicles/ford_taurus_1996.toml", "taurus.toml");
     replace("../vehicles/buick_skylark_1996.toml", "skylark.toml");
-    if (!from.empty()) replace(from, to);
+    if (text.find("../smac/") != std::string::npos) {
+      replace("../smac/", (kSourceDir / "data/smac/").string());
+    }
+    replace("../uncertainty/", (kSourceDir / "data/uncertainty/").string());
     std::ofstream(dir_ / "scene.toml") << text;
     return (dir_ / "scene.toml").string();
   }
 
   fs::path Out() const { return dir_ / "out"; }
+
+  /// The shipped O3 scene's [smac] section, header to the next section.
+  static std::string SmacSection() {
+    std::ifstream in(kSourceDir / "data/tests/O3.toml");
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    const std::size_t begin = text.find("[smac]");
+    return text.substr(begin, text.find("\n[", begin) - begin);
+  }
 };
 
 TEST_F(SideswipeCliTest, NegativeStiffnessExits2NamingFileKeyValue) {
@@ -85,8 +97,8 @@ TEST_F(SideswipeCliTest, MissingSceneAndUnknownModelExit2) {
   EXPECT_EQ(Run("simulate '" + Scene() + "' --model bullet --out '" + Out().string() + "'"), 2);
   EXPECT_NE(err_.find("the Bullet 3-D scene is `scene3d`"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(Out()));
-  // The crush model needs the scene's [smac] section (moved here into an ignored one).
-  const std::string no_smac = Scene("\n[smac]\n", "\n[uncertainty]\n");
+  // The crush model needs the scene's [smac] section (removed here).
+  const std::string no_smac = Scene(SmacSection(), "");
   EXPECT_EQ(Run("simulate '" + no_smac + "' --model smac --out '" + Out().string() + "'"), 2);
   EXPECT_NE(err_.find("[smac]"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(Out()));

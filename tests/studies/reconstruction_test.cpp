@@ -1,7 +1,9 @@
 // Verifies the Monte Carlo reconstruction: the same seed gives bit-identical samples and
 // percentiles on 1 and 2 threads (each sample seeded from (seed, index)); another seed gives
 // other samples; the 5-95 % closing-speed interval of O4 brackets the test's true speed; the
-// percentile rule is Hyndman-Fan type 7; a scene without damage length is an input error.
+// percentile rule is Hyndman-Fan type 7; a scene without damage length is an input error; on
+// smac the spring stiffness and the patch width (defaults it has no use for) are not drawn, a k
+// range asked for explicitly is refused naming the model and the input, and the samples solve.
 #include "studies/reconstruction.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +12,7 @@
 #include <cstring>
 
 #include "core/errors.h"
+#include "core/uncertainty_section.h"
 #include "studies/study_run.h"
 #include "tests/shipped_scenes.h"
 
@@ -92,6 +95,51 @@ TEST(Reconstruction, BadOptionsAreInputErrors) {
   options = ReconstructOptions{};
   options.threads = 0;
   EXPECT_THROW(Reconstruct(o4, options), core::InputError);
+}
+
+/// Samples of the smac reconstruction (each about 15 crush-model runs).
+constexpr int kSmacSamples = 4;
+
+TEST(Reconstruction, SmacDrawsOnlyItsOwnInputsAndSolves) {
+  const core::Scenario o4 = testing::LoadTest("O4");
+  ReconstructOptions options;
+  options.samples = kSmacSamples;
+  options.solve.model = models::ModelKind::kSmac;
+  const ReconstructResult r = Reconstruct(o4, options);
+  for (const StudyInput& input : r.inputs) {
+    EXPECT_NE(input.path, "contact.stiffness");
+    EXPECT_NE(input.path, "measured.patch_width");
+  }
+  EXPECT_GE(r.solved, 1);
+  for (const ReconstructSample& s : r.samples) {
+    EXPECT_DOUBLE_EQ(s.k_N_per_m, o4.contact.law.stiffness_N_per_m);
+    EXPECT_DOUBLE_EQ(s.patch_width_m, *o4.measured.patch_width_m);
+    if (!s.solved) continue;
+    EXPECT_GE(s.approach_speed_mps, options.solve.speed_min_mps);
+    EXPECT_LE(s.approach_speed_mps, options.solve.speed_max_mps);
+  }
+  options.ranges.insert(core::MakeUncertainRange(
+      "contact.stiffness_lbf_per_in", core::UncertainRange::Form::kInterval, 90, 120, "--k"));
+  try {
+    Reconstruct(o4, options);
+    FAIL() << "expected an InputError";
+  } catch (const core::InputError& e) {
+    const std::string text = e.what();
+    EXPECT_NE(text.find("smac"), std::string::npos) << text;
+    EXPECT_NE(text.find("contact.stiffness"), std::string::npos) << text;
+  }
+}
+
+TEST(Reconstruction, FlagRangeReplacesTheScenes) {
+  const core::Scenario o4 = testing::LoadTest("O4");
+  ReconstructOptions options;
+  options.samples = kDeterminismSamples;
+  options.ranges.insert(core::MakeUncertainRange(
+      "impact.approach_angle_deg", core::UncertainRange::Form::kInterval, 12.0, 12.0, "--a"));
+  const ReconstructResult r = Reconstruct(o4, options);
+  for (const ReconstructSample& s : r.samples) {
+    EXPECT_NEAR(s.angle_rad, 12.0 * core::units::kDeg_rad, 1e-15);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,239 @@
+// The [uncertainty] section (see uncertainty_section.h).
+#include "core/uncertainty_section.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/scene_schema.h"
+
+namespace sideswipe::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::array<std::string_view, 10> kInputs{"contact.stiffness",
+                                                   "impact.approach_angle",
+                                                   "contact.mu_slide",
+                                                   "tires.mu",
+                                                   "bullet.mass",
+                                                   "target.mass",
+                                                   "bullet.yaw_inertia",
+                                                   "target.yaw_inertia",
+                                                   "impact.contact_point_x",
+                                                   "measured.patch_width"};
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+std::string InputList() {
+  std::string list;
+  for (std::string_view path : kInputs) list += (list.empty() ? "" : ", ") + std::string(path);
+  return list + " (each with the unit suffix of its --set key, e.g. \"impact.approach_angle_deg\")";
+}
+
+bool InRange(const KeySpec& spec, double si) {
+  switch (spec.range) {
+    case Range::kAny:
+      return std::isfinite(si);
+    case Range::kPositive:
+      return si > 0.0;
+    case Range::kNonNegative:
+      return si >= 0.0;
+    case Range::kOpen:
+      return si > spec.lo && si < spec.hi;
+    case Range::kClosed:
+      return si >= spec.lo && si <= spec.hi;
+  }
+  return false;
+}
+
+/// The schema row and SI factor of `key`; throws naming `where` for a path the studies cannot vary.
+struct KeyInfo {
+  std::string path;  ///< "section.base".
+  const KeySpec* spec = nullptr;
+  std::string suffix;
+  double factor = 1.0;
+};
+
+KeyInfo Resolve(const std::string& key, const std::string& where) {
+  const std::size_t dot = key.find('.');
+  const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
+  const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
+  const KeyMatch match = MatchKey(section, name);
+  KeyInfo info;
+  if (match.spec != nullptr) info.path = section + "." + std::string(match.spec->base);
+  if (match.spec == nullptr ||
+      std::find(kInputs.begin(), kInputs.end(), info.path) == kInputs.end()) {
+    throw InputError(where + ": uncertainty.\"" + key + "\"", "an input the studies cannot vary",
+                     "one of " + InputList());
+  }
+  if (match.unknown_unit) {
+    throw InputError(where + ": uncertainty.\"" + key + "\"", "unit '" + match.suffix + "'",
+                     "a " + std::string(units::KindName(match.spec->kind)) + " unit (" +
+                         units::UnitList(match.spec->kind) + ")");
+  }
+  info.spec = match.spec;
+  info.suffix = match.suffix;
+  info.factor = units::ToSiFactor(match.spec->kind, match.suffix).value_or(1.0);
+  return info;
+}
+
+UncertainRange Checked(const KeyInfo& info, const std::string& key, UncertainRange::Form form,
+                       double a, double b, const std::string& where, const std::string& written) {
+  const std::string at = where + ": uncertainty.\"" + key + "\"";
+  UncertainRange r;
+  r.form = form;
+  r.origin = where;
+  r.written = "\"" + key + "\" = " + written;
+  switch (form) {
+    case UncertainRange::Form::kInterval:
+      r.lo = a * info.factor;
+      r.hi = b * info.factor;
+      if (!std::isfinite(a) || !std::isfinite(b) || !(a <= b) || !InRange(*info.spec, r.lo) ||
+          !InRange(*info.spec, r.hi)) {
+        std::string each = ExpectedRange(*info.spec, info.suffix);  // "a ..." or "an ..."
+        each = each.substr(each.find(' ') + 1);
+        throw InputError(at, written, "[lo, hi] with lo <= hi, each " + each);
+      }
+      break;
+    case UncertainRange::Form::kPlusMinus:
+      r.lo = -(a * info.factor);
+      r.hi = a * info.factor;
+      if (!(a >= 0.0) || !std::isfinite(a) || a != b) {
+        throw InputError(at, written, "{ plus_minus = h } with a finite h >= 0 in the key's unit");
+      }
+      break;
+    case UncertainRange::Form::kFraction:
+      r.lo = 1.0 - a;
+      r.hi = 1.0 + a;
+      if (!(a >= 0.0 && a < 1.0) || a != b) {
+        throw InputError(at, written, "{ plus_minus_percent = p } with 0 <= p < 100");
+      }
+      break;
+  }
+  return r;
+}
+
+/// Reads the [uncertainty] keys of `root` (file `path`) into `out`; `defaults` marks them so.
+void ReadTable(const toml::table& table, const std::string& path, bool defaults,
+               UncertaintyParams& out, std::string* defaults_file) {
+  for (const auto& [key_node, node] : table) {
+    const std::string key(key_node.str());
+    if (key == "defaults") {
+      const auto* file = node.as_string();
+      if (defaults_file == nullptr || file == nullptr) {
+        throw InputError(path + ": uncertainty.defaults",
+                         defaults ? "a nested defaults file" : "not a string",
+                         defaults ? "no defaults key in a defaults file"
+                                  : "the defaults file, relative to the scene, e.g. "
+                                    "\"../uncertainty/defaults.toml\"");
+      }
+      *defaults_file = file->get();
+      continue;
+    }
+    const KeyInfo info = Resolve(key, path);
+    std::ostringstream text;
+    node.visit([&text](auto&& n) { text << n; });
+    const std::string written = text.str();
+    UncertainRange range;
+    if (const toml::array* array = node.as_array()) {
+      const std::optional<double> lo =
+          array->size() == 2 ? (*array)[0].value<double>() : std::nullopt;
+      const std::optional<double> hi =
+          array->size() == 2 ? (*array)[1].value<double>() : std::nullopt;
+      if (!lo || !hi) {
+        throw InputError(path + ": uncertainty.\"" + key + "\"", written,
+                         "[lo, hi], two numbers in the key's unit");
+      }
+      range = Checked(info, key, UncertainRange::Form::kInterval, *lo, *hi, path, written);
+    } else if (const toml::table* form = node.as_table()) {
+      const std::optional<double> pm = (*form)["plus_minus"].value<double>();
+      const std::optional<double> pct = (*form)["plus_minus_percent"].value<double>();
+      if (form->size() != 1 || (!pm && !pct)) {
+        throw InputError(path + ": uncertainty.\"" + key + "\"", written,
+                         "{ plus_minus = h } or { plus_minus_percent = p }");
+      }
+      range = pm ? Checked(info, key, UncertainRange::Form::kPlusMinus, *pm, *pm, path, written)
+                 : Checked(info, key, UncertainRange::Form::kFraction, *pct / 100.0, *pct / 100.0,
+                           path, written);
+    } else {
+      throw InputError(path + ": uncertainty.\"" + key + "\"", written,
+                       "[lo, hi], { plus_minus = h } or { plus_minus_percent = p }");
+    }
+    range.from_defaults = defaults;
+    out.inputs[info.path] = range;
+  }
+}
+
+const toml::table* UncertaintyTable(const toml::table& root, const std::string& path) {
+  const toml::node* node = root.get("uncertainty");
+  if (node == nullptr) return nullptr;
+  if (const toml::table* table = node->as_table()) return table;
+  throw InputError(path + ": uncertainty", "not a table", "an [uncertainty] section");
+}
+
+toml::table Parse(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream out;
+    out << path << ":" << e.source().begin.line << ":" << e.source().begin.column
+        << ": TOML syntax error: " << e.description();
+    throw InputError(out.str());
+  }
+}
+
+}  // namespace
+
+std::span<const std::string_view> UncertainInputPaths() { return kInputs; }
+
+UncertaintyParams LoadUncertainty(const std::string& scene_path) {
+  UncertaintyParams params;
+  const toml::table root = Parse(scene_path);
+  const toml::table* table = UncertaintyTable(root, scene_path);
+  if (table == nullptr) return params;
+  UncertaintyParams own;
+  ReadTable(*table, scene_path, false, own, &params.defaults_file);
+  if (!params.defaults_file.empty()) {
+    const fs::path file =
+        (fs::path(scene_path).parent_path() / params.defaults_file).lexically_normal();
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      throw InputError(scene_path + ": uncertainty.defaults", "\"" + params.defaults_file + "\"",
+                       "an existing defaults file (" + file.string() + " not found)");
+    }
+    const toml::table defaults_root = Parse(file.string());
+    const toml::table* defaults = UncertaintyTable(defaults_root, file.string());
+    if (defaults == nullptr) {
+      throw InputError(file.string() + ": [uncertainty]", "nothing",
+                       "an [uncertainty] section with the default ranges");
+    }
+    ReadTable(*defaults, file.string(), true, params, nullptr);
+  }
+  for (auto& [path, range] : own.inputs) params.inputs[path] = range;
+  return params;
+}
+
+std::pair<std::string, UncertainRange> MakeUncertainRange(const std::string& key,
+                                                          UncertainRange::Form form, double a,
+                                                          double b, const std::string& where) {
+  const KeyInfo info = Resolve(key, where);
+  const std::string written = form == UncertainRange::Form::kInterval
+                                  ? "[" + Number(a) + ", " + Number(b) + "]"
+                              : form == UncertainRange::Form::kPlusMinus
+                                  ? "{ plus_minus = " + Number(a) + " }"
+                                  : "{ plus_minus_percent = " + Number(100.0 * a) + " }";
+  return {info.path, Checked(info, key, form, a, b, where, written)};
+}
+
+}  // namespace sideswipe::core
