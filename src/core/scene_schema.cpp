@@ -24,17 +24,17 @@ const KeySpec kSchema[] = {
   // Vehicle files, and per-test overrides in [bullet] / [target].
   {.section = "vehicle", .base = "name", .type = VT::kString, .required = true},
   {.section = "vehicle", .base = "mass", .kind = QK::kMass, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 100.0, .hi = 40000.0},
   {.section = "vehicle", .base = "yaw_inertia", .kind = QK::kInertia, .required = true,
    .range = Range::kPositive},
   {.section = "vehicle", .base = "length", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 1.5, .hi = 20.0},
   {.section = "vehicle", .base = "width", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 1.0, .hi = 2.6},
   {.section = "vehicle", .base = "height", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 0.8, .hi = 4.5},
   {.section = "vehicle", .base = "wheelbase", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 0.8, .hi = 12.0},
   {.section = "vehicle", .base = "cg_to_front_axle", .kind = QK::kLength, .required = true,
    .range = Range::kPositive, .group = "cg_position"},
   {.section = "vehicle", .base = "front_weight_fraction", .required = true, .range = Range::kOpen,
@@ -42,11 +42,11 @@ const KeySpec kSchema[] = {
   {.section = "vehicle", .base = "front_overhang", .kind = QK::kLength, .required = true,
    .range = Range::kNonNegative},
   {.section = "vehicle", .base = "track_front", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 0.8, .hi = 2.6},
   {.section = "vehicle", .base = "track_rear", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 0.8, .hi = 2.6},
   {.section = "vehicle", .base = "cg_height", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = 0.1, .hi = 2.5},
   {.section = "vehicle", .base = "roll_inertia", .kind = QK::kInertia, .required = true,
    .range = Range::kPositive},
   {.section = "vehicle", .base = "pitch_inertia", .kind = QK::kInertia, .required = true,
@@ -75,9 +75,12 @@ const KeySpec kSchema[] = {
    .doc = "target-frame x of the initial contact point (CG = 0, forward +)"},
   {.section = "impact", .base = "approach_angle", .kind = QK::kAngle, .required = true,
    .range = Range::kOpen, .lo = 0.0, .hi = kPi},
+  // Each car's speed within a road vehicle's (250 km/h); the closing speed between them is
+  // bounded by the loader (docs/input-bounds.md).
   {.section = "impact", .base = "approach_speed", .kind = QK::kSpeed, .required = true,
-   .range = Range::kPositive},
-  {.section = "impact", .base = "target_speed", .kind = QK::kSpeed},
+   .range = Range::kOpen, .lo = 0.0, .hi = 250.0 * units::kKph_mps},
+  {.section = "impact", .base = "target_speed", .kind = QK::kSpeed, .range = Range::kClosed,
+   .lo = -250.0 * units::kKph_mps, .hi = 250.0 * units::kKph_mps},
 
   // [contact].
   {.section = "contact", .base = "law", .type = VT::kString,
@@ -112,7 +115,8 @@ const KeySpec kSchema[] = {
    .range = Range::kNonNegative},
 
   // [solver].
-  {.section = "solver", .base = "end_time", .kind = QK::kTime, .range = Range::kPositive},
+  {.section = "solver", .base = "end_time", .kind = QK::kTime, .range = Range::kOpen, .lo = 0.0,
+   .hi = 600.0, .doc = "a sideswipe and its run-out on the tires end within minutes"},
   {.section = "solver", .base = "rel_tolerance", .range = Range::kPositive},
   {.section = "solver", .base = "abs_tolerance", .range = Range::kPositive},
   {.section = "solver", .base = "max_step", .kind = QK::kTime, .range = Range::kPositive},
@@ -178,10 +182,10 @@ const KeySpec kSchema[] = {
 };
 // clang-format on
 
-// [uncertainty] is read by core/uncertainty_section.cpp (its keys are --set paths, not rows here).
-constexpr std::array<std::string_view, 11> kSections{"bullet", "target",   "impact",     "contact",
-                                                     "tires",  "measured", "solver",     "scene3d",
-                                                     "smac",   "effects",  "uncertainty"};
+constexpr std::array<std::string_view, 10> kSections{"bullet", "target",   "impact", "contact",
+                                                     "tires",  "measured", "solver", "scene3d",
+                                                     "smac",   "effects"};
+// [uncertainty] is neither: its keys are --set paths, read by core/uncertainty_section.cpp.
 constexpr std::array<std::string_view, 0> kReserved{};
 
 bool InSection(const KeySpec& spec, std::string_view section) {

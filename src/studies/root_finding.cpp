@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "analytic/illinois.h"
 
 namespace sideswipe::studies {
 
@@ -125,51 +129,39 @@ RootResult SolveMonotoneRoot(const MonotoneRootProblem& p) {
     have_previous = true;
   }
 
-  // --- Illinois regula falsi on [xa, xb] (fa and fb of opposite signs).
-  // ---------------------------
-  int retained = 0;  // +1: a was kept last time, -1: b was kept.
-  auto record_bracket = [&]() {
-    result.bracketed = true;
-    const bool a_negative = fa < 0.0;
-    result.x_negative = a_negative ? xa : xb;
-    result.x_positive = a_negative ? xb : xa;
-  };
-  double fa_true = fa, fb_true = fb;  // f at the ends, before any Illinois halving.
-  auto record_values = [&]() {
-    result.f_negative = fa < 0.0 ? fa_true : fb_true;
-    result.f_positive = fa < 0.0 ? fb_true : fa_true;
-  };
-  record_bracket();
-  record_values();
-  while (result.evaluations < p.max_evaluations) {
-    if (std::abs(xb - xa) <= p.x_tolerance) return done(RootResult::Status::kBracketCollapsed);
-    double x = (xa * fb - xb * fa) / (fb - fa);
-    if (!std::isfinite(x) || x <= std::min(xa, xb) || x >= std::max(xa, xb)) {
-      x = 0.5 * (xa + xb);
-    }
+  // --- Illinois regula falsi on the bracket (analytic/illinois.h, the rig's one). -----------
+  analytic::IllinoisBracket bracket = xa < xb ? analytic::IllinoisBracket{xa, fa, xb, fb}
+                                              : analytic::IllinoisBracket{xb, fb, xa, fa};
+  std::vector<std::pair<double, double>> seen = {{xa, fa}, {xb, fb}};  // f before any halving
+  auto f = [&](double x) {
     const double fx = eval(x);
-    if (std::abs(fx) <= p.f_tolerance) {
-      result.x = x;
-      result.f = fx;
-      return done(RootResult::Status::kConverged);
+    seen.emplace_back(x, fx);
+    return fx;
+  };
+  auto accept = [&](double x, double fx) {
+    if (!(std::abs(fx) <= p.f_tolerance)) return false;
+    result.x = x;
+    result.f = fx;
+    return true;
+  };
+  const analytic::IllinoisEnd end = analytic::ShrinkIllinois(
+      f, bracket, p.x_tolerance, p.max_evaluations - result.evaluations, accept);
+  if (end == analytic::IllinoisEnd::kAccepted) return done(RootResult::Status::kConverged);
+  // The last bracket, with the residuals at its ends as evaluated.
+  auto true_f = [&](double x) {
+    for (auto it = seen.rbegin(); it != seen.rend(); ++it) {
+      if (it->first == x) return it->second;
     }
-    if ((fx < 0.0) == (fb < 0.0)) {
-      xb = x;
-      fb = fx;
-      fb_true = fx;
-      if (retained == +1) fa *= 0.5;
-      retained = +1;
-    } else {
-      xa = x;
-      fa = fx;
-      fa_true = fx;
-      if (retained == -1) fb *= 0.5;
-      retained = -1;
-    }
-    record_bracket();
-    record_values();
-  }
-  return done(RootResult::Status::kBudgetExhausted);
+    return 0.0;
+  };
+  const double f_a = true_f(bracket.a), f_b = true_f(bracket.b);
+  result.bracketed = true;
+  result.x_negative = f_a < 0.0 ? bracket.a : bracket.b;
+  result.f_negative = f_a < 0.0 ? f_a : f_b;
+  result.x_positive = f_a < 0.0 ? bracket.b : bracket.a;
+  result.f_positive = f_a < 0.0 ? f_b : f_a;
+  return done(end == analytic::IllinoisEnd::kCollapsed ? RootResult::Status::kBracketCollapsed
+                                                       : RootResult::Status::kBudgetExhausted);
 }
 
 }  // namespace sideswipe::studies

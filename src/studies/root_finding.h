@@ -5,6 +5,9 @@
 // plain regula falsi stalls. Shared by stiffness tuning (sliding distance falls as k rises) and
 // the speed-for-angle family (sliding distance rises with speed).
 //
+// The Illinois phase is the rig's one solver, analytic/illinois.h, which the planar model's event
+// location also uses.
+//
 // Bracketing: f(x0), then a first step of `first_step_fraction` * x0 (or the caller's model of the
 // first step) in the direction that the sign of f(x0) and the monotonicity call for, then secant
 // extrapolation through the last two points (overshot by 10 % so the sign usually changes on that
