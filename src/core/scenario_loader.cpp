@@ -302,22 +302,6 @@ void CheckFinite(const Entry& entry, double value) {
   }
 }
 
-bool InRange(const KeySpec& spec, double si) {
-  switch (spec.range) {
-    case Range::kAny:
-      return true;
-    case Range::kPositive:
-      return si > 0.0;
-    case Range::kNonNegative:
-      return si >= 0.0;
-    case Range::kOpen:
-      return si > spec.lo && si < spec.hi;
-    case Range::kClosed:
-      return si >= spec.lo && si <= spec.hi;
-  }
-  return false;
-}
-
 std::string TypeExpectation(const KeySpec& spec, const std::string& suffix) {
   switch (spec.type) {
     case ValueType::kNumber:
@@ -354,7 +338,7 @@ Resolved ResolveEntry(const Entry& entry, const KeySpec& spec, const std::string
       if (v.type != Value::Type::kInteger && v.type != Value::Type::kFloat) throw type_error();
       CheckFinite(entry, v.number);
       r.si = v.number * factor;
-      if (!InRange(spec, r.si)) {
+      if (!InSpecRange(spec, r.si)) {
         throw InputError(entry.Where(), v.repr, ExpectedRange(spec, suffix));
       }
       break;
@@ -363,7 +347,7 @@ Resolved ResolveEntry(const Entry& entry, const KeySpec& spec, const std::string
       if (v.type != Value::Type::kInteger) throw type_error();
       r.integer = v.integer;
       r.si = static_cast<double>(v.integer);
-      if (!InRange(spec, r.si)) {
+      if (!InSpecRange(spec, r.si)) {
         throw InputError(entry.Where(), v.repr, ExpectedRange(spec, suffix));
       }
       break;
@@ -395,7 +379,7 @@ Resolved ResolveEntry(const Entry& entry, const KeySpec& spec, const std::string
       }
       for (double x : v.numbers) {
         CheckFinite(entry, x);
-        if (!InRange(spec, x * factor)) {
+        if (!InSpecRange(spec, x * factor)) {
           throw InputError(entry.Where(), v.repr,
                            "every element " + ExpectedRange(spec, suffix).substr(2));
         }

@@ -203,6 +203,22 @@ std::string FormatBound(double value) {
 }  // namespace
 
 std::span<const KeySpec> SceneSchema() { return kSchema; }
+
+bool InSpecRange(const KeySpec& spec, double si) {
+  switch (spec.range) {
+    case Range::kAny:
+      return true;
+    case Range::kPositive:
+      return si > 0.0;
+    case Range::kNonNegative:
+      return si >= 0.0;
+    case Range::kOpen:
+      return si > spec.lo && si < spec.hi;
+    case Range::kClosed:
+      return si >= spec.lo && si <= spec.hi;
+  }
+  return false;
+}
 std::span<const std::string_view> SceneSections() { return kSections; }
 std::span<const std::string_view> ReservedSections() { return kReserved; }
 

@@ -71,6 +71,9 @@ struct KeyMatch {
 /// "vehicle" key; "vehicle" for vehicle files).
 KeyMatch MatchKey(std::string_view section, std::string_view key);
 
+/// Whether `si` lies in the valid range of `spec` [SI].
+bool InSpecRange(const KeySpec& spec, double si);
+
 /// Text for the "expected ..." part of a range error, in the unit the user wrote, e.g.
 /// "a positive stiffness" or "an angle in (0, 180) deg".
 std::string ExpectedRange(const KeySpec& spec, std::string_view suffix);

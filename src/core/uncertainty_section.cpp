@@ -41,22 +41,6 @@ std::string InputList() {
   return list + " (each with the unit suffix of its --set key, e.g. \"impact.approach_angle_deg\")";
 }
 
-bool InRange(const KeySpec& spec, double si) {
-  switch (spec.range) {
-    case Range::kAny:
-      return std::isfinite(si);
-    case Range::kPositive:
-      return si > 0.0;
-    case Range::kNonNegative:
-      return si >= 0.0;
-    case Range::kOpen:
-      return si > spec.lo && si < spec.hi;
-    case Range::kClosed:
-      return si >= spec.lo && si <= spec.hi;
-  }
-  return false;
-}
-
 /// The schema row and SI factor of `key`; throws naming `where` for a path the studies cannot vary.
 struct KeyInfo {
   std::string path;  ///< "section.base".
@@ -99,8 +83,8 @@ UncertainRange Checked(const KeyInfo& info, const std::string& key, UncertainRan
     case UncertainRange::Form::kInterval:
       r.lo = a * info.factor;
       r.hi = b * info.factor;
-      if (!std::isfinite(a) || !std::isfinite(b) || !(a <= b) || !InRange(*info.spec, r.lo) ||
-          !InRange(*info.spec, r.hi)) {
+      if (!std::isfinite(a) || !std::isfinite(b) || !(a <= b) || !InSpecRange(*info.spec, r.lo) ||
+          !InSpecRange(*info.spec, r.hi)) {
         std::string each = ExpectedRange(*info.spec, info.suffix);  // "a ..." or "an ..."
         each = each.substr(each.find(' ') + 1);
         throw InputError(at, written, "[lo, hi] with lo <= hi, each " + each);
