@@ -26,6 +26,12 @@ constexpr double kAngleCountSlack = 1e-9;
 /// Largest angle count a range may produce (a typo such as step 0.0001 stops here).
 constexpr std::size_t kMaxAngles = 10000;
 
+std::string Metres(double x_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f m", x_m);
+  return text;
+}
+
 std::string Kph(double v_mps) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f km/h", v_mps / kKph_mps);
@@ -76,6 +82,10 @@ SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double targe
       break;
     case StaircaseResult::Status::kBelowRange:
       s.note = "needs less than " + Kph(options.speed_min_mps);
+      break;
+    case StaircaseResult::Status::kJumpsOver:
+      s.note = StaircaseStatusName(r.status) + ": at " + Kph(r.x) + " it steps from " +
+               Metres(r.below_m) + " to " + Metres(r.above_m);
       break;
     default:
       s.note = StaircaseStatusName(r.status);
