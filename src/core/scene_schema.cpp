@@ -144,6 +144,8 @@ const KeySpec kSchema[] = {
 
   // [smac]: the EDSMAC-style crush contact model (analytic/smac_contact.h). All keys are required
   // once the section is given (checked by the loader); restitution C1, C2 keep EDSMAC's inch units.
+  {.section = "smac", .base = "defaults", .type = VT::kString,
+   .doc = "file whose [smac] keys apply where the scene gives none, relative to the scene"},
   {.section = "smac", .base = "ray_spacing", .kind = QK::kAngle, .range = Range::kClosed,
    .lo = kPi / 180.0, .hi = 5.0 * kPi / 180.0, .doc = "angle between outline rays (EDSMAC 1-5 deg)"},
   {.section = "smac", .base = "bullet_kv", .kind = QK::kQuadraticStiffness,
@@ -183,7 +185,8 @@ const KeySpec kSchema[] = {
 constexpr std::array<std::string_view, 10> kSections{"bullet", "target",   "impact", "contact",
                                                      "tires",  "measured", "solver", "scene3d",
                                                      "smac",   "effects"};
-constexpr std::array<std::string_view, 1> kReserved{"uncertainty"};
+// [uncertainty] is neither: its keys are --set paths, read by core/uncertainty_section.cpp.
+constexpr std::array<std::string_view, 0> kReserved{};
 
 bool InSection(const KeySpec& spec, std::string_view section) {
   if (spec.section == section) return true;
@@ -200,6 +203,22 @@ std::string FormatBound(double value) {
 }  // namespace
 
 std::span<const KeySpec> SceneSchema() { return kSchema; }
+
+bool InSpecRange(const KeySpec& spec, double si) {
+  switch (spec.range) {
+    case Range::kAny:
+      return true;
+    case Range::kPositive:
+      return si > 0.0;
+    case Range::kNonNegative:
+      return si >= 0.0;
+    case Range::kOpen:
+      return si > spec.lo && si < spec.hi;
+    case Range::kClosed:
+      return si >= spec.lo && si <= spec.hi;
+  }
+  return false;
+}
 std::span<const std::string_view> SceneSections() { return kSections; }
 std::span<const std::string_view> ReservedSections() { return kReserved; }
 

@@ -9,6 +9,7 @@
 #include "report/benchmark_section.h"
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
+#include "report/edsmac_speed_section.h"
 #include "report/scene3d_section.h"
 #include "report/series_section.h"
 #include "report/staged_tests_section.h"
@@ -31,6 +32,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendConventionsSection, nullptr},
       {AppendAnimationSection, nullptr},
       {AppendCrushComparisonSection, WriteCrushFiles},
+      {AppendEdsmacSpeedSection, WriteEdsmacSpeedFiles},
       {AppendScene3dSection, nullptr},
       {AppendBenchmarkSection, WriteBenchmarkFiles},
       {AppendDiagnosisSection, WriteDiagnosisFiles},

@@ -5,6 +5,9 @@
 // plain regula falsi stalls. Shared by stiffness tuning (sliding distance falls as k rises) and
 // the speed-for-angle family (sliding distance rises with speed).
 //
+// The Illinois phase is the rig's one solver, analytic/illinois.h, which the planar model's event
+// location also uses.
+//
 // Bracketing: f(x0), then a first step of `first_step_fraction` * x0 (or the caller's model of the
 // first step) in the direction that the sign of f(x0) and the monotonicity call for, then secant
 // extrapolation through the last two points (overshot by 10 % so the sign usually changes on that
@@ -50,6 +53,11 @@ struct RootResult {
   double x = 0.0;       ///< Best x found (the range end for kBelowRange / kAboveRange).
   double f = 0.0;       ///< f(x).
   int evaluations = 0;  ///< Calls of f, bracketing included.
+  /// The last bracket of the sign change, once one was found (`bracketed`): the x where f < 0 and
+  /// the x where f > 0, with f there. A staircase f ends on both sides of its step.
+  bool bracketed = false;
+  double x_negative = 0.0, f_negative = 0.0;
+  double x_positive = 0.0, f_positive = 0.0;
   bool converged() const { return status == Status::kConverged; }
 };
 

@@ -7,7 +7,10 @@
 
 #include "core/csv_table.h"
 #include "core/errors.h"
+#include "studies/damage_match.h"
+#include "studies/model_tuning.h"
 #include "studies/root_finding.h"
+#include "studies/staircase_root.h"
 #include "studies/stiffness_tuning.h"
 #include "studies/study_run.h"
 
@@ -24,10 +27,71 @@ constexpr double kAngleCountSlack = 1e-9;
 /// Largest angle count a range may produce (a typo such as step 0.0001 stops here).
 constexpr std::size_t kMaxAngles = 10000;
 
+std::string Metres(double x_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f m", x_m);
+  return text;
+}
+
 std::string Kph(double v_mps) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f km/h", v_mps / kKph_mps);
   return text;
+}
+
+/// The smac speed solve: the crushed extent is a staircase in speed (staircase_root.h).
+SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double target_m,
+                                    const SpeedSolveOptions& options, core::Trajectory& scratch,
+                                    std::optional<double> speed_guess_mps) {
+  core::Scenario trial = scenario;
+  trial.impact.approach_speed_mps = speed_guess_mps.value_or(scenario.impact.approach_speed_mps);
+  SimulateDamage_m(trial, options.model, scratch);
+  StaircaseProblem p;
+  p.half_window_m = HalfRayWidth_m(scratch, trial);
+  p.measure_m = [&](double v_mps) {
+    trial.impact.approach_speed_mps = v_mps;
+    return SimulateDamage_m(trial, options.model, scratch);
+  };
+  p.target_m = target_m;
+  p.increasing = true;
+  p.x_min = options.speed_min_mps;
+  p.x_max = options.speed_max_mps;
+  p.x_guess = trial.impact.approach_speed_mps;
+  p.x_resolution = kSpeedResolution_mps;
+  p.tolerance_m = options.tolerance_m;
+  p.find_window = options.find_bracket;
+  p.max_evaluations = options.max_evaluations;
+  const StaircaseResult r = SolveStaircase(p);
+
+  SpeedSolution s;
+  s.approach_angle_rad = scenario.impact.approach_angle_rad;
+  s.approach_speed_mps = r.x;
+  s.speed_lo_mps = r.x_lo;
+  s.speed_hi_mps = r.x_hi;
+  s.sliding_distance_m = r.measure_m;
+  s.evaluations = r.evaluations + 1;
+  s.solved = r.solved();
+  trial.impact.approach_speed_mps = r.x;
+  s.closing_speed_mps = ClosingSpeed_mps(trial);
+  switch (r.status) {
+    case StaircaseResult::Status::kRoot:
+    case StaircaseResult::Status::kWindow:
+    case StaircaseResult::Status::kStepOnly:
+      break;
+    case StaircaseResult::Status::kAboveRange:
+      s.note = "needs more than " + Kph(options.speed_max_mps);
+      break;
+    case StaircaseResult::Status::kBelowRange:
+      s.note = "needs less than " + Kph(options.speed_min_mps);
+      break;
+    case StaircaseResult::Status::kJumpsOver:
+      s.note = StaircaseStatusName(r.status) + ": at " + Kph(r.x) + " it steps from " +
+               Metres(r.below_m) + " to " + Metres(r.above_m);
+      break;
+    default:
+      s.note = StaircaseStatusName(r.status);
+  }
+  return s;
 }
 
 }  // namespace
@@ -36,11 +100,14 @@ SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, doubl
                                            const SpeedSolveOptions& options,
                                            core::Trajectory& scratch,
                                            std::optional<double> speed_guess_mps) {
+  if (options.model == models::ModelKind::kSmac) {
+    return SolveSpeedOnStaircase(scenario, target_sliding_m, options, scratch, speed_guess_mps);
+  }
   core::Scenario trial = scenario;
   MonotoneRootProblem problem;
   problem.f = [&](double v_mps) {
     trial.impact.approach_speed_mps = v_mps;
-    return SimulateSlidingDistance_m(trial, scratch) - target_sliding_m;
+    return SimulateDamage_m(trial, options.model, scratch) - target_sliding_m;
   };
   problem.increasing = true;
   problem.x_min = options.speed_min_mps;
@@ -66,6 +133,7 @@ SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, doubl
   s.solved = root.converged();
   trial.impact.approach_speed_mps = root.x;
   s.closing_speed_mps = ClosingSpeed_mps(trial);
+  s.speed_lo_mps = s.speed_hi_mps = root.x;
   switch (root.status) {
     case RootResult::Status::kConverged:
       break;
@@ -123,19 +191,24 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
                                     core::Trajectory& scratch) {
   SpeedAngleFamily family;
   family.scene_id = scenario.id;
-  family.target_sliding_m = MeasuredSlidingDistance_m(scenario);
+  family.model = options.solve.model;
+  family.target_sliding_m = MeasuredDamage_m(scenario, family.model);
   family.scene_angle_rad = scenario.impact.approach_angle_rad;
   family.scene_speed_mps = scenario.impact.approach_speed_mps;
   core::Scenario base = scenario;
   if (options.tune_first) {
-    const TuneResult tuned = TuneStiffness(scenario, TuneOptions{}, scratch);
-    base.contact.law.stiffness_N_per_m = tuned.k_N_per_m;
+    ModelTuneOptions tune;
+    tune.model = family.model;
+    const ModelTuneResult tuned = TuneModel(scenario, tune, scratch);
+    base = WithTuned(scenario, tuned);
+    if (family.model == models::ModelKind::kSmac) family.kv_scale = tuned.value;
     family.k_tuned = true;
     family.evaluations += tuned.iterations;
   }
   family.k_N_per_m = base.contact.law.stiffness_N_per_m;
   std::optional<double> guess;
-  for (const double angle_rad : options.angles.Angles_rad()) {
+  const std::vector<double> angles = options.angles.Angles_rad();
+  for (const double angle_rad : angles) {
     core::Scenario trial = base;
     trial.impact.approach_angle_rad = angle_rad;
     SpeedSolution s =
@@ -143,6 +216,8 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
     family.evaluations += s.evaluations;
     if (s.solved) guess = s.approach_speed_mps;
     family.points.push_back(std::move(s));
+    if (options.progress)
+      options.progress(static_cast<int>(family.points.size()), static_cast<int>(angles.size()));
   }
   return family;
 }
@@ -153,13 +228,14 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
 }
 
 std::string SpeedAngleCsv(const SpeedAngleFamily& family) {
-  // Speeds are empty and the note says why where no speed reproduces the sliding distance.
+  // Speeds are empty and the note says why where no speed reproduces the sliding distance; the
+  // crush model's family adds the bracket of speeds whose crushed extent matches (its staircase).
   auto solved = [](double (*value)(const SpeedSolution&)) {
     return [value](const SpeedSolution& s) {
       return s.solved ? core::CsvNumber(value(s)) : std::string();
     };
   };
-  const core::CsvTable<SpeedSolution> table({
+  std::vector<core::CsvColumn<SpeedSolution>> columns = {
       {"angle_deg",
        [](const SpeedSolution& s) { return core::CsvNumber(s.approach_angle_rad / kDeg_rad); }},
       {"approach_speed_kph",
@@ -172,8 +248,14 @@ std::string SpeedAngleCsv(const SpeedAngleFamily& family) {
       {"solved", [](const SpeedSolution& s) { return core::CsvBool(s.solved); }},
       {"note",
        [](const SpeedSolution& s) { return s.solved ? std::string() : core::CsvQuoted(s.note); }},
-  });
-  return table.Text(family.points);
+  };
+  if (family.model == models::ModelKind::kSmac) {
+    columns.push_back(
+        {"speed_lo_kph", solved([](const SpeedSolution& s) { return s.speed_lo_mps / kKph_mps; })});
+    columns.push_back(
+        {"speed_hi_kph", solved([](const SpeedSolution& s) { return s.speed_hi_mps / kKph_mps; })});
+  }
+  return core::CsvTable<SpeedSolution>(std::move(columns)).Text(family.points);
 }
 
 }  // namespace sideswipe::studies
