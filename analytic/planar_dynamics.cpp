@@ -11,11 +11,12 @@ constexpr double kGravity_mps2 = 9.80665;  // standard gravity, model.md "Vehicl
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
                                ContactModel model)
-    : axle_model_{AxleModel::FromVehicle(scenario.bullet, scenario.tires.mu),
-                  AxleModel::FromVehicle(scenario.target, scenario.tires.mu)},
+    : axle_model_{AxleModel::FromVehicle(scenario.bullet, ExtraForces::AxleMu(scenario)),
+                  AxleModel::FromVehicle(scenario.target, ExtraForces::AxleMu(scenario))},
       geometry_(geometry),
       friction_(scenario.contact.mu_slide),
-      force_law_(MakeForceLaw(scenario.contact.law)) {
+      force_law_(MakeForceLaw(scenario.contact.law)),
+      extra_(scenario, geometry) {
   if (model == ContactModel::kSmac) {
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
     return;  // the effects extend the spring contact only
@@ -70,8 +71,10 @@ void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
 void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
                                        const BodyWrench& on_bullet, const BodyWrench& on_target,
                                        std::array<VehicleResponse, 2>& out) const {
-  out[0] = SolveVehicle(0, state, mode, on_bullet);
-  out[1] = SolveVehicle(1, state, mode, on_target);
+  BodyWrench bullet_total = on_bullet, target_total = on_target;  // + generic terms, truths
+  extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total);
+  out[0] = SolveVehicle(0, state, mode, bullet_total);
+  out[1] = SolveVehicle(1, state, mode, target_total);
 }
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
@@ -139,6 +142,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
                          : force_law_->Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps);
   }
   if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
+  if (active)
+    e.normal_N =
+        std::max(e.normal_N + extra_.NormalExtra_N(bullet, target, e.kin, e.normal_N), 0.0);
 
   switch (mode.contact) {
     case ContactMode::kSlidePositive:
@@ -165,6 +171,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     case ContactMode::kOpen:
     case ContactMode::kEnded:
       break;
+  }
+  if (active && mode.contact != ContactMode::kStuck) {  // generic terms, truth friction law
+    e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N);
   }
   Respond(state, mode, e.kin, e.normal_N, e.tangent_N, e.vehicle);
   e.contact_position_m = e.kin.p_x_m;

@@ -25,6 +25,7 @@
 #include "analytic/contact_geometry.h"
 #include "analytic/contact_hysteresis.h"
 #include "analytic/force_law.h"
+#include "analytic/generic_force_terms.h"
 #include "analytic/rolling_resistance.h"
 #include "analytic/smac_contact.h"
 #include "analytic/sprung_mass.h"
@@ -170,6 +171,7 @@ class PlanarDynamics {
   EffectContactLaw effect_law_;
   std::array<double, 2> rolling_limit_N_{0.0, 0.0};
   std::array<SprungMassModel, 2> sprung_{};
+  ExtraForces extra_;  ///< Generic terms and the truth effects (generic_force_terms.h).
   double d_max_m_ = 0.0;
 };
 

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "diagnose/diagnosis.h"
 #include "diagnose/diagnosis_report.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::cli {
 
@@ -24,14 +25,45 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
   diagnose::DiagnoseOptions o;
   o.max_rounds = options.max_rounds;
   o.parallel = !options.serial;
-  const diagnose::DiagnosisResult r = diagnose::Diagnose(measured, o);
+  o.model = models::ParseModelKind(options.model, "--model");
+  o.discover = !options.no_discovery;
+  std::vector<diagnose::MeasuredCase> second;
+  for (const std::string& pair : options.carry_over) {
+    const std::size_t colon = pair.rfind(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size()) {
+      throw core::InputError("--carry-over " + pair, "\"" + pair + "\"",
+                             "SCENE:CSV, a scene and its measured time series");
+    }
+    second.push_back(
+        diagnose::LoadMeasuredCase(pair.substr(0, colon), pair.substr(colon + 1), options.sets));
+  }
+  const diagnose::DiagnosisResult r = diagnose::Diagnose(measured, o, second);
   const std::string problems = diagnose::WriteDiagnosis(r, options.out_dir);
   if (!problems.empty()) std::cerr << "sideswipe: warning: " << problems;
-  std::cout << Format("%s: effect %s, gap %.4f -> %.4f (%s; %d model runs, %.1f s)\n",
-                      r.case_id.c_str(), r.effect.c_str(), r.gap_before, r.gap_after,
-                      r.mode.c_str(), r.model_runs, r.seconds);
-  std::cout << Format("  wrote %s/diagnosis.json and %s/REPORT.md\n", options.out_dir.c_str(),
-                      options.out_dir.c_str());
+  std::cout << Format(
+      "%s: effect %s, gap %.4f -> %.4f (library) -> %.4f (final) (%s, model %s; "
+      "%d model runs, %.1f s)\n",
+      r.case_id.c_str(), r.effect.c_str(), r.gap_before, r.gap_library, r.gap_after, r.mode.c_str(),
+      r.model_kind.c_str(), r.model_runs, r.seconds);
+  std::cout << "  after the library: " << diagnose::VerdictText(r.adequacy_library) << "\n";
+  for (const diagnose::Discovered& d : r.discovered) {
+    std::string terms;
+    for (const diagnose::DiscoveredTerm& t : d.terms) {
+      terms += Format("%s%+.4g %s * %s", terms.empty() ? "" : " ", t.coefficient, t.unit.c_str(),
+                      t.name.c_str());
+    }
+    std::cout << Format("  discovered on the %s (%s): %s; gap %.4f -> %.4f\n    %s\n",
+                        d.acts_on.c_str(), d.direction.c_str(), terms.c_str(), d.gap_before,
+                        d.gap_after, d.interpretation.c_str());
+  }
+  if (r.discovery.tried && r.discovered.empty()) {
+    std::cout << "  discovery: nothing accepted (" << r.discovery.reason << ")\n";
+  }
+  if (r.discovery.tried) std::cout << "  carry-over: " << r.discovery.carry_over << "\n";
+  std::cout << "  final model: " << diagnose::VerdictText(r.adequacy) << "\n";
+  for (const std::string& w : r.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
+  std::cout << Format("  wrote %s/diagnosis.json, %s/REPORT.md and %s/final_scene.toml\n",
+                      options.out_dir.c_str(), options.out_dir.c_str(), options.out_dir.c_str());
   return 0;
 }
 

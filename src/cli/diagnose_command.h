@@ -1,8 +1,10 @@
-// `sideswipe diagnose SCENE [--measured FILE.csv] [--set path=value ...] [--out DIR]
-// [--max-rounds N] [--serial]`: the discrepancy workflow (diagnose/diagnosis.h) on a measured case.
-// With a CSV it compares the channels; without, the scene's measured scalars. Writes
-// DIR/diagnosis.json and DIR/REPORT.md with overlay plots, and prints the named effect and the
-// gap before and after.
+// `sideswipe diagnose SCENE [--measured FILE.csv] [--model KIND] [--carry-over SCENE:CSV ...]
+// [--no-discovery] [--set path=value ...] [--out DIR] [--max-rounds N] [--serial]`: the
+// discrepancy workflow (diagnose/diagnosis.h) on a measured case. With a CSV it compares the
+// channels; without, the scene's measured scalars. Writes DIR/diagnosis.json, DIR/REPORT.md with
+// overlay plots and DIR/final_scene.toml, and prints the named effect, the verdict after the
+// library and at the end ("UNEXPLAINED" with its channels and windows), the discovered terms and
+// the gap before, after the library and at the end.
 #pragma once
 
 #include <string>
@@ -17,6 +19,10 @@ struct DiagnoseCommandOptions {
   std::string out_dir = "diagnosis";  ///< Output folder.
   int max_rounds = 3;                 ///< Effects added at most.
   bool serial = false;                ///< Fit the candidates one after another.
+  std::string model = "spring";       ///< Base model: spring, smac or scene3d.
+  /// Second cases with the same hidden effect, SCENE:CSV, for the carry-over of discovered terms.
+  std::vector<std::string> carry_over;
+  bool no_discovery = false;  ///< Library only.
 };
 
 /// Runs the subcommand; returns 0. Throws InputError / ModelError.

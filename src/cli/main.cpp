@@ -95,12 +95,24 @@ int main(int argc, char** argv) {
   diagnose_cmd->add_option("--max-rounds", diagnose.max_rounds, "Effects added at most")
       ->capture_default_str();
   diagnose_cmd->add_flag("--serial", diagnose.serial, "Fit the candidates on one thread");
+  diagnose_cmd->add_option("--model", diagnose.model, "Base model: spring, smac or scene3d")
+      ->capture_default_str();
+  diagnose_cmd
+      ->add_option("--carry-over", diagnose.carry_over,
+                   "SCENE:CSV of a second case with the same hidden effect (repeatable)")
+      ->allow_extra_args(false);
+  diagnose_cmd->add_flag("--no-discovery", diagnose.no_discovery,
+                         "Library effects only, no discovery of missing terms");
 
   cli::SynthCommandOptions synth;
   CLI::App* synth_cmd =
       app.add_subcommand("synth", "Measured-like data from the model with a hidden effect");
   synth_cmd->add_option("scene", synth.scene, "Scene TOML file")->required();
-  synth_cmd->add_option("--effect", synth.effect, "Effect name, or none")->capture_default_str();
+  synth_cmd
+      ->add_option("--effect", synth.effect,
+                   "Effect name (library, or braked_target, cornering_tires, "
+                   "speed_friction), or none")
+      ->capture_default_str();
   synth_cmd->add_option("--param", synth.params, "Effect parameter name=value (repeatable)")
       ->allow_extra_args(false);
   synth_cmd->add_option("--seed", synth.seed, "Noise seed")->capture_default_str();
@@ -111,6 +123,8 @@ int main(int argc, char** argv) {
       ->add_option("--set", synth.sets, "Override a scene value, section.key=value (repeatable)")
       ->allow_extra_args(false);
   synth_cmd->add_option("--out", synth.out, "Output CSV file")->required();
+  synth_cmd->add_option("--model", synth.model, "Model that makes the data: spring, smac, scene3d")
+      ->capture_default_str();
 
   cli::SweepCommandOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(

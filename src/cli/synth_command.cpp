@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "diagnose/synthetic_data.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::cli {
 
@@ -18,6 +19,7 @@ int RunSynth(const SynthCommandOptions& options) {
   o.seed = options.seed;
   o.noise_scale = options.noise_scale;
   o.offset = !options.no_offset;
+  o.model = models::ParseModelKind(options.model, "--model");
   for (const std::string& p : options.params) {
     const std::size_t eq = p.find('=');
     double value = 0.0;

@@ -1,7 +1,8 @@
-// `sideswipe synth SCENE [--effect NAME] [--param name=value ...] [--seed N] [--noise-scale X]
-// [--no-offset] [--set path=value ...] --out FILE.csv`: measured-like data from the model with
-// an effect switched on, noise, a constant offset and the 40 Hz filter, in the measured-data.md
-// CSV format (diagnose/synthetic_data.h).
+// `sideswipe synth SCENE [--effect NAME] [--param name=value ...] [--model KIND] [--seed N]
+// [--noise-scale X] [--no-offset] [--set path=value ...] --out FILE.csv`: measured-like data from
+// a model (spring, smac or scene3d) with an effect switched on (a library effect, or a truth
+// effect outside the library: braked_target, cornering_tires, speed_friction), noise, a constant
+// offset and the 40 Hz filter, in the measured-data.md CSV format (diagnose/synthetic_data.h).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,7 @@ struct SynthCommandOptions {
   bool no_offset = false;           ///< Leave the offsets out.
   std::vector<std::string> sets;    ///< --set overrides.
   std::string out;                  ///< Output CSV.
+  std::string model = "spring";     ///< Model that makes the data: spring, smac, scene3d.
 };
 
 /// Runs the subcommand; returns 0. Throws InputError for a bad effect or parameter.

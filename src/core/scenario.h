@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/generic_terms.h"
 #include "core/vehicle.h"
 
 namespace sideswipe::core {
@@ -130,6 +131,18 @@ struct EffectsParams {
   double sprung_frequency_hz = 0.0;
   /// sprung_mass_compliance: damping ratio of body on wheels [-].
   double sprung_damping_ratio = 0.3;
+  /// Generic force terms (core/generic_terms.h): what the diagnosis discovers; any run applies
+  /// them.
+  std::vector<GenericTerm> terms;
+  // Effects outside the diagnosis library (synth's truths; docs/diagnosis.md "Proof outside the
+  // library"), each off at 0 (analytic/generic_force_terms.h):
+  /// A braked target: Coulomb longitudinal tire force -mu_b*W*sign(u) on the target [-].
+  double braked_target_mu = 0.0;
+  /// Tires with a cornering stiffness C = coefficient * axle load instead of grip up to the
+  /// Coulomb limit (both vehicles; still capped at mu*W_axle) [1/rad].
+  double cornering_coefficient_per_rad = 0.0;
+  /// Inter-vehicle friction that grows with the sliding speed: mu*(1 + slope*|v_s|) [s/m].
+  double friction_speed_slope_s_per_m = 0.0;
 
   bool RollingOn() const { return rolling_resistance_c_rr > 0.0; }
   bool DampingOn() const { return contact_damping_N_s_per_m > 0.0; }
@@ -138,7 +151,17 @@ struct EffectsParams {
   bool SprungOn() const { return sprung_frequency_hz > 0.0; }
   /// Any effect that changes the normal force law.
   bool ContactLawOn() const { return DampingOn() || ProgressiveOn() || HysteresisOn(); }
-  bool AnyOn() const { return RollingOn() || ContactLawOn() || SprungOn(); }
+  /// Any of the diagnosis library's five effects.
+  bool AnyLibraryOn() const { return RollingOn() || ContactLawOn() || SprungOn(); }
+  bool TermsOn() const { return !terms.empty(); }
+  bool BrakedTargetOn() const { return braked_target_mu > 0.0; }
+  bool CorneringOn() const { return cornering_coefficient_per_rad > 0.0; }
+  bool FrictionSpeedOn() const { return friction_speed_slope_s_per_m != 0.0; }
+  /// Any force beyond the library's effects (generic terms or a truth effect).
+  bool ExtraForcesOn() const {
+    return TermsOn() || BrakedTargetOn() || CorneringOn() || FrictionSpeedOn();
+  }
+  bool AnyOn() const { return RollingOn() || ContactLawOn() || SprungOn() || ExtraForcesOn(); }
 };
 
 struct Scenario {

@@ -709,6 +709,18 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
   fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
+  for (int p = 0; p < kTermPlaceCount; ++p) {
+    const auto place = static_cast<TermPlace>(p);
+    const std::string key = PlaceKey(place);
+    if (const Resolved* r = effects.Find(key)) {
+      for (const GenericTerm& t : ParseTerms(place, r->text, r->where)) fx.terms.push_back(t);
+    }
+  }
+  fx.braked_target_mu = effects.Number("braked_target_mu", fx.braked_target_mu);
+  fx.cornering_coefficient_per_rad =
+      effects.Number("cornering_coefficient_per_rad", fx.cornering_coefficient_per_rad);
+  fx.friction_speed_slope_s_per_m =
+      effects.Number("friction_speed_slope_s_per_m", fx.friction_speed_slope_s_per_m);
   return s;
 }
 

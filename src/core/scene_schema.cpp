@@ -173,6 +173,26 @@ const KeySpec kSchema[] = {
    .range = Range::kNonNegative, .doc = "sprung_mass_compliance: body-on-wheels frequency, 0 = off"},
   {.section = "effects", .base = "sprung_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0, .doc = "sprung_mass_compliance: damping ratio"},
+  // Generic force terms (core/generic_terms.h), "c*feature + ..." per place they act.
+  {.section = "effects", .base = "term_bullet_x", .type = VT::kString, .doc = "bullet x force terms"},
+  {.section = "effects", .base = "term_bullet_y", .type = VT::kString, .doc = "bullet y force terms"},
+  {.section = "effects", .base = "term_bullet_yaw", .type = VT::kString,
+   .doc = "bullet yaw moment terms"},
+  {.section = "effects", .base = "term_target_x", .type = VT::kString, .doc = "target x force terms"},
+  {.section = "effects", .base = "term_target_y", .type = VT::kString, .doc = "target y force terms"},
+  {.section = "effects", .base = "term_target_yaw", .type = VT::kString,
+   .doc = "target yaw moment terms"},
+  {.section = "effects", .base = "term_contact_normal", .type = VT::kString,
+   .doc = "contact normal force terms"},
+  {.section = "effects", .base = "term_contact_tangential", .type = VT::kString,
+   .doc = "contact tangential force terms"},
+  // Effects outside the diagnosis library (synth truths; analytic/generic_force_terms.h).
+  {.section = "effects", .base = "braked_target_mu", .range = Range::kClosed, .lo = 0.0, .hi = 1.5,
+   .doc = "braked target: -mu_b*W*sign(u) on the target, 0 = off"},
+  {.section = "effects", .base = "cornering_coefficient_per_rad", .range = Range::kClosed,
+   .lo = 0.0, .hi = 100.0, .doc = "tires with cornering stiffness C/W_axle [1/rad], 0 = off"},
+  {.section = "effects", .base = "friction_speed_slope_s_per_m", .range = Range::kClosed,
+   .lo = -5.0, .hi = 5.0, .doc = "inter-vehicle friction mu*(1 + slope*|v_s|), 0 = off"},
 };
 // clang-format on
 

@@ -4,12 +4,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <future>
 #include <sstream>
 
 #include "core/errors.h"
 #include "diagnose/effect_fit.h"
 #include "diagnose/effect_library.h"
+#include "models/model_run.h"
 #include "studies/stiffness_tuning.h"
 
 namespace sideswipe::diagnose {
@@ -21,6 +24,7 @@ struct Evaluator {
   std::function<double(const core::Scenario&, int)> train;
   std::function<double(const core::Scenario&, int)> test;
   std::function<double(const core::Scenario&)> gap;
+  std::function<std::vector<double>(const core::Scenario&)> z;  ///< Scalars: the z-scores.
   int folds = 1;
   double n_eff = 1.0;
   double bic_threshold = kSeriesBicThreshold;
@@ -108,6 +112,48 @@ NamedValues ParametersOf(const core::Scenario& s, const std::vector<std::string>
   return out;
 }
 
+/// The prepared time series of a case: offsets need the model's pre-contact values (the
+/// approach speed on forward speeds).
+SeriesData PrepareCase(const core::MeasuredSeries& series, const core::Scenario& scene,
+                       models::ModelKind kind) {
+  SeriesData raw = PrepareSeries(series, scene.solver.filter_hz, nullptr);
+  raw.grid.model = kind;
+  core::Trajectory scratch;
+  const ChannelGrid pre = ModelChannels(scene, raw.grid, scratch);
+  SeriesData data = PrepareSeries(series, scene.solver.filter_hz, &pre);
+  data.grid.model = kind;
+  return data;
+}
+
+/// Whether `kind` can run `scene` with `effect` switched on (models::RequireCanRun).
+bool ModelCanApply(const core::Scenario& scene, const EffectSpec& effect, models::ModelKind kind) {
+  core::Scenario s = scene;
+  std::vector<double> mid;
+  for (const EffectParam& p : effect.params)
+    mid.push_back(p.log_scale ? std::sqrt(p.lo * p.hi) : 0.5 * (p.lo + p.hi));
+  ApplyEffect(s, effect.name, mid);
+  try {
+    models::RequireCanRun(s, kind);
+  } catch (const core::InputError&) {
+    return false;
+  }
+  return true;
+}
+
+/// Whether `kind` can apply generic terms at every place.
+bool ModelCanApplyTerms(const core::Scenario& scene, models::ModelKind kind) {
+  core::Scenario s = scene;
+  for (int p = 0; p < core::kTermPlaceCount; ++p) {
+    s.effects.terms.push_back({static_cast<core::TermPlace>(p), 11, 1e-6});
+  }
+  try {
+    models::RequireCanRun(s, kind);
+  } catch (const core::InputError&) {
+    return false;
+  }
+  return true;
+}
+
 std::string Fixed(double v, int digits) {
   std::ostringstream o;
   o.setf(std::ios::fixed);
@@ -118,11 +164,13 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
-DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& options) {
+DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& options,
+                         const std::vector<MeasuredCase>& carry_over) {
   const auto t_start = std::chrono::steady_clock::now();
   DiagnosisResult r;
   std::atomic<int> runs{0};
   r.case_id = measured.scenario.id;
+  r.model_kind = models::ModelName(options.model);
   core::Scenario scene = measured.scenario;
   r.k_scene_N_per_m = scene.contact.law.stiffness_N_per_m;
   if (scene.contact.law.kind != core::ForceLawSpec::Kind::kLinear) {
@@ -134,10 +182,7 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
   if (measured.series) {
     r.mode = "time series";
     // Offsets need the model's pre-contact values (the approach speed on forward speeds).
-    const SeriesData raw = PrepareSeries(*measured.series, scene.solver.filter_hz, nullptr);
-    core::Trajectory scratch;
-    const ChannelGrid pre = ModelChannels(scene, raw.grid, scratch);
-    r.data = PrepareSeries(*measured.series, scene.solver.filter_hz, &pre);
+    r.data = PrepareCase(*measured.series, scene, options.model);
     if (r.data.channels.empty()) {
       throw core::InputError(measured.series->source, "no samples in 0..1.5 s",
                              "at least one channel with samples after first contact");
@@ -165,10 +210,10 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
                              "a time series (--measured FILE.csv) or measured scalars");
     }
     const std::vector<ScalarQuantity>* q = &quantities;
-    auto z = [q, &runs](const core::Scenario& s) {
+    auto z = [q, &runs, kind = options.model](const core::Scenario& s) {
       thread_local core::Trajectory scratch;
       ++runs;
-      const std::vector<double> m = ModelScalars(s, *q, scratch);
+      const std::vector<double> m = ModelScalars(s, *q, scratch, kind);
       std::vector<double> out;
       for (std::size_t j = 0; j < m.size(); ++j) {
         out.push_back((m[j] - (*q)[j].measured) / (*q)[j].uncertainty);
@@ -197,6 +242,7 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
       for (double x : v) sum += std::abs(x);
       return sum / static_cast<double>(v.size());
     };
+    ev.z = z;
     ev.folds = static_cast<int>(quantities.size());
     ev.n_eff = static_cast<double>(quantities.size());
     ev.bic_threshold = kScalarBicThreshold;
@@ -237,7 +283,8 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
   for (int round = 1; round <= options.max_rounds; ++round) {
     std::vector<std::string> open;
     for (const EffectSpec& e : EffectLibrary()) {
-      if (std::find(r.effects.begin(), r.effects.end(), e.name) == r.effects.end()) {
+      if (std::find(r.effects.begin(), r.effects.end(), e.name) == r.effects.end() &&
+          ModelCanApply(current, e, options.model)) {
         open.push_back(e.name);
       }
     }
@@ -301,8 +348,108 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
     heldout_current = w.heldout;
     gap_current = w.gap_after;
   }
-  r.final_model = current;
+  r.library_effects = r.effects;
+  r.gap_library = gap_current;
+
+  // The verdict after the library, discovery when it is unexplained, the verdict again.
+  core::Trajectory verdict_scratch;
+  if (measured.series) {
+    r.null_model = CalibrateNull(r.data, scene.solver.filter_hz);
+    r.adequacy_library = JudgeSeries(r.data, ModelChannels(current, r.data.grid, verdict_scratch),
+                                     p_current, r.null_model);
+  } else {
+    r.adequacy_library = JudgeScalars(ev.z(current), p_current);
+  }
+  r.library_verdict = r.adequacy_library.verdict;
+  r.chi2_per_sample_library = r.adequacy_library.chi2_per_sample;
+  r.adequacy = r.adequacy_library;
+  if (!r.adequacy_library.explained && options.discover) {
+    if (!measured.series) {
+      r.warnings.push_back(
+          "discovery needs a time series: the scalars cannot tell where a missing force acts");
+    } else if (!ModelCanApplyTerms(current, options.model)) {
+      r.warnings.push_back("the " + models::ModelName(options.model) +
+                           " model cannot apply generic terms: no discovery");
+    } else {
+      const SeriesData* data = &r.data;
+      DiscoveryCase first{data,
+                          [data, &runs](const core::Scenario& s) {
+                            thread_local core::Trajectory scratch;
+                            ++runs;
+                            return ModelChannels(s, data->grid, scratch);
+                          },
+                          current};
+      std::vector<SeriesData> second_data;
+      second_data.reserve(carry_over.size());
+      std::vector<DiscoveryCase> second;
+      for (const MeasuredCase& c : carry_over) {
+        if (!c.series) {
+          throw core::InputError(c.scenario.source_file, "no time series",
+                                 "a carry-over case with its CSV (SCENE:CSV)");
+        }
+        second_data.push_back(PrepareCase(*c.series, c.scenario, options.model));
+        const SeriesData* d2 = &second_data.back();
+        core::Scenario scene2 = c.scenario;
+        scene2.effects = current.effects;
+        second.push_back({d2,
+                          [d2, &runs](const core::Scenario& s) {
+                            thread_local core::Trajectory scratch;
+                            ++runs;
+                            return ModelChannels(s, d2->grid, scratch);
+                          },
+                          scene2});
+      }
+      DiscoveryOptions dopt = options.discovery;
+      dopt.parallel = options.parallel;
+      dopt.bic_threshold = kSeriesBicThreshold;
+      dopt.min_gap_reduction = kMinGapReduction;
+      // From the library's final model, and, when the library added effects that still leave
+      // the data unexplained, also from the calibrated base (those effects may be the least-bad
+      // stand-ins for what is missing); the accepted result of lower BIC wins.
+      const DiscoveryReference ref{chi2_current, p_current, heldout_current, gap_current};
+      auto run_from = [&](const core::Scenario& start, int p_start, bool parallel) {
+        DiscoveryOptions o = dopt;
+        o.parallel = parallel;
+        return Discover(first, start, p_start, ref,
+                        StiffnessParam(start.contact.law.stiffness_N_per_m, 3.0,
+                                       start.contact.law.stiffness_N_per_m),
+                        second, o);
+      };
+      if (r.effects.empty()) {
+        r.discovery = run_from(current, p_current, options.parallel);
+      } else {
+        auto from_base = std::async(std::launch::async, [&] { return run_from(base, 1, false); });
+        DiscoveryResult from_library = run_from(current, p_current, !options.parallel);
+        DiscoveryResult b = from_base.get();
+        const double ln_n = std::log(std::max(ev.n_eff, 2.0));
+        auto bic = [&](const DiscoveryResult& d) { return d.chi2 + d.free_parameters * ln_n; };
+        const bool take_base = b.accepted && (!from_library.accepted || bic(b) < bic(from_library));
+        r.discovery = take_base ? b : from_library;
+        r.discovery.model_runs = b.model_runs + from_library.model_runs;
+        if (take_base) {
+          r.discovery.reason += "; started from the calibrated base (without the library's " +
+                                std::string("effects, which it replaces)");
+        }
+      }
+      if (r.discovery.accepted && !r.discovery.model.effects.AnyLibraryOn()) r.effects.clear();
+      if (r.discovery.accepted) {
+        current = r.discovery.model;
+        r.discovered = r.discovery.discovered;
+        p_current = r.discovery.free_parameters;
+        gap_current = r.discovery.gap;
+        r.adequacy = JudgeSeries(r.data, ModelChannels(current, r.data.grid, verdict_scratch),
+                                 p_current, r.null_model);
+      }
+      if (r.discovery.carry_over.rfind("not checked", 0) == 0 && r.discovery.accepted) {
+        r.warnings.push_back("discovered terms accepted without the carry-over check (" +
+                             r.discovery.carry_over + ")");
+      }
+    }
+  }
   r.effect = r.effects.empty() ? "none" : r.effects.front();
+  r.verdict = r.adequacy.verdict;
+  r.chi2_per_sample = r.adequacy.chi2_per_sample;
+  r.final_model = current;
   r.parameters = ParametersOf(current, r.effects);
   r.gap_after = gap_current;
 
@@ -316,8 +463,8 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
     r.windows_after = ResidualWindows(r.data, r.final_grid);
   } else {
     core::Trajectory scratch;
-    const std::vector<double> before = ModelScalars(base, quantities, scratch);
-    const std::vector<double> after = ModelScalars(current, quantities, scratch);
+    const std::vector<double> before = ModelScalars(base, quantities, scratch, options.model);
+    const std::vector<double> after = ModelScalars(current, quantities, scratch, options.model);
     for (std::size_t j = 0; j < quantities.size(); ++j) {
       r.scalars.push_back({quantities[j], before[j], after[j]});
     }
@@ -325,6 +472,87 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
   r.model_runs = runs.load();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return r;
+}
+
+Adequacy JudgeModel(const SeriesData& data, const core::Scenario& model, int fitted_parameters,
+                    models::ModelKind kind) {
+  ModelChannelOptions grid = data.grid;
+  grid.model = kind;
+  core::Trajectory scratch;
+  return JudgeSeries(data, ModelChannels(model, grid, scratch), fitted_parameters,
+                     CalibrateNull(data, model.solver.filter_hz));
+}
+
+std::string FinalSceneToml(const DiagnosisResult& r) {
+  const core::Scenario& m = r.final_model;
+  std::ifstream in(m.source_file);
+  if (!in) throw core::InputError(m.source_file, "unreadable", "the case's scene file");
+  const std::filesystem::path dir = std::filesystem::absolute(m.source_file).parent_path();
+  std::ostringstream out;
+  out.precision(10);
+  out << "# The final model of `sideswipe diagnose` (" << r.case_id << ", model " << r.model_kind
+      << "): the scene " << m.source_file << "\n# with the fitted stiffness and the named effects "
+      << "and discovered terms under [effects]. Verdict: " << r.verdict << ".\n";
+  std::string section, line;
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find_first_not_of(" \t");
+    const std::string trimmed = a == std::string::npos ? "" : line.substr(a);
+    if (!trimmed.empty() && trimmed[0] == '[') {
+      section = trimmed.substr(1, trimmed.find(']') - 1);
+      if (section == "effects") continue;
+      out << line << "\n";
+      if (section == "contact") {
+        out << "stiffness_N_per_m = " << m.contact.law.stiffness_N_per_m
+            << "  # fitted by the diagnosis\n";
+      }
+      continue;
+    }
+    if (section == "effects") continue;
+    if (section == "contact" && trimmed.rfind("stiffness_", 0) == 0) continue;
+    if ((section == "bullet" || section == "target") && trimmed.rfind("vehicle", 0) == 0) {
+      const std::size_t q0 = trimmed.find('"'), q1 = trimmed.rfind('"');
+      if (q0 != std::string::npos && q1 > q0) {
+        const std::filesystem::path v = trimmed.substr(q0 + 1, q1 - q0 - 1);
+        out << "vehicle = \"" << (v.is_absolute() ? v : (dir / v).lexically_normal()).string()
+            << "\"\n";
+        continue;
+      }
+    }
+    out << line << "\n";
+  }
+  const core::EffectsParams& fx = m.effects;
+  out << "\n[effects]\n";
+  if (fx.RollingOn()) out << "rolling_resistance_c_rr = " << fx.rolling_resistance_c_rr << "\n";
+  if (fx.DampingOn()) out << "contact_damping_N_s_per_m = " << fx.contact_damping_N_s_per_m << "\n";
+  if (fx.ProgressiveOn()) {
+    out << "progressive_stiffness_N_per_m2 = " << fx.progressive_k2_N_per_m2 << "\n";
+  }
+  if (fx.HysteresisOn()) out << "ku_over_k = " << fx.hysteresis_ku_over_k << "\n";
+  if (fx.SprungOn()) {
+    out << "sprung_frequency_hz = " << fx.sprung_frequency_hz
+        << "\nsprung_damping_ratio = " << fx.sprung_damping_ratio << "\n";
+  }
+  if (fx.BrakedTargetOn()) out << "braked_target_mu = " << fx.braked_target_mu << "\n";
+  if (fx.CorneringOn()) {
+    out << "cornering_coefficient_per_rad = " << fx.cornering_coefficient_per_rad << "\n";
+  }
+  if (fx.FrictionSpeedOn()) {
+    out << "friction_speed_slope_s_per_m = " << fx.friction_speed_slope_s_per_m << "\n";
+  }
+  for (int p = 0; p < core::kTermPlaceCount; ++p) {
+    const auto place = static_cast<core::TermPlace>(p);
+    const std::string text = core::FormatTerms(fx.terms, place);
+    if (text.empty()) continue;
+    out << "# coefficients in SI:";
+    for (const core::GenericTerm& t : fx.terms) {
+      if (t.place == place) {
+        out << " " << core::TermFeatures()[static_cast<std::size_t>(t.feature)].name << " ["
+            << core::CoefficientUnit(place, t.feature) << "]";
+      }
+    }
+    out << "\n" << core::PlaceKey(place) << " = \"" << text << "\"\n";
+  }
+  return out.str();
 }
 
 }  // namespace sideswipe::diagnose

@@ -15,6 +15,12 @@
 //     its held-out score improves on the current model's, and it shrinks the gap by at least
 //     kMinGapReduction of the current gap. The justified candidate of lowest BIC wins, is added
 //     with its fitted parameters, and the search repeats until none is justified.
+//  6. The adequacy verdict on the library's final model (adequacy.h): "explained" when its
+//     noise-normalised residual is what noise alone gives, else "unexplained".
+//  7. Time series left unexplained: discovery of the missing force as generic terms
+//     (discovery.h), accepted by the same evidence plus the carry-over to the second cases given;
+//     then the verdict again on the final model. Every model run goes through models::Run with
+//     DiagnoseOptions::model (effects and terms that model refuses are not tried).
 #pragma once
 
 #include <string>
@@ -22,10 +28,13 @@
 #include <vector>
 
 #include "core/scenario.h"
+#include "diagnose/adequacy.h"
+#include "diagnose/discovery.h"
 #include "diagnose/gap.h"
 #include "diagnose/measured_case.h"
 #include "diagnose/model_channels.h"
 #include "diagnose/scalar_case.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::diagnose {
 
@@ -39,6 +48,9 @@ struct DiagnoseOptions {
   int local_runs = 4;            ///< Local optimisations from the best grid starts.
   int heldout_evaluations = 40;  ///< Model runs per held-out refit.
   bool parallel = true;          ///< Fit the candidates on separate threads.
+  bool discover = true;          ///< Look for missing terms when the library leaves it unexplained.
+  models::ModelKind model = models::ModelKind::kSpring;  ///< The base model.
+  DiscoveryOptions discovery;
 };
 
 using NamedValues = std::vector<std::pair<std::string, double>>;
@@ -66,16 +78,28 @@ struct ScalarRow {
 
 struct DiagnosisResult {
   std::string case_id;
-  std::string mode;                  ///< "time series" or "scalars".
-  std::string calibration;           ///< How the base was calibrated.
-  std::string effect = "none";       ///< First effect added, or "none".
-  std::vector<std::string> effects;  ///< In the order added.
-  NamedValues parameters;            ///< Final model: k and the added effects' parameters.
+  std::string mode;                          ///< "time series" or "scalars".
+  std::string calibration;                   ///< How the base was calibrated.
+  std::string effect = "none";               ///< First effect added, or "none".
+  std::vector<std::string> effects;          ///< In the order added (final model).
+  std::vector<std::string> library_effects;  ///< Named by the library stage.
+  NamedValues parameters;                    ///< Final model: k and the added effects' parameters.
   double k_scene_N_per_m = 0.0;
   double k_base_N_per_m = 0.0;
-  double gap_scene = 0.0;   ///< Scene as given.
-  double gap_before = 0.0;  ///< Calibrated base.
-  double gap_after = 0.0;   ///< Final model.
+  double gap_scene = 0.0;    ///< Scene as given.
+  double gap_before = 0.0;   ///< Calibrated base.
+  double gap_library = 0.0;  ///< After the library effects.
+  double gap_after = 0.0;    ///< Final model (library and discovery).
+  std::string model_kind = "spring";
+  std::string library_verdict = "explained";  ///< After the library effects only.
+  std::string verdict = "explained";          ///< Final model.
+  double chi2_per_sample_library = 0.0;
+  double chi2_per_sample = 0.0;         ///< Final model; about 1 when explained.
+  Adequacy adequacy_library, adequacy;  ///< The verdicts in full.
+  NullModel null_model;                 ///< Time series: the null limits.
+  DiscoveryResult discovery;            ///< What discovery tried (tried = false: not run).
+  std::vector<Discovered> discovered;   ///< Accepted discoveries (empty when none).
+  std::vector<std::string> warnings;    ///< Shown on the console and in the report.
   double effective_samples = 0.0;
   std::vector<Candidate> candidates;
   core::Scenario base, final_model;
@@ -91,7 +115,18 @@ struct DiagnosisResult {
 };
 
 /// Runs the workflow on `measured` (time series when present, else the scene's scalars). Throws
-/// InputError when the case has neither.
-DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& options = {});
+/// InputError when the case has neither. `carry_over`: second cases with the same hidden effect
+/// (time series) on which discovered terms must carry over.
+DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& options = {},
+                         const std::vector<MeasuredCase>& carry_over = {});
+
+/// The library verdict of `model` on a prepared time series (adequacy.h), for callers that have
+/// their own fit (the series diagnosis): the null limits are computed for `data`.
+Adequacy JudgeModel(const SeriesData& data, const core::Scenario& model, int fitted_parameters,
+                    models::ModelKind kind = models::ModelKind::kSpring);
+
+/// The final model as a scene file: the case's scene text with the fitted stiffness, the vehicle
+/// paths made absolute and an [effects] section holding the named effects and discovered terms.
+std::string FinalSceneToml(const DiagnosisResult& result);
 
 }  // namespace sideswipe::diagnose

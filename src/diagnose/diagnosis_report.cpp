@@ -47,20 +47,112 @@ std::pair<double, std::string> DisplayUnit(core::MeasuredChannel c) {
   return {1.0 / core::ChannelToSi(c), column.substr(column.rfind('_') + 1)};
 }
 
+std::string AdequacyJson(const Adequacy& a) {
+  std::ostringstream o;
+  o << "{\"verdict\": " << Str(a.verdict) << ", \"chi2_per_sample\": " << Num(a.chi2_per_sample)
+    << ", \"chi2_limit\": " << Num(a.chi2_limit)
+    << ", \"chi2_null_mean\": " << Num(a.chi2_null_mean)
+    << ", \"longest_run_s\": " << Num(a.longest_run_s)
+    << ", \"run_limit_s\": " << Num(a.run_limit_s) << ", \"channels\": [";
+  for (std::size_t i = 0; i < a.channels.size(); ++i) o << (i ? ", " : "") << Str(a.channels[i]);
+  o << "], \"windows\": [";
+  for (std::size_t i = 0; i < a.windows.size(); ++i) {
+    const ResidualWindow& w = a.windows[i];
+    o << (i ? ", " : "") << "{\"channel\": " << Str(core::ChannelColumn(w.channel))
+      << ", \"t0_s\": " << Num(w.t0_s) << ", \"t1_s\": " << Num(w.t1_s)
+      << ", \"peak_sigmas\": " << Num(w.peak_residual / w.sigma) << "}";
+  }
+  o << "], \"reason\": " << Str(a.reason) << "}";
+  return o.str();
+}
+
 }  // namespace
+
+std::string VerdictText(const Adequacy& a) {
+  std::ostringstream o;
+  if (a.explained) {
+    o << "explained (" << a.reason << ")";
+    return o.str();
+  }
+  o << "UNEXPLAINED: " << a.reason;
+  if (!a.channels.empty()) {
+    o << "; channels:";
+    for (const std::string& c : a.channels) o << " " << c << ";";
+  }
+  if (!a.windows.empty()) {
+    o << " windows:";
+    std::size_t shown = 0;
+    for (const ResidualWindow& w : a.windows) {
+      if (shown++ == 6) {
+        o << " ...";
+        break;
+      }
+      o << " " << core::ChannelColumn(w.channel) << " " << Fmt("%.3f", w.t0_s) << "-"
+        << Fmt("%.3f", w.t1_s) << " s (" << Fmt("%.1f", w.peak_residual / w.sigma) << " sigma)";
+    }
+  }
+  return o.str();
+}
 
 std::string DiagnosisJson(const DiagnosisResult& r) {
   std::ostringstream o;
   o << "{\n  \"case\": " << Str(r.case_id) << ",\n  \"mode\": " << Str(r.mode)
     << ",\n  \"calibration\": " << Str(r.calibration) << ",\n  \"effect\": " << Str(r.effect)
-    << ",\n  \"effects\": [";
+    << ",\n  \"library_effects\": [";
+  for (std::size_t i = 0; i < r.library_effects.size(); ++i) {
+    o << (i ? ", " : "") << Str(r.library_effects[i]);
+  }
+  o << "],\n  \"effects\": [";
   for (std::size_t i = 0; i < r.effects.size(); ++i) o << (i ? ", " : "") << Str(r.effects[i]);
   o << "],\n  \"parameters\": " << Params(r.parameters)
     << ",\n  \"k_scene_N_per_m\": " << Num(r.k_scene_N_per_m)
     << ",\n  \"k_base_N_per_m\": " << Num(r.k_base_N_per_m)
     << ",\n  \"gap_scene\": " << Num(r.gap_scene) << ",\n  \"gap_before\": " << Num(r.gap_before)
-    << ",\n  \"gap_after\": " << Num(r.gap_after)
-    << ",\n  \"effective_samples\": " << Num(r.effective_samples) << ",\n  \"candidates\": [";
+    << ",\n  \"gap_library\": " << Num(r.gap_library) << ",\n  \"gap_after\": " << Num(r.gap_after)
+    << ",\n  \"model\": " << Str(r.model_kind)
+    << ",\n  \"library_verdict\": " << Str(r.library_verdict)
+    << ",\n  \"verdict\": " << Str(r.verdict)
+    << ",\n  \"chi2_per_sample_library\": " << Num(r.chi2_per_sample_library)
+    << ",\n  \"chi2_per_sample\": " << Num(r.chi2_per_sample)
+    << ",\n  \"verdict_library_detail\": " << AdequacyJson(r.adequacy_library)
+    << ",\n  \"verdict_detail\": " << AdequacyJson(r.adequacy) << ",\n  \"discovered\": [";
+  for (std::size_t i = 0; i < r.discovered.size(); ++i) {
+    const Discovered& d = r.discovered[i];
+    o << (i ? "," : "") << "\n    {\"acts_on\": " << Str(d.acts_on)
+      << ", \"direction\": " << Str(d.direction) << ", \"terms\": [";
+    for (std::size_t j = 0; j < d.terms.size(); ++j) {
+      const DiscoveredTerm& t = d.terms[j];
+      o << (j ? ", " : "") << "{\"name\": " << Str(t.name)
+        << ", \"coefficient\": " << Num(t.coefficient) << ", \"unit\": " << Str(t.unit)
+        << ", \"std_error\": " << Num(t.std_error) << "}";
+    }
+    o << "], \"gap_before\": " << Num(d.gap_before) << ", \"gap_after\": " << Num(d.gap_after)
+      << ", \"peak\": " << Num(d.peak_force) << ", \"interpretation\": " << Str(d.interpretation)
+      << "}";
+  }
+  o << (r.discovered.empty() ? "]" : "\n  ]");
+  o << ",\n  \"discovery\": {\"tried\": " << (r.discovery.tried ? "true" : "false")
+    << ", \"accepted\": " << (r.discovery.accepted ? "true" : "false")
+    << ", \"reason\": " << Str(r.discovery.reason)
+    << ", \"carry_over\": " << Str(r.discovery.carry_over)
+    << ", \"delta_bic\": " << Num(r.discovery.delta_bic)
+    << ", \"heldout_library\": " << Num(r.discovery.heldout_current)
+    << ", \"heldout\": " << Num(r.discovery.heldout)
+    << ", \"model_runs\": " << r.discovery.model_runs << ", \"dropped\": [";
+  for (std::size_t i = 0; i < r.discovery.dropped.size(); ++i) {
+    o << (i ? ", " : "") << Str(r.discovery.dropped[i]);
+  }
+  o << "], \"screened\": [";
+  for (std::size_t i = 0; i < r.discovery.screened.size(); ++i) {
+    const ScreenedTerm& t = r.discovery.screened[i];
+    o << (i ? ", " : "") << "{\"place\": " << Str(t.place) << ", \"feature\": " << Str(t.feature)
+      << ", \"delta_chi2\": " << Num(t.delta_chi2) << "}";
+  }
+  o << "]}";
+  o << ",\n  \"warnings\": [";
+  for (std::size_t i = 0; i < r.warnings.size(); ++i) o << (i ? ", " : "") << Str(r.warnings[i]);
+  o << "]";
+  o << ",\n  \"effective_samples\": " << Num(r.effective_samples) << ",\n  \"candidates\": [";
   for (std::size_t i = 0; i < r.candidates.size(); ++i) {
     const Candidate& c = r.candidates[i];
     o << (i ? "," : "") << "\n    {\"round\": " << c.round << ", \"effect\": " << Str(c.effect)
@@ -121,6 +213,9 @@ std::string CandidateTable(const DiagnosisResult& r) {
 std::string WriteDiagnosis(const DiagnosisResult& r, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   core::WriteFileAtomically(dir / "diagnosis.json", DiagnosisJson(r));
+  if (!r.final_model.source_file.empty()) {
+    core::WriteFileAtomically(dir / "final_scene.toml", FinalSceneToml(r));
+  }
   std::string problems;
   std::ostringstream md;
   md << "# Diagnosis of " << r.case_id << "\n\n"
@@ -138,7 +233,53 @@ std::string WriteDiagnosis(const DiagnosisResult& r, const std::filesystem::path
      << ": k = " << Fmt("%.0f", r.k_base_N_per_m)
      << " N/m (scene: " << Fmt("%.0f", r.k_scene_N_per_m) << " N/m).\n- Final parameters:";
   for (const auto& [name, value] : r.parameters) md << " " << name << " = " << Fmt("%.4g", value);
-  md << ".\n- " << r.model_runs << " model runs, " << Fmt("%.1f", r.seconds) << " s.\n\n";
+  md << ".\n- " << r.model_runs << " model runs, " << Fmt("%.1f", r.seconds) << " s; model "
+     << r.model_kind << ".\n\n";
+  md << "## Verdict\n\n"
+     << "- After the library effects: **"
+     << (r.adequacy_library.explained ? "explained" : "UNEXPLAINED")
+     << "**: " << VerdictText(r.adequacy_library) << ".\n"
+     << "- Final model: **" << (r.adequacy.explained ? "explained" : "UNEXPLAINED")
+     << "**: " << VerdictText(r.adequacy) << ".\n"
+     << "- Gap: " << Fmt("%.4f", r.gap_before) << " (calibrated base) -> "
+     << Fmt("%.4f", r.gap_library) << " (library) -> " << Fmt("%.4f", r.gap_after) << " (final).\n";
+  for (const std::string& w : r.warnings) md << "- Warning: " << w << ".\n";
+  md << "\nThe verdict compares chi2 per effective independent sample with its spread under "
+        "noise alone, and the longest run above 3 sigma with the longest noise alone gives; both "
+        "limits come from a Monte Carlo of noise through this case's filter, with the noise and "
+        "offset re-estimated from a pre-contact record as long as the data's "
+        "(docs/diagnosis.md).\n\n";
+  if (r.discovery.tried) {
+    md << "## Discovery\n\n"
+       << (r.discovery.accepted ? "Accepted" : "Nothing accepted") << ": " << r.discovery.reason
+       << ". Carry-over: " << r.discovery.carry_over << ".";
+    if (!r.discovery.dropped.empty()) {
+      md << " Dropped by the carry-over:";
+      for (const std::string& d : r.discovery.dropped) md << " " << d << ";";
+    }
+    md << "\n\n";
+    if (!r.discovered.empty()) {
+      md << "| acts on | direction | terms (coefficient +- std. error) | gap before -> after | "
+            "interpretation |\n|---|---|---|---|---|\n";
+      for (const Discovered& d : r.discovered) {
+        std::string terms;
+        for (const DiscoveredTerm& t : d.terms) {
+          terms += (terms.empty() ? "" : "; ") + t.name + ": " + Fmt("%.4g", t.coefficient) +
+                   " +- " + Fmt("%.2g", t.std_error) + " " + t.unit;
+        }
+        md << "| " << d.acts_on << " | " << d.direction << " | " << terms << " | "
+           << Fmt("%.4f", d.gap_before) << " -> " << Fmt("%.4f", d.gap_after) << " | "
+           << d.interpretation << " |\n";
+      }
+      md << "\nThe final model is DIR/final_scene.toml (`sideswipe simulate` runs it).\n\n";
+    }
+    md << "Best single candidate terms of the screening (linearised chi2 drop, k refitted):\n\n"
+          "| place | feature | chi2 drop |\n|---|---|---|\n";
+    for (const ScreenedTerm& t : r.discovery.screened) {
+      md << "| " << t.place << " | " << t.feature << " | " << Fmt("%.1f", t.delta_chi2) << " |\n";
+    }
+    md << "\n";
+  }
   md << "Evidence: a candidate is fitted together with k (NLopt BOBYQA, bounded); it is justified "
         "when dBIC < -"
      << (r.mode == "scalars" ? Fmt("%.0f", kScalarBicThreshold) : Fmt("%.0f", kSeriesBicThreshold))

@@ -12,15 +12,18 @@
 
 namespace sideswipe::diagnose {
 
+/// The verdict in one line: "explained (...)" or "UNEXPLAINED: ..., channels ..., windows ...".
+std::string VerdictText(const Adequacy& a);
+
 /// The JSON summary.
 std::string DiagnosisJson(const DiagnosisResult& result);
 
 /// The candidate table in Markdown (shared with the reproduce report).
 std::string CandidateTable(const DiagnosisResult& result);
 
-/// Writes diagnosis.json, REPORT.md and the overlay plots into `dir` (created). Returns the
-/// plotting problems (empty when every plot was drawn); throws InputError when `dir` cannot be
-/// written.
+/// Writes diagnosis.json, final_scene.toml, REPORT.md and the overlay plots into `dir` (created).
+/// Returns the plotting problems (empty when every plot was drawn); throws InputError when `dir`
+/// cannot be written.
 std::string WriteDiagnosis(const DiagnosisResult& result, const std::filesystem::path& dir);
 
 }  // namespace sideswipe::diagnose

@@ -27,11 +27,11 @@ ChannelGrid ModelChannels(const core::Scenario& scenario, const ModelChannelOpti
   core::Scenario s = scenario;
   s.solver.end_time_s = options.end_s + 0.01;
   s.solver.separation_hold_s = std::max(s.solver.separation_hold_s, options.end_s + 0.01);
-  bool forces = false;
+  bool forces = options.record_forces;
   for (int c = 0; c < core::kMeasuredChannelCount; ++c) {
     if (options.wanted[c] && IsContactChannel(static_cast<core::MeasuredChannel>(c))) forces = true;
   }
-  models::Run(s, models::ModelKind::kSpring, scratch, models::RunOptions{.record_forces = forces});
+  models::Run(s, options.model, scratch, models::RunOptions{.record_forces = forces});
   return TrajectoryChannels(scratch, options, options.filter ? s.solver.filter_hz : 0.0);
 }
 

@@ -12,6 +12,7 @@
 #include "core/measured_series.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::diagnose {
 
@@ -30,9 +31,11 @@ struct ModelChannelOptions {
   double end_s = 1.6;                                      ///< Grid end after first contact [s].
   bool filter = true;                                      ///< Apply the scene's low-pass filter.
   std::array<bool, core::kMeasuredChannelCount> wanted{};  ///< Channels to fill.
+  models::ModelKind model = models::ModelKind::kSpring;    ///< The model that runs.
+  bool record_forces = false;  ///< Record the contact forces even without contact channels.
 };
 
-/// Simulates `scenario` (planar spring model with its effects) and fills the grid; `scratch`
+/// Simulates `scenario` (options.model with its effects, models::Run) and fills the grid; `scratch`
 /// holds the trajectory afterwards. Throws ModelError / InputError from the model.
 ChannelGrid ModelChannels(const core::Scenario& scenario, const ModelChannelOptions& options,
                           core::Trajectory& scratch);

@@ -35,13 +35,13 @@ std::vector<ScalarQuantity> MeasuredScalars(const core::Scenario& s) {
 
 std::vector<double> ModelScalars(const core::Scenario& scenario,
                                  const std::vector<ScalarQuantity>& quantities,
-                                 core::Trajectory& scratch) {
+                                 core::Trajectory& scratch, models::ModelKind kind) {
   core::Scenario s = scenario;
   s.solver.end_time_s = std::min(s.solver.end_time_s, 3.0);
   bool forces = false;
   for (const ScalarQuantity& q : quantities) forces = forces || q.unit == "lbf";
   // The sliding distance needs the contact position: forces recorded.
-  models::Run(s, models::ModelKind::kSpring, scratch);
+  models::Run(s, kind, scratch);
   const core::Summary sum = core::Summarize(scratch, s);
   studies::PeakFrameForces f;
   if (forces) f = studies::PeakBumperForces(scratch, s);

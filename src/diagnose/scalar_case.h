@@ -12,6 +12,7 @@
 
 #include "core/scenario.h"
 #include "core/trajectory.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::diagnose {
 
@@ -28,9 +29,10 @@ struct ScalarQuantity {
 /// The measured scalars the scene holds.
 std::vector<ScalarQuantity> MeasuredScalars(const core::Scenario& scenario);
 
-/// The model's value of each quantity [SI], one simulation into `scratch`.
+/// The model's value of each quantity [SI], one run of `kind` into `scratch`.
 std::vector<double> ModelScalars(const core::Scenario& scenario,
                                  const std::vector<ScalarQuantity>& quantities,
-                                 core::Trajectory& scratch);
+                                 core::Trajectory& scratch,
+                                 models::ModelKind kind = models::ModelKind::kSpring);
 
 }  // namespace sideswipe::diagnose

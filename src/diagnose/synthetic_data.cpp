@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/butterworth_filter.h"
+#include "core/errors.h"
 #include "diagnose/effect_library.h"
 #include "diagnose/model_channels.h"
 
@@ -35,11 +36,33 @@ double DefaultNoise(MeasuredChannel channel) {
   }
 }
 
+const std::vector<std::pair<std::string, std::string>>& TruthEffects() {
+  static const std::vector<std::pair<std::string, std::string>> kTruths = {
+      {"braked_target", "braked_target_mu"},
+      {"cornering_tires", "cornering_coefficient_per_rad"},
+      {"speed_friction", "friction_speed_slope_s_per_m"},
+  };
+  return kTruths;
+}
+
 core::Scenario SynthScenario(const core::Scenario& base, const SynthOptions& options) {
   core::Scenario s = base;
-  if (!options.effect.empty() && options.effect != "none") {
-    ApplyEffectParams(s, options.effect, options.params);
+  if (options.effect.empty() || options.effect == "none") return s;
+  for (const auto& [name, param] : TruthEffects()) {
+    if (options.effect != name) continue;
+    if (options.params.size() != 1 || options.params[0].first != param) {
+      throw core::InputError("--param for " + name,
+                             options.params.empty() ? "nothing" : options.params[0].first,
+                             "exactly one " + param + "=value");
+    }
+    const double v = options.params[0].second;
+    core::EffectsParams& fx = s.effects;
+    if (name == "braked_target") fx.braked_target_mu = v;
+    if (name == "cornering_tires") fx.cornering_coefficient_per_rad = v;
+    if (name == "speed_friction") fx.friction_speed_slope_s_per_m = v;
+    return s;
   }
+  ApplyEffectParams(s, options.effect, options.params);
   return s;
 }
 
@@ -53,8 +76,10 @@ std::vector<MeasuredChannel> Channels(const SynthOptions& options) {
           MeasuredChannel::kTargetVx,      MeasuredChannel::kBulletVx};
 }
 
-ModelChannelOptions GridOptions(const std::vector<MeasuredChannel>& channels) {
+ModelChannelOptions GridOptions(const std::vector<MeasuredChannel>& channels,
+                                models::ModelKind model = models::ModelKind::kSpring) {
   ModelChannelOptions grid_options;
+  grid_options.model = model;
   grid_options.pre_contact_s = kSynthPreContact_s;
   grid_options.end_s = kSynthEnd_s;
   grid_options.filter = false;
@@ -111,8 +136,8 @@ std::string MakeSyntheticCsv(const core::Scenario& base, const SynthOptions& opt
   const core::Scenario s = SynthScenario(base, options);
   const std::vector<MeasuredChannel> channels = Channels(options);
   core::Trajectory scratch;
-  return NoisyCsv(ModelChannels(s, GridOptions(channels), scratch), channels, s, options,
-                  "planar model");
+  return NoisyCsv(ModelChannels(s, GridOptions(channels, options.model), scratch), channels, s,
+                  options, models::ModelName(options.model) + " model");
 }
 
 std::string MeasuredCsvFromTrajectory(const core::Trajectory& trajectory,

@@ -14,15 +14,23 @@
 #include "core/measured_series.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
+#include "models/model_kind.h"
 
 namespace sideswipe::diagnose {
 
 inline constexpr double kSynthPreContact_s = 0.2;  ///< Record start before first contact [s].
 inline constexpr double kSynthEnd_s = 1.8;         ///< Record end after first contact [s].
 
+/// Truth effects outside the diagnosis library (core::EffectsParams) and their one parameter:
+/// braked_target (braked_target_mu), cornering_tires (cornering_coefficient_per_rad),
+/// speed_friction (friction_speed_slope_s_per_m).
+const std::vector<std::pair<std::string, std::string>>& TruthEffects();
+
 struct SynthOptions {
-  std::string effect;  ///< Effect name, or "none" / "" for the base model.
-  std::vector<std::pair<std::string, double>> params;  ///< measured-data.md parameter names.
+  /// Effect name: one of the library's five, a truth effect of TruthEffects(), or "none" / "".
+  std::string effect;
+  models::ModelKind model = models::ModelKind::kSpring;  ///< The model that makes the data.
+  std::vector<std::pair<std::string, double>> params;    ///< measured-data.md parameter names.
   std::uint64_t seed = 1;
   double noise_scale = 1.0;  ///< Multiplies the default white-noise levels [-].
   bool offset = true;        ///< Add a constant offset per channel.
@@ -33,7 +41,8 @@ struct SynthOptions {
 /// Default white-noise standard deviation before the filter [SI unit of the channel].
 double DefaultNoise(core::MeasuredChannel channel);
 
-/// The scenario with the effect of `options` switched on.
+/// The scenario with the effect of `options` switched on. Throws InputError for an unknown effect
+/// or parameter.
 core::Scenario SynthScenario(const core::Scenario& base, const SynthOptions& options);
 
 /// The CSV text.

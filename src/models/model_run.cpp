@@ -1,6 +1,7 @@
 // The one entry point (see model_run.h).
 #include "models/model_run.h"
 
+#include <array>
 #include <string>
 
 #include "analytic/planar_model.h"
@@ -17,6 +18,9 @@ struct RequestedEffect {
   const char* what;  ///< What the effect is, for the refusal message.
   bool contact_law;  ///< Changes the normal force law (damping, progressive, hysteresis).
   bool sprung_mass;  ///< The lateral body-on-wheels compliance.
+  /// A body force every planar model applies (generic body terms, braked target, cornering tires:
+  /// analytic/generic_force_terms.h acts on the wrenches both contact models share).
+  bool planar_body = false;
 };
 
 std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
@@ -41,6 +45,30 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
     on.push_back(
         {"sprung_frequency_hz", e.sprung_frequency_hz, "sprung-mass compliance", false, true});
   }
+  for (const core::GenericTerm& t : e.terms) {
+    const bool contact = core::PlaceBody(t.place) == "contact";
+    static const std::array<std::string, core::kTermPlaceCount> kKeys = [] {
+      std::array<std::string, core::kTermPlaceCount> keys;
+      for (int p = 0; p < core::kTermPlaceCount; ++p) {
+        keys[p] = core::PlaceKey(static_cast<core::TermPlace>(p));
+      }
+      return keys;
+    }();
+    on.push_back({kKeys[static_cast<int>(t.place)].c_str(), t.coefficient,
+                  contact ? "a generic contact force term" : "a generic body force term", contact,
+                  false, !contact});
+  }
+  if (e.BrakedTargetOn()) {
+    on.push_back({"braked_target_mu", e.braked_target_mu, "a braked target", false, false, true});
+  }
+  if (e.CorneringOn()) {
+    on.push_back({"cornering_coefficient_per_rad", e.cornering_coefficient_per_rad,
+                  "tires with cornering stiffness", false, false, true});
+  }
+  if (e.FrictionSpeedOn()) {
+    on.push_back({"friction_speed_slope_s_per_m", e.friction_speed_slope_s_per_m,
+                  "speed-dependent inter-vehicle friction", true, false, false});
+  }
   return on;
 }
 
@@ -50,6 +78,7 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
     case ModelKind::kSpring:
       return "";
     case ModelKind::kSmac:
+      if (effect.planar_body) return "";
       if (effect.contact_law) {
         return "the smac model's crush contact has its own force and restitution law, so it "
                "cannot apply " +

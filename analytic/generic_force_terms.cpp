@@ -1,0 +1,188 @@
+// Forces beyond the library's effects: see generic_force_terms.h.
+#include "analytic/generic_force_terms.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analytic/impact_setup.h"
+#include "core/units.h"
+
+namespace sideswipe::analytic {
+
+double FeatureValue(int feature, const TermInputs& in, int vehicle) {
+  const PlanarBodyState& b = in.body[static_cast<std::size_t>(vehicle)];
+  const PlanarBodyState& b0 = in.at_start[static_cast<std::size_t>(vehicle)];
+  const double c = in.in_contact ? 1.0 : 0.0;
+  const double fn = c * in.normal_N, ft = c * in.tangent_N;
+  const double sgn_vs = c * std::tanh(in.slip_mps / kSignSpeedScale_mps);
+  switch (feature) {
+    case 0:
+      return b.u_mps - b0.u_mps;
+    case 1:
+      return b.v_mps - b0.v_mps;
+    case 2:
+      return b.r_radps;
+    case 3:
+      return b.u_mps;
+    case 4:
+      return b.v_mps;
+    case 5:
+      return std::tanh(b.u_mps / kSignSpeedScale_mps);
+    case 6:
+      return std::tanh(b.v_mps / kSignSpeedScale_mps);
+    case 7:
+      return std::tanh(b.r_radps / kSignRateScale_radps);
+    case 8:
+      return c;
+    case 9:
+      return c * in.overlap_m;
+    case 10:
+      return c * in.overlap_rate_mps;
+    case 11:
+      return fn;
+    case 12:
+      return ft;
+    case 13:
+      return c * in.travel_m;
+    case 14:
+      return c * in.slip_mps;
+    case 15:
+      return sgn_vs;
+    case 16:
+      return fn * in.overlap_m;
+    case 17:
+      return fn * in.overlap_rate_mps;
+    case 18:
+      return fn * in.travel_m;
+    case 19:
+      return fn * in.slip_mps;
+    case 20:
+      return fn * sgn_vs;
+    case 21:
+      return ft * in.travel_m;
+    default:
+      return 0.0;
+  }
+}
+
+double ExtraForces::AxleMu(const core::Scenario& scenario) {
+  return scenario.effects.CorneringOn() ? 0.0 : scenario.tires.mu;
+}
+
+ExtraForces::ExtraForces(const core::Scenario& scenario, const ContactPairGeometry& geometry)
+    : geometry_(geometry) {
+  const core::EffectsParams& fx = scenario.effects;
+  any_ = fx.ExtraForcesOn();
+  if (!any_) return;
+  terms_ = fx.terms;
+  for (const core::GenericTerm& t : terms_) {
+    (core::PlaceBody(t.place) == "contact" ? contact_terms_ : body_terms_) = true;
+  }
+  const ImpactSetup setup = PlaceVehicles(scenario);
+  start_ = {setup.bullet, setup.target};
+  start_position_m_ = ComputeContactKinematics(geometry_, setup.bullet, setup.target).p_x_m;
+  brake_limit_N_ = fx.braked_target_mu * scenario.target.mass_kg * core::units::kG_mps2;
+  cornering_ = fx.cornering_coefficient_per_rad;
+  tire_mu_ = scenario.tires.mu;
+  axles_ = {AxleModel::FromVehicle(scenario.bullet, tire_mu_),
+            AxleModel::FromVehicle(scenario.target, tire_mu_)};
+  friction_slope_s_per_m_ = fx.friction_speed_slope_s_per_m;
+}
+
+TermInputs ExtraForces::Inputs(const PlanarBodyState& bullet, const PlanarBodyState& target,
+                               const ContactKinematics& kin, bool in_contact, double normal_N,
+                               double tangent_N) const {
+  TermInputs in;
+  in.body = {bullet, target};
+  in.at_start = start_;
+  in.in_contact = in_contact;
+  in.overlap_m = kin.overlap_m;
+  in.overlap_rate_mps = kin.overlap_rate_mps;
+  in.normal_N = normal_N;
+  in.tangent_N = tangent_N;
+  in.travel_m = kin.p_x_m - start_position_m_;
+  in.slip_mps = kin.tangential_slip_mps;
+  return in;
+}
+
+double ExtraForces::NormalExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
+                                  const ContactKinematics& kin, double normal_N) const {
+  if (!contact_terms_) return 0.0;
+  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, 0.0);
+  double sum = 0.0;
+  for (const core::GenericTerm& t : terms_) {
+    if (t.place == core::TermPlace::kContactNormal) {
+      sum += t.coefficient * FeatureValue(t.feature, in, 1);
+    }
+  }
+  return sum;
+}
+
+double ExtraForces::TangentExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
+                                   const ContactKinematics& kin, double normal_N,
+                                   double tangent_N) const {
+  if (!any_) return 0.0;
+  double sum = tangent_N * friction_slope_s_per_m_ * std::abs(kin.tangential_slip_mps);
+  if (!contact_terms_) return sum;
+  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N);
+  for (const core::GenericTerm& t : terms_) {
+    if (t.place == core::TermPlace::kContactTangential) {
+      sum += t.coefficient * FeatureValue(t.feature, in, 1);
+    }
+  }
+  return sum;
+}
+
+void ExtraForces::AddBodyWrenches(const PlanarBodyState& bullet, const PlanarBodyState& target,
+                                  BodyWrench& on_bullet, BodyWrench& on_target) const {
+  if (!any_) return;
+  // The contact forces from the target's wrench (the target frame is the contact frame).
+  const double normal_N = geometry_.sigma * on_target.fy_N;
+  const double tangent_N = on_target.fx_N;
+  BodyWrench* wrench[2] = {&on_bullet, &on_target};
+  const PlanarBodyState* body[2] = {&bullet, &target};
+  if (brake_limit_N_ > 0.0) {
+    const double u = target.u_mps;
+    on_target.fx_N -=
+        brake_limit_N_ * u / std::sqrt(u * u + kBrakeSmoothing_mps * kBrakeSmoothing_mps);
+  }
+  if (cornering_ > 0.0) {
+    for (int v = 0; v < 2; ++v) {
+      const AxleModel& am = axles_[static_cast<std::size_t>(v)];
+      const PlanarBodyState& b = *body[v];
+      const double speed = std::max(std::abs(b.u_mps), kCorneringMinSpeed_mps);
+      const double axle_v[2] = {b.v_mps + b.r_radps * am.a_m, b.v_mps - b.r_radps * am.b_m};
+      const double limit[2] = {am.front_limit_N, am.rear_limit_N};
+      double f[2];
+      for (int a = 0; a < 2; ++a) {
+        const double load_N = tire_mu_ > 0.0 ? limit[a] / tire_mu_ : 0.0;
+        const double alpha = std::atan(axle_v[a] / speed);
+        f[a] = std::clamp(-cornering_ * load_N * alpha, -limit[a], limit[a]);
+      }
+      wrench[v]->fy_N += f[0] + f[1];
+      wrench[v]->mz_Nm += am.a_m * f[0] - am.b_m * f[1];
+    }
+  }
+  if (!body_terms_) return;
+  const bool in_contact = normal_N > 0.0;
+  const ContactKinematics kin = ComputeContactKinematics(geometry_, bullet, target);
+  const TermInputs in = Inputs(bullet, target, kin, in_contact, normal_N, tangent_N);
+  for (const core::GenericTerm& t : terms_) {
+    const int p = static_cast<int>(t.place);
+    if (p >= 6) continue;
+    const int v = p / 3;
+    const double value = t.coefficient * FeatureValue(t.feature, in, v);
+    switch (p % 3) {
+      case 0:
+        wrench[v]->fx_N += value;
+        break;
+      case 1:
+        wrench[v]->fy_N += value;
+        break;
+      default:
+        wrench[v]->mz_Nm += value;
+    }
+  }
+}
+
+}  // namespace sideswipe::analytic

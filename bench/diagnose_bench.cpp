@@ -1,0 +1,59 @@
+// Benchmarks of the diagnosis (issue 12 item 5: one time-series diagnosis including discovery at
+// most 10 s on 2 cores): the library stage and verdict on noise-only data (no discovery: it is
+// explained), and a full diagnosis of data with a braked target (outside the library: library,
+// verdict, discovery from the library's model and from the base, carry-over to a second case).
+// Synthetic data are made once, outside the timed loop. Report writing and plots are left out.
+#include <benchmark/benchmark.h>
+
+#include "bench/bench_data.h"
+#include "core/scenario_loader.h"
+#include "diagnose/diagnosis.h"
+#include "diagnose/synthetic_data.h"
+
+namespace {
+
+using namespace sideswipe;
+
+diagnose::MeasuredCase Case(const std::string& id, const std::string& effect,
+                            std::vector<std::pair<std::string, double>> params,
+                            std::uint64_t seed) {
+  diagnose::MeasuredCase m;
+  m.scenario = core::LoadScenario(bench::TestScene(id));
+  diagnose::SynthOptions o;
+  o.effect = effect;
+  o.params = std::move(params);
+  o.seed = seed;
+  m.series = core::ParseMeasuredCsv(diagnose::MakeSyntheticCsv(m.scenario, o), id + ".csv");
+  return m;
+}
+
+void BM_DiagnoseNoiseOnlyO4(benchmark::State& state) {
+  const diagnose::MeasuredCase m = Case("O4", "none", {}, 5);
+  int runs = 0;
+  for (auto _ : state) {
+    const diagnose::DiagnosisResult r = diagnose::Diagnose(m);
+    runs = r.model_runs;
+    benchmark::DoNotOptimize(r.gap_after);
+  }
+  state.counters["model_runs"] = runs;
+}
+BENCHMARK(BM_DiagnoseNoiseOnlyO4)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_DiagnoseWithDiscoveryBrakedTargetO4(benchmark::State& state) {
+  const diagnose::MeasuredCase m = Case("O4", "braked_target", {{"braked_target_mu", 0.1}}, 101);
+  const diagnose::MeasuredCase second =
+      Case("M6", "braked_target", {{"braked_target_mu", 0.1}}, 102);
+  int runs = 0;
+  for (auto _ : state) {
+    const diagnose::DiagnosisResult r = diagnose::Diagnose(m, {}, {second});
+    runs = r.model_runs;
+    benchmark::DoNotOptimize(r.gap_after);
+  }
+  state.counters["model_runs"] = runs;
+}
+BENCHMARK(BM_DiagnoseWithDiscoveryBrakedTargetO4)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,163 @@
+// Generic force terms in the scene format: see generic_terms.h.
+#include "core/generic_terms.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace sideswipe::core {
+
+std::string_view PlaceBody(TermPlace place) {
+  const int p = static_cast<int>(place);
+  return p < 3 ? "bullet" : p < 6 ? "target" : "contact";
+}
+
+std::string_view PlaceDirection(TermPlace place) {
+  static constexpr std::array<std::string_view, kTermPlaceCount> kNames{
+      "x", "y", "yaw", "x", "y", "yaw", "normal", "tangential"};
+  return kNames[static_cast<int>(place)];
+}
+
+std::string PlaceKey(TermPlace place) {
+  return "term_" + std::string(PlaceBody(place)) + "_" + std::string(PlaceDirection(place));
+}
+
+std::string_view PlaceUnit(TermPlace place) { return PlaceDirection(place) == "yaw" ? "N m" : "N"; }
+
+const std::vector<TermFeature>& TermFeatures() {
+  // Smoothed signs use tanh(x / x_ref) with x_ref 0.05 m/s or 0.05 rad/s (analytic/
+  // generic_force_terms.h): friction-like terms that do not chatter.
+  static const std::vector<TermFeature> kFeatures = {
+      {"du", "m/s", true, "the vehicle's forward-speed change since first contact"},
+      {"dv", "m/s", true, "the vehicle's lateral-speed change since first contact"},
+      {"r", "rad/s", true, "the vehicle's yaw rate"},
+      {"u", "m/s", true, "the vehicle's forward speed"},
+      {"v", "m/s", true, "the vehicle's lateral speed"},
+      {"sgn_u", "-", true, "the sign of the vehicle's forward speed (friction-like)"},
+      {"sgn_v", "-", true, "the sign of the vehicle's lateral speed (friction-like)"},
+      {"sgn_r", "-", true, "the sign of the vehicle's yaw rate (friction-like)"},
+      {"contact", "-", false, "1 while the vehicles are in contact"},
+      {"d", "m", false, "the overlap"},
+      {"dd", "m/s", false, "the overlap rate"},
+      {"fn", "N", false, "the contact normal force"},
+      {"ft", "N", false, "the contact tangential force"},
+      {"s", "m", false, "the contact point's travel along the side since first contact"},
+      {"vs", "m/s", false, "the sliding speed along the side"},
+      {"sgn_vs", "-", false, "the sign of the sliding speed (friction-like)"},
+      {"fn*d", "N m", false, "the normal force times the overlap"},
+      {"fn*dd", "N m/s", false, "the normal force times the overlap rate"},
+      {"fn*s", "N m", false, "the normal force times the contact point's travel"},
+      {"fn*vs", "N m/s", false, "the normal force times the sliding speed"},
+      {"fn*sgn_vs", "N", false, "the normal force times the sign of the sliding speed"},
+      {"ft*s", "N m", false, "the tangential force times the contact point's travel"},
+  };
+  return kFeatures;
+}
+
+int FindTermFeature(std::string_view name) {
+  const std::vector<TermFeature>& f = TermFeatures();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string CoefficientUnit(TermPlace place, int feature) {
+  const std::string place_unit(PlaceUnit(place));
+  const std::string feature_unit(TermFeatures()[static_cast<std::size_t>(feature)].unit);
+  if (feature_unit == "-") return place_unit;
+  if (feature_unit == place_unit) return "-";
+  if (place_unit == "N" && feature_unit.rfind("N ", 0) == 0)
+    return "1/(" + feature_unit.substr(2) + ")";
+  if (place_unit == "N m" && feature_unit == "N") return "m";
+  return place_unit + "/(" + feature_unit + ")";
+}
+
+namespace {
+
+std::string FeatureNames(TermPlace place) {
+  std::string names;
+  for (const TermFeature& f : TermFeatures()) {
+    if (f.own_vehicle && PlaceBody(place) == "contact") continue;
+    names += (names.empty() ? "" : ", ") + std::string(f.name);
+  }
+  return names;
+}
+
+std::string Trim(const std::string& s) {
+  const std::size_t a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return "";
+  const std::size_t b = s.find_last_not_of(" \t");
+  return s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+std::vector<GenericTerm> ParseTerms(TermPlace place, const std::string& text,
+                                    const std::string& where) {
+  std::vector<GenericTerm> out;
+  const std::string expected =
+      "a sum of coefficient*feature terms, e.g. \"-2800*sgn_u + "
+      "0.05*ft\", with features from: " +
+      FeatureNames(place);
+  // Split at '+' and '-' that start a new term (not an exponent's sign, not a leading sign).
+  std::vector<std::string> pieces;
+  std::string current;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool sign = c == '+' || c == '-';
+    const bool exponent =
+        i > 0 && (text[i - 1] == 'e' || text[i - 1] == 'E') && i > 1 &&
+        (std::isdigit(static_cast<unsigned char>(text[i - 2])) || text[i - 2] == '.');
+    if (sign && !exponent && !Trim(current).empty()) {
+      pieces.push_back(current);
+      current.clear();
+    }
+    current += c;
+  }
+  if (!Trim(current).empty()) pieces.push_back(current);
+  for (const std::string& raw : pieces) {
+    std::string piece = Trim(raw);
+    double sign = 1.0;
+    if (!piece.empty() && (piece[0] == '+' || piece[0] == '-')) {
+      sign = piece[0] == '-' ? -1.0 : 1.0;
+      piece = Trim(piece.substr(1));
+    }
+    const std::size_t star = piece.find('*');
+    if (star == std::string::npos) throw InputError(where, "\"" + text + "\"", expected);
+    const std::string number = Trim(piece.substr(0, star));
+    const std::string name = Trim(piece.substr(star + 1));
+    char* end = nullptr;
+    const double value = std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(value)) {
+      throw InputError(where, "\"" + text + "\"", expected);
+    }
+    const int feature = FindTermFeature(name);
+    if (feature < 0) throw InputError(where, "feature \"" + name + "\"", expected);
+    if (TermFeatures()[static_cast<std::size_t>(feature)].own_vehicle &&
+        PlaceBody(place) == "contact") {
+      throw InputError(where, "feature \"" + name + "\"",
+                       "a contact feature on the contact (" + FeatureNames(place) + ")");
+    }
+    out.push_back({place, feature, sign * value});
+  }
+  return out;
+}
+
+std::string FormatTerms(const std::vector<GenericTerm>& terms, TermPlace place) {
+  std::ostringstream out;
+  out.precision(8);
+  bool first = true;
+  for (const GenericTerm& t : terms) {
+    if (t.place != place) continue;
+    if (!first) out << (t.coefficient < 0.0 ? " - " : " + ");
+    out << (first ? t.coefficient : std::abs(t.coefficient)) << "*"
+        << TermFeatures()[static_cast<std::size_t>(t.feature)].name;
+    first = false;
+  }
+  return out.str();
+}
+
+}  // namespace sideswipe::core

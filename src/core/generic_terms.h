@@ -1,0 +1,69 @@
+// Generic force terms: the scene format of the force terms the diagnosis discovers (docs/
+// diagnosis.md "The term library"). A term is `coefficient * feature`, where the feature is a
+// function of the state and the contact from a fixed library, acting on one vehicle (a body-frame
+// x force, y force or yaw moment) or on the contact (a normal or a tangential force on the target,
+// its reaction on the bullet). In a scene they are [effects] strings, one per place they act:
+//   [effects]
+//   term_target_x = "-2800*sgn_u + 0.05*ft"
+// The coefficient's SI unit is the place's unit (N, or N m for yaw) over the feature's unit
+// (CoefficientUnit). The features are evaluated in analytic/generic_force_terms.h.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sideswipe::core {
+
+/// Where a term acts.
+enum class TermPlace : int {
+  kBulletX = 0,
+  kBulletY,
+  kBulletYaw,
+  kTargetX,
+  kTargetY,
+  kTargetYaw,
+  kContactNormal,
+  kContactTangential,
+};
+inline constexpr int kTermPlaceCount = 8;
+
+/// "bullet", "target" or "contact".
+std::string_view PlaceBody(TermPlace place);
+/// "x", "y", "yaw", "normal" or "tangential".
+std::string_view PlaceDirection(TermPlace place);
+/// The [effects] key, e.g. "term_target_x".
+std::string PlaceKey(TermPlace place);
+/// "N" or "N m".
+std::string_view PlaceUnit(TermPlace place);
+
+/// One feature of the library.
+struct TermFeature {
+  std::string_view name;  ///< As written in a scene, e.g. "fn*vs".
+  std::string_view unit;  ///< SI unit of the feature, "-" for none.
+  bool own_vehicle;       ///< A state of the vehicle the term acts on (not allowed on the contact).
+  std::string_view meaning;
+};
+
+/// The feature library, in a fixed order (the index is the feature's id).
+const std::vector<TermFeature>& TermFeatures();
+/// Index of `name` in TermFeatures(), or -1.
+int FindTermFeature(std::string_view name);
+/// Unit of a coefficient on `feature` at `place`, e.g. "N/(m/s)".
+std::string CoefficientUnit(TermPlace place, int feature);
+
+struct GenericTerm {
+  TermPlace place = TermPlace::kTargetX;
+  int feature = 0;           ///< Index into TermFeatures().
+  double coefficient = 0.0;  ///< [CoefficientUnit]
+};
+
+/// Parses the text of one [effects] term key ("c*feature + c*feature ..."; an empty string has no
+/// terms). Throws InputError naming `where`, the text and what was expected.
+std::vector<GenericTerm> ParseTerms(TermPlace place, const std::string& text,
+                                    const std::string& where);
+/// The text of the terms of one place (the inverse of ParseTerms).
+std::string FormatTerms(const std::vector<GenericTerm>& terms, TermPlace place);
+
+}  // namespace sideswipe::core

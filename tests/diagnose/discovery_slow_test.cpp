@@ -1,0 +1,148 @@
+// Proof outside the library (docs/diagnosis.md): synthetic measured data from effects the
+// diagnosis library does not hold (a braked target, tires with a cornering stiffness, a friction
+// that grows with the sliding speed) and from the 3-D scene in suspension mode, each in O4 with a
+// second case (M6, the same hidden effect) for the carry-over. For each: the library stage does
+// not end "explained" with a wrong effect; its verdict is "unexplained"; discovery picks terms
+// that act where the truth acts and brings the excess chi2 per sample (over its noise-only mean)
+// down to at most half the library's. Noise-only data stay "explained" with nothing discovered,
+// and two library effects together are still named.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/scenario_loader.h"
+#include "diagnose/diagnosis.h"
+#include "diagnose/synthetic_data.h"
+#include "models/model_run.h"
+
+namespace sideswipe::diagnose {
+namespace {
+
+constexpr double kRequiredExcessShrink = 0.5;  // issue 12: chi2 - 1 down to at most half
+
+struct TruthCase {
+  std::string name;
+  std::string effect;  ///< Truth effect of SynthOptions, or "" for a model truth.
+  std::vector<std::pair<std::string, double>> params;
+  std::vector<std::string> sets;  ///< Scene overrides of the data's model.
+  models::ModelKind model = models::ModelKind::kSpring;
+  std::set<std::string> places;  ///< "target x", "contact", "target y", ...: where the truth acts.
+};
+
+std::ostream& operator<<(std::ostream& out, const TruthCase& c) { return out << c.name; }
+
+MeasuredCase MakeCase(const TruthCase& c, const std::string& test, std::uint64_t seed) {
+  MeasuredCase m;
+  const std::string path = std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" + test + ".toml";
+  const core::Scenario truth = core::LoadScenario(path, c.sets);
+  m.scenario = core::LoadScenario(path);  // the diagnosis is told nothing of the truth
+  SynthOptions o;
+  o.effect = c.effect;
+  o.params = c.params;
+  o.seed = seed;
+  if (c.model == models::ModelKind::kSpring) {
+    m.series = core::ParseMeasuredCsv(MakeSyntheticCsv(truth, o), test + ".csv");
+  } else {
+    const core::Trajectory t = models::Run(truth, c.model);
+    m.series = core::ParseMeasuredCsv(MeasuredCsvFromTrajectory(t, truth, o, "model truth"),
+                                      test + ".csv");
+  }
+  return m;
+}
+
+bool ActsWhereTruthActs(const Discovered& d, const std::set<std::string>& places) {
+  if (d.acts_on == "contact") return places.count("contact") > 0;
+  return places.count(d.acts_on + " " + d.direction) > 0;
+}
+
+class OutsideLibrary : public ::testing::TestWithParam<TruthCase> {};
+
+TEST_P(OutsideLibrary, UnexplainedByTheLibraryThenDiscovered) {
+  const TruthCase& c = GetParam();
+  const DiagnosisResult r = Diagnose(MakeCase(c, "O4", 101), {}, {MakeCase(c, "M6", 102)});
+  std::cout << c.name << ": library " << r.library_verdict << " (";
+  for (const std::string& e : r.library_effects) std::cout << e << " ";
+  std::cout << "), chi2/sample " << r.chi2_per_sample_library << " -> " << r.chi2_per_sample
+            << ", gap " << r.gap_before << " -> " << r.gap_library << " -> " << r.gap_after << ", "
+            << r.seconds << " s; discovery: " << r.discovery.reason << "; "
+            << r.discovery.carry_over << "\n";
+  for (const Discovered& d : r.discovered) {
+    std::cout << "  " << d.acts_on << " " << d.direction << ":";
+    for (const DiscoveredTerm& t : d.terms) std::cout << " " << t.coefficient << "*" << t.name;
+    std::cout << " -- " << d.interpretation << "\n";
+  }
+  EXPECT_EQ(r.library_verdict, "unexplained");
+  ASSERT_FALSE(r.discovered.empty()) << r.discovery.reason;
+  bool right_place = false;
+  for (const Discovered& d : r.discovered)
+    right_place = right_place || ActsWhereTruthActs(d, c.places);
+  EXPECT_TRUE(right_place) << "no discovered term acts where the truth acts";
+  const double null_mean = r.adequacy.chi2_null_mean;
+  EXPECT_LE(r.chi2_per_sample - null_mean,
+            kRequiredExcessShrink * (r.chi2_per_sample_library - null_mean));
+  EXPECT_LT(r.gap_after, r.gap_library);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Truths, OutsideLibrary,
+    ::testing::Values(TruthCase{"braked_target",
+                                "braked_target",
+                                {{"braked_target_mu", 0.1}},
+                                {},
+                                models::ModelKind::kSpring,
+                                {"target x"}},
+                      TruthCase{"cornering_tires",
+                                "cornering_tires",
+                                {{"cornering_coefficient_per_rad", 8.0}},
+                                {},
+                                models::ModelKind::kSpring,
+                                {"bullet y", "bullet yaw", "target y", "target yaw"}},
+                      TruthCase{"speed_friction",
+                                "speed_friction",
+                                {{"friction_speed_slope_s_per_m", -0.5}},
+                                {},
+                                models::ModelKind::kSpring,
+                                {"contact"}},
+                      TruthCase{"scene3d_suspension",
+                                "",
+                                {},
+                                {"scene3d.mode=\"suspension\""},
+                                models::ModelKind::kScene3d,
+                                {"target y", "target yaw", "bullet y", "bullet yaw", "contact"}}),
+    [](const ::testing::TestParamInfo<TruthCase>& info) { return info.param.name; });
+
+TEST(OutsideLibrary, NoiseOnlyStaysExplainedWithNothingDiscovered) {
+  const TruthCase none{"none", "", {}, {}, models::ModelKind::kSpring, {}};
+  for (const char* test : {"O4", "M6"}) {
+    const DiagnosisResult r = Diagnose(MakeCase(none, test, 201));
+    EXPECT_EQ(r.verdict, "explained") << test << ": " << r.adequacy.reason;
+    EXPECT_EQ(r.library_verdict, "explained");
+    EXPECT_EQ(r.effect, "none");
+    EXPECT_TRUE(r.discovered.empty());
+    EXPECT_FALSE(r.discovery.tried);
+  }
+}
+
+TEST(OutsideLibrary, TwoLibraryEffectsTogetherAreNamed) {
+  MeasuredCase m;
+  m.scenario = core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/O4.toml");
+  core::Scenario truth = m.scenario;
+  truth.effects.contact_damping_N_s_per_m = 2000.0;
+  truth.effects.rolling_resistance_c_rr = 0.02;
+  SynthOptions o;
+  o.seed = 301;
+  m.series = core::ParseMeasuredCsv(MakeSyntheticCsv(truth, o), "two.csv");
+  const DiagnosisResult r = Diagnose(m);
+  const std::set<std::string> named(r.effects.begin(), r.effects.end());
+  EXPECT_TRUE(named.count("contact_damping")) << "effects named: " << r.effects.size();
+  EXPECT_TRUE(named.count("rolling_resistance"));
+  EXPECT_EQ(r.verdict, "explained") << r.adequacy.reason;
+  EXPECT_TRUE(r.discovered.empty());
+}
+
+}  // namespace
+}  // namespace sideswipe::diagnose

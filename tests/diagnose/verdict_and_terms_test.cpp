@@ -1,0 +1,163 @@
+// Verifies the adequacy verdict (diagnose/adequacy.h) and the generic force terms (core/
+// generic_terms.h, analytic/generic_force_terms.h) one part at a time: the chi-square quantile,
+// the null limits of filtered noise, the verdict on noise and on a bias, the scene format of the
+// terms, that a term acts as the force it names, the refusals, and the final scene file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/butterworth_filter.h"
+#include "core/errors.h"
+#include "core/generic_terms.h"
+#include "core/scenario_loader.h"
+#include "core/trajectory_summary.h"
+#include "diagnose/adequacy.h"
+#include "diagnose/gap.h"
+#include "models/model_run.h"
+
+namespace sideswipe::diagnose {
+namespace {
+
+using core::MeasuredChannel;
+
+core::Scenario LoadTest(const std::string& id, const std::vector<std::string>& sets = {}) {
+  return core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/" + id + ".toml",
+                            sets);
+}
+
+/// One target a_x channel of white noise through the 40 Hz filter at 1 kHz, from -0.2 s to 1.8 s,
+/// plus `bias` on 0.3 s < t < 0.6 s.
+core::MeasuredSeries NoiseSeries(unsigned seed, double bias) {
+  core::MeasuredSeries s;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<double> x;
+  for (int i = -200; i <= 1800; ++i) {
+    s.t_s.push_back(i * 1e-3);
+    x.push_back(n(rng));
+  }
+  x = core::LowPassZeroPhase(x, 40.0, 1000.0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (s.t_s[i] > 0.3 && s.t_s[i] < 0.6) x[i] += bias;
+  }
+  s.values[static_cast<int>(MeasuredChannel::kTargetAx)] = x;
+  return s;
+}
+
+ChannelGrid ZeroModel() {
+  ChannelGrid g;
+  g.t0_s = -0.2;
+  g.values[static_cast<int>(MeasuredChannel::kTargetAx)].assign(2001, 0.0);
+  return g;
+}
+
+TEST(Adequacy, ChiSquareQuantileMatchesTables) {
+  // Tables: chi2(10) 95 % = 18.307, chi2(3) 95 % = 7.815; Wilson-Hilferty is within 1 %.
+  EXPECT_NEAR(ChiSquareQuantile(10.0, 0.95), 18.307, 0.01 * 18.307);
+  EXPECT_NEAR(ChiSquareQuantile(3.0, 0.95), 7.815, 0.01 * 7.815);
+  EXPECT_NEAR(ChiSquareQuantile(100.0, 0.5), 99.33, 0.01 * 99.33);
+}
+
+TEST(Adequacy, NoiseOnlyIsExplainedAtTheNominalRate) {
+  // 40 noise-only records: the two tests at 97.5 % each allow at most about 5 % false alarms;
+  // 40 draws of a 5 % event give more than 6 only with probability < 1 %.
+  int unexplained = 0;
+  NullModel null;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const SeriesData data = PrepareSeries(NoiseSeries(seed, 0.0), 40.0, nullptr);
+    if (seed == 1) {
+      null = CalibrateNull(data, 40.0, 300);
+      // The noise estimate from ~12 independent pre-contact samples widens the limit well past
+      // a chi2's (whose 97.5 % point for ~100 samples would be about 1.3).
+      EXPECT_GT(null.chi2_mean, 1.0);
+      EXPECT_GT(null.chi2_limit, 1.3);
+      EXPECT_GT(null.run_limit_s, 0.0);
+    }
+    unexplained += JudgeSeries(data, ZeroModel(), 1, null).explained ? 0 : 1;
+  }
+  EXPECT_LE(unexplained, 6);
+}
+
+TEST(Adequacy, ABiasOfFourSigmaIsUnexplainedWithItsWindow) {
+  const core::MeasuredSeries s = NoiseSeries(3, 0.0);
+  const SeriesData clean = PrepareSeries(s, 40.0, nullptr);
+  const double sigma = clean.channels[0].sigma;
+  const SeriesData data = PrepareSeries(NoiseSeries(3, 4.0 * sigma), 40.0, nullptr);
+  const Adequacy a = JudgeSeries(data, ZeroModel(), 1, CalibrateNull(data, 40.0, 300));
+  EXPECT_FALSE(a.explained);
+  EXPECT_EQ(a.verdict, "unexplained");
+  ASSERT_FALSE(a.windows.empty());
+  // The window lies inside the biased stretch 0.3-0.6 s (filter edges aside: 20 ms).
+  EXPECT_GT(a.windows.front().t0_s, 0.28);
+  EXPECT_LT(a.windows.back().t1_s, 0.62);
+  ASSERT_EQ(a.channels.size(), 1u);
+}
+
+TEST(Adequacy, ScalarsAgainstChiSquare) {
+  EXPECT_TRUE(JudgeScalars({0.5, -0.7, 1.0, 0.2}, 1).explained);
+  const Adequacy a = JudgeScalars({0.5, -0.7, 5.0, 0.2}, 1);
+  EXPECT_FALSE(a.explained);
+  // 3 degrees of freedom: chi2 = 25.78 / 3.
+  EXPECT_NEAR(a.chi2_per_sample, (0.25 + 0.49 + 25.0 + 0.04) / 3.0, 1e-12);
+}
+
+TEST(GenericTerms, ParseFormatAndRefuseBadText) {
+  const auto terms =
+      core::ParseTerms(core::TermPlace::kTargetX, "-2800*sgn_u + 1.5e-02*ft - 3*fn*vs", "here");
+  ASSERT_EQ(terms.size(), 3u);
+  EXPECT_DOUBLE_EQ(terms[0].coefficient, -2800.0);
+  EXPECT_DOUBLE_EQ(terms[1].coefficient, 0.015);
+  EXPECT_DOUBLE_EQ(terms[2].coefficient, -3.0);
+  EXPECT_EQ(core::TermFeatures()[terms[2].feature].name, "fn*vs");
+  const auto again = core::ParseTerms(core::TermPlace::kTargetX,
+                                      core::FormatTerms(terms, core::TermPlace::kTargetX), "x");
+  ASSERT_EQ(again.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(again[i].coefficient, terms[i].coefficient);
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kTargetX, "2*speed", "k"), core::InputError);
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kTargetX, "fn", "k"), core::InputError);
+  // A vehicle's own speed is no feature of the contact.
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kContactNormal, "2*sgn_u", "k"), core::InputError);
+  EXPECT_EQ(core::CoefficientUnit(core::TermPlace::kTargetX, core::FindTermFeature("du")),
+            "N/(m/s)");
+  EXPECT_EQ(core::CoefficientUnit(core::TermPlace::kTargetYaw, core::FindTermFeature("fn")), "m");
+}
+
+TEST(GenericTerms, SceneKeyLoadsAndTheTermActsAsTheForceItNames) {
+  const core::Scenario base = LoadTest("O4");
+  const core::Scenario braked = LoadTest("O4", {"effects.term_target_x=\"-1500*sgn_u\""});
+  ASSERT_EQ(braked.effects.terms.size(), 1u);
+  EXPECT_EQ(braked.effects.terms[0].place, core::TermPlace::kTargetX);
+  const core::Trajectory a = models::Run(base, models::ModelKind::kSpring);
+  const core::Trajectory b = models::Run(braked, models::ModelKind::kSpring);
+  // A force against the target's forward motion lowers its forward speed at the end of contact.
+  EXPECT_LT(b.samples.back().target.u_mps, a.samples.back().target.u_mps - 0.05);
+  EXPECT_THROW(LoadTest("O4", {"effects.term_target_x=\"2*nothing\""}), core::InputError);
+}
+
+TEST(GenericTerms, ModelsRefuseWhatTheyCannotApply) {
+  const core::Scenario body = LoadTest("O4", {"effects.term_target_x=\"-1500*sgn_u\""});
+  const core::Scenario contact = LoadTest("O4", {"effects.term_contact_normal=\"0.1*fn\""});
+  EXPECT_NO_THROW(models::RequireCanRun(body, models::ModelKind::kSmac));
+  EXPECT_THROW(models::RequireCanRun(contact, models::ModelKind::kSmac), core::InputError);
+  EXPECT_THROW(models::RequireCanRun(body, models::ModelKind::kScene3d), core::InputError);
+  const core::Scenario cornering = LoadTest("O4", {"effects.cornering_coefficient_per_rad=8"});
+  EXPECT_THROW(models::RequireCanRun(cornering, models::ModelKind::kScene3d), core::InputError);
+}
+
+TEST(TruthEffects, BrakedTargetHoldsTheTargetBack) {
+  const core::Scenario base = LoadTest("O4");
+  const core::Scenario braked = LoadTest("O4", {"effects.braked_target_mu=0.3"});
+  const core::Trajectory a = models::Run(base, models::ModelKind::kSpring);
+  const core::Trajectory b = models::Run(braked, models::ModelKind::kSpring);
+  // 0.3 g of braking against at most mu_slide*F_n of push: the target barely rolls forward.
+  double max_u = 0.0;
+  for (const core::Sample& s : b.samples) max_u = std::max(max_u, s.target.u_mps);
+  EXPECT_LT(max_u, 0.05);
+  double max_u_free = 0.0;
+  for (const core::Sample& s : a.samples) max_u_free = std::max(max_u_free, s.target.u_mps);
+  EXPECT_GT(max_u_free, 0.2);
+}
+
+}  // namespace
+}  // namespace sideswipe::diagnose
