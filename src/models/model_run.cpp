@@ -2,11 +2,12 @@
 #include "models/model_run.h"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "analytic/planar_model.h"
 #include "core/errors.h"
-#include "scenes/bullet_model.h"
+#include "scenes/scene3d_model.h"
 
 namespace sideswipe::models {
 namespace {
@@ -18,9 +19,9 @@ struct RequestedEffect {
   const char* what;  ///< What the effect is, for the refusal message.
   bool contact_law;  ///< Changes the normal force law (damping, progressive, hysteresis).
   bool sprung_mass;  ///< The lateral body-on-wheels compliance.
-  /// A body force every planar model applies (generic body terms, braked target, cornering tires:
-  /// analytic/generic_force_terms.h acts on the wrenches both contact models share).
-  bool planar_body = false;
+  /// Applied by the planar models only (generic terms and the truth effects of analytic/
+  /// generic_force_terms.h; the 3-D scene has no hook for them).
+  bool planar_only = false;
 };
 
 std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
@@ -56,7 +57,7 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
     }();
     on.push_back({kKeys[static_cast<int>(t.place)].c_str(), t.coefficient,
                   contact ? "a generic contact force term" : "a generic body force term", contact,
-                  false, !contact});
+                  false, true});
   }
   if (e.BrakedTargetOn()) {
     on.push_back({"braked_target_mu", e.braked_target_mu, "a braked target", false, false, true});
@@ -67,33 +68,45 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
   }
   if (e.FrictionSpeedOn()) {
     on.push_back({"friction_speed_slope_s_per_m", e.friction_speed_slope_s_per_m,
-                  "speed-dependent inter-vehicle friction", true, false, false});
+                  "speed-dependent inter-vehicle friction", true, false, true});
   }
   return on;
 }
 
-/// Why `kind` cannot apply `effect`, or empty when it can.
+/// Why `kind` cannot apply `effect`, or empty when it can. What each model applies:
+///   spring   every effect (the planar dynamics and the spring contact's law);
+///   smac     rolling resistance and sprung-mass compliance (the shared planar dynamics); not the
+///            contact-law effects: the crush contact has its own force and restitution law;
+///   scene3d  the contact-law effects (the contact callback's law) and rolling resistance (the
+///            wheels' force solve); not sprung-mass compliance, which approximates in the plane
+///            what the 3-D bodies' suspensions already are.
+/// Generic terms and the synth truths (analytic/generic_force_terms.h): spring all; smac the body
+/// terms, the braked target and the cornering tires (they act on the shared planar wrenches), not
+/// the contact terms or the speed-dependent friction; scene3d none.
 std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
   switch (kind) {
     case ModelKind::kSpring:
       return "";
     case ModelKind::kSmac:
-      if (effect.planar_body) return "";
       if (effect.contact_law) {
         return "the smac model's crush contact has its own force and restitution law, so it "
                "cannot apply " +
-               std::string(effect.what) + "; run it with --model spring";
+               std::string(effect.what) + "; run it with --model spring or --model scene3d";
       }
-      return "the smac model does not apply " + std::string(effect.what) +
-             " yet; run it with --model spring";
+      return "";
     case ModelKind::kScene3d:
+      if (effect.planar_only) {
+        return "the scene3d model has no hook for " + std::string(effect.what) +
+               " (generic terms and the synth truths act in the planar models); run it with "
+               "--model spring" +
+               (effect.contact_law ? std::string("") : std::string(" or --model smac"));
+      }
       if (effect.sprung_mass) {
         return "the scene3d model's bodies already ride on their suspensions, which is what "
                "sprung-mass compliance approximates in the plane; leave it off there, or run "
-               "--model spring";
+               "--model spring or --model smac";
       }
-      return "the scene3d model does not apply " + std::string(effect.what) +
-             " yet; run it with --model spring";
+      return "";
   }
   return "";
 }
@@ -101,6 +114,18 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
 }  // namespace
 
 void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
+  if (kind == ModelKind::kScene3d) {
+    // The recorder samples every 1/output_hz on the fixed step: the step must divide it.
+    const double step_s = scenario.scene3d.time_step_s;
+    const double steps_per_sample = 1.0 / (scenario.solver.output_hz * step_s);
+    if (!(steps_per_sample >= 1.0 - 1e-9) ||
+        std::abs(steps_per_sample - std::round(steps_per_sample)) > 1e-6) {
+      throw core::InputError(
+          scenario.source_file + ": scene3d.time_step_s", std::to_string(step_s) + " s",
+          "a fixed step that divides the output interval 1/solver.output_hz = " +
+              std::to_string(1.0 / scenario.solver.output_hz) + " s for --model scene3d");
+    }
+  }
   for (const RequestedEffect& effect : RequestedEffects(scenario.effects)) {
     const std::string why = Refusal(kind, effect);
     if (!why.empty()) {
@@ -125,7 +150,7 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
       break;
     }
     case ModelKind::kScene3d:
-      out = scenes::SimulateBullet(scenario);
+      scenes::SimulateScene3dInto(scenario, out);
       break;
   }
   out.model = ModelName(kind);

@@ -130,8 +130,10 @@ TEST(GenericTerms, SceneKeyLoadsAndTheTermActsAsTheForceItNames) {
   EXPECT_EQ(braked.effects.terms[0].place, core::TermPlace::kTargetX);
   const core::Trajectory a = models::Run(base, models::ModelKind::kSpring);
   const core::Trajectory b = models::Run(braked, models::ModelKind::kSpring);
-  // A force against the target's forward motion lowers its forward speed at the end of contact.
-  EXPECT_LT(b.samples.back().target.u_mps, a.samples.back().target.u_mps - 0.05);
+  // A force against the target's longitudinal motion (in O4 the friction drives it rearward)
+  // lowers its speed at the end of the run.
+  EXPECT_LT(std::abs(b.samples.back().target.u_mps),
+            std::abs(a.samples.back().target.u_mps) - 0.05);
   EXPECT_THROW(LoadTest("O4", {"effects.term_target_x=\"2*nothing\""}), core::InputError);
 }
 
@@ -150,12 +152,13 @@ TEST(TruthEffects, BrakedTargetHoldsTheTargetBack) {
   const core::Scenario braked = LoadTest("O4", {"effects.braked_target_mu=0.3"});
   const core::Trajectory a = models::Run(base, models::ModelKind::kSpring);
   const core::Trajectory b = models::Run(braked, models::ModelKind::kSpring);
-  // 0.3 g of braking against at most mu_slide*F_n of push: the target barely rolls forward.
+  // 0.3 g of braking against at most mu_slide*F_n of push: the target barely rolls.
   double max_u = 0.0;
-  for (const core::Sample& s : b.samples) max_u = std::max(max_u, s.target.u_mps);
+  for (const core::Sample& s : b.samples) max_u = std::max(max_u, std::abs(s.target.u_mps));
   EXPECT_LT(max_u, 0.05);
   double max_u_free = 0.0;
-  for (const core::Sample& s : a.samples) max_u_free = std::max(max_u_free, s.target.u_mps);
+  for (const core::Sample& s : a.samples)
+    max_u_free = std::max(max_u_free, std::abs(s.target.u_mps));
   EXPECT_GT(max_u_free, 0.2);
 }
 
