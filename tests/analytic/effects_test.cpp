@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/trajectory_summary.h"
 #include "core/units.h"
+#include "tests/contact_opening.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::analytic {
@@ -117,15 +118,8 @@ TEST(HysteresisRun, UnloadingEventAndOpeningAtPermanentSet) {
   ASSERT_GE(CountEvents(run, "overlap peaks"), 1);
   // When the contact opens by unloading, the overlap is at the permanent set, not zero.
   ASSERT_TRUE(run.key.separated);
-  double overlap_at_open = -1.0;
-  for (std::size_t i = 1; i < run.samples.size(); ++i) {
-    if (run.samples[i - 1].contact.state != core::ContactState::kOpen &&
-        run.samples[i].contact.state == core::ContactState::kOpen) {
-      overlap_at_open = run.samples[i - 1].contact.overlap_m;
-      break;
-    }
-  }
-  EXPECT_GT(overlap_at_open, 0.5 * (1.0 - 1.0 / 4.0) * run.key.peak_overlap_m);
+  EXPECT_GT(testing::OverlapWhereContactOpens_m(run),
+            0.5 * (1.0 - 1.0 / 4.0) * run.key.peak_overlap_m);
 }
 
 TEST(SprungMassRun, StiffBodyTendsToRigidAndSoftBodyChangesTheEarlyPulse) {
@@ -143,6 +137,56 @@ TEST(SprungMassRun, StiffBodyTendsToRigidAndSoftBodyChangesTheEarlyPulse) {
                     std::abs(soft.samples[i].target.ay_mps2 - base_run.samples[i].target.ay_mps2));
   }
   EXPECT_GT(diff, 0.1);
+}
+
+core::Trajectory RunSmac(const core::Scenario& s) {
+  PlanarOptions options;
+  options.contact_model = ContactModel::kSmac;
+  return SimulatePlanar(s, options);
+}
+
+TEST(SmacEffectsRun, RollingResistanceTakesEnergyOutOfTheCrushModel) {
+  const core::Scenario base_scene = LoadTest("O3");
+  const core::Scenario scene = LoadTest("O3", {"effects.rolling_resistance_c_rr=0.015"});
+  const core::Trajectory base = RunSmac(base_scene);
+  const core::Trajectory run = RunSmac(scene);
+  const core::Summary base_sum = core::Summarize(base, base_scene);
+  const core::Summary sum = core::Summarize(run, scene);
+  // The shared planar dynamics apply it: the target is pushed against c_rr*W and gains less
+  // delta-V (by several percent), and the pair comes to rest on the rolling-mode events.
+  EXPECT_LT(sum.target.delta_v_mps, 0.97 * base_sum.target.delta_v_mps);
+  EXPECT_GE(CountEvents(run, "comes to rest"), 1);
+  EXPECT_EQ(CountEvents(base, "comes to rest"), 0);
+  // Before the crush force builds up, the bullet decelerates at c_rr*g more than without.
+  const std::size_t i = 5;  // 5 ms
+  EXPECT_NEAR(run.samples[i].bullet.ax_mps2 - base.samples[i].bullet.ax_mps2, -0.015 * kG,
+              0.05 * 0.015 * kG);
+  EXPECT_FALSE(run.target_crush.empty());
+}
+
+TEST(SmacEffectsRun, SprungMassChangesTheCrushModelsEarlyPulse) {
+  const core::Trajectory base = RunSmac(LoadTest("O3"));
+  const core::Trajectory soft = RunSmac(LoadTest("O3", {"effects.sprung_frequency_hz=2"}));
+  // The body moves away from the push on its suspension: the body accelerometer reads a
+  // different lateral pulse than the rigid body's within the first 0.3 s.
+  double diff = 0.0;
+  for (std::size_t i = 0; i < 300 && i < soft.samples.size(); ++i) {
+    diff =
+        std::max(diff, std::abs(soft.samples[i].target.ay_mps2 - base.samples[i].target.ay_mps2));
+  }
+  EXPECT_GT(diff, 0.1);
+  // A very stiff body tends to the rigid one (delta-V within 2 %).
+  const core::Scenario stiff = LoadTest("O3", {"effects.sprung_frequency_hz=60"});
+  EXPECT_NEAR(core::Summarize(RunSmac(stiff), stiff).target.delta_v_mps,
+              core::Summarize(base, LoadTest("O3")).target.delta_v_mps,
+              0.02 * core::Summarize(base, LoadTest("O3")).target.delta_v_mps);
+}
+
+TEST(SmacEffectsRun, TheCrushContactRefusesTheContactLawEffects) {
+  for (const char* set : {"effects.contact_damping_N_s_per_m=3000",
+                          "effects.progressive_stiffness_N_per_m2=1e6", "effects.ku_over_k=4"}) {
+    EXPECT_THROW(RunSmac(LoadTest("O3", {set})), core::InputError) << set;
+  }
 }
 
 }  // namespace
