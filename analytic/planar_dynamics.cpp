@@ -29,12 +29,13 @@ void RefuseContactLawEffects(const core::Scenario& scenario) {
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
                                ContactModel model)
-    : axle_model_{AxleModel::FromVehicle(scenario.bullet, scenario.tires.mu),
-                  AxleModel::FromVehicle(scenario.target, scenario.tires.mu)},
+    : axle_model_{AxleModel::FromVehicle(scenario.bullet, ExtraForces::AxleMu(scenario)),
+                  AxleModel::FromVehicle(scenario.target, ExtraForces::AxleMu(scenario))},
       geometry_(geometry),
       friction_(scenario.contact.mu_slide),
       contact_law_(ContactLaw::Of(scenario.contact.law, scenario.effects)),
-      effects_(scenario.effects) {
+      effects_(scenario.effects),
+      extra_(scenario, geometry) {
   if (model == ContactModel::kSmac) {
     RefuseContactLawEffects(scenario);
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
@@ -81,8 +82,10 @@ void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
 void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
                                        const BodyWrench& on_bullet, const BodyWrench& on_target,
                                        std::array<VehicleResponse, 2>& out) const {
-  out[0] = SolveVehicle(0, state, mode, on_bullet);
-  out[1] = SolveVehicle(1, state, mode, on_target);
+  BodyWrench bullet_total = on_bullet, target_total = on_target;  // + generic terms, truths
+  extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total);
+  out[0] = SolveVehicle(0, state, mode, bullet_total);
+  out[1] = SolveVehicle(1, state, mode, target_total);
 }
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
@@ -147,6 +150,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     e.raw_normal_N = contact_law_.Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps, mode.unloading);
   }
   if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
+  if (active)
+    e.normal_N =
+        std::max(e.normal_N + extra_.NormalExtra_N(bullet, target, e.kin, e.normal_N), 0.0);
 
   switch (mode.contact) {
     case ContactMode::kSlidePositive:
@@ -173,6 +179,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     case ContactMode::kOpen:
     case ContactMode::kEnded:
       break;
+  }
+  if (active && mode.contact != ContactMode::kStuck) {  // generic terms, truth friction law
+    e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N);
   }
   Respond(state, mode, e.kin, e.normal_N, e.tangent_N, e.vehicle);
   e.contact_position_m = e.kin.p_x_m;

@@ -27,6 +27,7 @@
 
 #include "analytic/contact_geometry.h"
 #include "analytic/contact_law.h"
+#include "analytic/generic_force_terms.h"
 #include "analytic/rolling_resistance.h"
 #include "analytic/smac_contact.h"
 #include "analytic/sprung_mass.h"
@@ -172,6 +173,7 @@ class PlanarDynamics {
   core::EffectsParams effects_;
   std::array<double, 2> rolling_limit_N_{0.0, 0.0};
   std::array<SprungMassModel, 2> sprung_{};
+  ExtraForces extra_;  ///< Generic terms and the truth effects (generic_force_terms.h).
 };
 
 }  // namespace sideswipe::analytic

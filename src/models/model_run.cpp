@@ -1,6 +1,7 @@
 // The one entry point (see model_run.h).
 #include "models/model_run.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -18,6 +19,9 @@ struct RequestedEffect {
   const char* what;  ///< What the effect is, for the refusal message.
   bool contact_law;  ///< Changes the normal force law (damping, progressive, hysteresis).
   bool sprung_mass;  ///< The lateral body-on-wheels compliance.
+  /// Applied by the planar models only (generic terms and the truth effects of analytic/
+  /// generic_force_terms.h; the 3-D scene has no hook for them).
+  bool planar_only = false;
 };
 
 std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
@@ -41,6 +45,30 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
     on.push_back(
         {"sprung_frequency_hz", e.sprung_frequency_hz, "sprung-mass compliance", false, true});
   }
+  for (const core::GenericTerm& t : e.terms) {
+    const bool contact = core::PlaceBody(t.place) == "contact";
+    static const std::array<std::string, core::kTermPlaceCount> kKeys = [] {
+      std::array<std::string, core::kTermPlaceCount> keys;
+      for (int p = 0; p < core::kTermPlaceCount; ++p) {
+        keys[p] = core::PlaceKey(static_cast<core::TermPlace>(p));
+      }
+      return keys;
+    }();
+    on.push_back({kKeys[static_cast<int>(t.place)].c_str(), t.coefficient,
+                  contact ? "a generic contact force term" : "a generic body force term", contact,
+                  false, true});
+  }
+  if (e.BrakedTargetOn()) {
+    on.push_back({"braked_target_mu", e.braked_target_mu, "a braked target", false, false, true});
+  }
+  if (e.CorneringOn()) {
+    on.push_back({"cornering_coefficient_per_rad", e.cornering_coefficient_per_rad,
+                  "tires with cornering stiffness", false, false, true});
+  }
+  if (e.FrictionSpeedOn()) {
+    on.push_back({"friction_speed_slope_s_per_m", e.friction_speed_slope_s_per_m,
+                  "speed-dependent inter-vehicle friction", true, false, true});
+  }
   return on;
 }
 
@@ -51,6 +79,9 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
 ///   scene3d  the contact-law effects (the contact callback's law) and rolling resistance (the
 ///            wheels' force solve); not sprung-mass compliance, which approximates in the plane
 ///            what the 3-D bodies' suspensions already are.
+/// Generic terms and the synth truths (analytic/generic_force_terms.h): spring all; smac the body
+/// terms, the braked target and the cornering tires (they act on the shared planar wrenches), not
+/// the contact terms or the speed-dependent friction; scene3d none.
 std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
   switch (kind) {
     case ModelKind::kSpring:
@@ -63,6 +94,12 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
       }
       return "";
     case ModelKind::kScene3d:
+      if (effect.planar_only) {
+        return "the scene3d model has no hook for " + std::string(effect.what) +
+               " (generic terms and the synth truths act in the planar models); run it with "
+               "--model spring" +
+               (effect.contact_law ? std::string("") : std::string(" or --model smac"));
+      }
       if (effect.sprung_mass) {
         return "the scene3d model's bodies already ride on their suspensions, which is what "
                "sprung-mass compliance approximates in the plane; leave it off there, or run "
