@@ -1,5 +1,5 @@
 # sideswipe: a C++20 rig for analysing low-speed sideswipe collisions.
-# Top-level build: finds every dependency of toolchain.md, builds one library per source folder from
+# Top-level build: finds every dependency of docs/toolchain.md, builds one library per source folder from
 # whatever .cpp files it holds (file(GLOB CONFIGURE_DEPENDS), so adding a file needs no CMake edit),
 # the `sideswipe` executable, one GoogleTest executable per tests/ folder and one Google Benchmark
 # executable per bench/*.cpp.
@@ -18,7 +18,7 @@ option(SIDESWIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(SIDESWIPE_BUILD_TESTS "Build the GoogleTest executables" ON)
 option(SIDESWIPE_BUILD_BENCH "Build the Google Benchmark executables" ON)
 
-# --- Dependencies (toolchain.md). All found now, even those only later folders use. -------------
+# --- Dependencies (docs/toolchain.md). All found now, even those only later folders use. -------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
@@ -85,7 +85,7 @@ sideswipe_add_library(core src/core Eigen3::Eigen)
 target_link_libraries(sideswipe_core PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 sideswipe_add_library(analytic analytic sideswipe_core)
-# Later folders (architecture.md): each is built once it holds a .cpp file.
+# Later folders (docs/architecture.md): each is built once it holds a .cpp file.
 sideswipe_add_library(scenes scenes sideswipe_analytic PkgConfig::BULLET)
 sideswipe_add_library(render render sideswipe_core PNG::PNG ${CMAKE_DL_LIBS})
 # The renderer's OpenGL part (render/gl/): a module opened at run time by the first FrameRenderer,

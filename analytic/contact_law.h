@@ -1,6 +1,6 @@
 // The normal force law of the lumped lateral contact stiffness, one object for the planar model
 // and the 3-D scene's contact callback (docs/model.md "Contact between the vehicles", docs/
-// measured-data.md "The effects"). The paper's eq. 1 (F = k*d), the shape of its eq. 9 (a
+// docs/measured-data.md "The effects"). The paper's eq. 1 (F = k*d), the shape of its eq. 9 (a
 // quadratic), a spring-dashpot or a (deflection, force) table, with the workflow's contact-law
 // effects added on top:
 //   elastic loading     F_e(d) = k1*d + k2*d^2, or the table's value plus k2*d^2 (the effect

@@ -1,4 +1,4 @@
-// Placement of the two vehicles at first contact (model.md "Start, end, integration"): the target
+// Placement of the two vehicles at first contact (docs/model.md "Start, end, integration"): the target
 // at the origin heading along +x (moving straight ahead at its given speed, if any); the bullet
 // travelling at the approach angle toward the struck side, its striking corner on the target's side
 // at the initial contact point, d_lat = 0. For a rearward strike the bullet reverses into the

@@ -1,7 +1,7 @@
 // Right-hand side of the planar model for one discrete mode (axle states and contact state): the
 // contact force from the force law and stick-slip friction, each vehicle's Table 1 solve, the
 // stick force that holds the relative tangential velocity at zero, and the event functions whose
-// sign change ends the mode. Newton's third law couples the vehicles (model.md, eq. 3):
+// sign change ends the mode. Newton's third law couples the vehicles (docs/model.md, eq. 3):
 //   on the target (target frame, at P):   F_t = (F_tan, sigma*F_n)
 //   on the bullet (bullet frame, at C):   F_b = -R(theta)^T F_t
 // Second contact model (ContactModel::kSmac): the EDSMAC-style crush contact of smac_contact.h
@@ -44,7 +44,7 @@ using PlanarState = Eigen::Matrix<double, kStateSize, 1>;
 
 /// Which contact model couples the vehicles.
 enum class ContactModel {
-  kSpring,  ///< The paper's force law with stick-slip friction (model.md).
+  kSpring,  ///< The paper's force law with stick-slip friction (docs/model.md).
   kSmac,    ///< The EDSMAC-style crush contact (smac_contact.h).
 };
 

@@ -264,7 +264,7 @@ class PlanarRun {
     }
     if (index == kFriction) {
       if (mode_.contact == ContactMode::kStuck) {
-        // Unloading to zero overlap at the moment of release opens the contact (model.md).
+        // Unloading to zero overlap at the moment of release opens the contact (docs/model.md).
         if (e.event[kActivation] <= 0.0) return;
         mode_.contact = StickSlipFriction::ReleaseDirection(e.tangent_N) > 0
                             ? ContactMode::kSlidePositive

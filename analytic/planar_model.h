@@ -1,5 +1,5 @@
 // The paper's planar sideswipe model (SAE 2004, "Analytical Model for Investigating Low-Speed
-// Sideswipe Collisions", Methods; conventions fixed by spec/model.md): two rigid vehicles on
+// Sideswipe Collisions", Methods; conventions fixed by docs/model.md): two rigid vehicles on
 // Coulomb lateral tires (Table 1), a force-deflection law for the lateral contact force (eq. 1) and
 // stick-slip Coulomb friction for the longitudinal one (eq. 2), integrated by an adaptive
 // Dormand-Prince 5(4) scheme whose events (tire slip start and stop, stick, release, separation)
@@ -25,7 +25,7 @@ struct PlanarOptions {
   ContactModel contact_model = ContactModel::kSpring;
 };
 
-/// Runs the planar model on `scenario` from first contact to the end condition of model.md and
+/// Runs the planar model on `scenario` from first contact to the end condition of docs/model.md and
 /// returns the recorded trajectory. Throws core::InputError when the configuration cannot produce
 /// a contact, core::ModelError when the state becomes non-finite.
 core::Trajectory SimulatePlanar(const core::Scenario& scenario, const PlanarOptions& options = {});

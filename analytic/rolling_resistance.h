@@ -1,4 +1,4 @@
-// Rolling resistance of a vehicle's tires (spec/measured-data.md `rolling_resistance`): a
+// Rolling resistance of a vehicle's tires (docs/measured-data.md `rolling_resistance`): a
 // longitudinal force F_x = -c_rr*W*sign(u) while it rolls; at rest it is static friction, whatever
 // holds du/dt = 0, as long as |F_x| <= c_rr*W. The run loop switches between the three modes on
 // events (u reaching zero; the holding force reaching its limit), so the force never chatters.

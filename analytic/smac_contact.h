@@ -1,5 +1,5 @@
 // EDSMAC-style crush contact model: the second contact model of the planar dynamics (the paper's
-// "EDSMAC simulations" comparison; public description in shared/reference/smac-notes.md, cited
+// "EDSMAC simulations" comparison; public description in docs/smac-notes.md, cited
 // below as "notes" with its section). Tires, integration and outputs stay the planar model's.
 //
 // Geometry (notes "Geometry / discretisation"): each vehicle's undamaged outline is described by

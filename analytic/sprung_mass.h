@@ -1,4 +1,4 @@
-// Lateral two-degree-of-freedom vehicle (spec/measured-data.md `sprung_mass_compliance`; the
+// Lateral two-degree-of-freedom vehicle (docs/measured-data.md `sprung_mass_compliance`; the
 // paper's Discussion: a 2-DOF lateral model gives more contact force early). The body (sprung
 // mass m_s = 0.85*m) translates along body y by e relative to its wheels (unsprung m_u = 0.15*m)
 // on k_s = m_s*(2*pi*f_s)^2 and c_s = 2*zeta_s*m_s*(2*pi*f_s), the lumped lateral compliance of

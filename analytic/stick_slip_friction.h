@@ -1,5 +1,5 @@
 // Coulomb friction between the sliding surfaces of the two vehicles (paper eq. 2 and Methods step
-// 3; model.md "Contact between the vehicles"). Sliding: F_t = mu_slide*F_n along the corner's
+// 3; docs/model.md "Contact between the vehicles"). Sliding: F_t = mu_slide*F_n along the corner's
 // sliding direction relative to the target's material point. Stuck: F_t is whatever keeps the
 // relative tangential velocity at zero, as long as |F_t| <= mu_slide*F_n; beyond that sliding
 // resumes in the direction of the required force. The planar model and the Bullet callback both use

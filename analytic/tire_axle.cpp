@@ -45,7 +45,7 @@ AxleResponse SolveAxleForces(const AxleModel& model, AxleMode front, AxleMode re
     v_dot = b * r_dot;
     fr = m * (v_dot + u_mps * r_radps) - w.fy_N - ff;
   } else if (front_grip && !rear_grip) {
-    // Turns about the front axle: dv/dt = -a*dr/dt (model.md's reading of eq. 5b).
+    // Turns about the front axle: dv/dt = -a*dr/dt (docs/model.md's reading of eq. 5b).
     r_dot = (w.mz_Nm - a * w.fy_N + a * centripetal_N - (a + b) * fr) / (iz + m * a * a);
     v_dot = -a * r_dot;
     ff = m * (v_dot + u_mps * r_radps) - w.fy_N - fr;

@@ -1,5 +1,5 @@
 // Lateral dynamics of one vehicle on Coulomb-limited axle forces: the four tire slip states of the
-// paper's Table 1, with model.md's correction of eq. 5b (front grip / rear slip turns about the
+// paper's Table 1, with docs/model.md's correction of eq. 5b (front grip / rear slip turns about the
 // front axle: dv/dt = -a*dr/dt).
 //
 // Body frame, x forward, y right; a = CG to front axle, b = CG to rear axle, L = a + b.

@@ -1,7 +1,7 @@
 // Benchmark of one planar-model run as the studies make it: test O3 at k = 110 lbf/in to 3 s
 // (`solver.end_time_s=3`), record_forces off, the Trajectory reused. The counter
 // `peak_ax_rel_diff` is the relative difference of the target's filtered peak a_x against a run
-// with a 100x smaller largest step and 100x tighter tolerances (model.md asks < 0.1 %).
+// with a 100x smaller largest step and 100x tighter tolerances (docs/model.md asks < 0.1 %).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

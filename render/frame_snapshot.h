@@ -1,6 +1,6 @@
 // One frame of a run as plain data: what the renderer draws and nothing else. Any model (planar
 // spring, crush, Bullet) can fill it; the renderer never sees a model type. Positions are in the
-// inertial frame of model.md (x forward along the target's initial heading, y to the right, heading
+// inertial frame of docs/model.md (x forward along the target's initial heading, y to the right, heading
 // psi clockwise from above), or in a vehicle's body frame (x forward, y right, origin at its CG)
 // where the name says so. Heights are above the ground [m].
 #pragma once

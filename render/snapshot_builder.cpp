@@ -157,7 +157,7 @@ FrameSnapshot SnapshotBuilder::At(double t_s) const {
     const VehicleSnapshot& t = frame.target;
     const double c = std::cos(t.psi_rad);
     const double s = std::sin(t.psi_rad);
-    // Body to inertial: R(psi) = [[c, -s], [s, c]] (model.md "Frames and signs").
+    // Body to inertial: R(psi) = [[c, -s], [s, c]] (docs/model.md "Frames and signs").
     contact.active = true;
     contact.point_inertial_m = {t.x_m + c * s_m - s * side_y_m_, t.y_m + s * s_m + c * side_y_m_};
     const double fx_body_N = ft_N;

@@ -1,6 +1,6 @@
 // Frame snapshots of a recorded run: the poses, dimensions and contact of a core::Trajectory at any
 // time, linearly interpolated between samples, with the damage trace left so far on the target's
-// struck side (the contact positions s(t) seen up to that time, model.md "Contact"). It needs only
+// struck side (the contact positions s(t) seen up to that time, docs/model.md "Contact"). It needs only
 // core types, so any model's trajectory renders the same way; the struck side comes from the
 // scenario's impact configuration. When the run carries a crush profile of the target (crush model,
 // the profile at the run's end), each frame shows it scaled by the crush reached so far (the

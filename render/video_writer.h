@@ -1,4 +1,4 @@
-// Video files by piping raw RGBA frames to ffmpeg (toolchain.md "Video and plots"): MP4 with
+// Video files by piping raw RGBA frames to ffmpeg (docs/toolchain.md "Video and plots"): MP4 with
 // libx264 (yuv420p, faststart) or an animated GIF through ffmpeg's two-pass palette filter. ffmpeg
 // runs as a child process with its arguments passed directly (no shell); it writes a temporary
 // file beside the target, renamed over it only when ffmpeg succeeds.

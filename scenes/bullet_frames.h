@@ -1,5 +1,5 @@
 // Frames of the scene3d model (the Bullet engine's axes) and their conversion to the rig's frames
-// (model.md "Frames and signs"). Bullet works y-up; the rig is x forward, y right, z down (SAE).
+// (docs/model.md "Frames and signs"). Bullet works y-up; the rig is x forward, y right, z down (SAE).
 // The mapping used everywhere in scenes/, for the inertial frame and for each chassis' body frame
 // alike:
 //   Bullet (X, Y, Z) = rig (x, -z, y),   rig (x, y, z) = Bullet (X, Z, -Y).

@@ -1,4 +1,4 @@
-// The contact between the two vehicles of the 3-D scene (model.md "Contact between the
+// The contact between the two vehicles of the 3-D scene (docs/model.md "Contact between the
 // vehicles"), computed by a pre-tick callback from the manifold Bullet's narrowphase builds
 // between the two chassis boxes (its rigid response is off, physics_world.h):
 // - The manifold is brought to the current poses first: its cached points are dropped and the

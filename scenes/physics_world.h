@@ -1,7 +1,7 @@
 // The Bullet world of the 3-D scene: double-precision btDiscreteDynamicsWorld with gravity along
 // -Y, a static ground plane at Y = 0, a fixed step, pre-tick hooks and a dispatcher that keeps the
 // contact manifolds of one pair of bodies but turns off Bullet's rigid response between them
-// (toolchain.md: CF_NO_CONTACT_RESPONSE would also turn off their ground contacts).
+// (docs/toolchain.md: CF_NO_CONTACT_RESPONSE would also turn off their ground contacts).
 // Forces applied in a pre-tick hook act during that step: stepSimulation applies gravity once
 // before its substeps and clears forces once after, so a post-tick force could be wiped unused.
 #pragma once

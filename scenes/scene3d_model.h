@@ -1,5 +1,5 @@
 // The scene3d model, the 3-D sideswipe on the Bullet engine: the scene of scene_builder.h stepped
-// at the [scene3d] fixed step from first contact to the planar model's end condition (model.md
+// at the [scene3d] fixed step from first contact to the planar model's end condition (docs/model.md
 // "Start, end, integration": separated and apart for the hold time, both at rest, or the end time),
 // recorded at the output rate by scene_recorder.h. Same inputs and outputs as
 // analytic/planar_model.h, so the two compare sample for sample.

@@ -26,7 +26,7 @@
 
 namespace sideswipe::scenes {
 
-/// Wheel rays that hit only the ground plane, never the other car (toolchain.md).
+/// Wheel rays that hit only the ground plane, never the other car (docs/toolchain.md).
 class GroundOnlyRaycaster : public btVehicleRaycaster {
  public:
   explicit GroundOnlyRaycaster(const btCollisionObject& ground) : ground_(ground) {}

@@ -1,7 +1,7 @@
 // An offscreen OpenGL context on OSMesa (llvmpipe), RAII: created and made current on
 // construction, destroyed with the object. OSMesaCreateContextExt gives a 4.5 compatibility
 // context, so fixed-function drawing works; the colour buffer is ours, RGBA, bottom row first.
-// Never link libGL beside it (toolchain.md).
+// Never link libGL beside it (docs/toolchain.md).
 #pragma once
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // [--noise-scale X] [--no-offset] [--set path=value ...] --out FILE.csv`: measured-like data from
 // a model (spring, smac or scene3d) with an effect switched on (a library effect, or a truth
 // effect outside the library: braked_target, cornering_tires, speed_friction), noise, a constant
-// offset and the 40 Hz filter, in the measured-data.md CSV format (diagnose/synthetic_data.h).
+// offset and the 40 Hz filter, in the docs/measured-data.md CSV format (diagnose/synthetic_data.h).
 #pragma once
 
 #include <cstdint>
@@ -14,7 +14,7 @@ namespace sideswipe::cli {
 struct SynthCommandOptions {
   std::string scene;                ///< Scene TOML file.
   std::string effect = "none";      ///< Effect name or "none".
-  std::vector<std::string> params;  ///< name=value, measured-data.md names.
+  std::vector<std::string> params;  ///< name=value, docs/measured-data.md names.
   std::uint64_t seed = 1;           ///< Noise and offset seed.
   double noise_scale = 1.0;         ///< Multiplies the default noise [-].
   bool no_offset = false;           ///< Leave the offsets out.

@@ -1,6 +1,6 @@
 // Second-order Butterworth low-pass filter, designed by the bilinear transform with frequency
 // prewarping (so the -3 dB point of one pass falls exactly at the cut-off), and its zero-phase
-// forward-backward application, as the paper's test data were filtered (1 kHz, 40 Hz; model.md
+// forward-backward application, as the paper's test data were filtered (1 kHz, 40 Hz; docs/model.md
 // "Outputs"). FiltFilt follows scipy.signal.filtfilt: odd-extension padding of 3*(order+1) samples
 // at both ends and steady-state initial conditions (lfilter_zi) scaled by the first sample of each
 // pass. Forward-backward squares the magnitude response: gain 0.5 (-6 dB) at the cut-off.

@@ -1,4 +1,4 @@
-// Plots through gnuplot (toolchain.md: pngcairo works without a display). A plot is a data file
+// Plots through gnuplot (docs/toolchain.md: pngcairo works without a display). A plot is a data file
 // and a script, both written atomically into the output folder so the user can re-run or edit the
 // plot, and a PNG that gnuplot writes to a temporary name in that folder, renamed over the
 // destination only when gnuplot succeeded: a reader sees the old PNG or the whole new one.

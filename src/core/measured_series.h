@@ -1,4 +1,4 @@
-// Measured time series of a case (spec/measured-data.md "Time series: CSV"): '#' comment lines, a
+// Measured time series of a case (docs/measured-data.md "Time series: CSV"): '#' comment lines, a
 // header of `<quantity>_<unit>` columns in any order and any subset, `t_s` required (negative times
 // are pre-contact samples), empty fields are missing samples, sampling may be uneven. Values are
 // converted to SI on reading. Unknown columns are kept out with a warning; every malformed input
@@ -12,7 +12,7 @@
 
 namespace sideswipe::core {
 
-/// The channels of measured-data.md.
+/// The channels of docs/measured-data.md.
 enum class MeasuredChannel {
   kTargetAx,       ///< target_ax_g: target CG a_x, body frame [m/s^2]
   kTargetAy,       ///< target_ay_g [m/s^2]

@@ -19,7 +19,7 @@ namespace sideswipe::core {
 enum class StruckSide { kLeft, kRight };
 enum class StrikingEnd { kFront, kRear };
 
-/// The impact configuration at first contact (t = 0), model.md "Start, end, integration".
+/// The impact configuration at first contact (t = 0), docs/model.md "Start, end, integration".
 struct ImpactConfig {
   StruckSide struck_side = StruckSide::kLeft;       ///< Side of the target that is struck.
   StrikingEnd bullet_corner = StrikingEnd::kFront;  ///< Bullet's front or rear corner strikes.
@@ -111,7 +111,7 @@ struct Scene3dParams {
 };
 
 /// The EDSMAC-style crush contact model ([smac] section; analytic/smac_contact.h; the public
-/// description is shared/reference/smac-notes.md). Every value comes from the scene file; `given`
+/// description is docs/smac-notes.md). Every value comes from the scene file; `given`
 /// is false when the scene has no [smac] section (the model then cannot run).
 struct SmacParams {
   bool given = false;                  ///< The scene holds a [smac] section.
@@ -129,7 +129,7 @@ struct SmacParams {
   bool bullet_rays_sample_interface = false;
 };
 
-/// Model extensions the discrepancy workflow may name ([effects] section; spec/measured-data.md
+/// Model extensions the discrepancy workflow may name ([effects] section; docs/measured-data.md
 /// "The effects"). Each is off at its default; analytic/planar_dynamics applies them to the spring
 /// contact model.
 struct EffectsParams {

@@ -729,7 +729,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     c.bullet_rays_sample_interface = smac.Require("interface_rays").text == "bullet";
   }
 
-  // [effects]: model extensions (spec/measured-data.md "The effects"); each off by default.
+  // [effects]: model extensions (docs/measured-data.md "The effects"); each off by default.
   const ResolvedSection effects =
       ResolveSection(sections.at("effects"), "effects", path, "effects");
   EffectsParams& fx = s.effects;

@@ -166,7 +166,7 @@ const KeySpec kSchema[] = {
   {.section = "smac", .base = "interface_rays", .type = VT::kString, .choices = "target|bullet",
    .doc = "vehicle whose rays sample the interface (SMAC's V1)"},
 
-  // [effects]: model extensions of the discrepancy workflow (spec/measured-data.md; analytic/).
+  // [effects]: model extensions of the discrepancy workflow (docs/measured-data.md; analytic/).
   {.section = "effects", .base = "rolling_resistance_c_rr", .range = Range::kClosed, .lo = 0.0,
    .hi = 0.2, .doc = "rolling_resistance: -c_rr*W*sign(u), 0 = off"},
   {.section = "effects", .base = "contact_damping", .kind = QK::kDamping,

@@ -1,5 +1,5 @@
 // The recorded result of one simulation, whatever model produced it (planar spring, crush, Bullet):
-// a time history sampled at a fixed rate (model.md "Outputs") and the events of the run. The
+// a time history sampled at a fixed rate (docs/model.md "Outputs") and the events of the run. The
 // summary (peaks, filtered peaks, delta-V, sliding distance) is derived from it by
 // trajectory_summary.
 #pragma once

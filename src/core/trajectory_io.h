@@ -1,5 +1,5 @@
 // Writers of recorded results: the time history as CSV (columns `<quantity>_<unit>`, the names of
-// measured-data.md where it has one, so a timeseries file is also a valid measured-data file), the
+// docs/measured-data.md where it has one, so a timeseries file is also a valid measured-data file), the
 // summary as JSON with its provenance (version, the resolved scene with every default filled in).
 // All writes are atomic (atomic_file.h). The only core file that includes nlohmann-json.
 #pragma once

@@ -1,4 +1,4 @@
-// Summary of a recorded trajectory (model.md "Outputs"; see trajectory_summary.h).
+// Summary of a recorded trajectory (docs/model.md "Outputs"; see trajectory_summary.h).
 // Filtering: a_x and a_y of each vehicle, with 0.1 s of zero acceleration prepended (the vehicles
 // coast before first contact, so the filter sees the pulse start from rest as the test data did),
 // run through the zero-phase 2nd-order Butterworth low-pass at solver.filter_hz, then trimmed back.

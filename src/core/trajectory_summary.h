@@ -1,4 +1,4 @@
-// Summary quantities of a recorded trajectory (model.md "Outputs"): peaks raw and filtered as the
+// Summary quantities of a recorded trajectory (docs/model.md "Outputs"): peaks raw and filtered as the
 // test data were (1 kHz, 2nd-order Butterworth 40 Hz forward and backward), delta-V at first common
 // velocity, at the end and its largest value, contact duration, sliding distance, damage length.
 #pragma once
@@ -12,7 +12,7 @@ namespace sideswipe::core {
 
 struct VehicleSummary {
   double peak_ax_mps2 = 0.0;  ///< Filtered a_x, signed sample of largest magnitude [m/s^2].
-  double peak_ay_mps2 = 0.0;  ///< Filtered a_y peak (see model.md) [m/s^2].
+  double peak_ay_mps2 = 0.0;  ///< Filtered a_y peak (see docs/model.md) [m/s^2].
   double peak_ay_opposite_mps2 = 0.0;  ///< Filtered a_y, largest of the other sign [m/s^2].
   double peak_ax_raw_mps2 = 0.0;       ///< Unfiltered a_x peak [m/s^2].
   double peak_ay_raw_mps2 = 0.0;       ///< Unfiltered a_y peak [m/s^2].

@@ -1,4 +1,4 @@
-// Vehicle parameters of the planar model (model.md "Vehicle") and the estimates the 3-D scene
+// Vehicle parameters of the planar model (docs/model.md "Vehicle") and the estimates the 3-D scene
 // needs. SI throughout; the loader converts the units of the data files once.
 #pragma once
 

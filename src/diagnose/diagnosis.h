@@ -1,4 +1,4 @@
-// The discrepancy workflow (issue 7; spec/measured-data.md): find where model and data disagree,
+// The discrepancy workflow (issue 7; docs/measured-data.md): find where model and data disagree,
 // name the missing effect, add it, show the gap shrink.
 //  1. Offsets and noise from the pre-contact samples (noise_estimate.h).
 //  2. Base calibration. Time series: least squares of the contact stiffness k on the channels

@@ -1,4 +1,4 @@
-// The effects the workflow may name (spec/measured-data.md "The effects"), with the names of their
+// The effects the workflow may name (docs/measured-data.md "The effects"), with the names of their
 // parameters as that page gives them, the bounds a fit searches (typical ranges, widened), and how
 // each is switched on in a Scenario ([effects] keys, core::EffectsParams). The base parameter
 // every fit adjusts with them is the contact stiffness k (k1 of progressive_stiffness).
@@ -14,7 +14,7 @@ namespace sideswipe::diagnose {
 
 /// One fitted parameter.
 struct EffectParam {
-  std::string name;        ///< measured-data.md name, e.g. "c_N_s_per_m".
+  std::string name;        ///< docs/measured-data.md name, e.g. "c_N_s_per_m".
   double lo = 0.0;         ///< Lower bound [unit of the name].
   double hi = 1.0;         ///< Upper bound.
   bool log_scale = false;  ///< Searched in log space.
@@ -25,7 +25,7 @@ struct EffectSpec {
   std::vector<EffectParam> params;  ///< Its own parameters (not k).
 };
 
-/// The five effects, in the order of measured-data.md.
+/// The five effects, in the order of docs/measured-data.md.
 const std::vector<EffectSpec>& EffectLibrary();
 /// The spec of `name`; throws InputError naming the known effects.
 const EffectSpec& FindEffect(const std::string& name);

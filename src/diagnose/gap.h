@@ -1,4 +1,4 @@
-// The gap between model and data (spec/measured-data.md "The gap"): over first contact to 1.5 s
+// The gap between model and data (docs/measured-data.md "The gap"): over first contact to 1.5 s
 // (or the end of the data), per channel NRMSE = RMS(model - data) / max|data|, the case's gap the
 // mean over its channels; data are taken less the offset that the pre-contact samples show.
 // Per channel also the peak error and the timing of the peak, and the windows where the residual

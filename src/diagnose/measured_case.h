@@ -1,4 +1,4 @@
-// A measured case of the discrepancy workflow (spec/measured-data.md "A measured case"): a scene
+// A measured case of the discrepancy workflow (docs/measured-data.md "A measured case"): a scene
 // file (vehicles, configuration, measured scalars) and, optionally, one time-series CSV read by
 // core/measured_series. Also the model's value of each measured channel at one recorded sample,
 // in the channel's SI unit, so that model and data are compared channel by channel.

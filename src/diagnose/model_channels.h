@@ -1,5 +1,5 @@
 // The model's measured channels on a uniform grid that starts before first contact, low-pass
-// filtered as the data were (spec/measured-data.md: the paper's data were filtered to 40 Hz; the
+// filtered as the data were (docs/measured-data.md: the paper's data were filtered to 40 Hz; the
 // zero-phase 2nd-order Butterworth of core/butterworth_filter at the scene's solver.filter_hz):
 //   grid: t_i = -pre + i/f_out, values before t = 0 from PreContactValue, after the run's end the
 //   last sample held (the run goes on to the window end unless both vehicles come to rest).

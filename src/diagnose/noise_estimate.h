@@ -1,5 +1,5 @@
 // Offsets and noise of the measured channels from the pre-contact samples (t < 0; spec/
-// measured-data.md: "samples before first contact show the offsets and the noise"): the offset is
+// docs/measured-data.md: "samples before first contact show the offsets and the noise"): the offset is
 // the mean of data less the model's pre-contact value (zero for accelerations, yaw rates and
 // forces; the approach speed for forward speeds), the noise the standard deviation. Without
 // pre-contact samples the offset is taken as zero and the noise as kFallbackNoiseFraction of the

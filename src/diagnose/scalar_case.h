@@ -1,9 +1,9 @@
-// The measured scalars of a scene as a case for the workflow (spec/measured-data.md "The gap":
+// The measured scalars of a scene as a case for the workflow (docs/measured-data.md "The gap":
 // when only scalars are given each counts as z = |model - measured| / uncertainty, with the
 // uncertainties of the scene; for the paper's Table 3: 0.02 g on peak accelerations, 0.3 km/h on
 // delta-V, 50 ms on durations, 2 cm on damage lengths). Table 4's peak bumper forces (M2, M4) have
 // no stated uncertainty: kForceRelativeUncertainty of the measured value is assumed (an estimate).
-// Model values: target peak a_x and a_y (filtered, model.md), target delta-V and the time to first
+// Model values: target peak a_x and a_y (filtered, docs/model.md), target delta-V and the time to first
 // common velocity (Table 3 dt), damage length, peak frame forces (studies/paper_reproduction).
 #pragma once
 

@@ -116,7 +116,7 @@ std::string NoisyCsv(ChannelGrid grid, const std::vector<MeasuredChannel>& chann
   out << "\n# seed " << options.seed << ", white noise x" << options.noise_scale
       << (options.offset ? ", constant offsets" : ", no offsets") << ", zero-phase low-pass "
       << s.solver.filter_hz << " Hz, sampled " << fs << " Hz, t = 0 at first contact\n";
-  // One column per channel, in the channel's measured-data.md unit, 8 significant digits.
+  // One column per channel, in the channel's docs/measured-data.md unit, 8 significant digits.
   std::vector<core::CsvColumn<std::size_t>> columns = {
       {"t_s", [&grid](std::size_t i) {
          return core::CsvNumber(grid.t0_s + static_cast<double>(i) * grid.dt_s, "%.8g");

@@ -1,7 +1,7 @@
 // Measured-like data from the model with an effect switched on (issue 7, "Proof on hidden-effect
 // data"): the model's channels on a 1 kHz grid from kSynthPreContact_s before first contact,
 // plus white Gaussian noise, plus a constant offset per channel, then the scene's low-pass filter
-// (the paper's 40 Hz, zero-phase), written in the measured-data.md CSV format with '#' comments.
+// (the paper's 40 Hz, zero-phase), written in the docs/measured-data.md CSV format with '#' comments.
 // Noise and offsets are drawn from a seeded std::mt19937_64, so a seed always gives the same file
 // on one platform.
 #pragma once
@@ -30,7 +30,7 @@ struct SynthOptions {
   /// Effect name: one of the library's five, a truth effect of TruthEffects(), or "none" / "".
   std::string effect;
   models::ModelKind model = models::ModelKind::kSpring;  ///< The model that makes the data.
-  std::vector<std::pair<std::string, double>> params;    ///< measured-data.md parameter names.
+  std::vector<std::pair<std::string, double>> params;    ///< docs/measured-data.md parameter names.
   std::uint64_t seed = 1;
   double noise_scale = 1.0;  ///< Multiplies the default white-noise levels [-].
   bool offset = true;        ///< Add a constant offset per channel.

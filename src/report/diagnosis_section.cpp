@@ -68,7 +68,7 @@ void AppendPaperTests(const diagnose::ReproductionDiagnosis& d, std::string& md)
   md +=
       "### The paper's seven tests, on their measured scalars\n\n"
       "Scalars of Table 3 (Table 4 bumper forces for M2 and M4, 10 % assumed uncertainty), "
-      "uncertainties of spec/measured-data.md; base stiffness tuned to the damage length as the "
+      "uncertainties of docs/measured-data.md; base stiffness tuned to the damage length as the "
       "paper did. z = |model - measured| / uncertainty.\n\n"
       "| test | named | gap before -> after | dBIC of sprung_mass_compliance | its held-out "
       "(base -> with it) | z per quantity, base -> final |\n|---|---|---|---|---|---|\n";
@@ -149,7 +149,7 @@ void AppendDiagnosisSection(const ReportInput& input, std::string& md) {
       "The workflow (`sideswipe diagnose`, src/diagnose/) calibrates the planar base model, "
       "measures the gap (time series: mean NRMSE over the channels in 0-1.5 s; scalars: mean "
       "|model - measured| / uncertainty), fits each of the five effects of "
-      "spec/measured-data.md together with the stiffness, and names the one whose evidence "
+      "docs/measured-data.md together with the stiffness, and names the one whose evidence "
       "justifies it (dBIC below the threshold with the estimated noise and the effective "
       "sample count of the 40 Hz-filtered data, a better held-out score, and at least 5 % less "
       "gap), or `none`.\n\n";

@@ -69,7 +69,7 @@ void AppendHeaderSection(const ReportInput& input, std::string& markdown) {
               ") from the tests in `" + results.data_dir +
               "/tests`; regenerated on every run, never edited by hand.\n\n";
   markdown +=
-      "Model: planar linear-spring model (model.md), each test at the stiffness of its "
+      "Model: planar linear-spring model (docs/model.md), each test at the stiffness of its "
       "scene file.\n\n";
   if (!results.failures.empty()) {
     markdown += "**Runs that failed:**\n\n";

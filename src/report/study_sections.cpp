@@ -678,7 +678,7 @@ void AppendSensitivitySection(const ReportInput& input, std::string& md) {
       md += Format(
           "; the paper reports about %+.0f %% on peak accelerations and damage lengths: "
           "a stiffer spring stops the sliding sooner, so the damage length falls (the "
-          "paper's \"damage lengths\" read as a slip, model.md)",
+          "paper's \"damage lengths\" read as a slip, docs/model.md)",
           100 * paper->k_100_to_150_effect);
     }
     md += ".\n\n";

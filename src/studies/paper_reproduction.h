@@ -7,7 +7,7 @@
 // that the smac crush model needs to reproduce the damage of the O series (edsmac_speed.h). The
 // `reproduce` subcommand turns it into report sections, tables and plots.
 //
-// Momentum bound: the tires exert no longitudinal force (model.md "Tires"), so along the target's
+// Momentum bound: the tires exert no longitudinal force (docs/model.md "Tires"), so along the target's
 // x the pair conserves momentum while the yaw angles stay small. If the two cars reached a common
 // velocity along x, the target's change of x velocity would be m_b / (m_b + m_t) * V_closing_x;
 // the model's stick ends the pulse before full common velocity (the corner sticks while the cars

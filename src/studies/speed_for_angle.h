@@ -1,4 +1,4 @@
-// Speed for angle (paper, Methods "Computational modeling" and Fig. 13; model.md "Inverse
+// Speed for angle (paper, Methods "Computational modeling" and Fig. 13; docs/model.md "Inverse
 // problems"): for each approach angle of a range, the approach speed at which the model's sliding
 // distance equals the measured one, at the scene's stiffness (or at k tuned first at the scene's
 // own angle, as the paper did). Sliding distance rises with speed at a fixed angle, so each angle

@@ -1,4 +1,4 @@
-// Stiffness tuning (paper, Methods "Computational modeling"; model.md "Inverse problems"): the
+// Stiffness tuning (paper, Methods "Computational modeling"; docs/model.md "Inverse problems"): the
 // lateral contact stiffness k of eq. 1 at which the model's inter-vehicular sliding distance equals
 // the measured one, damage length minus contact-patch width, to within 1 mm. The paper updated its
 // guess by linear interpolation; here the guess is bracketed and refined by Illinois regula falsi

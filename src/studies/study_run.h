@@ -14,7 +14,7 @@
 namespace sideswipe::studies {
 
 /// Runs `scenario` into `scratch` (kinematics only) and returns its sliding distance, max s - min
-/// s over the contact [m] (model.md "Contact between the vehicles").
+/// s over the contact [m] (docs/model.md "Contact between the vehicles").
 double SimulateSlidingDistance_m(const core::Scenario& scenario, core::Trajectory& scratch);
 
 /// Runs `scenario` into `scratch` (kinematics only) and returns the full summary.

@@ -60,7 +60,7 @@ TEST(ContactGeometry, RatesMatchFiniteDifferences) {
 }
 
 TEST(ContactGeometry, StuckDriftIsYawRateTimesOverlap) {
-  // With no relative slip the contact position still moves at ds/dt = sigma*r_t*d (model.md).
+  // With no relative slip the contact position still moves at ds/dt = sigma*r_t*d (docs/model.md).
   const ContactPairGeometry g = LeftSide();
   const PlanarBodyState target{0.0, 0.0, 0.0, 0.0, 0.0, 0.1};
   PlanarBodyState bullet{-1.0, -2.0, 0.2, 0.0, 0.0, 0.0};

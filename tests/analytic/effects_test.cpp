@@ -1,4 +1,4 @@
-// Verifies the five effect extensions of the planar model (spec/measured-data.md "The effects"):
+// Verifies the five effect extensions of the planar model (docs/measured-data.md "The effects"):
 // each law in isolation (the contact-law ones in contact_law_test.cpp), and what it does to a run
 // of a staged test, switched on from the scene's [effects] keys through --set.
 #include <gtest/gtest.h>

@@ -113,7 +113,7 @@ TEST(PlanarModel, LeftAndRightStrikesMirror) {
 
 TEST(PlanarModel, ResultsConvergeWhenTheStepIsRefined) {
   // Tightening the tolerance 100x and halving the largest step moves peak a_x, delta-V and
-  // sliding distance by less than 0.1 % (model.md "Start, end, integration").
+  // sliding distance by less than 0.1 % (docs/model.md "Start, end, integration").
   for (const std::string id : {"O3", "M6", "O6"}) {
     const core::Scenario coarse = LoadTest(id);
     core::Scenario fine = coarse;

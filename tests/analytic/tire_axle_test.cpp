@@ -52,7 +52,7 @@ TEST(TireAxle, FrontSlipTurnsAboutTheRearAxle) {
 }
 
 TEST(TireAxle, RearSlipTurnsAboutTheFrontAxle) {
-  // model.md corrects eq. 5b: front grip / rear slip gives dv/dt = -a*dr/dt.
+  // docs/model.md corrects eq. 5b: front grip / rear slip gives dv/dt = -a*dr/dt.
   const AxleModel m = Skylark();
   const BodyWrench w{0.0, 6000.0, -1.5 * 6000.0};
   const AxleResponse r =

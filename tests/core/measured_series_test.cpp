@@ -1,4 +1,4 @@
-// Verifies the measured-data CSV reader against spec/measured-data.md: comments, any subset and
+// Verifies the measured-data CSV reader against docs/measured-data.md: comments, any subset and
 // order of columns, uneven sampling, missing samples, SI conversion, unknown columns ignored with a
 // warning, and errors that name the file, line, column and value.
 #include "core/measured_series.h"

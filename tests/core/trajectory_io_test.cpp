@@ -1,5 +1,5 @@
 // Verifies the writers: the timeseries header uses `<quantity>_<unit>` names and contains every
-// recognised column of measured-data.md (so a timeseries file is a valid measured-data file), rows
+// recognised column of docs/measured-data.md (so a timeseries file is a valid measured-data file), rows
 // convert units (g, deg/s, km/h); the summary JSON has the documented keys and the provenance with
 // the resolved scene in SI.
 #include "core/trajectory_io.h"

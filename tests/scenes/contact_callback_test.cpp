@@ -1,6 +1,6 @@
 // Verifies the contact callback (scenes/contact_callback.h): with the tire friction off, its
 // forces conserve the total horizontal momentum of the two vehicles (equal and opposite forces);
-// the force on the target acts at the corner's projection on its side (model.md: the manifold
+// the force on the target acts at the corner's projection on its side (docs/model.md: the manifold
 // point on the target, not the corner), read against the corner computed from the recorded poses;
 // the contact height is the middle of the two boxes' common height range in rigid mode.
 #include <gtest/gtest.h>

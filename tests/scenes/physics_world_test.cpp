@@ -1,5 +1,5 @@
 // Verifies the Bullet world wrapper: Bullet is the double-precision build (a precision mismatch
-// between headers and library links and then computes nonsense, toolchain.md), and a box dropped
+// between headers and library links and then computes nonsense, docs/toolchain.md), and a box dropped
 // on the ground comes to rest at its half height; pre-tick hooks run once per step.
 #include "scenes/physics_world.h"
 

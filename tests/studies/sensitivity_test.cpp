@@ -1,5 +1,5 @@
 // Verifies the sensitivity study: the baseline is the tuned k; k from 100 to 150 lbf/in raises the
-// target's peak a_x and shortens the sliding (a stiffer spring builds friction sooner, model.md
+// target's peak a_x and shortens the sliding (a stiffer spring builds friction sooner, docs/model.md
 // "Inverse problems"); every re-tuned case still matches the damage within 1 mm; the patch width
 // acts only through re-tuning and k has no re-tuned column; every input of the defaults but the
 // angle is studied, and at least the friction, mass, inertia and contact-point ends re-tune (so

@@ -1,4 +1,4 @@
-// Verifies stiffness tuning (paper Methods; model.md "Inverse problems"): the tuned k of O3 makes
+// Verifies stiffness tuning (paper Methods; docs/model.md "Inverse problems"): the tuned k of O3 makes
 // the sliding distance equal the measured damage length minus patch width within the paper's
 // 1 mm, a fresh run at that k reproduces it, the sliding distance falls as k rises (the physics
 // the solver relies on), all seven tests tune into 95-165 lbf/in (issue 3's acceptance), and a
