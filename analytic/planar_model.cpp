@@ -67,8 +67,11 @@ core::ContactState ToContactState(ContactMode m) {
 
 class PlanarRun {
  public:
+  /// `in_contact` false: the vehicles leave an impulse at t = 0 and roll on their tires alone
+  /// (SimulatePlanarFreeInto): the contact is ended from the start and every axle whose lateral
+  /// velocity is not zero starts sliding against it.
   PlanarRun(const core::Scenario& scenario, const ImpactSetup& setup, const PlanarOptions& options,
-            core::Trajectory& out)
+            core::Trajectory& out, bool in_contact = true)
       : sc_(scenario),
         options_(options),
         dyn_(scenario, setup.geometry, options.contact_model),
@@ -92,12 +95,14 @@ class PlanarRun {
     mode_.contact = kin.tangential_slip_mps > 0.0   ? ContactMode::kSlidePositive
                     : kin.tangential_slip_mps < 0.0 ? ContactMode::kSlideNegative
                                                     : ContactMode::kStuck;
+    if (!in_contact) StartWithoutContact(setup);
     Resolve();
     traj_.model = dyn_.smac() ? "smac" : "spring";
     traj_.target_crush.clear();
     traj_.bullet_crush.clear();
     traj_.sample_hz = sc_.solver.output_hz;
     traj_.has_forces = options_.record_forces;
+    traj_.has_pulse = true;
     traj_.samples.reserve(static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) +
                           2);
     traj_.key.min_position_m = traj_.key.max_position_m = kin.p_x_m;
@@ -208,6 +213,23 @@ class PlanarRun {
   }
 
  private:
+  void StartWithoutContact(const ImpactSetup& setup) {
+    mode_.contact = ContactMode::kEnded;
+    traj_.key.separated = true;
+    traj_.key.separation_t_s = 0.0;
+    traj_.key.separation_reason = "impulse at t = 0";
+    for (int v = 0; v < 2; ++v) {
+      const PlanarBodyState& b = v == 0 ? setup.bullet : setup.target;
+      const AxleModel& am = dyn_.axle_model(v);
+      const double axle_v_mps[2] = {b.v_mps + am.a_m * b.r_radps, b.v_mps - am.b_m * b.r_radps};
+      for (int a = 0; a < 2; ++a) {
+        mode_.axle[v][a] = axle_v_mps[a] > 0.0   ? AxleMode::kSlipNegative
+                           : axle_v_mps[a] < 0.0 ? AxleMode::kSlipPositive
+                                                 : AxleMode::kGrip;
+      }
+    }
+  }
+
   bool AtRest() const {
     for (int v = 0; v < 2; ++v) {
       if (std::hypot(y_[6 * v + 3], y_[6 * v + 4]) > kRestSpeed_mps) return false;
@@ -454,6 +476,12 @@ void SimulatePlanarInto(const core::Scenario& scenario, const PlanarOptions& opt
                         core::Trajectory& out) {
   const ImpactSetup setup = PlaceVehicles(scenario);
   PlanarRun run(scenario, setup, options, out);
+  run.Run();
+}
+
+void SimulatePlanarFreeInto(const core::Scenario& scenario, const ImpactSetup& start,
+                            const PlanarOptions& options, core::Trajectory& out) {
+  PlanarRun run(scenario, start, options, out, /*in_contact=*/false);
   run.Run();
 }
 

@@ -7,6 +7,7 @@
 // crush contact (PlanarOptions::contact_model = kSmac; smac_contact.h) on the same dynamics.
 #pragma once
 
+#include "analytic/impact_setup.h"
 #include "analytic/planar_dynamics.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
@@ -34,5 +35,11 @@ core::Trajectory SimulatePlanar(const core::Scenario& scenario, const PlanarOpti
 /// simulations keep one trajectory per thread and avoid a megabyte of fresh memory per run.
 void SimulatePlanarInto(const core::Scenario& scenario, const PlanarOptions& options,
                         core::Trajectory& out);
+
+/// The vehicles of `start` on their tires alone, the contact ended at t = 0 (the post-impact motion
+/// of the impulse model, impulse_model.h): the same dynamics, events and end condition (the
+/// separation hold counts from t = 0); every axle with a lateral velocity starts sliding.
+void SimulatePlanarFreeInto(const core::Scenario& scenario, const ImpactSetup& start,
+                            const PlanarOptions& options, core::Trajectory& out);
 
 }  // namespace sideswipe::analytic

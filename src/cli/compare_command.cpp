@@ -30,7 +30,15 @@ struct Quantity {
   const char* format;
   std::function<double(const SceneRun&)> value;
   std::function<std::optional<double>(const core::MeasuredValues&)> measured;
+  /// Only a contact pulse gives it: "-" for a model without one (the impulse model).
+  bool needs_pulse = true;
 };
+
+/// The quantity of `run`, none when it needs a pulse the run has not got.
+std::optional<double> ValueOf(const Quantity& q, const SceneRun& run) {
+  if (q.needs_pulse && !run.trajectory.has_pulse) return std::nullopt;
+  return q.value(run);
+}
 
 std::vector<Quantity> Quantities() {
   return {
@@ -45,7 +53,8 @@ std::vector<Quantity> Quantities() {
        [](const core::MeasuredValues& m) -> std::optional<double> {
          if (!m.delta_v_mps) return std::nullopt;
          return *m.delta_v_mps / kKph_mps;
-       }},
+       },
+       false},
       {"time to common velocity [s]", "%.3f",
        [](const SceneRun& r) { return r.summary.contact.time_to_common_velocity_s; },
        [](const core::MeasuredValues& m) { return m.duration_s; }},
@@ -248,13 +257,16 @@ std::string CompareDifferenceTable(const std::vector<SceneRun>& runs) {
   }
   out += "\n";
   for (const Quantity& q : Quantities()) {
-    const double b = q.value(base);
+    const std::optional<double> base_value = ValueOf(q, base);
     out += Format("%-30s", q.name);
     for (std::size_t i = 1; i < runs.size(); ++i) {
-      const double v = q.value(runs[i]);
-      const std::string cell = std::abs(b) > 1e-12
-                                   ? Format("%+.1f %%", 100.0 * (v - b) / std::abs(b))
+      const std::optional<double> value = ValueOf(q, runs[i]);
+      std::string cell = "-";
+      if (base_value && value) {
+        const double b = *base_value, v = *value;
+        cell = std::abs(b) > 1e-12 ? Format("%+.1f %%", 100.0 * (v - b) / std::abs(b))
                                    : Format(q.format, v - b);
+      }
       out += Format(" %14s", cell.c_str());
     }
     out += "\n";
@@ -269,8 +281,10 @@ std::string CompareTable(const std::vector<SceneRun>& runs) {
   const core::MeasuredValues& m = runs.front().scenario.measured;
   for (const Quantity& q : Quantities()) {
     out += Format("%-30s", q.name);
-    for (const SceneRun& run : runs)
-      out += " " + Format("%12s", Format(q.format, q.value(run)).c_str());
+    for (const SceneRun& run : runs) {
+      const std::optional<double> value = ValueOf(q, run);
+      out += " " + Format("%12s", value ? Format(q.format, *value).c_str() : "-");
+    }
     const std::optional<double> measured = q.measured(m);
     out += " " + Format("%12s", measured ? Format(q.format, *measured).c_str() : "-") + "\n";
   }

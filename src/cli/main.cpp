@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   cli::SimulateOptions simulate;
   CLI::App* simulate_cmd = app.add_subcommand("simulate", "Run one scene through one model");
   simulate_cmd->add_option("scene", simulate.scene, "Scene TOML file")->required();
-  simulate_cmd->add_option("--model", simulate.model, "Model: spring, smac or scene3d")
+  simulate_cmd->add_option("--model", simulate.model, "Model: spring, smac, scene3d or impulse")
       ->capture_default_str();
   simulate_cmd
       ->add_option("--set", simulate.sets,
@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("compare", "Run one scene through several models side by side");
   compare_cmd->add_option("scene", compare.scene, "Scene TOML file")->required();
   compare_cmd
-      ->add_option("--models", compare.models, "Models, comma-separated: spring, smac, scene3d")
+      ->add_option("--models", compare.models,
+                   "Models, comma-separated: spring, smac, scene3d, impulse")
       ->delimiter(',')
       ->capture_default_str();
   compare_cmd->add_option("--set", compare.sets,

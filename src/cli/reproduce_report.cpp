@@ -9,6 +9,7 @@
 #include "cli/report_animation.h"
 #include "cli/report_bullet.h"
 #include "cli/report_diagnosis.h"
+#include "cli/report_impulse.h"
 #include "cli/report_smac.h"
 #include "cli/reproduce_studies.h"
 #include "core/units.h"
@@ -128,12 +129,12 @@ void AppendConventionsSection(const ReproduceResults&, std::string& markdown) {
 }
 
 std::vector<ReportSection> ReportSections() {
-  return {AppendHeaderSection,         AppendTunedStiffnessSection, AppendTunedComparisonSection,
-          AppendBumperForceSection,    AppendModelLimitsSection,    AppendSpeedAngleSection,
-          AppendSensitivitySection,    AppendReconstructionSection, AppendOverviewSection,
-          AppendPerTestSection,        AppendConventionsSection,    AppendAnimationSection,
-          AppendSmacComparisonSection, AppendBulletSceneSection,    AppendBenchmarkSection,
-          AppendDiagnosisSection};
+  return {AppendHeaderSection,         AppendTunedStiffnessSection,    AppendTunedComparisonSection,
+          AppendBumperForceSection,    AppendModelLimitsSection,       AppendSpeedAngleSection,
+          AppendSensitivitySection,    AppendReconstructionSection,    AppendOverviewSection,
+          AppendPerTestSection,        AppendConventionsSection,       AppendAnimationSection,
+          AppendSmacComparisonSection, AppendImpulseComparisonSection, AppendBulletSceneSection,
+          AppendBenchmarkSection,      AppendDiagnosisSection};
 }
 
 std::string BuildReport(const ReproduceResults& results) {

@@ -153,6 +153,18 @@ struct EffectsParams {
   bool AnyOn() const { return RollingOn() || ContactLawOn() || SprungOn(); }
 };
 
+/// The impulse-momentum model's inputs, section [impulse] (docs/impulse-model.md).
+struct ImpulseParams {
+  /// Impulse-ratio mode: kSliding, |P_t/P_n| = mu unless a smaller ratio already stops the
+  /// tangential slip; kSticking, the ratio that stops it, whatever its size.
+  enum class RatioMode { kSliding, kSticking };
+  double restitution = 0.0;  ///< Normal restitution e at the impulse centre [-].
+  RatioMode ratio_mode = RatioMode::kSliding;
+  /// Inter-vehicle friction bounding the sliding ratio [-]; unset: contact.mu_slide.
+  std::optional<double> mu;
+  double Mu(double mu_slide) const { return mu ? *mu : mu_slide; }
+};
+
 struct Scenario {
   std::string id;           ///< Short name, e.g. "O3".
   std::string title;        ///< Free text.
@@ -170,6 +182,7 @@ struct Scenario {
   Scene3dParams scene3d;
   SmacParams smac;
   EffectsParams effects;
+  ImpulseParams impulse;
 };
 
 }  // namespace sideswipe::core

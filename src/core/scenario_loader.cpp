@@ -723,6 +723,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
   fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
+
+  // [impulse]: the impulse-momentum model's inputs (docs/impulse-model.md).
+  const ResolvedSection impulse =
+      ResolveSection(sections.at("impulse"), "impulse", path, "impulse");
+  ImpulseParams& ip = s.impulse;
+  ip.restitution = impulse.Number("restitution", ip.restitution);
+  ip.ratio_mode = impulse.Text("ratio_mode", "sliding") == "sticking"
+                      ? ImpulseParams::RatioMode::kSticking
+                      : ImpulseParams::RatioMode::kSliding;
+  ip.mu = impulse.Optional("mu");
   return s;
 }
 

@@ -177,12 +177,20 @@ const KeySpec kSchema[] = {
    .range = Range::kNonNegative, .doc = "sprung_mass_compliance: body-on-wheels frequency, 0 = off"},
   {.section = "effects", .base = "sprung_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0, .doc = "sprung_mass_compliance: damping ratio"},
+
+  // [impulse]: the impulse-momentum model (analytic/impulse_impact.h, docs/impulse-model.md).
+  {.section = "impulse", .base = "restitution", .range = Range::kClosed, .lo = 0.0, .hi = 1.0,
+   .doc = "normal restitution at the impulse centre, 0 = plastic"},
+  {.section = "impulse", .base = "ratio_mode", .type = VT::kString, .choices = "sliding|sticking",
+   .doc = "impulse ratio: sliding at mu, or the ratio that stops the tangential slip"},
+  {.section = "impulse", .base = "mu", .range = Range::kClosed, .lo = 0.0, .hi = 2.0,
+   .doc = "inter-vehicle friction of the sliding ratio (default contact.mu_slide)"},
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 10> kSections{"bullet", "target",   "impact", "contact",
+constexpr std::array<std::string_view, 11> kSections{"bullet", "target",   "impact", "contact",
                                                      "tires",  "measured", "solver", "scene3d",
-                                                     "smac",   "effects"};
+                                                     "smac",   "effects",  "impulse"};
 constexpr std::array<std::string_view, 1> kReserved{"uncertainty"};
 
 bool InSection(const KeySpec& spec, std::string_view section) {

@@ -97,6 +97,9 @@ struct Trajectory {
   double sample_hz = 1000.0;  ///< Sampling rate of `samples` [Hz].
   /// False when the samples carry kinematics only (forces, overlap and position left at zero).
   bool has_forces = true;
+  /// False for a model with no contact pulse (the impulse model): the summary's pulse quantities
+  /// (peak accelerations, duration, sliding distance, time to common velocity) are null.
+  bool has_pulse = true;
   std::vector<Sample> samples;  ///< Uniform in time from t = 0.
   std::vector<Event> events;
   KeyInstants key;

@@ -234,7 +234,7 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
   json events = json::array();
   for (const Event& e : trajectory.events) events.push_back({{"t_s", e.t_s}, {"what", e.what}});
   const MeasuredValues& m = scenario.measured;
-  const json doc = {
+  json doc = {
       {"id", scenario.id},
       {"model", trajectory.model},
       {"target", VehicleSummaryJson(summary.target)},
@@ -266,6 +266,20 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
       {"events", events},
       {"provenance",
        {{"version", version}, {"model", trajectory.model}, {"scene", ScenarioJson(scenario)}}}};
+  if (!trajectory.has_pulse) {
+    // No contact pulse (the impulse model): what only a pulse gives is null, not a zero.
+    for (const char* vehicle : {"target", "bullet"}) {
+      for (const char* key :
+           {"peak_ax_g", "peak_ay_g", "peak_ay_opposite_g", "peak_ax_raw_g", "peak_ay_raw_g"}) {
+        doc[vehicle][key] = nullptr;
+      }
+    }
+    for (const char* key :
+         {"reached_common_velocity", "time_to_common_velocity_s", "duration_s",
+          "sliding_distance_m", "damage_length_m", "peak_normal_force_N", "peak_overlap_m"}) {
+      doc["contact"][key] = nullptr;
+    }
+  }
   return doc.dump(2) + "\n";
 }
 

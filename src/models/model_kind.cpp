@@ -9,7 +9,7 @@ namespace sideswipe::models {
 
 const std::vector<ModelKind>& AllModelKinds() {
   static const std::vector<ModelKind> kinds = {ModelKind::kSpring, ModelKind::kSmac,
-                                               ModelKind::kScene3d};
+                                               ModelKind::kScene3d, ModelKind::kImpulse};
   return kinds;
 }
 
@@ -21,6 +21,8 @@ std::string ModelName(ModelKind kind) {
       return "smac";
     case ModelKind::kScene3d:
       return "scene3d";
+    case ModelKind::kImpulse:
+      return "impulse";
   }
   return "unknown";
 }
@@ -31,10 +33,10 @@ ModelKind ParseModelKind(const std::string& name, const std::string& where) {
   }
   if (name == "bullet") {
     throw core::InputError(where, "\"bullet\"",
-                           "spring, smac or scene3d (the Bullet 3-D scene is `scene3d`; "
+                           "spring, smac, scene3d or impulse (the Bullet 3-D scene is `scene3d`; "
                            "\"bullet\" is the striking vehicle)");
   }
-  throw core::InputError(where, "\"" + name + "\"", "spring, smac or scene3d");
+  throw core::InputError(where, "\"" + name + "\"", "spring, smac, scene3d or impulse");
 }
 
 std::vector<ModelKind> ParseModelKinds(const std::string& names, const std::string& where) {
@@ -48,7 +50,7 @@ std::vector<ModelKind> ParseModelKinds(const std::string& names, const std::stri
   if (kinds.empty()) {
     throw core::InputError(where, "\"" + names + "\"",
                            "a comma-separated list of spring, smac, "
-                           "scene3d");
+                           "scene3d, impulse");
   }
   return kinds;
 }

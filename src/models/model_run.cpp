@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "analytic/impulse_model.h"
 #include "analytic/planar_model.h"
 #include "core/errors.h"
 #include "scenes/scene3d_model.h"
@@ -62,6 +63,9 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
                std::string(effect.what) + "; run it with --model spring or --model scene3d";
       }
       return "";
+    case ModelKind::kImpulse:
+      return "the impulse model has no contact force law and its post-impact motion is the "
+             "paper's free-rolling tires, so it applies no effect; run --model spring";
     case ModelKind::kScene3d:
       if (effect.sprung_mass) {
         return "the scene3d model's bodies already ride on their suspensions, which is what "
@@ -114,6 +118,12 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
     case ModelKind::kScene3d:
       scenes::SimulateScene3dInto(scenario, out);
       break;
+    case ModelKind::kImpulse: {
+      analytic::PlanarOptions planar;
+      planar.record_forces = options.record_forces;
+      analytic::SimulateImpulseInto(scenario, planar, out);
+      break;
+    }
   }
   out.model = ModelName(kind);
 }

@@ -111,7 +111,7 @@ TEST_F(SideswipeCliTest, MissingSceneAndUnknownModelExit2) {
             2);
   EXPECT_NE(err_.find("none.toml"), std::string::npos) << err_;
   EXPECT_EQ(Run("simulate '" + Scene() + "' --model edsmac --out '" + Out().string() + "'"), 2);
-  EXPECT_NE(err_.find("--model: got \"edsmac\", expected spring, smac or scene3d"),
+  EXPECT_NE(err_.find("--model: got \"edsmac\", expected spring, smac, scene3d or impulse"),
             std::string::npos)
       << err_;
   // "bullet" is the striking vehicle; the engine's model is scene3d, and the message says so.

@@ -48,8 +48,10 @@ TEST(ModelRun, EveryKindRunsThroughTheEntryPointAndRecordsItsName) {
     ASSERT_GT(t.samples.size(), 100u) << t.model;
     const core::Summary s = core::Summarize(t, sc);
     // Momentum bound: the first common velocity ends the pulse before the pair shares one velocity,
-    // so the target's delta-V stays below it (O3: about 83 % of it in every model).
-    EXPECT_GT(s.target.delta_v_mps, 0.5 * bound_mps) << t.model << ": the strike moved the target";
+    // so the target's delta-V stays below it (O3: about 83 % of it in every pulse model; the
+    // impulse at the paper's mu gives about 20 %, docs/impulse-model.md).
+    EXPECT_GT(s.target.delta_v_mps, (t.has_pulse ? 0.5 : 0.1) * bound_mps)
+        << t.model << ": the strike moved the target";
     EXPECT_LT(s.target.delta_v_mps, bound_mps) << t.model;
   }
 }

@@ -1,0 +1,19 @@
+// The impulse-model section of the reproduction report (issue 13; docs/impulse-model.md): on the
+// seven tests, the target delta-V of an instantaneous impulse (ratio mu 0.5, and sticking) against
+// the test and the spring model, and why an impulse gives no acceleration or duration.
+#pragma once
+
+#include <string>
+
+#include "cli/reproduce_report.h"
+#include "studies/impulse_comparison.h"
+
+namespace sideswipe::cli {
+
+/// The section's Markdown for `comparison` (compute first: studies::CompareImpulseModel).
+std::string ImpulseComparisonMarkdown(const studies::ImpulseComparison& comparison);
+
+/// Runs the comparison on the report's tests and appends its section.
+void AppendImpulseComparisonSection(const ReproduceResults& results, std::string& markdown);
+
+}  // namespace sideswipe::cli
