@@ -53,12 +53,12 @@ std::string ImpulseComparisonMarkdown(const studies::ImpulseComparison& c) {
   }
   md +=
       " a peak and a duration are properties of that history, which the impulse replaces by its "
-      "end state. And at the paper's friction the impulse cannot even give the delta-V: the "
-      "closing speed normal to the side is the approach speed times sin 15 deg, a quarter of it, "
-      "so a plastic normal impulse is small and a friction impulse mu times it stays small; only "
-      "a ratio of several (the sticking column), far above any friction the tests saw, brings "
-      "the impulse near the test's delta-V, which in the sideswipe comes from friction acting "
-      "over a long slide, not from the normal crush.\n\n";
+      "end state. At the paper's friction the impulse misses even the delta-V: the closing speed "
+      "normal to the side is the approach speed times sin 15 deg, about a quarter of it, so the "
+      "plastic normal impulse is small and a friction impulse mu times it stays small. Only the "
+      "sticking ratio (the column above, three times the paper's mu) gives a delta-V near the "
+      "spring model's and the test's: the end state of a contact that reaches a common velocity at "
+      "the corner, which in the sideswipe friction builds up over a long slide, not an impact.\n\n";
   return md;
 }
 
