@@ -757,6 +757,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   fx.friction_speed_slope_s_per_m =
       effects.Number("friction_speed_slope_s_per_m", fx.friction_speed_slope_s_per_m);
   s.uncertainty = LoadUncertainty(path);  // [uncertainty]: core/uncertainty_section.h
+
+  // [impulse]: the impulse-momentum model's inputs (docs/impulse-model.md).
+  const ResolvedSection impulse =
+      ResolveSection(sections.at("impulse"), "impulse", path, "impulse");
+  ImpulseParams& ip = s.impulse;
+  ip.restitution = impulse.Number("restitution", ip.restitution);
+  ip.ratio_mode = impulse.Text("ratio_mode", "sliding") == "sticking"
+                      ? ImpulseParams::RatioMode::kSticking
+                      : ImpulseParams::RatioMode::kSliding;
+  ip.mu = impulse.Optional("mu");
   return s;
 }
 

@@ -199,12 +199,20 @@ const KeySpec kSchema[] = {
    .lo = 0.0, .hi = 100.0, .doc = "tires with cornering stiffness C/W_axle [1/rad], 0 = off"},
   {.section = "effects", .base = "friction_speed_slope_s_per_m", .range = Range::kClosed,
    .lo = -5.0, .hi = 5.0, .doc = "inter-vehicle friction mu*(1 + slope*|v_s|), 0 = off"},
+
+  // [impulse]: the impulse-momentum model (analytic/impulse_impact.h, docs/impulse-model.md).
+  {.section = "impulse", .base = "restitution", .range = Range::kClosed, .lo = 0.0, .hi = 1.0,
+   .doc = "normal restitution at the impulse centre, 0 = plastic"},
+  {.section = "impulse", .base = "ratio_mode", .type = VT::kString, .choices = "sliding|sticking",
+   .doc = "impulse ratio: sliding at mu, or the ratio that stops the tangential slip"},
+  {.section = "impulse", .base = "mu", .range = Range::kClosed, .lo = 0.0, .hi = 2.0,
+   .doc = "inter-vehicle friction of the sliding ratio (default contact.mu_slide)"},
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 10> kSections{"bullet", "target",   "impact", "contact",
+constexpr std::array<std::string_view, 11> kSections{"bullet", "target",   "impact", "contact",
                                                      "tires",  "measured", "solver", "scene3d",
-                                                     "smac",   "effects"};
+                                                     "smac",   "effects",  "impulse"};
 // [uncertainty] is neither: its keys are --set paths, read by core/uncertainty_section.cpp.
 constexpr std::array<std::string_view, 0> kReserved{};
 

@@ -10,6 +10,7 @@
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
 #include "report/edsmac_speed_section.h"
+#include "report/impulse_section.h"
 #include "report/scene3d_section.h"
 #include "report/series_section.h"
 #include "report/staged_tests_section.h"
@@ -33,6 +34,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendAnimationSection, nullptr},
       {AppendCrushComparisonSection, WriteCrushFiles},
       {AppendEdsmacSpeedSection, WriteEdsmacSpeedFiles},
+      {AppendImpulseComparisonSection, nullptr},
       {AppendScene3dSection, nullptr},
       {AppendBenchmarkSection, WriteBenchmarkFiles},
       {AppendDiagnosisSection, WriteDiagnosisFiles},

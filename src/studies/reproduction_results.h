@@ -12,6 +12,7 @@
 
 #include "core/paper_reference.h"
 #include "core/scenario.h"
+#include "studies/impulse_comparison.h"
 #include "studies/paper_reproduction.h"
 #include "studies/scene3d_cross_validation.h"
 #include "studies/scene_run.h"
@@ -40,7 +41,10 @@ struct ReproductionResults {
   /// The paper's own results (DATA/reference/paper_results.toml), when the file exists.
   std::optional<core::PaperReference> paper;
   std::optional<PaperReproduction> reproduction;  ///< The studies, when they ran.
-  std::vector<CrushRun> crush;     ///< The crush model on each successful run, same order.
+  std::vector<CrushRun> crush;  ///< The crush model on each successful run, same order.
+  /// The impulse model beside the spring model on the successful runs (nullopt: it failed).
+  std::optional<ImpulseComparison> impulse;
+  std::string impulse_error;       ///< Why `impulse` is missing.
   Scene3dCrossValidation scene3d;  ///< The 3-D scene on each successful run.
 
   /// The spring run of test `id`, or nullptr.

@@ -1,6 +1,9 @@
 // Every study of `reproduce` into one value (see reproduction_results.h).
-#include "core/errors.h"
 #include "studies/reproduction_results.h"
+
+#include <exception>
+
+#include "core/errors.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -45,6 +48,12 @@ ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& sc
       crush.error = e.what();
     }
     results.crush.push_back(std::move(crush));
+  }
+  Progress(options, "impulse model", 0, 1);
+  try {
+    results.impulse = CompareImpulseModel(ran);
+  } catch (const std::exception& e) {
+    results.impulse_error = e.what();
   }
   Progress(options, "3-D scene cross-validation", 0, 1);
   results.scene3d = RunScene3dCrossValidation(ran);
