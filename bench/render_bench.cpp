@@ -5,8 +5,9 @@
 
 #include <filesystem>
 
-#include "analytic/planar_model.h"
+#include "bench/bench_data.h"
 #include "core/scenario_loader.h"
+#include "models/model_run.h"
 #include "render/camera.h"
 #include "render/frame_renderer.h"
 #include "render/scene_geometry.h"
@@ -18,15 +19,12 @@ namespace {
 using namespace sideswipe;
 
 const core::Scenario& O3() {
-  // Benchmarks get no source-dir definition: find data/ from this file's path.
-  static const core::Scenario scenario = core::LoadScenario(
-      (std::filesystem::path(__FILE__).parent_path().parent_path() / "data/tests/O3.toml")
-          .string());
+  static const core::Scenario scenario = core::LoadScenario(bench::TestScene("O3"));
   return scenario;
 }
 
 const core::Trajectory& O3Run() {
-  static const core::Trajectory trajectory = analytic::SimulatePlanar(O3());
+  static const core::Trajectory trajectory = models::Run(O3(), models::ModelKind::kSpring);
   return trajectory;
 }
 
