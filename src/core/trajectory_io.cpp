@@ -48,11 +48,13 @@ const CsvTable<Sample>& TimeseriesTable() {
         {"heave_m", [](const VehicleSample& v) { return v.heave_m; }},
     };
     for (const bool target : {false, true}) {
-      for (const auto& [name, value] : vehicle_columns) {
-        columns.push_back(
-            {std::string(target ? "target_" : "bullet_") + name, [target, value](const Sample& s) {
-               return Cell(value(target ? s.target : s.bullet));
-             }});
+      // Pairs, not structured bindings: clang 14 (the fuzz preset) cannot capture a binding.
+      for (const auto& column : vehicle_columns) {
+        const Vehicle value = column.second;
+        columns.push_back({std::string(target ? "target_" : "bullet_") + column.first,
+                           [target, value](const Sample& s) {
+                             return Cell(value(target ? s.target : s.bullet));
+                           }});
       }
     }
     const std::pair<const char*, double (*)(const ContactSample&)> contact_columns[] = {
@@ -65,8 +67,10 @@ const CsvTable<Sample>& TimeseriesTable() {
         {"contact_height_m", [](const ContactSample& c) { return c.height_m; }},
         {"contact_max_crush_m", [](const ContactSample& c) { return c.max_crush_m; }},
     };
-    for (const auto& [name, value] : contact_columns) {
-      columns.push_back({name, [value](const Sample& s) { return Cell(value(s.contact)); }});
+    for (const auto& column : contact_columns) {
+      const auto value = column.second;
+      columns.push_back(
+          {column.first, [value](const Sample& s) { return Cell(value(s.contact)); }});
     }
     return CsvTable<Sample>(std::move(columns));
   }();

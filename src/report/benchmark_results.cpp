@@ -69,7 +69,10 @@ void ReadFile(const fs::path& path, BenchmarkResults& out) {
     f.cpu_time = b.value("cpu_time", 0.0);
     f.unit = b.value("time_unit", std::string("ns"));
     std::ostringstream counters;
-    for (const auto& [key, value] : b.items()) {
+    for (const auto& item : b.items()) {
+      // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in the lambda.
+      const std::string key = item.key();
+      const auto& value = item.value();
       const bool standard =
           std::find_if(std::begin(kStandardKeys), std::end(kStandardKeys),
                        [&](const char* k) { return key == k; }) != std::end(kStandardKeys);
