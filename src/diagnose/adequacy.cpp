@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/butterworth_filter.h"
+#include "core/text_format.h"
 #include "diagnose/measured_case.h"
 
 namespace sideswipe::diagnose {
@@ -31,13 +32,8 @@ double NormalQuantile(double q) {
   return 0.5 * (lo + hi);
 }
 
-std::string Fixed(double v, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+/// `v` with `digits` decimals.
+std::string Fixed(double v, int digits) { return core::Format("%.*f", digits, v); }
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/text_format.h"
 #include "diagnose/effect_fit.h"
 #include "diagnose/effect_library.h"
 #include "models/model_run.h"
@@ -154,13 +155,8 @@ bool ModelCanApplyTerms(const core::Scenario& scene, models::ModelKind kind) {
   return true;
 }
 
-std::string Fixed(double v, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+/// `v` with `digits` decimals.
+std::string Fixed(double v, int digits) { return core::Format("%.*f", digits, v); }
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "analytic/generic_force_terms.h"
+#include "core/text_format.h"
 #include "core/units.h"
 
 namespace sideswipe::diagnose {
@@ -78,13 +79,8 @@ std::string PlaceName(TermPlace p) {
   return std::string(core::PlaceBody(p)) + " " + std::string(core::PlaceDirection(p));
 }
 
-std::string Fixed(double v, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+/// `v` with `digits` decimals.
+std::string Fixed(double v, int digits) { return core::Format("%.*f", digits, v); }
 
 std::string Sig(double v, int digits = 3) {
   std::ostringstream o;
