@@ -3,11 +3,16 @@
 // explained), and a full diagnosis of data with a braked target (outside the library: library,
 // verdict, discovery from the library's model and from the base, carry-over to a second case).
 // Synthetic data are made once, outside the timed loop. Report writing and plots are left out.
+// The series diagnosis (issue 12 item 5: seven scalar cases at most 120 s) runs on the paper's
+// seven tests with a small evaluation budget and one round (the library's body-on-wheels effect
+// and discovery as the terms), so that the benchmark measures the cost per model run and of the
+// screening; the full run's time is in the report (docs/series.md "Speed").
 #include <benchmark/benchmark.h>
 
 #include "bench/bench_data.h"
 #include "core/scenario_loader.h"
 #include "diagnose/diagnosis.h"
+#include "diagnose/series.h"
 #include "diagnose/synthetic_data.h"
 
 namespace {
@@ -52,6 +57,29 @@ void BM_DiagnoseWithDiscoveryBrakedTargetO4(benchmark::State& state) {
   state.counters["model_runs"] = runs;
 }
 BENCHMARK(BM_DiagnoseWithDiscoveryBrakedTargetO4)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+void BM_SeriesSevenScalarTestsSmallBudget(benchmark::State& state) {
+  std::vector<diagnose::MeasuredCase> cases;
+  for (const char* id : {"M2", "M4", "M6", "O2", "O3", "O4", "O6"}) {
+    cases.push_back({core::LoadScenario(bench::TestScene(id)), std::nullopt});
+  }
+  diagnose::SeriesOptions o;
+  o.terms = {"sprung_mass_compliance", diagnose::kDiscoveryTerms};
+  o.max_rounds = 1;
+  o.fit_evaluations = 60;
+  o.heldout_evaluations = 20;
+  long runs = 0;
+  for (auto _ : state) {
+    const diagnose::SeriesResult r = diagnose::DiagnoseSeries(cases, o);
+    runs = r.model_runs;
+    benchmark::DoNotOptimize(r.chi2_final);
+  }
+  state.counters["model_runs"] = static_cast<double>(runs);
+}
+BENCHMARK(BM_SeriesSevenScalarTestsSmallBudget)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -22,6 +22,7 @@ json ParametersJson(const std::vector<diagnose::SeriesParameter>& ps) {
   json out = json::array();
   for (const diagnose::SeriesParameter& p : ps) {
     json j = {{"name", p.name}, {"scope", p.scope}, {"value", p.value}, {"at_bound", p.at_bound}};
+    if (p.std_error > 0.0) j["std_error"] = p.std_error;
     if (p.sigma > 0.0) {
       j["nominal"] = p.nominal;
       j["sigma"] = p.sigma;
@@ -63,8 +64,42 @@ json SeriesJson(const diagnose::SeriesResult& r) {
                           {"leave_one_out", c.loo},
                           {"justified", c.justified},
                           {"verdict", c.verdict}});
+    if (c.screen_delta_chi2 > 0.0) candidates.back()["screen_delta_chi2"] = c.screen_delta_chi2;
   }
   j["candidates"] = candidates;
+  json screened = json::array();
+  for (const diagnose::SeriesScreenedTerm& t : r.screened) {
+    screened.push_back({{"round", t.round},
+                        {"term", t.term},
+                        {"delta_chi2", t.delta_chi2},
+                        {"coefficient", t.coefficient},
+                        {"unit", t.unit},
+                        {"degenerate_with", t.degenerate_with}});
+  }
+  j["screened"] = screened;
+  json discovered = json::array();
+  for (const diagnose::Discovered& d : r.discovered) {
+    json terms = json::array();
+    for (const diagnose::DiscoveredTerm& t : d.terms) {
+      terms.push_back({{"name", t.name},
+                       {"coefficient", t.coefficient},
+                       {"unit", t.unit},
+                       {"std_error", t.std_error}});
+    }
+    discovered.push_back({{"acts_on", d.acts_on},
+                          {"direction", d.direction},
+                          {"terms", terms},
+                          {"gap_before", d.gap_before},
+                          {"gap_after", d.gap_after},
+                          {"peak", d.peak_force},
+                          {"interpretation", d.interpretation}});
+  }
+  j["discovered"] = discovered;
+  json correlations = json::array();
+  for (const diagnose::SeriesCorrelation& c : r.correlations) {
+    correlations.push_back({{"a", c.a}, {"b", c.b}, {"correlation", c.correlation}});
+  }
+  j["correlations"] = correlations;
   json tests = json::array();
   for (const diagnose::SeriesTestResult& t : r.tests) {
     json rows = json::array();

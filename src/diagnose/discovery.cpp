@@ -36,7 +36,8 @@ Eigen::VectorXd WeightedResidual(const SeriesData& data, const ChannelGrid& grid
   return out;
 }
 
-/// Feature inputs at each recorded sample of `trajectory` (rates by central differences).
+}  // namespace
+
 std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory) {
   std::vector<analytic::TermInputs> out;
   const std::vector<core::Sample>& s = trajectory.samples;
@@ -65,7 +66,11 @@ std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory
   return out;
 }
 
+namespace {
+
 int VehicleOf(TermPlace place) { return static_cast<int>(place) < 3 ? 0 : 1; }
+
+}  // namespace
 
 double MaxAbsFeature(const std::vector<analytic::TermInputs>& along, int feature, TermPlace place) {
   double m = 0.0;
@@ -74,6 +79,8 @@ double MaxAbsFeature(const std::vector<analytic::TermInputs>& along, int feature
   }
   return m;
 }
+
+namespace {
 
 std::string PlaceName(TermPlace p) {
   return std::string(core::PlaceBody(p)) + " " + std::string(core::PlaceDirection(p));

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/generic_force_terms.h"
 #include "core/generic_terms.h"
 #include "core/scenario.h"
 #include "diagnose/effect_fit.h"
@@ -102,6 +103,12 @@ struct DiscoveryReference {
   double heldout = 0.0;
   double gap = 0.0;
 };
+
+/// Feature inputs at each recorded sample of `trajectory` (rates by central differences).
+std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory);
+/// The largest |feature| along `along` for a term at `place` (screening steps: kScreenForceShare).
+double MaxAbsFeature(const std::vector<analytic::TermInputs>& along, int feature,
+                     core::TermPlace place);
 
 /// Discovers missing terms on `first` starting from `start` (with `start_parameters` free
 /// parameters: the library's final model, or the calibrated base when the library's effects are

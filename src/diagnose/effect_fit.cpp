@@ -6,19 +6,22 @@
 #include <nlopt.hpp>
 
 namespace sideswipe::diagnose {
-namespace {
 
-double FromUnit(const FitParam& p, double x) {
+double FromUnit(const UnitRange& p, double x) {
   x = std::clamp(x, 0.0, 1.0);
   if (p.log_scale) return std::exp(std::log(p.lo) + x * (std::log(p.hi) - std::log(p.lo)));
   return p.lo + x * (p.hi - p.lo);
 }
 
-double ToUnit(const FitParam& p, double v) {
+double ToUnit(const UnitRange& p, double v) {
   v = std::clamp(v, p.lo, p.hi);
   if (p.log_scale) return (std::log(v) - std::log(p.lo)) / (std::log(p.hi) - std::log(p.lo));
   return (v - p.lo) / (p.hi - p.lo);
 }
+
+namespace {
+
+UnitRange RangeOf(const FitParam& p) { return {p.lo, p.hi, p.log_scale}; }
 
 struct Context {
   const core::Scenario* base = nullptr;
@@ -31,7 +34,8 @@ struct Context {
 
 double Score(Context& c, const std::vector<double>& x) {
   core::Scenario s = *c.base;
-  for (std::size_t i = 0; i < x.size(); ++i) (*c.params)[i].set(s, FromUnit((*c.params)[i], x[i]));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    (*c.params)[i].set(s, FromUnit(RangeOf((*c.params)[i]), x[i]));
   double f = kFailedObjective;
   try {
     f = (*c.objective)(s);
@@ -63,7 +67,7 @@ FitOutcome FitParameters(const core::Scenario& base, const std::vector<FitParam>
   c.objective = &objective;
   const std::size_t n = params.size();
   std::vector<double> x0(n);
-  for (std::size_t i = 0; i < n; ++i) x0[i] = ToUnit(params[i], params[i].start);
+  for (std::size_t i = 0; i < n; ++i) x0[i] = ToUnit(RangeOf(params[i]), params[i].start);
   std::vector<std::pair<double, std::vector<double>>> scored{{Score(c, x0), x0}};
   for (const std::vector<double>& start : extra_starts) {
     std::vector<double> x = x0;
@@ -97,7 +101,7 @@ FitOutcome FitParameters(const core::Scenario& base, const std::vector<FitParam>
   out.evaluations = c.evaluations;
   out.scenario = base;
   for (std::size_t i = 0; i < n; ++i) {
-    const double v = FromUnit(params[i], c.best_x.empty() ? x0[i] : c.best_x[i]);
+    const double v = FromUnit(RangeOf(params[i]), c.best_x.empty() ? x0[i] : c.best_x[i]);
     out.values.push_back(v);
     params[i].set(out.scenario, v);
   }

@@ -16,6 +16,17 @@ namespace sideswipe::diagnose {
 
 inline constexpr double kFailedObjective = 1e300;  ///< Score of a model run that throws.
 
+/// A bounded parameter's range and the map of [lo, hi] onto the unit interval the fits search
+/// (linear, or linear in log space).
+struct UnitRange {
+  double lo = 0.0, hi = 1.0;
+  bool log_scale = false;
+};
+/// The value at unit coordinate `x` (clamped into [0, 1]).
+double FromUnit(const UnitRange& range, double x);
+/// The unit coordinate of `value` (clamped into [lo, hi]).
+double ToUnit(const UnitRange& range, double value);
+
 /// One fitted parameter.
 struct FitParam {
   std::string name;

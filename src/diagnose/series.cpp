@@ -1,17 +1,19 @@
 // The series-wide diagnosis: see series.h and docs/series.md.
 #include "diagnose/series.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <future>
+#include <map>
 #include <nlopt.hpp>
 #include <optional>
 
 #include "core/errors.h"
+#include "core/text_format.h"
 #include "core/trajectory_summary.h"
 #include "core/units.h"
 #include "diagnose/effect_fit.h"
@@ -26,11 +28,7 @@ namespace {
 
 constexpr double kKph = core::units::kKph_mps;
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string Fixed(double v, int digits) { return core::Format("%.*f", digits, v); }
 
 /// How one case scores a model: noise-weighted chi2 of its time series, or the sum of z^2 over
 /// its measured scalars (z = (model - measured) / uncertainty).
@@ -56,29 +54,41 @@ struct CaseScorer {
     }
     return sum;
   }
+
+  /// The residual vector whose squared norm is Chi2(s): z of each scalar, or each time-series
+  /// sample's (model - data) * sqrt(weight) / sigma.
+  std::vector<double> Residual(const core::Scenario& s) const {
+    thread_local core::Trajectory scratch;
+    ++*runs;
+    std::vector<double> out;
+    if (data) {
+      const ChannelGrid grid = ModelChannels(s, data->grid, scratch);
+      for (const ChannelData& ch : data->channels) {
+        const double w = std::sqrt(ch.weight) / ch.sigma;
+        for (std::size_t i = 0; i < ch.t_s.size(); ++i)
+          out.push_back(w * (grid.At(ch.channel, ch.t_s[i]) - ch.value[i]));
+      }
+      return out;
+    }
+    const std::vector<double> m = ModelScalars(s, scalars, scratch);
+    for (std::size_t j = 0; j < m.size(); ++j)
+      out.push_back((m[j] - scalars[j].measured) / scalars[j].uncertainty);
+    return out;
+  }
 };
 
 /// One fitted number: its bounds, which tests it acts on, and how it is written into a scene.
 struct Slot {
   SeriesParameter parameter;  ///< Name, scope, start (value), prior (nominal, sigma).
-  double lo = 0.0, hi = 1.0;
-  bool log_scale = false;
+  UnitRange range;
   std::vector<int> tests;  ///< Indices of the cases it acts on.
-  std::string effect;      ///< Library effect it belongs to ("" : k or speed).
+  std::string effect;      ///< Library effect it belongs to ("" : k, speed, friction, term).
   int effect_index = 0;    ///< Index among the effect's parameters.
+  int generic = -1;        ///< Index into the model's generic terms (-1: none).
 };
 
-double FromUnit(const Slot& p, double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  if (p.log_scale) return std::exp(std::log(p.lo) + x * (std::log(p.hi) - std::log(p.lo)));
-  return p.lo + x * (p.hi - p.lo);
-}
-
-double ToUnit(const Slot& p, double v) {
-  v = std::clamp(v, p.lo, p.hi);
-  if (p.log_scale) return (std::log(v) - std::log(p.lo)) / (std::log(p.hi) - std::log(p.lo));
-  return (v - p.lo) / (p.hi - p.lo);
-}
+double FromUnit(const Slot& p, double x) { return diagnose::FromUnit(p.range, x); }
+double ToUnit(const Slot& p, double v) { return diagnose::ToUnit(p.range, v); }
 
 /// The parameters of a series model over a set of active cases.
 struct Layout {
@@ -104,6 +114,13 @@ core::Scenario SceneOf(const CaseScorer& c, int i, const Layout& layout,
   }
   for (std::size_t j = 0; j < layout.slots.size(); ++j) {
     const Slot& slot = layout.slots[j];
+    if (slot.generic >= 0) {
+      // Shared by the series: it acts on every case, held-out ones included.
+      core::GenericTerm t = layout.model.generic[static_cast<std::size_t>(slot.generic)].term;
+      t.coefficient = values[j];
+      s.effects.terms.push_back(t);
+      continue;
+    }
     if (!slot.effect.empty() || !Has(slot.tests, i)) continue;
     if (slot.parameter.name == "k_N_per_m") SetStiffness(s, values[j]);
     if (slot.parameter.name == "closing_speed_kph") s.impact.approach_speed_mps = values[j] * kKph;
@@ -212,14 +229,22 @@ Layout MakeLayout(const std::vector<CaseScorer>& cases, const SeriesModel& model
       const double mid = e.log_scale ? std::sqrt(e.lo * e.hi) : 0.5 * (e.lo + e.hi);
       Slot s;
       s.parameter = {e.name, "series", start(e.name, "series", mid), mid, 0.0};
-      s.lo = e.lo;
-      s.hi = e.hi;
-      s.log_scale = e.log_scale;
+      s.range = {e.lo, e.hi, e.log_scale};
       s.tests = active;
       s.effect = effect;
       s.effect_index = static_cast<int>(j);
       layout.slots.push_back(s);
     }
+  }
+  for (std::size_t g = 0; g < model.generic.size(); ++g) {
+    const SeriesGenericTerm& term = model.generic[g];
+    const std::string name = GenericTermName(term.term);
+    Slot s;
+    s.parameter = {name, "series", start(name, "series", term.term.coefficient), 0.0, 0.0};
+    s.range = {-term.bound, term.bound, false};
+    s.tests = active;
+    s.generic = static_cast<int>(g);
+    layout.slots.push_back(s);
   }
   auto stiffness = [&](const std::string& scope, const std::vector<int>& tests) {
     double log_sum = 0.0;
@@ -230,9 +255,7 @@ Layout MakeLayout(const std::vector<CaseScorer>& cases, const SeriesModel& model
     Slot s;
     s.parameter = {"k_N_per_m", scope, start("k_N_per_m", scope, start("k_N_per_m", pair, k0)), k0,
                    0.0};
-    s.lo = k0 / 4.0;
-    s.hi = k0 * 4.0;
-    s.log_scale = true;
+    s.range = {k0 / 4.0, k0 * 4.0, true};
     s.tests = tests;
     layout.slots.push_back(s);
   };
@@ -257,8 +280,7 @@ Layout MakeLayout(const std::vector<CaseScorer>& cases, const SeriesModel& model
       Slot s;
       s.parameter = {"mu_slide", "pair " + p, start("mu_slide", "pair " + p, mu0), mu0,
                      options.mu_slide_sigma};
-      s.lo = 0.25;
-      s.hi = 0.9;
+      s.range = {0.25, 0.9, false};
       s.tests = tests;
       layout.slots.push_back(s);
     }
@@ -270,8 +292,8 @@ Layout MakeLayout(const std::vector<CaseScorer>& cases, const SeriesModel& model
     Slot s;
     s.parameter = {"closing_speed_kph", scope, start("closing_speed_kph", scope, v0), v0,
                    options.speed_sigma_kph};
-    s.lo = std::max(0.3 * v0, v0 - 5.0 * options.speed_sigma_kph);
-    s.hi = v0 + 5.0 * options.speed_sigma_kph;
+    s.range = {std::max(0.3 * v0, v0 - 5.0 * options.speed_sigma_kph),
+               v0 + 5.0 * options.speed_sigma_kph, false};
     s.tests = {i};
     layout.slots.push_back(s);
   }
@@ -287,14 +309,29 @@ std::vector<double> StartVector(const Layout& layout) {
 /// Starts for a fit: the layout's own start, and a grid over the parameters of `new_effect`,
 /// each point with the stiffnesses scaled by a few factors (a compliant body in series with the
 /// contact spring asks for a stiffer spring, so a grid point at the old k would score unfairly).
+/// A generic term starts from its screening estimate (the layout's start), half and 1.5 times it
+/// and zero, at the current k: the screening has already refitted k in its linearisation.
 std::vector<std::vector<double>> Starts(const Layout& layout, const std::string& new_effect) {
   const std::vector<double> x0 = StartVector(layout);
   std::vector<std::vector<double>> starts{x0};
   std::vector<std::size_t> idx;
+  bool generic = false;
   for (std::size_t j = 0; j < layout.slots.size(); ++j) {
-    if (!new_effect.empty() && layout.slots[j].effect == new_effect) idx.push_back(j);
+    const Slot& slot = layout.slots[j];
+    const bool term = slot.generic >= 0 && slot.parameter.name == new_effect;
+    generic = generic || term;
+    if (!new_effect.empty() && (slot.effect == new_effect || term)) idx.push_back(j);
   }
   if (idx.empty()) return starts;
+  if (generic) {
+    const Slot& slot = layout.slots[idx.front()];
+    for (double share : {0.0, 0.5, 1.5}) {
+      std::vector<double> x = x0;
+      x[idx.front()] = ToUnit(slot, share * slot.parameter.value);
+      starts.push_back(x);
+    }
+    return starts;
+  }
   std::vector<std::vector<double>> grid;
   if (idx.size() == 1) {
     for (double a : {0.1, 0.3, 0.5, 0.7, 0.9}) grid.push_back({a});
@@ -421,6 +458,188 @@ LeaveOneOut LeaveOneTestOut(const std::vector<CaseScorer>& cases, const Fitted& 
   return out;
 }
 
+/// The series residual of the active cases at `values` (each case's Residual, with `extra` added
+/// to every scene when given), then one row per prior: its squared norm is SeriesChi2.
+Eigen::VectorXd SeriesResidual(const std::vector<CaseScorer>& cases, const Layout& layout,
+                               const std::vector<double>& values,
+                               const core::GenericTerm* extra = nullptr) {
+  std::vector<double> out;
+  for (int i : layout.active) {
+    const CaseScorer& c = cases[static_cast<std::size_t>(i)];
+    core::Scenario s = SceneOf(c, i, layout, values);
+    if (extra) s.effects.terms.push_back(*extra);
+    const std::vector<double> r = c.Residual(s);
+    out.insert(out.end(), r.begin(), r.end());
+  }
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    const SeriesParameter& p = layout.slots[j].parameter;
+    if (p.sigma > 0.0) out.push_back((values[j] - p.nominal) / p.sigma);
+  }
+  return Eigen::Map<const Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+}
+
+/// d(series residual) / d(unit coordinate) of every slot, by a step of 1 % of its range.
+Eigen::MatrixXd UnitJacobian(const std::vector<CaseScorer>& cases, const Layout& layout,
+                             const std::vector<double>& values, const Eigen::VectorXd& r) {
+  Eigen::MatrixXd a(r.size(), static_cast<Eigen::Index>(layout.slots.size()));
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    const Slot& slot = layout.slots[j];
+    const double x = ToUnit(slot, values[j]);
+    const double h = x < 0.99 ? 0.01 : -0.01;
+    std::vector<double> v = values;
+    v[j] = FromUnit(slot, x + h);
+    a.col(static_cast<Eigen::Index>(j)) = (SeriesResidual(cases, layout, v) - r) / h;
+  }
+  return a;
+}
+
+/// What a round's screening hands to the search: every generic term's linear estimate, best
+/// first, with the fit range of its coefficient.
+struct Screening {
+  std::vector<SeriesScreenedTerm> ranked;
+  std::vector<SeriesGenericTerm> specs;  ///< Parallel to `ranked`.
+};
+
+/// Screens every generic term (each feature of core::TermFeatures() at each core::TermPlace not
+/// yet in the model) at the current model: a probe run of every case with the term at a small
+/// coefficient (kScreenForceShare of the peak normal force over the feature's largest value, as
+/// discovery.h screens a time series) gives the term's column of the Jacobian of the series
+/// residual; every fitted parameter of the current model is projected out of the columns and the
+/// residual, so a term is credited only with what k, the speeds, friction and effects cannot do.
+Screening Screen(const std::vector<CaseScorer>& cases, const Fitted& current, int round,
+                 bool parallel) {
+  const Layout& layout = current.layout;
+  const std::vector<double>& values = current.fit.values;
+  const Eigen::VectorXd r = SeriesResidual(cases, layout, values);
+  const Eigen::MatrixXd a = UnitJacobian(cases, layout, values, r);
+  const std::vector<core::TermFeature>& features = core::TermFeatures();
+  // Feature scales along the current model's runs.
+  double peak_normal_N = 0.0;
+  std::vector<std::array<double, core::kTermPlaceCount>> scale(features.size());
+  for (auto& row : scale) row.fill(0.0);
+  for (int i : layout.active) {
+    const CaseScorer& c = cases[static_cast<std::size_t>(i)];
+    const core::Trajectory traj =
+        models::Run(SceneOf(c, i, layout, values), models::ModelKind::kSpring);
+    ++*c.runs;
+    const std::vector<analytic::TermInputs> along = InputsAlong(traj);
+    for (const analytic::TermInputs& in : along)
+      peak_normal_N = std::max(peak_normal_N, in.normal_N);
+    for (std::size_t f = 0; f < features.size(); ++f) {
+      for (int p = 0; p < core::kTermPlaceCount; ++p) {
+        const double m = MaxAbsFeature(along, static_cast<int>(f), static_cast<core::TermPlace>(p));
+        scale[f][static_cast<std::size_t>(p)] = std::max(scale[f][static_cast<std::size_t>(p)], m);
+      }
+    }
+  }
+  struct Column {
+    core::GenericTerm term;  ///< At the probe coefficient.
+    Eigen::VectorXd j;
+  };
+  std::vector<Column> cols;
+  for (int p = 0; p < core::kTermPlaceCount; ++p) {
+    const auto place = static_cast<core::TermPlace>(p);
+    for (std::size_t f = 0; f < features.size(); ++f) {
+      if (features[f].own_vehicle && core::PlaceBody(place) == "contact") continue;
+      bool taken = false;
+      for (const SeriesGenericTerm& g : layout.model.generic) {
+        taken = taken || (g.term.place == place && g.term.feature == static_cast<int>(f));
+      }
+      const double m = scale[f][static_cast<std::size_t>(p)];
+      if (taken || !(m > 1e-9) || !(peak_normal_N > 0.0)) continue;
+      cols.push_back({{place, static_cast<int>(f), kScreenForceShare * peak_normal_N / m}, {}});
+    }
+  }
+  auto probe = [&](std::size_t parity) {
+    for (std::size_t i = parity; i < cols.size(); i += 2) {
+      try {
+        cols[i].j =
+            (SeriesResidual(cases, layout, values, &cols[i].term) - r) / cols[i].term.coefficient;
+      } catch (const std::exception&) {
+        cols[i].j = Eigen::VectorXd::Zero(r.size());
+      }
+    }
+  };
+  if (parallel) {
+    auto odd = std::async(std::launch::async, probe, 1);
+    probe(0);
+    odd.get();
+  } else {
+    probe(0);
+    probe(1);
+  }
+  // Project the current model's parameters out.
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  const Eigen::MatrixXd q = Eigen::MatrixXd(qr.householderQ()).leftCols(qr.rank());
+  auto project = [&q](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    return x - q * (q.transpose() * x);
+  };
+  const Eigen::VectorXd rp = project(r);
+  struct Scored {
+    double drop;
+    std::size_t col;
+    Eigen::VectorXd jp;
+  };
+  std::vector<Scored> scored;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    Eigen::VectorXd jp = project(cols[i].j);
+    const double nn = jp.squaredNorm();
+    if (!(nn > 1e-12 * std::max(1.0, cols[i].j.squaredNorm()))) continue;
+    const double drop = std::pow(jp.dot(rp), 2) / nn;
+    scored.push_back({drop, i, std::move(jp)});
+  }
+  std::sort(scored.begin(), scored.end(),
+            [](const Scored& x, const Scored& y) { return x.drop > y.drop; });
+  Screening out;
+  for (std::size_t k = 0; k < scored.size(); ++k) {
+    const Scored& sc = scored[k];
+    const core::GenericTerm& probe_term = cols[sc.col].term;
+    SeriesScreenedTerm t;
+    t.round = round;
+    t.term = GenericTermName(probe_term);
+    t.delta_chi2 = sc.drop;
+    t.coefficient = -sc.jp.dot(rp) / sc.jp.squaredNorm();
+    t.unit = core::CoefficientUnit(probe_term.place, probe_term.feature);
+    for (std::size_t m = 0; m < scored.size() && k < 12; ++m) {
+      if (m == k) continue;
+      const double cosine = sc.jp.dot(scored[m].jp) / (sc.jp.norm() * scored[m].jp.norm());
+      if (std::abs(cosine) > kDegenerateCosine) {
+        t.degenerate_with.push_back(GenericTermName(cols[scored[m].col].term));
+      }
+    }
+    SeriesGenericTerm spec;
+    spec.term = probe_term;
+    // The coefficient's range: three times the linear estimate, at least twice the probe and at
+    // most twenty probes (a force of 60 % of the peak normal force at the feature's largest).
+    const double step = probe_term.coefficient;
+    spec.bound = std::clamp(3.0 * std::abs(t.coefficient), 2.0 * step, 20.0 * step);
+    spec.term.coefficient = std::clamp(t.coefficient, -spec.bound, spec.bound);
+    out.ranked.push_back(t);
+    out.specs.push_back(spec);
+  }
+  return out;
+}
+
+/// Linearised covariance of the final parameters in their own units, from the Jacobian of the
+/// series residual (chi2 = |r|^2, so cov = (J^T J)^-1); empty when J^T J is singular.
+Eigen::MatrixXd Covariance(const std::vector<CaseScorer>& cases, const Layout& layout,
+                           const std::vector<double>& values) {
+  const Eigen::VectorXd r = SeriesResidual(cases, layout, values);
+  Eigen::MatrixXd a = UnitJacobian(cases, layout, values, r);
+  for (std::size_t j = 0; j < layout.slots.size(); ++j) {
+    // d(value)/d(unit) by the same step, so that the columns are per unit of the value.
+    const Slot& slot = layout.slots[j];
+    const double x = ToUnit(slot, values[j]);
+    const double h = x < 0.99 ? 0.01 : -0.01;
+    const double dv = (FromUnit(slot, x + h) - values[j]) / h;
+    if (dv != 0.0) a.col(static_cast<Eigen::Index>(j)) /= dv;
+  }
+  const Eigen::MatrixXd h = a.transpose() * a;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(h);
+  if (!lu.isInvertible()) return {};
+  return lu.inverse();
+}
+
 std::vector<double> Values(const CaseScorer& c, const core::Scenario& s) {
   thread_local core::Trajectory scratch;
   return ModelScalars(s, c.scalars, scratch);
@@ -440,11 +659,15 @@ double MeanAbsZ(const std::vector<ScalarQuantity>& q, const std::vector<double>&
 
 }  // namespace
 
+std::string GenericTermName(const core::GenericTerm& term) {
+  return core::PlaceKey(term.place) + ":" +
+         std::string(core::TermFeatures()[static_cast<std::size_t>(term.feature)].name);
+}
+
 std::string BumperPairKey(const core::Scenario& s) {
   const bool front = s.impact.bullet_corner == core::StrikingEnd::kFront;
-  char offset[64];
-  std::snprintf(offset, sizeof offset, "%+.2f/%+.2f m", s.bullet_corner_offset_m[0],
-                s.bullet_corner_offset_m[1]);
+  const std::string offset =
+      core::Format("%+.2f/%+.2f m", s.bullet_corner_offset_m[0], s.bullet_corner_offset_m[1]);
   return std::string(front ? "front" : "rear") + " corner " + offset + " on the " +
          (s.impact.struck_side == core::StruckSide::kLeft ? "left" : "right") + " side";
 }
@@ -474,18 +697,23 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
   if (terms.empty()) {
     terms = {kPerTestStiffness, kPerPairFriction};
     for (const EffectSpec& e : EffectLibrary()) terms.push_back(e.name);
+    terms.push_back(kDiscoveryTerms);
   }
   for (const std::string& t : terms) {
-    bool known = t == kPerTestStiffness || t == kPerPairFriction;
-    for (const EffectSpec& e : EffectLibrary()) known = known || e.name == t;
+    bool known = t == kPerTestStiffness || t == kPerPairFriction || t == kDiscoveryTerms;
+    std::string names;
+    for (const EffectSpec& e : EffectLibrary()) {
+      known = known || e.name == t;
+      names += (names.empty() ? "" : ", ") + e.name;
+    }
     if (!known) {
       throw core::InputError("--terms", t,
-                             std::string(kPerTestStiffness) + ", " + kPerPairFriction +
-                                 " or a library effect (rolling_resistance, contact_damping, "
-                                 "progressive_stiffness, contact_hysteresis, "
-                                 "sprung_mass_compliance)");
+                             std::string(kPerTestStiffness) + ", " + kPerPairFriction + ", " +
+                                 kDiscoveryTerms + " or a library effect (" + names + ")");
     }
   }
+  const bool discover = std::find(terms.begin(), terms.end(), kDiscoveryTerms) != terms.end();
+  terms.erase(std::remove(terms.begin(), terms.end(), kDiscoveryTerms), terms.end());
   SeriesResult r;
   r.speed_sigma_kph = options.speed_sigma_kph;
   r.patch_sigma_m = options.patch_sigma_m;
@@ -568,11 +796,26 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
       LeaveOneTestOut(cases, current, k_paper, options, runs, options.parallel);
   r.loo_base = loo_current.score;
 
+  double chi2_before_discovery = -1.0;  // the model's chi2 before its first generic term
   for (int round = 1; round <= options.max_rounds; ++round) {
     std::vector<std::string> open;
     for (const std::string& t : terms) {
       const bool added = std::find(r.terms.begin(), r.terms.end(), t) != r.terms.end();
       if (!added) open.push_back(t);
+    }
+    // Discovery: the best screened generic terms join the round's candidates.
+    std::map<std::string, SeriesGenericTerm> generic;
+    std::map<std::string, double> screen_drop;
+    if (discover) {
+      const Screening screening = Screen(cases, current, round, options.parallel);
+      for (std::size_t i = 0; i < screening.ranked.size(); ++i) {
+        if (i < 12) r.screened.push_back(screening.ranked[i]);
+        if (static_cast<int>(i) < options.screened_candidates) {
+          open.push_back(screening.ranked[i].term);
+          generic[screening.ranked[i].term] = screening.specs[i];
+          screen_drop[screening.ranked[i].term] = screening.ranked[i].delta_chi2;
+        }
+      }
     }
     if (open.empty()) break;
     struct Outcome {
@@ -588,6 +831,9 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
         m.k_per_test = true;
       } else if (term == kPerPairFriction) {
         m.mu_per_pair = true;
+      } else if (generic.count(term)) {
+        m.generic.push_back(generic.at(term));
+        new_effect = term;
       } else {
         m.effects.push_back(term);
         new_effect = term;
@@ -602,6 +848,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
       const int dp = c.free_parameters - FreeParameters(current.layout);
       c.delta_bic = dp * log_n + c.chi2;  // less the current chi2, once it is polished
       c.loo_current = loo_current.score;
+      if (screen_drop.count(term)) c.screen_delta_chi2 = screen_drop.at(term);
       for (const SeriesParameter& p : o.fitted.parameters) {
         if (p.scope == "series") c.shared.push_back(p);
       }
@@ -658,6 +905,8 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     for (const Outcome& o : outcomes) r.candidates.push_back(o.candidate);
     if (best < 0) break;
     Outcome& w = outcomes[static_cast<std::size_t>(best)];
+    if (generic.count(w.candidate.term) && chi2_before_discovery < 0.0)
+      chi2_before_discovery = current.fit.chi2;
     r.terms.push_back(w.candidate.term);
     current = w.fitted;
     loo_current = w.loo;
@@ -675,6 +924,55 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
   r.chi2_limit = Chi2Quantile95(r.data_count - r.free_parameters);
   r.verdict = r.chi2_final <= r.chi2_limit ? "explained" : "unexplained";
   r.loo_final = loo_current.score;
+
+  // Linearised errors of the final parameters, and the pairs the data hardly separate.
+  const Eigen::MatrixXd cov = Covariance(cases, current.layout, current.fit.values);
+  if (cov.size() > 0) {
+    const Eigen::Index np = cov.rows();
+    for (Eigen::Index j = 0; j < np; ++j) {
+      r.parameters[static_cast<std::size_t>(j)].std_error = std::sqrt(std::max(0.0, cov(j, j)));
+    }
+    auto label = [&](Eigen::Index j) {
+      const SeriesParameter& p = r.parameters[static_cast<std::size_t>(j)];
+      return p.name + " (" + p.scope + ")";
+    };
+    for (Eigen::Index j = 0; j < np; ++j) {
+      for (Eigen::Index k = j + 1; k < np; ++k) {
+        const double rho = cov(j, k) / std::sqrt(cov(j, j) * cov(k, k));
+        if (std::abs(rho) > 0.9) r.correlations.push_back({label(j), label(k), rho});
+      }
+    }
+  }
+  // The discovered terms, grouped by where they act, with their largest force along the runs.
+  const std::vector<SeriesGenericTerm>& found = current.layout.model.generic;
+  for (std::size_t g = 0; g < found.size(); ++g) {
+    const core::TermPlace place = found[g].term.place;
+    auto it = std::find_if(r.discovered.begin(), r.discovered.end(), [&](const Discovered& d) {
+      return d.acts_on == core::PlaceBody(place) && d.direction == core::PlaceDirection(place);
+    });
+    if (it == r.discovered.end()) {
+      Discovered d;
+      d.acts_on = core::PlaceBody(place);
+      d.direction = core::PlaceDirection(place);
+      const double n_data = std::max(1.0, r.data_count);
+      d.gap_before = std::sqrt(std::max(0.0, chi2_before_discovery) / n_data);
+      d.gap_after = std::sqrt(r.chi2_final / n_data);
+      r.discovered.push_back(d);
+      it = r.discovered.end() - 1;
+    }
+    DiscoveredTerm t;
+    t.term = found[g].term;
+    for (std::size_t j = 0; j < current.layout.slots.size(); ++j) {
+      if (current.layout.slots[j].generic == static_cast<int>(g)) {
+        t.term.coefficient = r.parameters[j].value;
+        t.std_error = r.parameters[j].std_error;
+      }
+    }
+    t.name = std::string(core::TermFeatures()[static_cast<std::size_t>(t.term.feature)].name);
+    t.unit = core::CoefficientUnit(place, t.term.feature);
+    t.coefficient = t.term.coefficient;
+    it->terms.push_back(t);
+  }
 
   for (int i = 0; i < n; ++i) {
     const CaseScorer& c = cases[static_cast<std::size_t>(i)];
@@ -715,8 +1013,19 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     t.delta_v_peak_paper_mps =
         core::Summarize(models::Run(sp, models::ModelKind::kSpring), sp).target.delta_v_peak_mps;
     t.bullet_final_u_mps = traj.samples.back().bullet.u_mps;
+    for (Discovered& d : r.discovered) {
+      for (const analytic::TermInputs& in : InputsAlong(traj)) {
+        double force = 0.0;
+        for (const DiscoveredTerm& term : d.terms) {
+          const int vehicle = static_cast<int>(term.term.place) < 3 ? 0 : 1;
+          force += term.coefficient * analytic::FeatureValue(term.term.feature, in, vehicle);
+        }
+        d.peak_force = std::max(d.peak_force, std::abs(force));
+      }
+    }
     r.tests.push_back(t);
   }
+  for (Discovered& d : r.discovered) d.interpretation = InterpretTerms(d, cases.front().scene);
   r.model_runs = runs.load();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -23,6 +23,7 @@
 
 #include "core/scenario.h"
 #include "diagnose/diagnosis.h"
+#include "diagnose/discovery.h"
 #include "diagnose/measured_case.h"
 #include "diagnose/scalar_case.h"
 
@@ -37,18 +38,27 @@ inline constexpr const char* kPerTestStiffness = "k_per_test";  ///< Name of tha
 /// Term: the inter-vehicle friction fitted per bumper pair (the paper assumed 0.5 from the two
 /// instrumented tests' 0.40 and 0.52).
 inline constexpr const char* kPerPairFriction = "mu_slide_per_pair";
+/// Term family: the generic terms of core::TermFeatures() at every core::TermPlace, each with one
+/// coefficient shared by the series, screened by the series' linearised chi2 (docs/series.md).
+inline constexpr const char* kDiscoveryTerms = "discovery";
+/// Screened generic terms fitted in full per round (the best by linearised chi2 drop).
+inline constexpr int kSeriesScreenedCandidates = 3;
+/// |cosine| between two screened terms' columns (nuisance parameters projected out) above which
+/// the series' scalars cannot tell the two apart.
+inline constexpr double kDegenerateCosine = 0.95;
 
 struct SeriesOptions {
   double speed_sigma_kph = kSeriesSpeedSigma_kph;
   double patch_sigma_m = kSeriesPatchSigma_m;
   double mu_slide_sigma = kSeriesMuSlideSigma;
-  /// Terms the search may add: kPerTestStiffness, kPerPairFriction and library effect names
-  /// (default: all).
+  /// Terms the search may add: kPerTestStiffness, kPerPairFriction, library effect names and
+  /// kDiscoveryTerms (default: all).
   std::vector<std::string> terms;
   int max_rounds = 3;             ///< Terms added at most.
   int fit_evaluations = 800;      ///< Series evaluations (one run of every case) per fit.
   int heldout_evaluations = 160;  ///< Per leave-one-out refit.
-  bool parallel = true;           ///< Candidates and folds on several threads.
+  int screened_candidates = kSeriesScreenedCandidates;
+  bool parallel = true;  ///< Candidates and folds on several threads.
 };
 
 /// One fitted parameter of the series model.
@@ -56,21 +66,32 @@ struct SeriesParameter {
   std::string name;   ///< e.g. "fs_hz", "k_N_per_m", "closing_speed_kph".
   std::string scope;  ///< "series", "pair <key>" or "test <id>".
   double value = 0.0;
-  double nominal = 0.0;   ///< Prior mean (closing speeds) or starting value.
-  double sigma = 0.0;     ///< Prior sigma (0: no prior).
-  bool at_bound = false;  ///< The fit ended at a bound of its range.
+  double nominal = 0.0;    ///< Prior mean (closing speeds) or starting value.
+  double sigma = 0.0;      ///< Prior sigma (0: no prior).
+  bool at_bound = false;   ///< The fit ended at a bound of its range.
+  double std_error = 0.0;  ///< Linearised 1-sigma error (final model only; 0: not computed).
 };
+
+/// A generic term with one coefficient shared by the series, and its fit range [-bound, bound].
+struct SeriesGenericTerm {
+  core::GenericTerm term;  ///< Place, feature and starting coefficient.
+  double bound = 1.0;      ///< [coefficient unit]
+};
+
+/// The series' name of a generic term, e.g. "term_target_x:fn*vs".
+std::string GenericTermName(const core::GenericTerm& term);
 
 /// A model of the series: which terms are on.
 struct SeriesModel {
-  std::vector<std::string> effects;  ///< Library effects, shared by the series.
-  bool k_per_test = false;           ///< Stiffness per test instead of per bumper pair.
-  bool mu_per_pair = false;          ///< Friction mu_slide fitted per bumper pair.
+  std::vector<std::string> effects;        ///< Library effects, shared by the series.
+  std::vector<SeriesGenericTerm> generic;  ///< Discovered terms, shared by the series.
+  bool k_per_test = false;                 ///< Stiffness per test instead of per bumper pair.
+  bool mu_per_pair = false;                ///< Friction mu_slide fitted per bumper pair.
 };
 
 struct SeriesCandidate {
   int round = 1;
-  std::string term;  ///< kPerTestStiffness or an effect name.
+  std::string term;  ///< kPerTestStiffness, kPerPairFriction, an effect or a generic term.
   double chi2 = 0.0;
   int free_parameters = 0;
   double delta_bic = 0.0;
@@ -79,6 +100,26 @@ struct SeriesCandidate {
   bool justified = false;
   std::string verdict;
   std::vector<SeriesParameter> shared;  ///< The fitted shared parameters.
+  double screen_delta_chi2 = 0.0;       ///< Generic terms: linearised chi2 drop of the screening.
+};
+
+/// A generic term of the screening: its linearised effect on the series chi2, the nuisance
+/// parameters (every fitted parameter of the current model) projected out.
+struct SeriesScreenedTerm {
+  int round = 1;
+  std::string term;          ///< GenericTermName.
+  double delta_chi2 = 0.0;   ///< Linearised chi2 drop on its own [-].
+  double coefficient = 0.0;  ///< Linear estimate [coefficient unit].
+  std::string unit;
+  /// Screened terms of the same round whose columns it cannot be told apart from
+  /// (|cosine| > kDegenerateCosine), best first.
+  std::vector<std::string> degenerate_with;
+};
+
+/// Two final parameters the scalars hardly separate (|linearised correlation| > 0.9).
+struct SeriesCorrelation {
+  std::string a, b;  ///< "name (scope)".
+  double correlation = 0.0;
 };
 
 /// One quantity of one test: measured, the paper's model, the series model, its prediction.
@@ -117,6 +158,9 @@ struct SeriesResult {
   std::vector<std::string> terms;           ///< Terms added, in order.
   std::vector<SeriesParameter> parameters;  ///< Final: shared, per pair, per test.
   std::vector<SeriesCandidate> candidates;
+  std::vector<SeriesScreenedTerm> screened;     ///< Best screened generic terms of each round.
+  std::vector<Discovered> discovered;           ///< Generic terms of the final model, per place.
+  std::vector<SeriesCorrelation> correlations;  ///< Final parameters the data hardly separate.
   std::vector<SeriesTestResult> tests;
   double chi2_base = 0.0;  ///< Series base: k per pair, speeds fitted, no effect.
   double chi2_final = 0.0;

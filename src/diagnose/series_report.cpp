@@ -3,9 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 
+#include "core/text_format.h"
 #include "core/units.h"
 
 namespace sideswipe::diagnose {
@@ -13,21 +12,6 @@ namespace {
 
 constexpr double kKph = core::units::kKph_mps;
 constexpr double kLbfPerIn = core::units::kLbfPerIn_N_per_m;
-
-std::string F(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string F(const char* format, ...) {
-  va_list args;
-  va_start(args, format);
-  va_list copy;
-  va_copy(copy, args);
-  const int n = std::vsnprintf(nullptr, 0, format, copy);
-  va_end(copy);
-  std::string out(static_cast<std::size_t>(std::max(n, 0)) + 1, '\0');
-  std::vsnprintf(out.data(), out.size(), format, args);
-  va_end(args);
-  out.resize(static_cast<std::size_t>(std::max(n, 0)));
-  return out;
-}
 
 /// Issue 12's goals on the mean absolute error of the Table 3 quantities.
 std::optional<double> GoalOf(const std::string& q) {
@@ -49,21 +33,21 @@ const char* LabelOf(const std::string& q) {
 
 double Rel(double model, double measured) { return (model - measured) / std::abs(measured); }
 
-std::string Pct(double v) { return F("%+.1f %%", 100.0 * v); }
+std::string Pct(double v) { return core::Format("%+.1f %%", 100.0 * v); }
 
 std::string ShownValue(const ScalarQuantity& q, double si) {
   const double v = si * q.to_unit;
-  if (q.unit == "g") return F("%.3f", v);
-  if (q.unit == "ms") return F("%.0f", v);
-  if (q.unit == "m") return F("%.3f", v);
-  if (q.unit == "lbf") return F("%.0f", v);
-  return F("%.2f", v);
+  if (q.unit == "g") return core::Format("%.3f", v);
+  if (q.unit == "ms") return core::Format("%.0f", v);
+  if (q.unit == "m") return core::Format("%.3f", v);
+  if (q.unit == "lbf") return core::Format("%.0f", v);
+  return core::Format("%.2f", v);
 }
 
 std::string Params(const std::vector<SeriesParameter>& ps) {
   std::string out;
   for (const SeriesParameter& p : ps) {
-    out += (out.empty() ? "" : ", ") + p.name + " = " + F("%.4g", p.value);
+    out += (out.empty() ? "" : ", ") + p.name + " = " + core::Format("%.4g", p.value);
   }
   return out.empty() ? "-" : out;
 }
@@ -82,9 +66,10 @@ std::string CandidateLine(const SeriesResult& r, const std::string& term) {
   bool added = false;
   for (const std::string& t : r.terms) added = added || t == term;
   // The last round that tried it: the term's own evidence there.
-  return "`" + term + "` " + (added ? "**added**" : "not added") + F(" (round %d: ", c->round) +
-         Params(c->shared) + F("; dBIC %.1f", c->delta_bic) +
-         (c->loo > 0.0 ? F("; leave-one-out %.1f -> %.1f", c->loo_current, c->loo)
+  return "`" + term + "` " + (added ? "**added**" : "not added") +
+         core::Format(" (round %d: ", c->round) + Params(c->shared) +
+         core::Format("; dBIC %.1f", c->delta_bic) +
+         (c->loo > 0.0 ? core::Format("; leave-one-out %.1f -> %.1f", c->loo_current, c->loo)
                        : std::string()) +
          "; " + c->verdict + ")";
 }
@@ -101,6 +86,102 @@ const SeriesQuantityRow* RowOf(const SeriesTestResult& t, const std::string& q) 
     if (row.quantity.name == q) return &row;
   }
   return nullptr;
+}
+
+/// The screened generic terms and the discovered ones (docs/series.md "Discovery").
+std::string DiscoveryMarkdown(const SeriesResult& r, const std::string& h) {
+  if (r.screened.empty()) return "";
+  std::string md = h + "# Discovery: generic terms with one coefficient for the series\n\n";
+  md += core::Format(
+      "Each round screens every generic term (each feature of the term library at each place: "
+      "bullet or target x, y, yaw; contact normal or tangential) with one coefficient shared by "
+      "all the tests: a probe run of every test gives the term's effect on the series residual, "
+      "every fitted parameter of the current model (speeds, k, friction, effects) is projected "
+      "out, and the %d terms of largest linearised chi2 drop are fitted in full as candidates "
+      "of the round above, by the same dBIC and leave-one-test-out rules. The best screened "
+      "terms per round:\n\n",
+      kSeriesScreenedCandidates);
+  md +=
+      "| round | term | linearised chi2 drop | coefficient (linear estimate) | cannot be told "
+      "apart from |\n|---|---|---|---|---|\n";
+  for (const SeriesScreenedTerm& t : r.screened) {
+    if (t.delta_chi2 < 0.5) continue;
+    md += core::Format("| %d | `%s` | %.1f | %.3g %s | %zu term(s) |\n", t.round, t.term.c_str(),
+                       t.delta_chi2, t.coefficient, t.unit.c_str(), t.degenerate_with.size());
+  }
+  md += "\n";
+  if (r.discovered.empty()) {
+    md +=
+        "**Nothing discovered**: no generic term with one coefficient for the series passed "
+        "both the dBIC and the leave-one-test-out rule (rows `term_...` in the candidates "
+        "table).\n\n";
+    return md;
+  }
+  for (const Discovered& d : r.discovered) {
+    std::string terms;
+    for (const DiscoveredTerm& t : d.terms) {
+      terms += (terms.empty() ? "" : " + ") +
+               core::Format("(%.4g +/- %.2g) %s * ", t.coefficient, t.std_error, t.unit.c_str()) +
+               "`" + t.name + "`";
+    }
+    std::string weigh;
+    if (d.acts_on != "contact") {
+      weigh = " This force acts on the " + d.acts_on +
+              " alone, with no reaction on the other car: it is not a force between the cars. " +
+              (d.direction == "x"
+                   ? "Along x, where the tires in neutral push nothing but rolling resistance, it "
+                     "adds momentum the collision cannot supply, so it stands for what no force of "
+                     "this pair explains (a bullet faster than the speed prior allows, restitution "
+                     "along x, the accelerometers), not for a property of the cars."
+                   : "The tires could supply such a force only through their slip.");
+    } else if (d.direction == "tangential") {
+      for (const DiscoveredTerm& t : d.terms) {
+        if (t.name == "fn")
+          weigh = core::Format(
+              " It adds %.2f to the scenes' friction coefficient between the cars; the Table "
+              "4 instrumented bumper measured 0.40 and 0.52, so a total this far above them is "
+              "the fit standing in for something else that pushes the target along x.",
+              t.coefficient);
+      }
+    }
+    md += "**Discovered** on the " + d.acts_on + " (" + d.direction + "): " + terms + ". " +
+          d.interpretation +
+          core::Format(". RMS z over the series %.2f before discovery, %.2f after.", d.gap_before,
+                       d.gap_after) +
+          weigh + "\n\n";
+  }
+  return md;
+}
+
+/// Per test: the measured delta-V against the momentum bound at the nominal speed.
+std::string MomentumBoundMarkdown(const SeriesResult& r, const std::string& h) {
+  std::string md = h + "# Delta-V against the momentum bound\n\n";
+  md +=
+      "With both cars in neutral the tires push nothing along the target's x, so the target "
+      "can gain at most its share of the bullet's momentum along x: dV <= m_b / (m_b + m_t) * "
+      "V cos(angle), reached when the cars move together with no restitution along x. A "
+      "measured delta-V above the bound is out of reach of every force the model may add "
+      "between the cars or on the target's sides; only a faster bullet (the speed column), "
+      "restitution along x or a measurement error closes it.\n\n";
+  md +=
+      "| test | measured dV km/h | bound at nominal km/h | measured - bound | speed the bound "
+      "needs km/h (z) | paper's model dV | series dV |\n|---|---|---|---|---|---|---|\n";
+  for (const SeriesTestResult& t : r.tests) {
+    const SeriesQuantityRow* dv = RowOf(t, "delta_v");
+    if (!dv || !(t.bound_nominal_mps > 0.0)) continue;
+    const double m = dv->quantity.measured;
+    const double need_kph = t.speed_nominal_kph * m / t.bound_nominal_mps;
+    md += core::Format(
+        "| %s | %.2f | %.2f | %+.2f km/h (%+.1f %%) | %.2f (%+.1f) | %.2f (%.0f %% of bound) | "
+        "%.2f (%.0f %% of bound) |\n",
+        t.id.c_str(), m / kKph, t.bound_nominal_mps / kKph, (m - t.bound_nominal_mps) / kKph,
+        100.0 * (m - t.bound_nominal_mps) / t.bound_nominal_mps, need_kph,
+        (need_kph - t.speed_nominal_kph) / r.speed_sigma_kph, dv->paper / kKph,
+        100.0 * dv->paper / t.bound_nominal_mps, dv->fitted / kKph,
+        100.0 * dv->fitted / t.bound_nominal_mps);
+  }
+  md += "\n";
+  return md;
 }
 
 }  // namespace
@@ -151,45 +232,51 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
                            const core::PaperReference* paper) {
   std::string md;
   md += h + " What the paper's model misses\n\n";
-  md +=
-      F("The seven-test series diagnosed together (`sideswipe diagnose --series`, "
-        "docs/series.md): one model whose effect parameters are shared by every test, the "
-        "contact stiffness k per bumper pair unless the evidence asks for k per test, and the "
-        "closing speed of each test fitted around its nominal value with sigma %.2f km/h "
-        "(estimate; the paper gives nominal closing speeds). The damage-length uncertainty is "
-        "widened by the patch width's (sigma %.3f m, estimate: the paper gives only the "
-        "0.10-0.20 m range). Scalars count as z = (model - measured) / uncertainty with the "
-        "uncertainties of docs/measured-data.md (0.02 g, 0.3 km/h, 50 ms, 2 cm; Table 4 forces "
-        "10 %%). \"Paper's model\" below is the paper's procedure: k of each test tuned to its "
-        "damage length, nominal speed, no effect.\n\n",
-        r.speed_sigma_kph, r.patch_sigma_m);
+  md += core::Format(
+      "The seven-test series diagnosed together (`sideswipe diagnose --series`, "
+      "docs/series.md): one model whose effect parameters are shared by every test, the "
+      "contact stiffness k per bumper pair unless the evidence asks for k per test, and the "
+      "closing speed of each test fitted around its nominal value with sigma %.2f km/h "
+      "(estimate; the paper gives nominal closing speeds). The damage-length uncertainty is "
+      "widened by the patch width's (sigma %.3f m, estimate: the paper gives only the "
+      "0.10-0.20 m range). Scalars count as z = (model - measured) / uncertainty with the "
+      "uncertainties of docs/measured-data.md (0.02 g, 0.3 km/h, 50 ms, 2 cm; Table 4 forces "
+      "10 %%). \"Paper's model\" below is the paper's procedure: k of each test tuned to its "
+      "damage length, nominal speed, no effect.\n\n",
+      r.speed_sigma_kph, r.patch_sigma_m);
 
   std::string terms;
   for (const std::string& t : r.terms) terms += (terms.empty() ? "" : ", ") + ("`" + t + "`");
-  md += F("**Series verdict: %s.** ", r.verdict == "explained" ? "explained" : "UNEXPLAINED");
+  md += core::Format("**Series verdict: %s.** ",
+                     r.verdict == "explained" ? "explained" : "UNEXPLAINED");
   md += "Terms the whole series justifies: " + (terms.empty() ? std::string("none") : terms) + ". ";
-  md +=
-      F("Final chi2 %.1f for %.0f data (scalars, effective samples, the %zu speed priors and any "
-        "friction priors) "
-        "and %d fitted parameters: the 95 %% point of chi2 for %.0f degrees of freedom is %.1f. "
-        "Series base (k per pair, speeds fitted, no effect): chi2 %.1f. Leave-one-test-out "
-        "score (sum of the held-out tests' chi2): %.1f at the base, %.1f final. %ld model runs "
-        "in %.1f s.\n\n",
-        r.chi2_final, r.data_count, r.tests.size(), r.free_parameters,
-        r.data_count - r.free_parameters, r.chi2_limit, r.chi2_base, r.loo_base, r.loo_final,
-        r.model_runs, r.seconds);
+  md += core::Format(
+      "Final chi2 %.1f for %.0f data (scalars, effective samples, the %zu speed priors and any "
+      "friction priors) "
+      "and %d fitted parameters: the 95 %% point of chi2 for %.0f degrees of freedom is %.1f. "
+      "Series base (k per pair, speeds fitted, no effect): chi2 %.1f. Leave-one-test-out "
+      "score (sum of the held-out tests' chi2): %.1f at the base, %.1f final. %ld model runs "
+      "in %.1f s.\n\n",
+      r.chi2_final, r.data_count, r.tests.size(), r.free_parameters,
+      r.data_count - r.free_parameters, r.chi2_limit, r.chi2_base, r.loo_base, r.loo_final,
+      r.model_runs, r.seconds);
 
-  md += "Shared and per-pair parameters of the final model:\n\n";
-  md += "| parameter | scope | value |\n|---|---|---|\n";
+  md +=
+      "Shared and per-pair parameters of the final model (the error is the linearised 1-sigma "
+      "of the series chi2 at the fit):\n\n";
+  md += "| parameter | scope | value | +/- |\n|---|---|---|---|\n";
   for (const SeriesParameter& p : r.parameters) {
     if (p.name == "closing_speed_kph") continue;
-    const std::string bound = p.at_bound ? " (**at the bound of its range**)" : "";
+    const std::string bound = (p.at_bound ? " (**at the bound of its range**)" : std::string()) +
+                              " | " + (p.std_error > 0.0 ? core::Format("%.3g", p.std_error) : "-");
     if (p.name == "k_N_per_m") {
-      md += "| k | " + p.scope + F(" | %.0f N/m (%.1f lbf/in)", p.value, p.value / kLbfPerIn) +
-            bound + " |\n";
+      md += "| k | " + p.scope +
+            core::Format(" | %.0f N/m (%.1f lbf/in)", p.value, p.value / kLbfPerIn) + bound +
+            " |\n";
     } else {
-      md += "| " + p.name + " | " + p.scope + F(" | %.4g", p.value) +
-            (p.sigma > 0.0 ? F(" (prior %.3g +/- %.3g)", p.nominal, p.sigma) : "") + bound + " |\n";
+      md += "| " + p.name + " | " + p.scope + core::Format(" | %.4g", p.value) +
+            (p.sigma > 0.0 ? core::Format(" (prior %.3g +/- %.3g)", p.nominal, p.sigma) : "") +
+            bound + " |\n";
     }
   }
   md += "\n";
@@ -204,12 +291,13 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "| round | term | shared parameters | chi2 | free | dBIC | leave-one-out (current -> "
       "with it) | verdict |\n|---|---|---|---|---|---|---|---|\n";
   for (const SeriesCandidate& c : r.candidates) {
-    md += F("| %d | %s | ", c.round, c.term.c_str()) + Params(c.shared) +
-          F(" | %.1f | %d | %.1f | ", c.chi2, c.free_parameters, c.delta_bic) +
-          (c.loo > 0.0 ? F("%.1f -> %.1f", c.loo_current, c.loo) : std::string("-")) + " | " +
-          c.verdict + " |\n";
+    md += core::Format("| %d | %s | ", c.round, c.term.c_str()) + Params(c.shared) +
+          core::Format(" | %.1f | %d | %.1f | ", c.chi2, c.free_parameters, c.delta_bic) +
+          (c.loo > 0.0 ? core::Format("%.1f -> %.1f", c.loo_current, c.loo) : std::string("-")) +
+          " | " + c.verdict + " |\n";
   }
   md += "\n";
+  md += DiscoveryMarkdown(r, h);
 
   md += h + "# Per test: stiffness, closing speed, chi2\n\n";
   md +=
@@ -218,11 +306,12 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "|---|---|---|---|---|---|---|---|\n";
   for (const SeriesTestResult& t : r.tests) {
     md += "| " + t.id + " | " + t.pair +
-          F(" | %.1f | %.1f | %.2f -> %.2f (%+.1f) | %.1f / %.1f / %.1f | %s | %+.3f |\n",
-            t.k_paper_N_per_m / kLbfPerIn, t.k_N_per_m / kLbfPerIn, t.speed_nominal_kph,
-            t.speed_fitted_kph, (t.speed_fitted_kph - t.speed_nominal_kph) / r.speed_sigma_kph,
-            t.chi2_paper, t.chi2_fitted, t.chi2_predicted, t.separated ? "yes" : "no",
-            t.bullet_final_u_mps);
+          core::Format(
+              " | %.1f | %.1f | %.2f -> %.2f (%+.1f) | %.1f / %.1f / %.1f | %s | %+.3f |\n",
+              t.k_paper_N_per_m / kLbfPerIn, t.k_N_per_m / kLbfPerIn, t.speed_nominal_kph,
+              t.speed_fitted_kph, (t.speed_fitted_kph - t.speed_nominal_kph) / r.speed_sigma_kph,
+              t.chi2_paper, t.chi2_fitted, t.chi2_predicted, t.separated ? "yes" : "no",
+              t.bullet_final_u_mps);
   }
   md += "\n";
 
@@ -264,14 +353,15 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
     std::string own = "-";
     if (paper && e.quantity == "peak_ax") {
       own = Pct(paper->peak_ax_mean_error) + " / " +
-            F("%.0f %%", 100 * paper->peak_ax_mean_abs_error);
+            core::Format("%.0f %%", 100 * paper->peak_ax_mean_abs_error);
     }
     md += std::string("| ") + LabelOf(e.quantity) + " | " + own + " | " + Pct(e.paper_mean) +
-          " / " + F("%.1f %%", 100 * e.paper_abs) + " | " + Pct(e.fitted_mean) + " / " +
-          F("%.1f %%", 100 * e.fitted_abs) + " | " +
-          (e.predicted_tests ? Pct(e.predicted_mean) + " / " + F("%.1f %%", 100 * e.predicted_abs)
-                             : std::string("-")) +
-          " | " + (e.goal ? F("%.0f %%", 100 * *e.goal) : std::string("-")) + " | " +
+          " / " + core::Format("%.1f %%", 100 * e.paper_abs) + " | " + Pct(e.fitted_mean) + " / " +
+          core::Format("%.1f %%", 100 * e.fitted_abs) + " | " +
+          (e.predicted_tests
+               ? Pct(e.predicted_mean) + " / " + core::Format("%.1f %%", 100 * e.predicted_abs)
+               : std::string("-")) +
+          " | " + (e.goal ? core::Format("%.0f %%", 100 * *e.goal) : std::string("-")) + " | " +
           (e.goal ? (e.fitted_abs <= *e.goal ? "yes" : "**no**") : "-") + " |\n";
   }
   md += "\n";
@@ -294,9 +384,9 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
   for (const char* id : {"M2", "O2"}) {
     const SeriesTestResult* t = TestOf(r, id);
     if (!t) continue;
-    slow +=
-        F("%s%s: contact %s, bullet forward speed at the end %+.3f m/s", slow.empty() ? "" : "; ",
-          id, t->separated ? "opens" : "stays closed", t->bullet_final_u_mps);
+    slow += core::Format("%s%s: contact %s, bullet forward speed at the end %+.3f m/s",
+                         slow.empty() ? "" : "; ", id, t->separated ? "opens" : "stays closed",
+                         t->bullet_final_u_mps);
   }
   md +=
       "- *In the slowest tests the suspension's rebound separated the cars and sent them "
@@ -311,12 +401,12 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
     if (!dv) continue;
     const double need_kph = t.speed_nominal_kph * dv->quantity.measured / t.bound_nominal_mps;
     if (dv->quantity.measured <= t.bound_nominal_mps) continue;
-    bound +=
-        F("%s%s: measured %.2f km/h against a bound of %.2f km/h at the nominal %.2f km/h; "
-          "the bound reaches it only at %.2f km/h (%+.1f sigma), the series fitted %.2f km/h",
-          bound.empty() ? "" : "; ", t.id.c_str(), dv->quantity.measured / kKph,
-          t.bound_nominal_mps / kKph, t.speed_nominal_kph, need_kph,
-          (need_kph - t.speed_nominal_kph) / r.speed_sigma_kph, t.speed_fitted_kph);
+    bound += core::Format(
+        "%s%s: measured %.2f km/h against a bound of %.2f km/h at the nominal %.2f km/h; "
+        "the bound reaches it only at %.2f km/h (%+.1f sigma), the series fitted %.2f km/h",
+        bound.empty() ? "" : "; ", t.id.c_str(), dv->quantity.measured / kKph,
+        t.bound_nominal_mps / kKph, t.speed_nominal_kph, need_kph,
+        (need_kph - t.speed_nominal_kph) / r.speed_sigma_kph, t.speed_fitted_kph);
   }
   md +=
       "- *Measured delta-V above the momentum bound in O3 and O4*: along the target's x the "
@@ -326,7 +416,43 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       (bound.empty() ? std::string("No test of this series is above its bound.") : bound + ".") +
       "\n\n";
 
+  md += MomentumBoundMarkdown(r, h);
+
   md += h + "# What the data cannot decide\n\n";
+  if (!r.correlations.empty()) {
+    std::string pairs;
+    for (const SeriesCorrelation& c : r.correlations) {
+      pairs += (pairs.empty() ? "" : "; ") + c.a + " with " + c.b +
+               core::Format(" (%+.2f)", c.correlation);
+    }
+    md +=
+        "- Degenerate parameters of the final model (linearised correlation beyond +/-0.9: the "
+        "scalars fix only a combination of the two): " +
+        pairs + ".\n";
+  }
+  std::string twins;
+  for (const SeriesScreenedTerm& t : r.screened) {
+    if (t.degenerate_with.empty()) continue;
+    bool chosen = false;
+    for (const std::string& term : r.terms) chosen = chosen || term == t.term;
+    if (!chosen && t.delta_chi2 < 1.0) continue;
+    std::string with;
+    for (std::size_t i = 0; i < t.degenerate_with.size() && i < 4; ++i)
+      with += (with.empty() ? "" : ", ") + ("`" + t.degenerate_with[i] + "`");
+    if (t.degenerate_with.size() > 4)
+      with += core::Format(" and %zu more", t.degenerate_with.size() - 4);
+    twins += core::Format("%sround %d `", twins.empty() ? "" : "; ", t.round) + t.term + "`" +
+             (chosen ? " (added)" : "") + " with " + with;
+  }
+  if (!twins.empty()) {
+    md += core::Format(
+              "- Generic terms the scalars cannot tell apart (their columns, the fitted "
+              "parameters projected out, have |cosine| > %.2f): ",
+              kDegenerateCosine) +
+          twins +
+          ". Any of them would serve as well; the one named is the form the screening ranked "
+          "first, not the one the data single out.\n";
+  }
   md +=
       "- Closing speed against stiffness and effects: a faster bullet and a softer or more "
       "compliant contact both lengthen the damage and raise delta-V. With nominal speeds known "
@@ -344,12 +470,14 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "are not separable from a pair difference with three and four tests.\n";
   std::string mu;
   for (const SeriesParameter& p : r.parameters) {
-    if (p.name == "mu_slide") mu += (mu.empty() ? "" : ", ") + F("%.2f (", p.value) + p.scope + ")";
+    if (p.name == "mu_slide")
+      mu += (mu.empty() ? "" : ", ") + core::Format("%.2f (", p.value) + p.scope + ")";
   }
   if (!mu.empty()) {
     md += "- Friction against what it stands in for: the series fits mu_slide " + mu + ";" +
-          (paper ? F(" the instrumented bumper measured %.2f (M2) and %.2f (M4) (Table 4).",
-                     paper->mu_slide_M2, paper->mu_slide_M4)
+          (paper ? core::Format(
+                       " the instrumented bumper measured %.2f (M2) and %.2f (M4) (Table 4).",
+                       paper->mu_slide_M2, paper->mu_slide_M4)
                  : std::string()) +
           " A friction well above the measured one raises the pulse and delta-V the way a "
           "missing push along x would (restitution of the bumper's pocketing, a faster bullet); "
@@ -365,12 +493,12 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
     ++peak_n;
   }
   if (peak_n > 0) {
-    md +=
-        F("- Delta-V as the paper measured it: the model's delta-V is taken at the first common "
-          "velocity; read as the largest change over the run (what an integrated accelerometer "
-          "shows), its mean absolute error would be %.1f %% for the paper's model and %.1f %% "
-          "for the series model. Which reading Table 3 holds the paper does not say.\n",
-          100.0 * peak_paper / peak_n, 100.0 * peak_fitted / peak_n);
+    md += core::Format(
+        "- Delta-V as the paper measured it: the model's delta-V is taken at the first common "
+        "velocity; read as the largest change over the run (what an integrated accelerometer "
+        "shows), its mean absolute error would be %.1f %% for the paper's model and %.1f %% "
+        "for the series model. Which reading Table 3 holds the paper does not say.\n",
+        100.0 * peak_paper / peak_n, 100.0 * peak_fitted / peak_n);
   }
   md +=
       "- Duration as the paper measured it: Table 3's dt is read off filtered accelerations; "

@@ -4,7 +4,10 @@
 // closing speeds off the nominal ones by up to 0.6 sigma, and Gaussian noise of the Table 3
 // uncertainties on the five scalars. The diagnosis, told only the nominal scenes and scalars, must
 // name the shared effect, recover its frequency, call the series explained, and predict each
-// held-out test within the noise.
+// held-out test within the noise; with discovery among the terms it must discover nothing (the
+// truth is a library effect). A second series has a truth outside the library, a braked target
+// (core::EffectsParams::braked_target_mu): discovery, with one coefficient for the seven tests,
+// must find a term on the target's x and explain the series.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,7 +52,7 @@ const SeriesResult& Result() {
       cases.push_back({WithSyntheticScalars(nominal, truth, 4100 + i), std::nullopt});
     }
     SeriesOptions o;
-    o.terms = {kPerTestStiffness, "contact_damping", "sprung_mass_compliance"};
+    o.terms = {kPerTestStiffness, "contact_damping", "sprung_mass_compliance", kDiscoveryTerms};
     o.max_rounds = 2;
     return DiagnoseSeries(cases, o);
   }();
@@ -64,6 +67,7 @@ TEST(SeriesSynthetic, NamesTheSharedEffect) {
     EXPECT_NE(t, "contact_damping") << "an effect the truth does not have was added";
   }
   EXPECT_EQ(r.verdict, "explained") << "chi2 " << r.chi2_final << " limit " << r.chi2_limit;
+  EXPECT_TRUE(r.discovered.empty()) << "a generic term was discovered on a library truth";
 }
 
 TEST(SeriesSynthetic, RecoversTheSharedFrequency) {
@@ -95,6 +99,43 @@ TEST(SeriesSynthetic, LeaveOneOutPredictsWithinTheNoise) {
   }
   // And far better than the base model without the effect predicts them.
   EXPECT_LT(r.loo_final, 0.5 * r.loo_base);
+}
+
+// The braked target: mu_b 0.06 (a Coulomb force of 6 % of the target's weight against its motion),
+// the seven tests' k and speeds as above, no library effect.
+constexpr double kTruthBrakeMu = 0.06;
+
+const SeriesResult& BrakedResult() {
+  static const SeriesResult r = [] {
+    std::vector<MeasuredCase> cases;
+    for (std::size_t i = 0; i < testing::kStagedTests.size(); ++i) {
+      const core::Scenario nominal = testing::LoadTest(testing::kStagedTests[i]);
+      core::Scenario truth = nominal;
+      truth.effects.braked_target_mu = kTruthBrakeMu;
+      const bool m = nominal.id.front() == 'M';
+      SetStiffness(
+          truth, (m ? kTruthKM_lbf_per_in : kTruthKO_lbf_per_in) * core::units::kLbfPerIn_N_per_m);
+      truth.impact.approach_speed_mps += kSpeedOffsets_kph[i] * core::units::kKph_mps;
+      cases.push_back({WithSyntheticScalars(nominal, truth, 5100 + i), std::nullopt});
+    }
+    SeriesOptions o;
+    o.terms = {kDiscoveryTerms};
+    o.max_rounds = 1;
+    return DiagnoseSeries(cases, o);
+  }();
+  return r;
+}
+
+TEST(SeriesSynthetic, DiscoversTheBrakeOnTheTarget) {
+  const SeriesResult& r = BrakedResult();
+  ASSERT_FALSE(r.discovered.empty()) << "nothing discovered; base chi2 " << r.chi2_base;
+  EXPECT_EQ(r.discovered.front().acts_on, "target") << r.discovered.front().interpretation;
+  EXPECT_EQ(r.discovered.front().direction, "x") << r.discovered.front().interpretation;
+  // The excess chi2 over its degrees of freedom at least halves, as issue 12 asks of discovery.
+  const double dof = r.data_count - r.free_parameters;
+  EXPECT_LT(r.chi2_final - dof, 0.5 * (r.chi2_base - dof))
+      << "base " << r.chi2_base << " final " << r.chi2_final;
+  EXPECT_EQ(r.verdict, "explained") << "chi2 " << r.chi2_final << " limit " << r.chi2_limit;
 }
 
 }  // namespace

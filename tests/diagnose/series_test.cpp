@@ -54,6 +54,47 @@ TEST(SeriesParts, SyntheticScalarsWithoutNoiseAreTheTruthsValues) {
   EXPECT_EQ(exact.impact.approach_speed_mps, nominal.impact.approach_speed_mps);
 }
 
+TEST(SeriesParts, GenericTermNamesAreSceneKeyAndFeature) {
+  // The name a series gives a generic term is its [effects] key and its feature, so that a reader
+  // can write it into a scene (core/generic_terms.h).
+  const int f = core::FindTermFeature("fn*vs");
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(GenericTermName({core::TermPlace::kContactTangential, f, 1.0}),
+            "term_contact_tangential:fn*vs");
+  EXPECT_EQ(GenericTermName({core::TermPlace::kTargetX, core::FindTermFeature("sgn_u"), -2.0}),
+            "term_target_x:sgn_u");
+}
+
+TEST(SeriesDiscovery, ScreeningRanksTermsByALinearisedDropNoLargerThanTheChi2) {
+  // Two tests, discovery only, one round with a tiny budget: the screening must rank the generic
+  // terms by their linearised chi2 drop, best first; a drop is the squared projection of the
+  // residual on one column, so it can be neither negative nor larger than the model's chi2 (the
+  // residual's squared norm) -- beyond round-off of 1e-9 relative.
+  SeriesOptions o;
+  o.terms = {kDiscoveryTerms};
+  o.max_rounds = 1;
+  o.fit_evaluations = 30;
+  o.heldout_evaluations = 10;
+  o.parallel = false;
+  MeasuredCase a{LoadTest("O2"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
+  const SeriesResult r = DiagnoseSeries({a, b}, o);
+  ASSERT_FALSE(r.screened.empty());
+  for (std::size_t i = 0; i < r.screened.size(); ++i) {
+    EXPECT_GE(r.screened[i].delta_chi2, 0.0) << r.screened[i].term;
+    EXPECT_LE(r.screened[i].delta_chi2, r.chi2_base * (1.0 + 1e-9)) << r.screened[i].term;
+    if (i > 0) {
+      EXPECT_LE(r.screened[i].delta_chi2, r.screened[i - 1].delta_chi2);
+    }
+    EXPECT_EQ(r.screened[i].term.rfind("term_", 0), 0u) << r.screened[i].term;
+  }
+  // The best screened terms were candidates of the round, fitted in full.
+  int generic_candidates = 0;
+  for (const SeriesCandidate& c : r.candidates) {
+    if (c.term.rfind("term_", 0) == 0) ++generic_candidates;
+  }
+  EXPECT_EQ(generic_candidates, kSeriesScreenedCandidates);
+}
+
 TEST(SeriesInput, OneCaseIsRefused) {
   MeasuredCase c{LoadTest("O3"), std::nullopt};
   EXPECT_THROW(DiagnoseSeries({c}), core::InputError);
@@ -68,6 +109,7 @@ TEST(SeriesInput, UnknownTermIsRefused) {
     FAIL() << "an unknown term was accepted";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("snagging"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(kDiscoveryTerms), std::string::npos) << e.what();
   }
 }
 
