@@ -5,12 +5,14 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/evidence_section.h"
 #include "core/generic_terms.h"
 #include "core/vehicle.h"
 
@@ -193,6 +195,12 @@ struct UncertainRange {
   std::string written;         ///< The key and value as written, for messages and provenance.
   std::string origin;          ///< File (or flag) the range came from.
   bool from_defaults = false;  ///< Came from the defaults file, not the scene or a flag.
+  /// How the studies draw within [Low, High] (docs/measured-data.md "Uncertainty"): uniform, or a
+  /// normal of `mean` and `sd` truncated to those bounds (`mean` nan: the scene's value) [SI].
+  enum class Distribution { kUniform, kNormal };
+  Distribution distribution = Distribution::kUniform;
+  double mean = std::numeric_limits<double>::quiet_NaN();  ///< kNormal: mean [SI] (nan: scene's).
+  double sd = 0.0;                                         ///< kNormal: standard deviation [SI].
   /// Lowest and highest value around the scene's `value` [SI].
   double Low(double value) const {
     return form == Form::kInterval ? lo : form == Form::kPlusMinus ? value + lo : value * lo;
@@ -202,11 +210,20 @@ struct UncertainRange {
   }
 };
 
+/// The correlation of two inputs of [uncertainty] (by input path, e.g. "bullet.mass"), in [-1, 1].
+struct UncertainCorrelation {
+  std::string a, b;
+  double rho = 0.0;
+  std::string written;  ///< As written, for messages and provenance.
+};
+
 /// The [uncertainty] section after the defaults file it names and the scene's own keys.
 struct UncertaintyParams {
   /// By input path without unit suffix, e.g. "impact.approach_angle", "bullet.mass".
   std::map<std::string, UncertainRange, std::less<>> inputs;
   std::string defaults_file;  ///< The defaults file the scene named ("" for none).
+  /// Correlations between the drawn inputs (a Gaussian copula; uncertainty_section.h).
+  std::vector<UncertainCorrelation> correlations;
 };
 
 /// The impulse-momentum model's inputs, section [impulse] (docs/impulse-model.md).
@@ -240,6 +257,7 @@ struct Scenario {
   EffectsParams effects;
   UncertaintyParams uncertainty;
   ImpulseParams impulse;
+  EvidenceParams evidence;  ///< [evidence]: core/evidence_section.h.
 };
 
 }  // namespace sideswipe::core

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/evidence_section.h"
 #include "core/scene_schema.h"
 #include "core/uncertainty_section.h"
 #include "core/units.h"
@@ -159,9 +160,10 @@ Sections ReadScene(const std::string& path) {
     const std::string key(key_node.str());
     if (const toml::table* table = node.as_table()) {
       if (IsIn(key, ReservedSections()) || key == "uncertainty") continue;  // uncertainty_section
+      if (key == "evidence") continue;                                      // evidence_section
       if (!IsIn(key, SceneSections())) {
         throw InputError(path + ": [" + key + "]", "an unknown section",
-                         "one of " + SectionList() + ", uncertainty");
+                         "one of " + SectionList() + ", uncertainty, evidence");
       }
       for (const auto& [sub_key, sub_node] : *table) {
         const std::string sub(sub_key.str());
@@ -757,6 +759,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   fx.friction_speed_slope_s_per_m =
       effects.Number("friction_speed_slope_s_per_m", fx.friction_speed_slope_s_per_m);
   s.uncertainty = LoadUncertainty(path);  // [uncertainty]: core/uncertainty_section.h
+  s.evidence = LoadEvidence(path);        // [evidence]: core/evidence_section.h
 
   // [impulse]: the impulse-momentum model's inputs (docs/impulse-model.md).
   const ResolvedSection impulse =
