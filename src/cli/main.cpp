@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/case_command.h"
 #include "cli/compare_command.h"
 #include "cli/diagnose_command.h"
 #include "cli/diagnose_series.h"
@@ -19,6 +20,7 @@
 #include "cli/sweep_command.h"
 #include "cli/synth_command.h"
 #include "cli/tune_command.h"
+#include "cli/vehicle_new_command.h"
 #include "core/errors.h"
 
 namespace {
@@ -244,6 +246,58 @@ int main(int argc, char** argv) {
   digitize_cmd->add_option("--compare", digitize.compare, "timeseries.csv of the simulated run");
   digitize_cmd->add_option("--out", digitize.out_dir, "Output folder (default: the frames folder)");
 
+  cli::CaseCommandOptions case_options;
+  CLI::App* case_cmd = app.add_subcommand(
+      "case", "A real case from its evidence to one self-contained HTML report (docs/case.md)");
+  case_cmd->add_option("case_file", case_options.case_file, "Case TOML file");
+  case_cmd->add_option("--out", case_options.out_dir, "Output folder (default: out/<id>/case)");
+  case_cmd->add_option("--samples", case_options.samples, "Reconstruction samples")
+      ->capture_default_str();
+  case_cmd->add_option("--seed", case_options.seed, "Seed (reproducible results)")
+      ->capture_default_str();
+  case_cmd->add_option("--threads", case_options.threads, "Worker threads")->capture_default_str();
+  case_cmd->add_option("--size", case_options.size, "Animation frame size WxH [px]")
+      ->capture_default_str();
+  case_cmd->add_option("--fps", case_options.fps, "Animation frame rate")->capture_default_str();
+  case_cmd->add_flag("--no-animation", case_options.no_animation, "Leave out the animation");
+  case_cmd->add_option("--set", case_options.sets, "Override a case value, section.key=value")
+      ->allow_extra_args(false);
+  cli::CaseNewOptions case_new;
+  CLI::App* case_new_cmd =
+      case_cmd->add_subcommand("new", "Write a commented case-file template for two vehicles");
+  case_new_cmd->add_option("--bullet", case_new.bullet, "Striking vehicle's file")->required();
+  case_new_cmd->add_option("--target", case_new.target, "Struck vehicle's file")->required();
+  case_new_cmd->add_option("--out", case_new.out, "Case file to write")->required();
+  case_new_cmd->add_option("--id", case_new.id, "Case id")->capture_default_str();
+  case_new_cmd->add_option("--data", case_new.data_dir, "Data folder (uncertainty/, smac/)")
+      ->capture_default_str();
+
+  cli::VehicleNewOptions vehicle_new;
+  CLI::App* vehicle_cmd = app.add_subcommand("vehicle", "Vehicle files");
+  vehicle_cmd->require_subcommand(1);
+  CLI::App* vehicle_new_cmd = vehicle_cmd->add_subcommand(
+      "new", "A vehicle file from a spec sheet, the other values estimated by stated rules");
+  vehicle_new_cmd->add_option("--mass-kg", vehicle_new.mass_kg, "Mass [kg]")->required();
+  vehicle_new_cmd->add_option("--length-m", vehicle_new.length_m, "Overall length [m]")->required();
+  vehicle_new_cmd->add_option("--width-m", vehicle_new.width_m, "Overall width [m]")->required();
+  vehicle_new_cmd->add_option("--wheelbase-m", vehicle_new.wheelbase_m, "Wheelbase [m]")
+      ->required();
+  vehicle_new_cmd->add_option("--height-m", vehicle_new.height_m, "Overall height [m]");
+  vehicle_new_cmd->add_option("--front-weight-fraction", vehicle_new.front_weight_fraction,
+                              "Share of the weight on the front axle");
+  vehicle_new_cmd->add_option("--cg-height-m", vehicle_new.cg_height_m, "CG height [m]");
+  vehicle_new_cmd->add_option("--track-m", vehicle_new.track_m, "Track, front and rear [m]");
+  vehicle_new_cmd->add_option("--front-overhang-m", vehicle_new.front_overhang_m,
+                              "Front axle to front bumper [m]");
+  vehicle_new_cmd->add_option("--wheel-radius-m", vehicle_new.wheel_radius_m,
+                              "Loaded tire radius [m]");
+  vehicle_new_cmd->add_option("--name", vehicle_new.name, "Vehicle name")->capture_default_str();
+  vehicle_new_cmd->add_option("--source", vehicle_new.source, "Where the given values come from")
+      ->capture_default_str();
+  vehicle_new_cmd->add_option("--rules", vehicle_new.rules, "Estimation rules file")
+      ->capture_default_str();
+  vehicle_new_cmd->add_option("--out", vehicle_new.out, "Vehicle file to write")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -263,6 +317,14 @@ int main(int argc, char** argv) {
     if (*digitize_cmd) return cli::RunDigitize(digitize);
     if (*diagnose_cmd) return cli::RunDiagnoseOrSeries(diagnose_series, diagnose);
     if (*synth_cmd) return cli::RunSynth(synth);
+    if (*case_new_cmd) return cli::RunCaseNew(case_new);
+    if (*case_cmd) {
+      if (case_options.case_file.empty()) {
+        throw core::InputError("case", "nothing", "a case file (or `case new`)");
+      }
+      return cli::RunCase(case_options);
+    }
+    if (*vehicle_new_cmd) return cli::RunVehicleNew(vehicle_new);
   } catch (const core::InputError& e) {
     std::cerr << "sideswipe: error: " << e.what() << "\n";
     return kExitInputError;

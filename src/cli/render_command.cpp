@@ -31,16 +31,6 @@ void CheckView(const std::string& view) {
   }
 }
 
-std::pair<int, int> ParseSize(const std::string& size) {
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
-      w < 16 || h < 16 || w > 7680 || h > 4320) {
-    throw core::InputError("--size", "\"" + size + "\"", "WxH with 16-7680 by 16-4320 pixels");
-  }
-  return {w, h};
-}
-
 /// A folder output: ends with a separator, is an existing folder, or has no extension.
 bool IsFolderOutput(const fs::path& out) {
   const std::string text = out.string();
@@ -150,6 +140,16 @@ void Progress(int done, int total, double elapsed_s) {
 }
 
 }  // namespace
+
+std::pair<int, int> ParseSize(const std::string& size) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
+      w < 16 || h < 16 || w > 7680 || h > 4320) {
+    throw core::InputError("--size", "\"" + size + "\"", "WxH with 16-7680 by 16-4320 pixels");
+  }
+  return {w, h};
+}
 
 RenderResult RenderRuns(const RenderJob& job) {
   CheckView(job.view);

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/scene_run.h"
@@ -49,6 +50,9 @@ struct RenderResult {
   double scale_mm_per_px = 0.0;  ///< Overhead camera scale [mm/px] (0 without an overhead view).
   double poster_t_s = 0.0;       ///< Time of the poster frame [s].
 };
+
+/// "WxH" of --size in pixels; throws InputError naming --size when malformed or out of range.
+std::pair<int, int> ParseSize(const std::string& size);
 
 /// Renders `job`. Throws core::InputError for a bad view, size or output, core::ModelError when
 /// OSMesa or ffmpeg fail.

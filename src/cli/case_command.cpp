@@ -1,0 +1,196 @@
+// The `case` subcommand (see case_command.h). Inputs are validated before any model runs; the
+// output folder is built beside DIR and swapped in whole.
+#include "cli/case_command.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/progress_bar.h"
+#include "cli/render_command.h"
+#include "cli/scene_run.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/scenario_loader.h"
+#include "core/units.h"
+#include "models/model_run.h"
+#include "report/case_report.h"
+#include "studies/case_study.h"
+
+namespace sideswipe::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using core::units::kG_mps2;
+using core::units::kKph_mps;
+
+std::string ReadBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Shell word of `text` (single-quoted when it holds anything but safe characters).
+std::string ShellWord(const std::string& text) {
+  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_./:=+-,") == std::string::npos) {
+    return text;
+  }
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string CommandLine(const CaseCommandOptions& o, const fs::path& dir) {
+  std::string c = "sideswipe case " + ShellWord(o.case_file) + " --out " + ShellWord(dir.string()) +
+                  " --samples " + std::to_string(o.samples) + " --seed " + std::to_string(o.seed);
+  for (const std::string& s : o.sets) c += " --set " + ShellWord(s);
+  if (o.no_animation) c += " --no-animation";
+  return c;
+}
+
+/// Renders the median case into `dir`; an animation that cannot be made is a note, not a failure.
+report::CaseAnimation Animate(const studies::SceneRun& run, const CaseCommandOptions& o, int w,
+                              int h, const fs::path& dir) {
+  report::CaseAnimation a;
+  a.fps = o.fps;
+  a.width_px = w;
+  a.height_px = h;
+  RenderJob job;
+  job.runs = {&run};
+  job.view = "both";
+  job.fps = o.fps;
+  job.width_px = w;
+  job.height_px = h;
+  job.out = dir / "median_case.mp4";
+  try {
+    const RenderResult r = RenderRuns(job);
+    a.rendered = true;
+    a.frames = r.frames;
+    a.poster_t_s = r.poster_t_s;
+    a.mp4 = ReadBytes(r.video);
+    a.poster_png = ReadBytes(r.poster);
+    a.stills.push_back({a.poster_png, Format("t = %.3f s, peak contact force: overhead view "
+                                             "(left) and perspective (right)",
+                                             r.poster_t_s)});
+  } catch (const core::ModelError& e) {
+    a.error = e.what();
+  } catch (const core::InputError& e) {
+    a.error = e.what();
+  }
+  return a;
+}
+
+/// Replaces `dir` by `staged` (both in the same parent folder).
+void SwapIn(const fs::path& staged, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
+  const bool had = fs::exists(dir, ec);
+  if (had) {
+    fs::rename(dir, old, ec);
+    if (ec) throw core::InputError(dir.string() + ": cannot be replaced (" + ec.message() + ")");
+  }
+  fs::rename(staged, dir, ec);
+  if (ec) {
+    if (had) fs::rename(old, dir);
+    throw core::InputError(dir.string() + ": cannot be written (" + ec.message() + ")");
+  }
+  if (had) fs::remove_all(old, ec);
+}
+
+}  // namespace
+
+int RunCase(const CaseCommandOptions& options) {
+  const core::Scenario scenario = core::LoadScenario(options.case_file, options.sets);
+  const auto [width_px, height_px] = ParseSize(options.size);
+  if (!(options.fps > 0.0) || options.fps > 240.0) {
+    throw core::InputError("--fps", Format("%g", options.fps), "a frame rate in (0, 240]");
+  }
+  if (options.samples < 1) {
+    throw core::InputError("--samples", std::to_string(options.samples), "at least 1");
+  }
+  if (options.threads < 1) {
+    throw core::InputError("--threads", std::to_string(options.threads), "at least 1");
+  }
+  models::RequireCanRun(scenario, models::ModelKind::kSpring);
+  if (!scenario.measured.damage_length_m) {
+    throw core::InputError(scenario.source_file + ": measured.damage_length", "nothing",
+                           "the damage length measured on the struck car, the evidence a case "
+                           "reconstructs from");
+  }
+  const fs::path dir =
+      options.out_dir.empty() ? fs::path("out") / scenario.id / "case" : fs::path(options.out_dir);
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw core::InputError(parent.string() + ": cannot create folder (" + ec.message() + ")");
+  const fs::path staged =
+      parent / ("." + dir.filename().string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(staged, ec);
+  fs::create_directories(staged / "plots", ec);
+  if (ec) throw core::InputError(staged.string() + ": cannot create folder (" + ec.message() + ")");
+
+  try {
+    ProgressBar bar("case " + scenario.id + ": reconstruction");
+    studies::CaseOptions co;
+    co.samples = options.samples;
+    co.seed = options.seed;
+    co.threads = options.threads;
+    co.progress = [&bar](int done, int total) { bar.Update(done, total); };
+    co.step = [&bar](const std::string& what) {
+      if (what != "reconstruction") {
+        bar.Finish();
+        std::cerr << "case " << what << "\n";
+      }
+    };
+    const studies::CaseStudy study = studies::RunCaseStudy(scenario, co);
+    bar.Finish();
+
+    report::CaseReportInput input;
+    input.study = &study;
+    input.version = Version();
+    input.case_file = options.case_file;
+    input.command = CommandLine(options, dir);
+    if (options.no_animation) {
+      input.animation.error = "not rendered (--no-animation)";
+    } else if (!study.median) {
+      input.animation.error = "no median case to animate: " + study.no_solution;
+    } else {
+      input.animation = Animate(*study.median, options, width_px, height_px, staged);
+    }
+    const report::CaseReportFiles files = report::BuildCaseReport(input, staged / "plots");
+    core::WriteFileAtomically(staged / "report.html", files.html);
+    core::WriteFileAtomically(staged / "results.json", files.json);
+    SwapIn(staged, dir);
+
+    if (!study.no_solution.empty()) {
+      std::cout << "case " << scenario.id << ": " << study.no_solution << "\n";
+    } else {
+      const studies::ReconstructResult& r = study.reconstruction;
+      std::cout << Format(
+          "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% interval over %d of %d "
+          "samples), struck car delta-V %.1f-%.1f km/h, peak a_x %.2f-%.2f g\n",
+          scenario.id.c_str(), r.closing_speed_mps.p5 / kKph_mps,
+          r.closing_speed_mps.p95 / kKph_mps, r.closing_speed_mps.p50 / kKph_mps, r.solved,
+          static_cast<int>(r.samples.size()), r.target_delta_v_mps.p5 / kKph_mps,
+          r.target_delta_v_mps.p95 / kKph_mps, r.peak_target_ax_mps2.p5 / kG_mps2,
+          r.peak_target_ax_mps2.p95 / kG_mps2);
+    }
+    for (const std::string& w : files.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
+    if (!input.animation.rendered) {
+      std::cerr << "sideswipe: warning: no animation: " << input.animation.error << "\n";
+    }
+    std::cout << "wrote " << (dir / "report.html").string() << ", "
+              << (dir / "results.json").string() << "\n";
+  } catch (...) {
+    fs::remove_all(staged, ec);
+    throw;
+  }
+  return 0;
+}
+
+}  // namespace sideswipe::cli

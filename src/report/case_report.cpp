@@ -1,0 +1,393 @@
+// The case report's HTML page (see case_report.h).
+#include "report/case_report.h"
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "core/base64.h"
+#include "core/gnuplot_plot.h"
+#include "core/text_format.h"
+#include "core/trajectory_io.h"
+#include "core/units.h"
+#include "core/value_status.h"
+#include "models/model_kind.h"
+#include "report/study_plots.h"
+#include "studies/damage_match.h"
+#include "studies/uncertain_inputs.h"
+
+namespace sideswipe::report {
+namespace {
+
+using core::Format;
+using core::units::kG_mps2;
+using core::units::kKph_mps;
+using studies::CaseStudy;
+using studies::Percentiles;
+
+std::string ReadBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string PngImg(const std::string& png, const std::string& alt) {
+  return "<img alt=\"" + HtmlEscape(alt) + "\" src=\"data:image/png;base64," +
+         core::Base64Encode(png) + "\">";
+}
+
+/// The PNG `<plot_dir>/<name>.png` as an <img>, or the plotting problem as a note (and warning).
+std::string PlotImg(const std::filesystem::path& plot_dir, const std::string& name,
+                    const std::optional<std::string>& error, const std::string& alt,
+                    std::vector<std::string>& warnings) {
+  if (error) {
+    warnings.push_back(name + ": " + *error);
+    return "<p class=\"warn\">Plot not drawn: " + HtmlEscape(*error) + "</p>";
+  }
+  const std::string png = ReadBytes(plot_dir / (name + ".png"));
+  if (png.empty()) {
+    warnings.push_back(name + ": no PNG written");
+    return "<p class=\"warn\">Plot not drawn: no PNG written.</p>";
+  }
+  return "<figure>" + PngImg(png, alt) + "<figcaption>" + HtmlEscape(alt) +
+         "</figcaption></figure>";
+}
+
+std::string Kph(double mps) { return Format("%.1f", mps / kKph_mps); }
+std::string Gees(double mps2) { return Format("%.2f", mps2 / kG_mps2); }
+
+std::string Interval(const Percentiles& p, double scale, const char* format) {
+  if (std::isnan(p.p50)) return "&ndash;";
+  return Format(format, p.p5 / scale) + " &ndash; " + Format(format, p.p95 / scale) + " (median " +
+         Format(format, p.p50 / scale) + ")";
+}
+
+/// The time histories of the median case: contact forces and the target's accelerations.
+std::optional<std::string> PlotTimeHistories(const std::filesystem::path& dir,
+                                             const studies::SceneRun& run) {
+  std::string data = "# t_s normal_kN tangent_kN target_ax_g target_ay_g\n";
+  for (const core::Sample& s : run.trajectory.samples) {
+    data += Format("%.4f %.5g %.5g %.5g %.5g\n", s.t_s, s.contact.normal_force_N / 1000.0,
+                   s.contact.tangent_force_N / 1000.0, s.target.ax_mps2 / kG_mps2,
+                   s.target.ay_mps2 / kG_mps2);
+  }
+  core::GnuplotPlot plot;
+  plot.dir = dir;
+  plot.name = "time_histories";
+  plot.width_px = 900;
+  plot.height_px = 560;
+  plot.data_files = {{"time_histories.dat", data}};
+  plot.script =
+      "set multiplot layout 2,1\n"
+      "set grid\nset key right top\n"
+      "set ylabel 'contact force [kN]'\n"
+      "plot 'time_histories.dat' u 1:2 w l lw 2 t 'normal (on the target)', "
+      "'' u 1:3 w l lw 2 t 'tangential'\n"
+      "set xlabel 'time from first contact [s]'\nset ylabel 'target acceleration [g]'\n"
+      "plot 'time_histories.dat' u 1:4 w l lw 2 t 'a_x (unfiltered)', "
+      "'' u 1:5 w l lw 2 t 'a_y (unfiltered)'\n"
+      "unset multiplot\n";
+  return core::RenderGnuplot(plot);
+}
+
+void Row(std::string& html, std::initializer_list<std::string> cells) {
+  html += "<tr>";
+  for (const std::string& c : cells) html += "<td>" + c + "</td>";
+  html += "</tr>\n";
+}
+
+void Head(std::string& html, std::initializer_list<const char*> cells) {
+  html += "<table><thead><tr>";
+  for (const char* c : cells) html += std::string("<th>") + c + "</th>";
+  html += "</tr></thead><tbody>\n";
+}
+
+/// The value-status table of one data file.
+void InputsTable(std::string& html, const std::string& title, const std::string& path) {
+  html += "<h3>" + HtmlEscape(title) + " <small>" + HtmlEscape(path) + "</small></h3>\n";
+  std::vector<core::ValueStatus> values;
+  try {
+    values = core::ReadValueStatuses(path);
+  } catch (const std::exception& e) {
+    html += "<p class=\"warn\">" + HtmlEscape(e.what()) + "</p>\n";
+    return;
+  }
+  Head(html, {"key", "value", "status", "source or rule"});
+  for (const core::ValueStatus& v : values) {
+    // Names and file references are not inputs of the physics.
+    const bool reference = v.key == "id" || v.key == "title" || v.key == "name" ||
+                           v.key.ends_with(".vehicle") || v.key.ends_with(".defaults");
+    if (reference) continue;
+    const std::string cls = core::StatusClass(v.status);
+    Row(html, {"<code>" + HtmlEscape(v.key) + "</code>", HtmlEscape(v.value),
+               "<span class=\"st " + cls + "\">" + cls +
+                   (v.status.empty() || v.status == cls ? "" : " (" + HtmlEscape(v.status) + ")") +
+                   "</span>",
+               HtmlEscape(v.note)});
+  }
+  html += "</tbody></table>\n";
+}
+
+constexpr const char* kStyle = R"(
+body{font-family:system-ui,-apple-system,"Segoe UI",Roboto,sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#1a1a1a;line-height:1.45}
+h1{font-size:1.6em;margin-bottom:.2em}h2{border-bottom:2px solid #ddd;padding-bottom:.2em;margin-top:2em}
+small{color:#666;font-weight:normal;font-size:.75em}.meta{color:#555}
+table{border-collapse:collapse;margin:.6em 0;font-size:.92em}td,th{border:1px solid #ccc;padding:.25em .6em;text-align:left}
+th{background:#f2f2f2}.answer{background:#eef5ff;border:1px solid #9bc;padding:.8em 1.2em;border-radius:6px}
+.answer .big{font-size:1.35em;font-weight:600}.nosol{background:#fff0f0;border-color:#c99}
+.warn{color:#a40}.st{padding:0 .4em;border-radius:3px;font-size:.9em}
+.measured{background:#dfd}.estimate{background:#ffe9b3}.assumed{background:#eee}
+img,video{max-width:100%;height:auto;border:1px solid #ddd}figure{margin:1em 0}figcaption{color:#555;font-size:.9em}
+pre{background:#f7f7f7;padding:.6em;overflow:auto;font-size:.8em;max-height:30em}
+.stills{display:flex;gap:1em;flex-wrap:wrap}.stills figure{flex:1 1 45%}
+)";
+
+}  // namespace
+
+std::string HtmlEscape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+CaseReportFiles BuildCaseReport(const CaseReportInput& input,
+                                const std::filesystem::path& plot_dir) {
+  const CaseStudy& c = *input.study;
+  const core::Scenario& s = c.scenario;
+  const studies::ReconstructResult& r = c.reconstruction;
+  CaseReportFiles files;
+  std::string& h = files.html;
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>Case " +
+       HtmlEscape(s.id) + ": " + HtmlEscape(s.title) + "</title>\n<style>" + kStyle +
+       "</style></head>\n<body>\n";
+  h += "<h1>Case " + HtmlEscape(s.id) + ": " + HtmlEscape(s.title) + "</h1>\n";
+  h += "<p class=\"meta\">" + HtmlEscape(s.bullet.name) + " (striking) into " +
+       HtmlEscape(s.target.name) + " (struck, " +
+       (s.impact.struck_side == core::StruckSide::kLeft ? "left" : "right") + " side). sideswipe " +
+       HtmlEscape(input.version) + ", case file <code>" + HtmlEscape(input.case_file) +
+       "</code>, " + std::to_string(r.samples.size()) + " samples, seed " +
+       std::to_string(r.options.seed) + ".</p>\n";
+
+  // The answer.
+  h += "<h2 id=\"answer\">Answer</h2>\n";
+  if (!c.no_solution.empty()) {
+    h += "<div class=\"answer nosol\"><p class=\"big\">The evidence cannot be reproduced: " +
+         HtmlEscape(c.no_solution) +
+         ".</p><p>Check the damage length and the uncertainty ranges; no interval is given.</p>"
+         "</div>\n";
+  } else {
+    h += "<div class=\"answer\"><p class=\"big\">Closing speed " +
+         Interval(r.closing_speed_mps, kKph_mps, "%.1f") +
+         " km/h</p>\n<p>90 % interval (5th to "
+         "95th percentile) over the " +
+         std::to_string(r.solved) + " of " + std::to_string(r.samples.size()) +
+         " input samples that reproduce the damage. The struck car's delta-V " +
+         Interval(r.target_delta_v_mps, kKph_mps, "%.1f") +
+         " km/h; its peak longitudinal "
+         "acceleration " +
+         Interval(r.peak_target_ax_mps2, kG_mps2, "%.2f") + " g.</p></div>\n";
+  }
+
+  // Evidence.
+  h += "<h2 id=\"evidence\">Evidence</h2>\n";
+  Head(h, {"item", "measured", "model 5 % &ndash; 95 % (median)", "verdict"});
+  for (const studies::EvidenceCheck& e : c.evidence) {
+    const std::string model =
+        e.matched ? "solved for in every sample"
+        : e.model ? Format("%.2f &ndash; %.2f (%.2f)", e.model->p5, e.model->p95, e.model->p50)
+                  : "&ndash;";
+    Row(h, {HtmlEscape(e.name), Format("%.2f ", e.measured) + HtmlEscape(e.unit), model,
+            HtmlEscape(e.verdict)});
+  }
+  h += "</tbody></table>\n<p>The damage length is what each sample's speed is solved to "
+       "reproduce; every other measured item is checked against the interval the reconstruction "
+       "gives for it, an item outside it says the inputs or the model miss something.</p>\n";
+
+  // Inputs.
+  h += "<h2 id=\"inputs\">Inputs and their status</h2>\n<p>Every value as written, with the "
+       "status its file gives it: <span class=\"st measured\">measured</span> (measured on the "
+       "case, printed in a test report or a published specification), <span class=\"st "
+       "estimate\">estimate</span> (derived by a stated rule) or <span class=\"st "
+       "assumed\">assumed</span> (no status given).</p>\n";
+  InputsTable(h, "Case file", s.source_file);
+  InputsTable(h, "Striking vehicle", s.bullet.source_file);
+  InputsTable(h, "Struck vehicle", s.target.source_file);
+
+  h += "<h3>Uncertain inputs drawn by the reconstruction</h3>\n";
+  Head(h, {"input", "range", "from"});
+  for (std::size_t i = 0; i < r.inputs.size(); ++i) {
+    const studies::StudyInput& in = r.inputs[i];
+    Row(h, {HtmlEscape(studies::DisplayOf(in.path).name),
+            HtmlEscape(studies::RangeText(in, r.scene_values[i])), HtmlEscape(in.range.origin)});
+  }
+  h += "</tbody></table>\n";
+
+  // Method.
+  const std::string measure = studies::MeasureName(studies::MeasureOf(r.options.solve.model));
+  h += "<h2 id=\"method\">Method</h2>\n";
+  h += "<p>The collision is modelled as two rigid bodies in the plane joined, while they "
+       "overlap, by one lumped contact spring across the struck side with sliding friction along "
+       "it; each axle's tires grip up to the Coulomb limit and then slide. This is the planar "
+       "sideswipe model of the SAE 2004 paper the rig reproduces (docs/model.md), checked there "
+       "against seven staged tests.</p>\n";
+  h += "<p>The damage on the struck side fixes the " + HtmlEscape(measure) +
+       " the model must produce, but not the speed: a stiffer contact, a steeper angle or more "
+       "friction give the same damage at another speed. So each of " +
+       std::to_string(r.samples.size()) +
+       " samples draws every uncertain input from its range (table above), solves the striking "
+       "car's approach speed that reproduces the damage within 1 mm, and records the closing "
+       "speed, the struck car's delta-V at the first common velocity and its peak acceleration. "
+       "The answer is the 5th, 50th and 95th percentile of the solved samples.</p>\n";
+  h += "<p>The median case is the solved sample nearest the median closing speed; its time "
+       "histories and animation are shown below. The sensitivity study moves each input to the "
+       "ends of its range around the median case, once with the stiffness held and once with "
+       "the stiffness re-tuned so the damage still matches. The crush model (EDSMAC-style, "
+       "docs/smac-notes.md) and the 3-D scene (Bullet bodies on suspensions) then solve their own "
+       "speed for the same damage at the median case's inputs, as an independent check.</p>\n";
+
+  // Results.
+  h += "<h2 id=\"results\">Results</h2>\n";
+  if (!c.no_solution.empty()) {
+    h += "<p class=\"warn\">" + HtmlEscape(c.no_solution) + ".</p>\n";
+  } else {
+    Head(h, {"quantity", "5 %", "50 %", "95 %"});
+    auto prow = [&h](const char* name, const Percentiles& p, double scale, const char* f) {
+      Row(h, {name, Format(f, p.p5 / scale), Format(f, p.p50 / scale), Format(f, p.p95 / scale)});
+    };
+    prow("closing speed [km/h]", r.closing_speed_mps, kKph_mps, "%.2f");
+    prow("struck car delta-V [km/h]", r.target_delta_v_mps, kKph_mps, "%.2f");
+    prow("struck car peak a_x [g]", r.peak_target_ax_mps2, kG_mps2, "%.3f");
+    h += "</tbody></table>\n";
+    h += PlotImg(plot_dir, "closing_speed_histogram",
+                 PlotReconstructionHistogram(plot_dir, "closing_speed_histogram", r),
+                 "Closing speeds of the solved samples with their 5/50/95 % percentiles",
+                 files.warnings);
+  }
+  h += "<h3>Sensitivity around the median case</h3>\n";
+  if (c.sensitivity) {
+    h += PlotImg(plot_dir, "tornado", PlotTornado(plot_dir, "tornado", *c.sensitivity),
+                 "Change of each output at the low and high end of each input, stiffness held "
+                 "(direct) and re-tuned to the damage",
+                 files.warnings);
+  } else {
+    h += "<p class=\"warn\">Not computed: " + HtmlEscape(c.sensitivity_note) + "</p>\n";
+  }
+  h += "<h3>Time histories of the median case</h3>\n";
+  if (c.median) {
+    const core::Summary& m = c.median->summary;
+    h += "<p>Approach speed " + Kph(c.median->scenario.impact.approach_speed_mps) +
+         " km/h, closing speed " + Kph(c.median->scenario.impact.ClosingSpeed_mps()) +
+         " km/h, contact " + Format("%.3f", m.contact.duration_s) + " s, sliding distance " +
+         Format("%.3f", m.contact.sliding_distance_m) + " m, struck car delta-V " +
+         Kph(m.target.delta_v_mps) + " km/h, peak a_x " + Gees(m.target.peak_ax_mps2) +
+         " g (filtered 40 Hz).</p>\n";
+    h += PlotImg(plot_dir, "time_histories", PlotTimeHistories(plot_dir, *c.median),
+                 "Contact forces and the struck car's accelerations of the median case",
+                 files.warnings);
+  } else {
+    h += "<p class=\"warn\">No median case: " + HtmlEscape(c.no_solution) + "</p>\n";
+  }
+  h += "<h3>The three models at the median case's inputs</h3>\n";
+  Head(h, {"model", "approach speed [km/h]", "closing speed [km/h]", "struck car delta-V [km/h]",
+           "peak a_x [g]", "note"});
+  for (const studies::ModelAnswer& a : c.models) {
+    if (a.ran) {
+      std::string note;
+      if (a.speed.bracketed()) {
+        note = "damage length is a staircase in speed: " + Kph(a.speed.speed_lo_mps) + " &ndash; " +
+               Kph(a.speed.speed_hi_mps) + " km/h give it";
+      }
+      Row(h, {models::ModelName(a.model), Kph(a.speed.approach_speed_mps),
+              Kph(a.speed.closing_speed_mps), Kph(a.summary.target.delta_v_mps),
+              Gees(a.summary.target.peak_ax_mps2), note});
+    } else {
+      Row(h, {models::ModelName(a.model), "&ndash;", "&ndash;", "&ndash;", "&ndash;",
+              HtmlEscape(a.note)});
+    }
+  }
+  h += "</tbody></table>\n";
+  h += "<h3>Braking</h3>\n<p>" + HtmlEscape(c.braking_note) + ".</p>\n";
+
+  // Animation.
+  const CaseAnimation& an = input.animation;
+  h += "<h2 id=\"animation\">Animation of the median case</h2>\n";
+  if (an.rendered) {
+    h += Format(
+        "<p>%d frames at %.0f fps, %dx%d, spring model; the poster is the moment of "
+        "peak contact force (%.3f s).</p>\n",
+        an.frames, an.fps, an.width_px, an.height_px, an.poster_t_s);
+    h += "<video controls muted playsinline preload=\"auto\" poster=\"data:image/png;base64," +
+         core::Base64Encode(an.poster_png) +
+         "\"><source type=\"video/mp4\" src=\"data:video/mp4;"
+         "base64," +
+         core::Base64Encode(an.mp4) + "\"></video>\n";
+    if (!an.stills.empty()) {
+      h += "<div class=\"stills\">";
+      for (const CaseStill& still : an.stills) {
+        h += "<figure>" + PngImg(still.png, still.caption) + "<figcaption>" +
+             HtmlEscape(still.caption) + "</figcaption></figure>";
+      }
+      h += "</div>\n";
+    }
+  } else {
+    h += "<p class=\"warn\">No animation: " + HtmlEscape(an.error) + "</p>\n";
+  }
+
+  // Limits.
+  h += "<h2 id=\"limits\">What the model does not cover</h2>\n<ul>\n"
+       "<li>Low-speed sideswipes only: closing speeds up to 60 km/h, bodies that stay on their "
+       "wheels and do not interlock (docs/input-bounds.md).</li>\n"
+       "<li>The spring model has no crush: the damage length is the sliding distance plus the "
+       "contact-patch width. Crush depth, paint transfer and rest positions are not matched.</li>\n"
+       "<li>Bodies ride flat in the spring and crush models (no roll, pitch or suspension); the "
+       "3-D scene has them and is shown beside.</li>\n"
+       "<li>The interval holds only as far as the ranges do: an input outside its range, or an "
+       "effect the model lacks (a steered or braking striking car, tire forces beyond the "
+       "Coulomb limit), moves the truth outside it. The 90 % is the share of the drawn inputs, "
+       "not a calibrated probability.</li>\n"
+       "<li>The stiffness is drawn from the range the paper tuned for one pair of cars; other "
+       "structures may be stiffer or softer.</li>\n</ul>\n";
+
+  // Repeat.
+  h += "<h2 id=\"repeat\">Repeating this run</h2>\n<p>sideswipe " + HtmlEscape(input.version) +
+       "</p>\n<pre>" + HtmlEscape(input.command) + "</pre>\n";
+  if (!files.warnings.empty()) {
+    h += "<p class=\"warn\">Plot problems:</p><ul>";
+    for (const std::string& w : files.warnings) h += "<li>" + HtmlEscape(w) + "</li>";
+    h += "</ul>\n";
+  }
+  h += "<details><summary>Resolved inputs (SI, after the vehicle files and defaults)</summary>"
+       "<pre>" +
+       HtmlEscape(core::ResolvedScenarioJson(s)) + "</pre></details>\n";
+  h += "<details><summary>Case file as given</summary><pre>" +
+       HtmlEscape(ReadBytes(s.source_file)) + "</pre></details>\n";
+  h += "<p class=\"meta\">Every number on this page is in results.json beside it.</p>\n";
+  h += "</body></html>\n";
+
+  files.json = CaseResultsJson(input);
+  return files;
+}
+
+}  // namespace sideswipe::report
