@@ -1,8 +1,8 @@
 // Cameras of the renderer, as plain matrices (no GL): an overhead orthographic camera like the
 // staged tests' overhead video (image columns along inertial +x, rows along inertial +y, so a
 // clockwise heading turns clockwise on screen; a fixed scale in metres per pixel) and a perspective
-// camera. World points are inertial (x forward, y right, z down, docs/model.md); a height h above the
-// ground is z = -h. Pixel coordinates: column from the left edge, row from the top edge, pixel
+// camera. World points are inertial (x forward, y right, z down, docs/model.md); a height h above
+// the ground is z = -h. Pixel coordinates: column from the left edge, row from the top edge, pixel
 // (i, j) covering [i, i+1) x [j, j+1), so its centre is (i + 0.5, j + 0.5).
 #pragma once
 
@@ -12,7 +12,10 @@
 
 namespace sideswipe::render {
 
-enum class ViewKind { kOverhead, kPerspective };
+/// kOverhead: the digitising view (roof markers, 1 m grid); kPerspective: the same scene from an
+/// oblique camera; kPresentation: shaded vehicles on a road with a caption
+/// (presentation_geometry.h).
+enum class ViewKind { kOverhead, kPerspective, kPresentation };
 
 struct Camera {
   ViewKind kind = ViewKind::kOverhead;

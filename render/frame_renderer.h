@@ -12,6 +12,7 @@
 #include "render/camera.h"
 #include "render/frame_snapshot.h"
 #include "render/image.h"
+#include "render/presentation_geometry.h"
 #include "render/scene_geometry.h"
 
 namespace sideswipe::render {
@@ -36,9 +37,10 @@ std::vector<PanelRect> GridLayout(int width_px, int height_px, int columns, int 
                                   int gap_px = 2);
 
 struct RendererOptions {
-  int samples = 4;              ///< Multisamples per pixel (1: none).
-  SceneStyle style;             ///< Colours and sizes of the scene.
-  Rgb8 background{16, 16, 18};  ///< Colour between panels.
+  int samples = 4;                 ///< Multisamples per pixel (1: none).
+  SceneStyle style;                ///< Colours and sizes of the scene.
+  PresentationStyle presentation;  ///< The presentation view's look (kPresentation cameras).
+  Rgb8 background{16, 16, 18};     ///< Colour between panels.
 };
 
 class FrameDrawer;

@@ -1,8 +1,8 @@
 // One frame of a run as plain data: what the renderer draws and nothing else. Any model (planar
 // spring, crush, Bullet) can fill it; the renderer never sees a model type. Positions are in the
-// inertial frame of docs/model.md (x forward along the target's initial heading, y to the right, heading
-// psi clockwise from above), or in a vehicle's body frame (x forward, y right, origin at its CG)
-// where the name says so. Heights are above the ground [m].
+// inertial frame of docs/model.md (x forward along the target's initial heading, y to the right,
+// heading psi clockwise from above), or in a vehicle's body frame (x forward, y right, origin at
+// its CG) where the name says so. Heights are above the ground [m].
 #pragma once
 
 #include <array>
@@ -47,6 +47,13 @@ struct VehicleSnapshot {
   std::array<Rgb8, 2> marker_colors{};  ///< Colours of the front and rear marker.
   double speed_mps = 0.0;               ///< CG ground speed [m/s] (HUD).
   double ax_mps2 = 0.0;                 ///< Body a_x [m/s^2] (HUD).
+  // Presentation view only (render/vehicle_mesh.h): the body's attitude and its heights.
+  double roll_rad = 0.0;        ///< Body roll, right side down positive [rad].
+  double pitch_rad = 0.0;       ///< Body pitch, nose up positive [rad].
+  double heave_m = 0.0;         ///< CG rise above its static height [m].
+  double cg_height_m = 0.5;     ///< Static CG height, the roll and pitch centre [m].
+  double sill_height_m = 0.25;  ///< Bottom of the body between the wheels [m].
+  double belt_height_m = 0.97;  ///< Beltline, where the glass starts [m].
 };
 
 /// The inter-vehicle contact at one instant and what it left so far on the target.
@@ -59,6 +66,17 @@ struct ContactSnapshot {
   /// Crush profile of the target's side (deformed edge), target body-frame polyline [m]; empty
   /// when the run has none (only the crush model produces one).
   std::vector<Point2> crush_profile_target_m;
+  double height_m = 0.0;  ///< Contact height above the ground [m] (3-D scene; 0: not known).
+};
+
+/// The road the presentation view lays under the event: straight lanes along the target's initial
+/// heading, the target's lane centred on its initial CG (docs/rendering.md "The road").
+struct RoadSnapshot {
+  Point2 origin_m;           ///< A point on the target lane's centre line (inertial) [m].
+  double heading_rad = 0.0;  ///< Direction of the lanes, clockwise from +x [rad].
+  double lane_width_m = 3.5;
+  /// Body-frame side of the target that is struck: -1 left, +1 right (the bullet's lane).
+  double struck_side_sign = -1.0;
 };
 
 /// Values of the heads-up display.
@@ -68,6 +86,7 @@ struct HudValues {
   double bullet_speed_kph = 0.0;  ///< Bullet CG speed [km/h].
   double target_speed_kph = 0.0;  ///< Target CG speed [km/h].
   double target_ax_g = 0.0;       ///< Target body a_x, 40 Hz filtered [g].
+  std::string model;              ///< Model name, e.g. "spring" (presentation caption).
 };
 
 /// Everything one panel of one frame shows.
@@ -76,6 +95,7 @@ struct FrameSnapshot {
   VehicleSnapshot target;
   ContactSnapshot contact;
   HudValues hud;
+  RoadSnapshot road;
 };
 
 }  // namespace sideswipe::render

@@ -31,6 +31,15 @@ VehicleSnapshot TemplateOf(const core::VehicleParams& v, const std::string& labe
                       Point2{-0.5 * options.marker_spacing_m, 0.0}};
   s.marker_radius_m = options.marker_radius_m;
   s.marker_colors = markers;
+  s.wheel_radius_m = v.wheel_radius_m > 0.0 ? v.wheel_radius_m : s.wheel_radius_m;
+  s.cg_height_m = v.cg_height_m > 0.0 ? v.cg_height_m : 0.38 * s.height_m;
+  // The body heights of the 3-D scene's chassis box (sill to beltline), kept inside the overall
+  // height with at least kMinGlass_m of glass above the beltline (docs/rendering.md "Vehicles").
+  constexpr double kMinGlass_m = 0.3;
+  constexpr double kMinBody_m = 0.3;
+  s.sill_height_m = std::clamp(v.ground_clearance_m, 0.08, 0.5 * s.height_m);
+  s.belt_height_m = std::clamp(s.sill_height_m + v.body_height_m, s.sill_height_m + kMinBody_m,
+                               std::max(s.height_m - kMinGlass_m, s.sill_height_m + kMinBody_m));
   return s;
 }
 
@@ -42,6 +51,9 @@ void SetPose(const core::VehicleSample& a, const core::VehicleSample& b, double 
   out.y_m = lerp(a.y_m, b.y_m);
   out.psi_rad = lerp(a.psi_rad, b.psi_rad);
   out.speed_mps = std::hypot(lerp(a.u_mps, b.u_mps), lerp(a.v_mps, b.v_mps));
+  out.roll_rad = lerp(a.roll_rad, b.roll_rad);
+  out.pitch_rad = lerp(a.pitch_rad, b.pitch_rad);
+  out.heave_m = lerp(a.heave_m, b.heave_m);
 }
 
 std::vector<double> FilteredAx(const core::Trajectory& trajectory, bool target, double cutoff_hz) {
@@ -69,12 +81,17 @@ SnapshotBuilder::SnapshotBuilder(const core::Scenario& scenario, const core::Tra
     throw core::InputError("trajectory of " + scenario.id + " has no samples to render");
   }
   title_ = options.title.empty() ? scenario.id + " " + trajectory.model : options.title;
+  model_ = trajectory.model;
+  const core::VehicleSample& target0 = trajectory_.samples.front().target;
+  road_.origin_m = {target0.x_m, target0.y_m};
+  road_.heading_rad = target0.psi_rad;
   bullet_template_ = TemplateOf(scenario.bullet, "bullet", options.bullet_color,
                                 {kBulletFrontMarker, kBulletRearMarker}, options);
   target_template_ = TemplateOf(scenario.target, "target", options.target_color,
                                 {kTargetFrontMarker, kTargetRearMarker}, options);
   const bool left = scenario.impact.struck_side == core::StruckSide::kLeft;
   side_y_m_ = (left ? -0.5 : 0.5) * scenario.target.width_m;
+  road_.struck_side_sign = left ? -1.0 : 1.0;
   inward_normal_y_ = left ? 1.0 : -1.0;
   target_ax_filtered_mps2_ = FilteredAx(trajectory_, true, scenario.solver.filter_hz);
   bullet_ax_filtered_mps2_ = FilteredAx(trajectory_, false, scenario.solver.filter_hz);
@@ -95,6 +112,14 @@ SnapshotBuilder::SnapshotBuilder(const core::Scenario& scenario, const core::Tra
          Point2{-p.crush_m * std::cos(p.ray_angle_rad), -p.crush_m * std::sin(p.ray_angle_rad)}});
     final_max_crush_m_ = std::max(final_max_crush_m_, p.crush_m);
   }
+  double height_sum_m = 0.0;
+  int height_count = 0;
+  for (const core::Sample& s : trajectory_.samples) {
+    if (!InContact(s.contact) || !(s.contact.height_m > 0.0)) continue;
+    height_sum_m += s.contact.height_m;
+    ++height_count;
+  }
+  contact_height_m_ = height_count > 0 ? height_sum_m / height_count : 0.0;
   if (trajectory_.has_forces) {
     for (const core::Sample& s : trajectory_.samples) {
       if (!InContact(s.contact)) continue;
@@ -143,6 +168,7 @@ FrameSnapshot SnapshotBuilder::At(double t_s) const {
   frame.target.ax_mps2 = lerp(target_ax_filtered_mps2_[i0], target_ax_filtered_mps2_[i1]);
 
   ContactSnapshot& contact = frame.contact;
+  contact.height_m = contact_height_m_;
   for (const TracePoint& p : trace_) {
     if (p.t_s > t_s) break;
     contact.damage_trace_target_m.push_back({p.position_m, side_y_m_});
@@ -176,6 +202,8 @@ FrameSnapshot SnapshotBuilder::At(double t_s) const {
     }
   }
 
+  frame.road = road_;
+  frame.hud.model = model_;
   frame.hud.title = title_;
   frame.hud.t_s = t_s;
   frame.hud.bullet_speed_kph = frame.bullet.speed_mps / core::units::kKph_mps;

@@ -1,7 +1,7 @@
 // Frame snapshots of a recorded run: the poses, dimensions and contact of a core::Trajectory at any
 // time, linearly interpolated between samples, with the damage trace left so far on the target's
-// struck side (the contact positions s(t) seen up to that time, docs/model.md "Contact"). It needs only
-// core types, so any model's trajectory renders the same way; the struck side comes from the
+// struck side (the contact positions s(t) seen up to that time, docs/model.md "Contact"). It needs
+// only core types, so any model's trajectory renders the same way; the struck side comes from the
 // scenario's impact configuration. When the run carries a crush profile of the target (crush model,
 // the profile at the run's end), each frame shows it scaled by the crush reached so far (the
 // samples' largest crush over its final value), the deformed edge being each outline point moved
@@ -63,6 +63,9 @@ class SnapshotBuilder {
   double side_y_m_ = 0.0;         ///< Target-frame y of the struck side [m].
   double inward_normal_y_ = 1.0;  ///< Target-frame y of the side's inward normal [-].
   std::string title_;
+  std::string model_;
+  RoadSnapshot road_;
+  double contact_height_m_ = 0.0;  ///< Mean contact height over the contact (0: not known) [m].
 };
 
 }  // namespace sideswipe::render

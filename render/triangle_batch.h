@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "render/frame_snapshot.h"
@@ -25,6 +26,17 @@ class TriangleBatch {
     for (const Eigen::Vector3d* p : {&p0, &p1, &p2}) {
       vertices_.push_back({static_cast<float>(p->x()), static_cast<float>(p->y()),
                            static_cast<float>(p->z()), color.r, color.g, color.b, alpha});
+    }
+  }
+  /// Appends triangle (p0, p1, p2) with a colour per vertex (GL interpolates between them).
+  void AddShadedTriangle(const Eigen::Vector3d& p0, Rgb8 c0, const Eigen::Vector3d& p1, Rgb8 c1,
+                         const Eigen::Vector3d& p2, Rgb8 c2, std::uint8_t alpha = 255) {
+    const std::pair<const Eigen::Vector3d*, Rgb8> corners[3] = {{&p0, c0}, {&p1, c1}, {&p2, c2}};
+    for (const auto& corner : corners) {
+      const Eigen::Vector3d& p = *corner.first;
+      const Rgb8 c = corner.second;
+      vertices_.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
+                           static_cast<float>(p.z()), c.r, c.g, c.b, alpha});
     }
   }
   /// Appends the quad p0-p1-p2-p3 (convex, in order) as two triangles.

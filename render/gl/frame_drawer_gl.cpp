@@ -18,6 +18,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "render/caption_overlay.h"
 #include "render/frame_drawer.h"
 #include "render/gl/osmesa_context.h"
 #include "render/hud_overlay.h"
@@ -165,8 +166,13 @@ class OsmesaFrameDrawer final : public FrameDrawer {
     glLoadMatrixd(clip_from_world.data());
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
+    const bool presentation = panel.camera.kind == ViewKind::kPresentation;
     batch.clear();
-    BuildSceneGeometry(panel.frame, panel.camera, options.style, batch);
+    if (presentation) {
+      BuildPresentationGeometry(panel.frame, panel.camera, options.presentation, batch);
+    } else {
+      BuildSceneGeometry(panel.frame, panel.camera, options.style, batch);
+    }
     Draw(batch);
     if (panel.hud) {
       glDisable(GL_DEPTH_TEST);
@@ -174,7 +180,11 @@ class OsmesaFrameDrawer final : public FrameDrawer {
       glLoadIdentity();
       glOrtho(0.0, w, h, 0.0, -1.0, 1.0);
       batch.clear();
-      BuildHudGeometry(panel.frame.hud, w, h, batch);
+      if (presentation) {
+        BuildCaptionGeometry(panel.frame, panel.camera, options.presentation, batch);
+      } else {
+        BuildHudGeometry(panel.frame.hud, w, h, batch);
+      }
       Draw(batch);
     }
     glDisable(GL_SCISSOR_TEST);

@@ -218,7 +218,10 @@ int main(int argc, char** argv) {
   render_cmd->add_option("scene", render.scene, "Scene TOML file")->required();
   render_cmd->add_option("--model", render.model, "Model: spring, smac, scene3d")
       ->capture_default_str();
-  render_cmd->add_option("--view", render.view, "overhead, perspective or both")
+  render_cmd
+      ->add_option("--view", render.view,
+                   "auto (presentation for a video, overhead for PNG frames), presentation, "
+                   "overhead, perspective or both")
       ->capture_default_str();
   render_cmd->add_option("--compare", render.compare, "Second model drawn beside the first");
   render_cmd->add_option("--fps", render.fps, "Frames per second of simulated time")
@@ -227,6 +230,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--scale-mm-per-px", render.scale_mm_per_px,
                          "Overhead camera scale [mm/px] (default: fit the event)");
   render_cmd->add_option("--end-s", render.end_s, "Last rendered time [s] (default: whole run)");
+  render_cmd->add_option("--still-s", render.still_s,
+                         "Only the frame at this time [s], to --out X.png");
   render_cmd->add_option("--out", render.out,
                          "FILE.mp4, FILE.gif or DIR/ for PNG frames (default: "
                          "out/<id>/<id>_<model>.mp4); a poster PNG is written beside it");

@@ -17,6 +17,7 @@
 #include "render/camera.h"
 #include "render/frame_renderer.h"
 #include "render/png_io.h"
+#include "render/run_media.h"
 #include "render/snapshot_builder.h"
 #include "render/video_writer.h"
 
@@ -26,8 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 
 void CheckView(const std::string& view) {
-  if (view != "overhead" && view != "perspective" && view != "both") {
-    throw core::InputError("--view", "\"" + view + "\"", "overhead, perspective or both");
+  if (view != "auto" && view != "presentation" && view != "overhead" && view != "perspective" &&
+      view != "both") {
+    throw core::InputError("--view", "\"" + view + "\"",
+                           "auto, presentation, overhead, perspective or both");
   }
 }
 
@@ -51,23 +54,34 @@ bool IsFolderOutput(const fs::path& out) {
   return fs::is_directory(out, ec) || !out.has_extension();
 }
 
-void CheckOutput(const fs::path& out) {
+void CheckOutput(const fs::path& out, bool still = false) {
+  if (still) {
+    if (out.extension() != ".png") {
+      throw core::InputError("--out", "\"" + out.string() + "\"", "a .png file with --still-s");
+    }
+    return;
+  }
   if (!IsFolderOutput(out)) render::VideoFormatOf(out);
+}
+
+/// "auto": the presentation view for a video, the overhead view (the digitiser's) for PNG frames.
+std::string ResolveView(const std::string& view, const fs::path& out) {
+  if (view != "auto") return view;
+  return IsFolderOutput(out) ? "overhead" : "presentation";
 }
 
 /// Panels of one frame at `t_s`: runs left to right, views top to bottom (a single run shows two
 /// views side by side).
 class FrameComposer {
  public:
-  FrameComposer(const RenderJob& job) : job_(job) {
+  FrameComposer(const RenderJob& job, const std::string& view) : job_(job) {
     for (const SceneRun* run : job.runs) {
       builders_.push_back(
           std::make_unique<render::SnapshotBuilder>(run->scenario, run->trajectory));
     }
-    if (job.view == "overhead" || job.view == "both") views_.push_back(render::ViewKind::kOverhead);
-    if (job.view == "perspective" || job.view == "both") {
-      views_.push_back(render::ViewKind::kPerspective);
-    }
+    if (view == "overhead" || view == "both") views_.push_back(render::ViewKind::kOverhead);
+    if (view == "perspective" || view == "both") views_.push_back(render::ViewKind::kPerspective);
+    if (view == "presentation") views_.push_back(render::ViewKind::kPresentation);
     const int runs = static_cast<int>(job.runs.size());
     const int views = static_cast<int>(views_.size());
     columns_ = runs == 1 ? views : runs;
@@ -79,7 +93,10 @@ class FrameComposer {
     }
     if (job.end_s > 0.0) end_s_ = std::min(end_s_, job.end_s);
     for (const auto& b : builders_) {
-      for (int i = 0; i <= 200; ++i) box_.AddFootprints(b->At(end_s_ * i / 200.0));
+      const render::GroundBox run_box = render::RunGroundBox(*b, end_s_);
+      box_.Add(run_box.min_x_m, run_box.min_y_m);
+      box_.Add(run_box.max_x_m, run_box.max_y_m);
+      follow_.push_back(std::make_unique<render::FollowCamera>(*b, end_s_));
     }
     side_y_sign_ = job.runs[0]->scenario.impact.struck_side == core::StruckSide::kLeft ? -1 : 1;
   }
@@ -87,8 +104,12 @@ class FrameComposer {
   double end_s() const { return end_s_; }
   double peak_t_s() const { return builders_[0]->PeakContactForceTime_s(end_s_); }
 
-  /// Camera of a panel `rect` showing `view`.
-  render::Camera CameraFor(render::ViewKind view, const render::PanelRect& rect) const {
+  /// Camera of a panel `rect` showing `view` of run `run` at `t_s`.
+  render::Camera CameraFor(render::ViewKind view, const render::PanelRect& rect,
+                           std::size_t run = 0, double t_s = 0.0) const {
+    if (view == render::ViewKind::kPresentation) {
+      return follow_[run]->At(t_s, rect.width_px, rect.height_px);
+    }
     if (view == render::ViewKind::kPerspective) {
       return render::FitPerspectiveCamera(box_, side_y_sign_, rect.width_px, rect.height_px);
     }
@@ -116,7 +137,7 @@ class FrameComposer {
       render::Panel panel;
       panel.left_px = rect.left_px;
       panel.top_px = rect.top_px;
-      panel.camera = CameraFor(ViewOf(i), rect);
+      panel.camera = CameraFor(ViewOf(i), rect, RunOf(i), t_s);
       panel.frame = builders_[RunOf(i)]->At(t_s);
       panels.push_back(std::move(panel));
     }
@@ -133,6 +154,7 @@ class FrameComposer {
 
   const RenderJob& job_;
   std::vector<std::unique_ptr<render::SnapshotBuilder>> builders_;
+  std::vector<std::unique_ptr<render::FollowCamera>> follow_;
   std::vector<render::ViewKind> views_;
   std::vector<render::PanelRect> rects_;
   int columns_ = 1;
@@ -153,7 +175,8 @@ void Progress(int done, int total, double elapsed_s) {
 
 RenderResult RenderRuns(const RenderJob& job) {
   CheckView(job.view);
-  CheckOutput(job.out);
+  const bool still = job.still_s >= 0.0;
+  CheckOutput(job.out, still);
   if (job.runs.empty() || job.runs.size() > 2) {
     throw core::InputError("render: one or two runs are drawn, got " +
                            std::to_string(job.runs.size()));
@@ -161,9 +184,17 @@ RenderResult RenderRuns(const RenderJob& job) {
   if (!(job.fps > 0.0) || job.fps > 1000.0) {
     throw core::InputError("--fps", Format("%g", job.fps), "a frame rate in (0, 1000]");
   }
-  const FrameComposer composer(job);
+  const std::string view = ResolveView(job.view, job.out);
+  const FrameComposer composer(job, view);
   render::FrameRenderer renderer(job.width_px, job.height_px);
   RenderResult result;
+  if (still) {
+    if (!job.out.parent_path().empty()) fs::create_directories(job.out.parent_path());
+    result.poster = job.out;
+    result.poster_t_s = std::min(job.still_s, composer.end_s());
+    render::WritePng(job.out, renderer.Render(composer.PanelsAt(result.poster_t_s)));
+    return result;
+  }
   result.frames = static_cast<int>(std::floor(composer.end_s() * job.fps + 1e-9)) + 1;
   result.scale_mm_per_px = composer.OverheadScale_mm_per_px();
   result.poster_t_s = composer.peak_t_s();
@@ -204,7 +235,7 @@ RenderResult RenderRuns(const RenderJob& job) {
         Format("# sideswipe render %s\nframes %d\nfps %.10g\nsize %dx%d\nscale_mm_per_px %.10g\n"
                "view %s\n",
                Version().c_str(), result.frames, job.fps, job.width_px, job.height_px,
-               result.scale_mm_per_px, job.view.c_str()));
+               result.scale_mm_per_px, view.c_str()));
   }
   return result;
 }
@@ -215,6 +246,7 @@ int RunRender(const RenderOptions& options) {
   std::optional<models::ModelKind> second;
   if (!options.compare.empty()) second = models::ParseModelKind(options.compare, "--compare");
   CheckView(options.view);
+  const bool still = options.still_s >= 0.0;
   const auto [width_px, height_px] = ParseSize(options.size);
   if (options.scale_mm_per_px < 0.0) {
     throw core::InputError("--scale-mm-per-px", Format("%g", options.scale_mm_per_px),
@@ -223,7 +255,7 @@ int RunRender(const RenderOptions& options) {
   const fs::path out = options.out.empty() ? fs::path("out") / scenario.id /
                                                  (scenario.id + "_" + options.model + ".mp4")
                                            : fs::path(options.out);
-  CheckOutput(out);
+  CheckOutput(out, still);
 
   std::vector<SceneRun> runs;
   runs.push_back(RunScene(scenario, model));
@@ -236,8 +268,14 @@ int RunRender(const RenderOptions& options) {
   job.height_px = height_px;
   job.scale_mm_per_px = options.scale_mm_per_px;
   job.end_s = options.end_s;
+  job.still_s = options.still_s;
   job.out = out;
   const RenderResult result = RenderRuns(job);
+  if (still) {
+    std::cout << "wrote " << result.poster.string()
+              << Format(" (t = %.3f s, %dx%d)\n", result.poster_t_s, width_px, height_px);
+    return 0;
+  }
   std::cout << "wrote " << result.video.string() << " (" << result.frames << " frames at "
             << Format("%g", options.fps) << " fps, " << width_px << "x" << height_px << ")\n";
   std::cout << "wrote " << result.poster.string()

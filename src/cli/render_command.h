@@ -1,10 +1,11 @@
-// `sideswipe render SCENE [--model spring|smac|bullet] [--view overhead|perspective|both]
-// [--compare MODEL] [--fps N] [--size WxH] [--scale-mm-per-px S] [--end-s T] [--out FILE|DIR/]`:
-// renders a run offscreen (OSMesa) to an MP4 or GIF (raw frames piped to ffmpeg) or to a folder of
-// PNG frames, plus a poster PNG at the moment of peak contact force beside it under the same name
-// (DIR/poster.png for a folder). --compare draws a second model's run of the same scene beside the
-// first. The overhead camera's scale is printed (and written to DIR/render_info.txt) for
-// `sideswipe digitize`.
+// `sideswipe render SCENE [--model spring|smac|scene3d] [--view auto|presentation|overhead|
+// perspective|both] [--compare MODEL] [--fps N] [--size WxH] [--scale-mm-per-px S] [--end-s T]
+// [--still-s T] [--out FILE|DIR/]`: renders a run offscreen (OSMesa) to an MP4 or GIF (raw frames
+// piped to ffmpeg) or to a folder of PNG frames (the presentation view by default for a video, the
+// overhead view for frames; docs/rendering.md), or with --still-s one PNG frame, plus a poster PNG
+// at the moment of peak contact force beside it under the same name (DIR/poster.png for a folder).
+// --compare draws a second model's run of the same scene beside the first. The overhead camera's
+// scale is printed (and written to DIR/render_info.txt) for `sideswipe digitize`.
 #pragma once
 
 #include <filesystem>
@@ -20,23 +21,27 @@ struct RenderOptions {
   std::vector<std::string> sets;  ///< "section.key=value" overrides.
   std::string model = "spring";   ///< Model of the (left) run.
   std::string compare;            ///< Model drawn beside it; empty: none.
-  std::string view = "overhead";  ///< overhead, perspective or both.
-  double fps = 30.0;              ///< Frames per second of simulated time [1/s].
-  std::string size = "1280x720";  ///< Frame size WxH [px].
-  double scale_mm_per_px = 0.0;   ///< Overhead scale [mm/px]; 0: fit the event to the frame.
-  double end_s = 0.0;             ///< Last rendered time [s]; 0: the whole run.
-  std::string out;                ///< FILE.mp4, FILE.gif or DIR/; empty: out/<id>/<id>_<model>.mp4.
+  /// auto (presentation for a video, overhead for PNG frames), presentation, overhead,
+  /// perspective or both.
+  std::string view = "auto";
+  double fps = 30.0;               ///< Frames per second of simulated time [1/s].
+  std::string size = "1920x1080";  ///< Frame size WxH [px].
+  double scale_mm_per_px = 0.0;    ///< Overhead scale [mm/px]; 0: fit the event to the frame.
+  double end_s = 0.0;              ///< Last rendered time [s]; 0: the whole run.
+  double still_s = -1.0;           ///< >= 0: only the frame at this time [s], to --out FILE.png.
+  std::string out;  ///< FILE.mp4, FILE.gif or DIR/; empty: out/<id>/<id>_<model>.mp4.
 };
 
 /// What to draw, for callers that already have runs (the reproduce report).
 struct RenderJob {
   std::vector<const SceneRun*> runs;  ///< One or two runs, drawn left to right.
-  std::string view = "overhead";      ///< overhead, perspective or both.
+  std::string view = "overhead";      ///< As RenderOptions::view.
   double fps = 30.0;                  ///< [1/s]
   int width_px = 1280;
   int height_px = 720;
   double scale_mm_per_px = 0.0;  ///< 0: fit.
   double end_s = 0.0;            ///< 0: the longest run's end.
+  double still_s = -1.0;         ///< >= 0: only the frame at this time, to `out` (.png).
   std::filesystem::path out;     ///< .mp4, .gif, or a folder for PNG frames.
   bool progress = true;          ///< Progress line on stderr.
 };
