@@ -17,6 +17,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SIDESWIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SIDESWIPE_BUILD_TESTS "Build the GoogleTest executables" ON)
 option(SIDESWIPE_BUILD_BENCH "Build the Google Benchmark executables" ON)
+# The Python module `sideswipe` (python/, docs/python.md); the sanitizer presets turn it off (an
+# ASan-built module cannot load into a plain interpreter).
+option(SIDESWIPE_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+# Every static library is linked into a shared object as well (the Python module, the GL module),
+# so all code is position-independent; -fno-semantic-interposition (below) keeps the inlining of
+# a non-PIC build.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # --- Dependencies (docs/toolchain.md). All found now, even those only later folders use. -------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -49,7 +56,7 @@ set(SIDESWIPE_VERSION_STRING "${PROJECT_VERSION}+${SIDESWIPE_GIT_COMMIT}")
 
 # --- Warnings and sanitizers for our own targets only. -----------------------------------------
 add_library(sideswipe_options INTERFACE)
-target_compile_options(sideswipe_options INTERFACE -Wall -Wextra -Werror)
+target_compile_options(sideswipe_options INTERFACE -Wall -Wextra -Werror -fno-semantic-interposition)
 # GCC 12 reports false -Wrestrict errors inside libstdc++ for `"literal" + std::string` at -O2/-O3
 # (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
@@ -94,8 +101,6 @@ sideswipe_add_library(render render sideswipe_core PNG::PNG ${CMAKE_DL_LIBS})
 file(GLOB _gl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/render/gl/*.cpp)
 add_library(sideswipe_gl MODULE ${_gl_sources})
 target_link_libraries(sideswipe_gl PRIVATE sideswipe_render PkgConfig::OSMESA)
-# The module links these two static libraries into a shared object.
-set_target_properties(sideswipe_core sideswipe_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(sideswipe_gl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(sideswipe_render PRIVATE
                            SIDESWIPE_GL_MODULE_PATH="$<TARGET_FILE:sideswipe_gl>")
@@ -181,6 +186,11 @@ if(SIDESWIPE_BUILD_TESTS)
                            ENVIRONMENT "TMPDIR=${PROJECT_BINARY_DIR}/test-tmp")
     endforeach()
   endforeach()
+endif()
+
+# --- The Python module (python/): after the tests, which it adds to. ---------------------------
+if(SIDESWIPE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # --- Benchmarks: one executable per bench/*.cpp, never run by ctest. ---------------------------

@@ -10,6 +10,7 @@
 #include "cli/progress_bar.h"
 #include "cli/render_command.h"
 #include "cli/scene_run.h"
+#include "core/atomic_folder.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "diagnose/reproduction.h"
@@ -75,6 +76,24 @@ std::optional<report::RenderedAnimation> RenderAnimation(const studies::Reproduc
   return outcome;
 }
 
+/// The benchmark results `reproduce` reads are kept in the new folder when they lie inside the
+/// output folder (scripts/run writes them to results/bench before the report): copied to the same
+/// place in the staging folder, so the swap keeps them.
+void KeepBenchmarkFiles(const std::string& benchmarks, const core::AtomicFolder& folder) {
+  if (benchmarks.empty()) return;
+  const fs::path from = fs::absolute(benchmarks).lexically_normal();
+  const fs::path inside = from.lexically_relative(folder.destination());
+  if (inside.empty() || inside == "." || *inside.begin() == "..") return;
+  std::error_code ec;
+  fs::create_directories((folder.staging() / inside).parent_path(), ec);
+  fs::copy(from, folder.staging() / inside, fs::copy_options::recursive, ec);
+  if (ec) {
+    throw core::InputError(
+        "--benchmarks " + benchmarks, "\"" + benchmarks + "\"",
+        "a folder that can be copied into the new report (" + ec.message() + ")");
+  }
+}
+
 }  // namespace
 
 int RunReproduce(const ReproduceOptions& options) {
@@ -108,12 +127,17 @@ int RunReproduce(const ReproduceOptions& options) {
     std::cerr << "  " << f.id << " failed: " << f.message << "\n";
   }
 
+  // The report folder is written whole into a staging folder and swapped in at the end
+  // (core/atomic_folder.h): killed at any moment, `out` is the old report or the new one.
   const fs::path out(options.out_dir);
+  core::AtomicFolder folder(out);
+  KeepBenchmarkFiles(options.benchmarks, folder);
   std::cerr << "rendering the animation\n";
-  input.animation = RenderAnimation(results.studies, out);
+  input.animation = RenderAnimation(results.studies, folder.staging());
   input.results = &results;
   std::cerr << "writing the report\n";
-  report::WriteReport(out, std::move(input));
+  report::WriteReport(folder.staging(), std::move(input));
+  folder.Commit();
   std::cerr << "wrote " << (out / "REPORT.md").string() << ", "
             << (out / "summary_table.csv").string() << "\n";
   return results.studies.failures.empty() ? 0 : 3;

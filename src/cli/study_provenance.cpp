@@ -1,30 +1,14 @@
 // Study provenance file (see study_provenance.h).
 #include "cli/study_provenance.h"
 
-#include <cstdio>
-
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
+#include "core/quoted_string.h"
 #include "core/trajectory_io.h"
 
 namespace sideswipe::cli {
 
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned char>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string JsonString(const std::string& text) { return core::QuotedString(text); }
 
 void WriteStudyProvenance(const std::filesystem::path& dir, const std::string& command,
                           const core::Scenario& scenario,

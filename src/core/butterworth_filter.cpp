@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace sideswipe::core {
 
@@ -47,26 +48,86 @@ std::array<double, 2> SteadyStateInitialState(const BiquadCoefficients& c) {
   return {z1, z2};
 }
 
-std::vector<double> FiltFilt(const BiquadCoefficients& c, const std::vector<double>& x) {
-  const std::size_t n = x.size();
-  if (n < 2) return x;
+namespace {
+
+/// One pass of the DF-II-T recurrence over `lanes` interleaved signals of `buffer` (sample i of
+/// signal j at i * stride + first + j), in place, forward or backward, each signal's state
+/// started at the steady state `zi` scaled by its first sample of the pass. The same operations
+/// in the same order as FilterForward, so every value is FilterForward's.
+template <std::size_t kLanes>
+void PassLanes(const BiquadCoefficients& c, const std::array<double, 2>& zi, double* buffer,
+               std::size_t samples, std::size_t stride, bool backward) {
+  double z1[kLanes], z2[kLanes];
+  const std::size_t start = backward ? samples - 1 : 0;
+  for (std::size_t j = 0; j < kLanes; ++j) {
+    z1[j] = zi[0] * buffer[start * stride + j];
+    z2[j] = zi[1] * buffer[start * stride + j];
+  }
+  for (std::size_t n = 0; n < samples; ++n) {
+    double* row = buffer + (backward ? samples - 1 - n : n) * stride;
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const double x = row[j];
+      const double yi = c.b[0] * x + z1[j];
+      z1[j] = c.b[1] * x - c.a[1] * yi + z2[j];
+      z2[j] = c.b[2] * x - c.a[2] * yi;
+      row[j] = yi;
+    }
+  }
+}
+
+void Pass(const BiquadCoefficients& c, const std::array<double, 2>& zi, double* buffer,
+          std::size_t samples, std::size_t stride, std::size_t lanes, bool backward) {
+  // Four lanes at a time keeps every state in a register.
+  for (; lanes >= 4; lanes -= 4, buffer += 4)
+    PassLanes<4>(c, zi, buffer, samples, stride, backward);
+  switch (lanes) {
+    case 3:
+      return PassLanes<3>(c, zi, buffer, samples, stride, backward);
+    case 2:
+      return PassLanes<2>(c, zi, buffer, samples, stride, backward);
+    case 1:
+      return PassLanes<1>(c, zi, buffer, samples, stride, backward);
+    default:
+      return;
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> FiltFiltEach(const BiquadCoefficients& c,
+                                              const std::vector<std::vector<double>>& signals) {
+  if (signals.empty()) return {};
+  const std::size_t n = signals.front().size();
+  for (const std::vector<double>& x : signals) {
+    if (x.size() != n) throw std::invalid_argument("FiltFiltEach: signals of different lengths");
+  }
+  if (n < 2) return signals;
   constexpr std::size_t kDefaultPad = 9;  // scipy: 3 * max(len(a), len(b)).
   const std::size_t pad = std::min(kDefaultPad, n - 1);
-  // Odd extension: 2*x[0] - x[pad..1], x, 2*x[n-1] - x[n-2..n-1-pad].
-  std::vector<double> ext;
-  ext.reserve(n + 2 * pad);
-  for (std::size_t i = pad; i >= 1; --i) ext.push_back(2.0 * x.front() - x[i]);
-  ext.insert(ext.end(), x.begin(), x.end());
-  for (std::size_t i = 1; i <= pad; ++i) ext.push_back(2.0 * x.back() - x[n - 1 - i]);
-
+  const std::size_t lanes = signals.size();
+  const std::size_t m = n + 2 * pad;
+  // Odd extension of each signal: 2*x[0] - x[pad..1], x, 2*x[n-1] - x[n-2..n-1-pad].
+  std::vector<double> buffer(m * lanes);
+  for (std::size_t j = 0; j < lanes; ++j) {
+    const std::vector<double>& x = signals[j];
+    std::size_t i = 0;
+    for (std::size_t k = pad; k >= 1; --k) buffer[(i++) * lanes + j] = 2.0 * x.front() - x[k];
+    for (std::size_t k = 0; k < n; ++k) buffer[(i++) * lanes + j] = x[k];
+    for (std::size_t k = 1; k <= pad; ++k)
+      buffer[(i++) * lanes + j] = 2.0 * x.back() - x[n - 1 - k];
+  }
   const std::array<double, 2> zi = SteadyStateInitialState(c);
-  auto scaled = [&](double s) { return std::array<double, 2>{zi[0] * s, zi[1] * s}; };
-  std::vector<double> forward = FilterForward(c, ext, scaled(ext.front()));
-  std::reverse(forward.begin(), forward.end());
-  std::vector<double> backward = FilterForward(c, forward, scaled(forward.front()));
-  std::reverse(backward.begin(), backward.end());
-  return std::vector<double>(backward.begin() + static_cast<std::ptrdiff_t>(pad),
-                             backward.end() - static_cast<std::ptrdiff_t>(pad));
+  Pass(c, zi, buffer.data(), m, lanes, lanes, /*backward=*/false);
+  Pass(c, zi, buffer.data(), m, lanes, lanes, /*backward=*/true);
+  std::vector<std::vector<double>> out(lanes, std::vector<double>(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t j = 0; j < lanes; ++j) out[j][k] = buffer[(k + pad) * lanes + j];
+  }
+  return out;
+}
+
+std::vector<double> FiltFilt(const BiquadCoefficients& c, const std::vector<double>& x) {
+  return std::move(FiltFiltEach(c, {x}).front());
 }
 
 std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double cutoff_hz,

@@ -32,6 +32,13 @@ std::array<double, 2> SteadyStateInitialState(const BiquadCoefficients& c);
 /// than the padding use a padding of size(x) - 1; fewer than 2 samples are returned unchanged.
 std::vector<double> FiltFilt(const BiquadCoefficients& c, const std::vector<double>& x);
 
+/// FiltFilt of several signals of one length at once; each result equals FiltFilt of that signal
+/// bit for bit. The signals' recurrences run interleaved, so the processor overlaps them (one
+/// biquad's recurrence is a chain of dependent multiply-adds; the summary filters four signals).
+/// Throws std::invalid_argument when the lengths differ.
+std::vector<std::vector<double>> FiltFiltEach(const BiquadCoefficients& c,
+                                              const std::vector<std::vector<double>>& signals);
+
 /// Convenience: zero-phase 2nd-order Butterworth low-pass of `x` sampled at `sample_hz` [Hz].
 std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double cutoff_hz,
                                      double sample_hz);

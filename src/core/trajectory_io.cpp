@@ -22,55 +22,13 @@ using units::kKph_mps;
 /// A time-history cell: ten significant digits.
 std::string Cell(double value) { return CsvNumber(value, "%.10g"); }
 
-/// The columns of timeseries.csv: time, the bullet's, the target's, then the contact's.
+/// The columns of timeseries.csv as cells: ten significant digits of each column's value.
 const CsvTable<Sample>& TimeseriesTable() {
   static const CsvTable<Sample> table = [] {
-    using Vehicle = double (*)(const VehicleSample&);
-    std::vector<CsvColumn<Sample>> columns = {{"t_s", [](const Sample& s) { return Cell(s.t_s); }}};
-    const std::pair<const char*, Vehicle> vehicle_columns[] = {
-        {"x_m", [](const VehicleSample& v) { return v.x_m; }},
-        {"y_m", [](const VehicleSample& v) { return v.y_m; }},
-        {"psi_deg", [](const VehicleSample& v) { return v.psi_rad / kDeg_rad; }},
-        {"vx_kph", [](const VehicleSample& v) { return v.u_mps / kKph_mps; }},
-        {"vy_kph", [](const VehicleSample& v) { return v.v_mps / kKph_mps; }},
-        {"yaw_rate_dps", [](const VehicleSample& v) { return v.r_radps / kDeg_rad; }},
-        {"ax_g", [](const VehicleSample& v) { return v.ax_mps2 / kG_mps2; }},
-        {"ay_g", [](const VehicleSample& v) { return v.ay_mps2 / kG_mps2; }},
-        {"yaw_accel_dps2", [](const VehicleSample& v) { return v.yaw_accel_radps2 / kDeg_rad; }},
-        {"front_axle_force_N", [](const VehicleSample& v) { return v.front_axle_force_N; }},
-        {"rear_axle_force_N", [](const VehicleSample& v) { return v.rear_axle_force_N; }},
-        {"front_axle_slip_bool",
-         [](const VehicleSample& v) { return v.front_axle == AxleState::kSlip ? 1.0 : 0.0; }},
-        {"rear_axle_slip_bool",
-         [](const VehicleSample& v) { return v.rear_axle == AxleState::kSlip ? 1.0 : 0.0; }},
-        {"roll_deg", [](const VehicleSample& v) { return v.roll_rad / kDeg_rad; }},
-        {"pitch_deg", [](const VehicleSample& v) { return v.pitch_rad / kDeg_rad; }},
-        {"heave_m", [](const VehicleSample& v) { return v.heave_m; }},
-    };
-    for (const bool target : {false, true}) {
-      // Pairs, not structured bindings: clang 14 (the fuzz preset) cannot capture a binding.
-      for (const auto& column : vehicle_columns) {
-        const Vehicle value = column.second;
-        columns.push_back({std::string(target ? "target_" : "bullet_") + column.first,
-                           [target, value](const Sample& s) {
-                             return Cell(value(target ? s.target : s.bullet));
-                           }});
-      }
-    }
-    const std::pair<const char*, double (*)(const ContactSample&)> contact_columns[] = {
-        {"contact_overlap_m", [](const ContactSample& c) { return c.overlap_m; }},
-        {"contact_fn_N", [](const ContactSample& c) { return c.normal_force_N; }},
-        {"contact_ft_N", [](const ContactSample& c) { return c.tangent_force_N; }},
-        {"contact_s_m", [](const ContactSample& c) { return c.position_m; }},
-        {"contact_state_enum",
-         [](const ContactSample& c) { return static_cast<double>(static_cast<int>(c.state)); }},
-        {"contact_height_m", [](const ContactSample& c) { return c.height_m; }},
-        {"contact_max_crush_m", [](const ContactSample& c) { return c.max_crush_m; }},
-    };
-    for (const auto& column : contact_columns) {
-      const auto value = column.second;
-      columns.push_back(
-          {column.first, [value](const Sample& s) { return Cell(value(s.contact)); }});
+    std::vector<CsvColumn<Sample>> columns;
+    for (const TimeseriesColumn& column : TimeseriesColumns()) {
+      const TimeseriesColumn::Value value = column.value;
+      columns.push_back({column.name, [value](const Sample& s) { return Cell(value(s)); }});
     }
     return CsvTable<Sample>(std::move(columns));
   }();
@@ -205,6 +163,58 @@ json VehicleSummaryJson(const VehicleSummary& v) {
 }
 
 }  // namespace
+
+const std::vector<TimeseriesColumn>& TimeseriesColumns() {
+  static const std::vector<TimeseriesColumn> columns = [] {
+    using Vehicle = double (*)(const VehicleSample&);
+    std::vector<TimeseriesColumn> out = {{"t_s", [](const Sample& s) { return s.t_s; }}};
+    const std::pair<const char*, Vehicle> vehicle_columns[] = {
+        {"x_m", [](const VehicleSample& v) { return v.x_m; }},
+        {"y_m", [](const VehicleSample& v) { return v.y_m; }},
+        {"psi_deg", [](const VehicleSample& v) { return v.psi_rad / kDeg_rad; }},
+        {"vx_kph", [](const VehicleSample& v) { return v.u_mps / kKph_mps; }},
+        {"vy_kph", [](const VehicleSample& v) { return v.v_mps / kKph_mps; }},
+        {"yaw_rate_dps", [](const VehicleSample& v) { return v.r_radps / kDeg_rad; }},
+        {"ax_g", [](const VehicleSample& v) { return v.ax_mps2 / kG_mps2; }},
+        {"ay_g", [](const VehicleSample& v) { return v.ay_mps2 / kG_mps2; }},
+        {"yaw_accel_dps2", [](const VehicleSample& v) { return v.yaw_accel_radps2 / kDeg_rad; }},
+        {"front_axle_force_N", [](const VehicleSample& v) { return v.front_axle_force_N; }},
+        {"rear_axle_force_N", [](const VehicleSample& v) { return v.rear_axle_force_N; }},
+        {"front_axle_slip_bool",
+         [](const VehicleSample& v) { return v.front_axle == AxleState::kSlip ? 1.0 : 0.0; }},
+        {"rear_axle_slip_bool",
+         [](const VehicleSample& v) { return v.rear_axle == AxleState::kSlip ? 1.0 : 0.0; }},
+        {"roll_deg", [](const VehicleSample& v) { return v.roll_rad / kDeg_rad; }},
+        {"pitch_deg", [](const VehicleSample& v) { return v.pitch_rad / kDeg_rad; }},
+        {"heave_m", [](const VehicleSample& v) { return v.heave_m; }},
+    };
+    for (const bool target : {false, true}) {
+      // Pairs, not structured bindings: clang 14 (the fuzz preset) cannot capture a binding.
+      for (const auto& column : vehicle_columns) {
+        const Vehicle value = column.second;
+        out.push_back(
+            {std::string(target ? "target_" : "bullet_") + column.first,
+             [target, value](const Sample& s) { return value(target ? s.target : s.bullet); }});
+      }
+    }
+    const std::pair<const char*, double (*)(const ContactSample&)> contact_columns[] = {
+        {"contact_overlap_m", [](const ContactSample& c) { return c.overlap_m; }},
+        {"contact_fn_N", [](const ContactSample& c) { return c.normal_force_N; }},
+        {"contact_ft_N", [](const ContactSample& c) { return c.tangent_force_N; }},
+        {"contact_s_m", [](const ContactSample& c) { return c.position_m; }},
+        {"contact_state_enum",
+         [](const ContactSample& c) { return static_cast<double>(static_cast<int>(c.state)); }},
+        {"contact_height_m", [](const ContactSample& c) { return c.height_m; }},
+        {"contact_max_crush_m", [](const ContactSample& c) { return c.max_crush_m; }},
+    };
+    for (const auto& column : contact_columns) {
+      const auto value = column.second;
+      out.push_back({column.first, [value](const Sample& s) { return value(s.contact); }});
+    }
+    return out;
+  }();
+  return columns;
+}
 
 std::string TimeseriesCsvHeader() {
   std::string header = TimeseriesTable().HeaderLine();

@@ -1,17 +1,31 @@
 // Writers of recorded results: the time history as CSV (columns `<quantity>_<unit>`, the names of
-// docs/measured-data.md where it has one, so a timeseries file is also a valid measured-data file), the
-// summary as JSON with its provenance (version, the resolved scene with every default filled in).
-// All writes are atomic (atomic_file.h). The only core file that includes nlohmann-json.
+// docs/measured-data.md where it has one, so a timeseries file is also a valid measured-data file),
+// the summary as JSON with its provenance (version, the resolved scene with every default filled
+// in). All writes are atomic (atomic_file.h). The only core file that includes nlohmann-json.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "core/scenario.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
 
 namespace sideswipe::core {
+
+/// One column of the time history: its CSV name and its value at a sample in that unit (the
+/// CSV's cells are these values to ten significant digits; the Python module's arrays hold them
+/// whole, docs/python.md).
+struct TimeseriesColumn {
+  using Value = std::function<double(const Sample&)>;
+  std::string name;
+  Value value;
+};
+
+/// The time-history columns in CSV order.
+const std::vector<TimeseriesColumn>& TimeseriesColumns();
 
 /// Header of the timeseries CSV, comma-separated, without newline.
 std::string TimeseriesCsvHeader();

@@ -43,12 +43,24 @@ double PeakWithSign(const std::vector<double>& x, double sign) {
   return peak;
 }
 
-std::vector<double> Filtered(const std::vector<double>& x, double cutoff_hz, double sample_hz) {
-  const auto pad = static_cast<std::size_t>(std::lround(kPreContactPad_s * sample_hz));
-  std::vector<double> padded(pad, 0.0);
-  padded.insert(padded.end(), x.begin(), x.end());
-  const std::vector<double> y = LowPassZeroPhase(padded, cutoff_hz, sample_hz);
-  return std::vector<double>(y.begin() + static_cast<std::ptrdiff_t>(pad), y.end());
+/// The filtered a_x and a_y of the bullet and the target (in that order), filtered together
+/// (FiltFiltEach: the same values as one signal at a time, in a quarter of the time).
+std::vector<std::vector<double>> FilteredAccelerations(const Trajectory& trajectory,
+                                                       double cutoff_hz) {
+  const std::vector<Sample>& samples = trajectory.samples;
+  const auto pad = static_cast<std::size_t>(std::lround(kPreContactPad_s * trajectory.sample_hz));
+  std::vector<std::vector<double>> padded(4, std::vector<double>(pad + samples.size(), 0.0));
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    padded[0][pad + i] = samples[i].bullet.ax_mps2;
+    padded[1][pad + i] = samples[i].bullet.ay_mps2;
+    padded[2][pad + i] = samples[i].target.ax_mps2;
+    padded[3][pad + i] = samples[i].target.ay_mps2;
+  }
+  std::vector<std::vector<double>> filtered =
+      FiltFiltEach(DesignButterworthLowPass(cutoff_hz, trajectory.sample_hz), padded);
+  for (std::vector<double>& y : filtered)
+    y.erase(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(pad));
+  return filtered;
 }
 
 /// Inertial CG velocity (X, Y) of a vehicle sample [m/s].
@@ -60,7 +72,8 @@ std::array<double, 2> InertialVelocity(const VehicleSample& s) {
 
 VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
                                 const std::function<const VehicleSample&(const Sample&)>& pick,
-                                double push_sign, double filter_hz, bool reached_common_velocity,
+                                double push_sign, const std::vector<double>& ax_f,
+                                const std::vector<double>& ay_f, bool reached_common_velocity,
                                 double delta_v_common_mps) {
   const std::vector<Sample>& samples = trajectory.samples;
   std::vector<double> ax, ay, r;
@@ -81,8 +94,6 @@ VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
   }
   summary.peak_ax_raw_mps2 = SignedPeak(ax);
   summary.peak_ay_raw_mps2 = PeakWithSign(ay, push_sign);
-  const std::vector<double> ax_f = Filtered(ax, filter_hz, trajectory.sample_hz);
-  const std::vector<double> ay_f = Filtered(ay, filter_hz, trajectory.sample_hz);
   summary.peak_ax_mps2 = SignedPeak(ax_f);
   summary.peak_ay_mps2 = PeakWithSign(ay_f, push_sign);
   summary.peak_ay_opposite_mps2 = PeakWithSign(ay_f, -push_sign);
@@ -109,13 +120,15 @@ Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   }
   const KeyInstants& key = trajectory.key;
   const double target_push = scenario.impact.struck_side == StruckSide::kLeft ? 1.0 : -1.0;
+  const std::vector<std::vector<double>> filtered =
+      FilteredAccelerations(trajectory, scenario.solver.filter_hz);
   Summary summary;
   summary.target = SummarizeVehicle(
       trajectory, [](const Sample& s) -> const VehicleSample& { return s.target; }, target_push,
-      scenario.solver.filter_hz, key.reached_common_velocity, key.target_delta_v_common_mps);
+      filtered[2], filtered[3], key.reached_common_velocity, key.target_delta_v_common_mps);
   summary.bullet = SummarizeVehicle(
       trajectory, [](const Sample& s) -> const VehicleSample& { return s.bullet; }, -target_push,
-      scenario.solver.filter_hz, key.reached_common_velocity, key.bullet_delta_v_common_mps);
+      filtered[0], filtered[1], key.reached_common_velocity, key.bullet_delta_v_common_mps);
 
   const double last_t_s = trajectory.samples.back().t_s;
   ContactSummary& c = summary.contact;

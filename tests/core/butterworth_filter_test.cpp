@@ -86,5 +86,24 @@ TEST(ButterworthFilterTest, ShortSignalsAndBadCutoff) {
   EXPECT_THROW(DesignButterworthLowPass(0.0, kSampleHz), std::invalid_argument);
 }
 
+TEST(ButterworthFilterTest, SignalsFilteredTogetherEqualEachFilteredAlone) {
+  // Five signals run as a group of four lanes and one; each must equal its own single-lane
+  // filtering exactly (the same operations in the same order), since the summary filters its
+  // four accelerations together and the golden runs must not move.
+  const BiquadCoefficients c = DesignButterworthLowPass(kCutoffHz, kSampleHz);
+  std::vector<std::vector<double>> signals;
+  for (int k = 0; k < 5; ++k) signals.push_back(Sine(3.0 + 40.0 * k, 0.5, 0.1 * k));
+  const std::vector<std::vector<double>> together = FiltFiltEach(c, signals);
+  ASSERT_EQ(together.size(), signals.size());
+  for (std::size_t k = 0; k < signals.size(); ++k) {
+    const std::vector<double> alone = FiltFiltEach(c, {signals[k]}).front();
+    ASSERT_EQ(together[k].size(), alone.size());
+    for (std::size_t i = 0; i < alone.size(); ++i) {
+      ASSERT_EQ(together[k][i], alone[i]) << "signal " << k << ", sample " << i;
+    }
+  }
+  EXPECT_THROW(FiltFiltEach(c, {{1.0, 2.0}, {1.0}}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sideswipe::core

@@ -1,0 +1,25 @@
+// Quoted, escaped strings (see quoted_string.h).
+#include "core/quoted_string.h"
+
+#include <cstdio>
+
+namespace sideswipe::core {
+
+std::string QuotedString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned char>(c));
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace sideswipe::core
