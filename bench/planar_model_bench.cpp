@@ -18,9 +18,14 @@ using namespace sideswipe;
 /// Refinement factor of the reference run's largest step and tolerances [-].
 constexpr double kRefinement = 100.0;
 
+/// Test O3 at k = 110 lbf/in to 3 s.
+core::Scenario LoadO3To3s() {
+  return core::LoadScenario(bench::TestScene("O3"),
+                            {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3"});
+}
+
 void BM_PlanarO3To3s(benchmark::State& state) {
-  const core::Scenario scenario = core::LoadScenario(
-      bench::TestScene("O3"), {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3"});
+  const core::Scenario scenario = LoadO3To3s();
   const models::RunOptions options{.record_forces = false};
   core::Trajectory trajectory;
   for (auto _ : state) {
@@ -40,5 +45,32 @@ void BM_PlanarO3To3s(benchmark::State& state) {
   state.counters["steps"] = trajectory.key.steps;
 }
 BENCHMARK(BM_PlanarO3To3s)->Unit(benchmark::kMicrosecond);
+
+/// The same run with its summary (filtered peaks, delta-V): what `tune` and the Monte Carlo pay
+/// per evaluation (issue 15 target: at most 100 us).
+void BM_PlanarO3To3sWithSummary(benchmark::State& state) {
+  const core::Scenario scenario = LoadO3To3s();
+  const models::RunOptions options{.record_forces = false};
+  core::Trajectory trajectory;
+  for (auto _ : state) {
+    models::Run(scenario, models::ModelKind::kSpring, trajectory, options);
+    const core::Summary summary = core::Summarize(trajectory, scenario);
+    benchmark::DoNotOptimize(summary.target.peak_ax_mps2);
+  }
+  state.counters["samples"] = static_cast<double>(trajectory.samples.size());
+}
+BENCHMARK(BM_PlanarO3To3sWithSummary)->Unit(benchmark::kMicrosecond);
+
+/// The summary alone of that run.
+void BM_SummaryO3To3s(benchmark::State& state) {
+  const core::Scenario scenario = LoadO3To3s();
+  const core::Trajectory trajectory =
+      models::Run(scenario, models::ModelKind::kSpring, {.record_forces = false});
+  for (auto _ : state) {
+    const core::Summary summary = core::Summarize(trajectory, scenario);
+    benchmark::DoNotOptimize(summary.target.peak_ax_mps2);
+  }
+}
+BENCHMARK(BM_SummaryO3To3s)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
