@@ -1,15 +1,25 @@
 // Renderer benchmarks: frames a second of O3 at 1280x720 with encoding excluded (draw, resolve and
-// read back; target >= 150 frames/s), the same for scene geometry alone, and the wall time of a
-// 1.5 s event rendered to MP4 at 60 frames/s through ffmpeg (target <= 10 s).
+// read back; target >= 150 frames/s, and a drawn 4x frame at most 1.5 times an empty one), the
+// same for scene geometry alone, the presentation view at 1920x1080, PNG frames (one file, and a
+// folder through the writer threads; target >= 60 frames/s) and the wall time of a 1.5 s event
+// rendered to MP4 at 60 frames/s through ffmpeg (target <= 10 s). Frame benchmarks also report
+// the process's CPU time (llvmpipe's threads included), steadier than wall time on a loaded
+// machine.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "bench/bench_data.h"
 #include "core/scenario_loader.h"
 #include "models/model_run.h"
 #include "render/camera.h"
+#include "render/follow_camera.h"
 #include "render/frame_renderer.h"
+#include "render/png_frame_writer.h"
+#include "render/png_io.h"
+#include "render/run_media.h"
 #include "render/scene_geometry.h"
 #include "render/snapshot_builder.h"
 #include "render/video_writer.h"
@@ -54,8 +64,10 @@ void BM_RenderFrame1280x720(benchmark::State& state) {
 BENCHMARK(BM_RenderFrame1280x720)
     ->ArgName("samples")
     ->Arg(4)
+    ->Arg(2)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 void BM_SceneGeometry(benchmark::State& state) {
@@ -103,5 +115,91 @@ BENCHMARK(BM_EmptyFrame1280x720)
     ->Arg(2)
     ->Arg(1)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+}  // namespace
+
+namespace {
+using namespace sideswipe;
+
+/// 30 rendered O3 frames at 1280x720 (overhead, 4x), for the PNG benchmarks.
+const std::vector<render::Image>& O3Frames() {
+  static const std::vector<render::Image> frames = [] {
+    const render::SnapshotBuilder builder(O3(), O3Run());
+    render::FrameRenderer renderer(1280, 720);
+    std::vector<render::Image> out;
+    for (int k = 0; k < 30; ++k)
+      out.push_back(renderer.Render({O3Panel(builder, k / 20.0, 1280, 720)}));
+    return out;
+  }();
+  return frames;
+}
+
+/// One PNG frame written by one thread at zlib level `range(0)`.
+void BM_WritePng1280x720(benchmark::State& state) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "sideswipe_bench.png";
+  const auto& frames = O3Frames();
+  std::size_t k = 0, bytes = 0;
+  for (auto _ : state) {
+    render::WritePng(out, frames[k++ % frames.size()], static_cast<int>(state.range(0)));
+    bytes = std::filesystem::file_size(out);
+  }
+  std::filesystem::remove(out);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["kB_per_frame"] = bytes / 1000.0;
+}
+BENCHMARK(BM_WritePng1280x720)
+    ->ArgName("level")
+    ->Arg(1)
+    ->Arg(6)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// A folder of 30 PNG frames through the writer's `range(0)` threads at level 1, as
+/// `sideswipe render --out DIR/` writes them (drawing excluded).
+void BM_PngFolder1280x720(benchmark::State& state) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "sideswipe_bench_frames";
+  std::filesystem::create_directories(dir);
+  const auto& frames = O3Frames();
+  for (auto _ : state) {
+    render::PngFrameWriter writer(static_cast<int>(state.range(0)), 1);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      writer.Write(dir / ("frame_" + std::to_string(k) + ".png"), frames[k]);
+    }
+    writer.Finish();
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["frames_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * frames.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PngFolder1280x720)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// The presentation view of O3 at 1920x1080, 4x antialiasing (draw, resolve, read back).
+void BM_PresentationFrame1920x1080(benchmark::State& state) {
+  const render::SnapshotBuilder builder(O3(), O3Run());
+  const render::FollowCamera camera(builder, builder.EndTime_s());
+  render::FrameRenderer renderer(1920, 1080);
+  render::Image image;
+  int k = 0;
+  for (auto _ : state) {
+    const double t_s = (k++ % 90) / 60.0;
+    render::Panel panel;
+    panel.camera = camera.At(t_s, 1920, 1080);
+    panel.frame = builder.At(t_s);
+    renderer.Render({panel}, image);
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PresentationFrame1920x1080)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 }  // namespace

@@ -22,8 +22,17 @@ struct FileCloser {
   }
 };
 
+/// Every pixel fully opaque (the renderer's frames): the file is written as RGB, a quarter less.
+bool Opaque(const Image& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+    if (image.rgba[i] != 255) return false;
+  }
+  return true;
+}
+
 /// Returns false on a libpng error.
-bool WritePngStream(std::FILE* file, const Image& image, int compression_level, png_bytep* rows) {
+bool WritePngStream(std::FILE* file, const Image& image, int compression_level, bool opaque,
+                    png_bytep* rows) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -34,10 +43,12 @@ bool WritePngStream(std::FILE* file, const Image& image, int compression_level, 
   png_init_io(png, file);
   png_set_compression_level(png, compression_level);
   png_set_filter(png, 0, compression_level <= 1 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB_ALPHA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, image.width, image.height, 8,
+               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_rows(png, info, rows);
-  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  png_write_png(png, info, opaque ? PNG_TRANSFORM_STRIP_FILLER_AFTER : PNG_TRANSFORM_IDENTITY,
+                nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
 }
@@ -85,7 +96,7 @@ void WritePng(const std::filesystem::path& path, const Image& image, int compres
   {
     FileCloser file{std::fopen(temporary.c_str(), "wb")};
     if (!file.file) throw core::InputError(path.string() + ": cannot write (folder missing?)");
-    ok = WritePngStream(file.file, image, compression_level, rows.data());
+    ok = WritePngStream(file.file, image, compression_level, Opaque(image), rows.data());
     ok = ok && std::fflush(file.file) == 0;
   }
   std::error_code ec;

@@ -1,5 +1,6 @@
-// PNG files through libpng: 8-bit RGBA out (atomically: a temporary beside the file, then renamed),
-// any PNG in (palette, grey, 16-bit and alpha-less files are converted to 8-bit RGBA).
+// PNG files through libpng: 8-bit RGBA out, as RGB when every pixel is opaque (atomically: a
+// temporary beside the file, then renamed); any PNG in (palette, grey, 16-bit and alpha-less files
+// are converted to 8-bit RGBA).
 #pragma once
 
 #include <filesystem>

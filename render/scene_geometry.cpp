@@ -77,13 +77,14 @@ void AddBand(const Vector3d& a, const Vector3d& b, double width_m, Rgb8 color, T
 }
 
 /// Flat grid-line quads over the square of half size `half_m` around (cx, cy).
-void AddGround(double cx_m, double cy_m, double half_m, double line_m, const SceneStyle& style,
-               TriangleBatch& out) {
+void AddGround(double cx_m, double cy_m, double half_m, double line_m, bool overhead,
+               const SceneStyle& style, TriangleBatch& out) {
   const double ground_half_m = std::max(half_m, 150.0);
-  out.AddQuad({cx_m - ground_half_m, cy_m - ground_half_m, 0.0},
-              {cx_m + ground_half_m, cy_m - ground_half_m, 0.0},
-              {cx_m + ground_half_m, cy_m + ground_half_m, 0.0},
-              {cx_m - ground_half_m, cy_m + ground_half_m, 0.0}, style.ground);
+  if (!overhead)
+    out.AddQuad({cx_m - ground_half_m, cy_m - ground_half_m, 0.0},
+                {cx_m + ground_half_m, cy_m - ground_half_m, 0.0},
+                {cx_m + ground_half_m, cy_m + ground_half_m, 0.0},
+                {cx_m - ground_half_m, cy_m + ground_half_m, 0.0}, style.ground);
   const double step = style.grid_spacing_m;
   const double x0 = std::floor((cx_m - half_m) / step) * step;
   const double y0 = std::floor((cy_m - half_m) / step) * step;
@@ -212,7 +213,7 @@ void BuildSceneGeometry(const FrameSnapshot& frame, const Camera& camera, const 
     half_m = 0.5 * std::hypot(camera.width_px, camera.height_px) * camera.scale_m_per_px + 1.0;
     line_m = style.grid_line_width_px * camera.scale_m_per_px;
   }
-  AddGround(cx_m, cy_m, half_m, line_m, style, out);
+  AddGround(cx_m, cy_m, half_m, line_m, overhead, style, out);
   AddVehicle(frame.target, overhead, 0.0, style, out);
   // The bullet a centimetre higher, so overlapping bodies never fight over depth.
   AddVehicle(frame.bullet, overhead, 0.01, style, out);

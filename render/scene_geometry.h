@@ -1,10 +1,11 @@
-// Triangles of one panel's 3-D scene (no GL): the ground with a 1 m grid drawn as thin quads (GL
-// lines vanish under multisampling on llvmpipe), each vehicle as a lower body and a cabin at its
-// real length, width and height with its wheels, its two roof markers (the digitising targets,
-// drawn highest so nothing covers them from above), the contact point, the damage trace on the
-// target's struck side, the crush profile when there is one and the contact-force arrow ending at
-// the contact point. The overhead view draws the wheels as a plan (dark plates on the body), since
-// a body hides its wheels from straight above.
+// Triangles of one panel's 3-D scene (no GL): the ground (left out of the overhead view, where it
+// fills the panel and the drawer clears the panel to its colour instead) with a 1 m grid drawn as
+// thin quads (GL lines vanish under multisampling on llvmpipe), each vehicle as a lower body and a
+// cabin at its real length, width and height with its wheels, its two roof markers (the digitising
+// targets, drawn highest so nothing covers them from above), the contact point, the damage trace on
+// the target's struck side, the crush profile when there is one and the contact-force arrow ending
+// at the contact point. The overhead view draws the wheels as a plan (dark plates on the body),
+// since a body hides its wheels from straight above.
 #pragma once
 
 #include "render/camera.h"

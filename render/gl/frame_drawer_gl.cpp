@@ -160,7 +160,14 @@ class OsmesaFrameDrawer final : public FrameDrawer {
     glViewport(panel.left_px, y_gl, w, h);
     glScissor(panel.left_px, y_gl, w, h);
     glEnable(GL_SCISSOR_TEST);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    // The frame's clear already reset the depth of every panel. Straight from above, the ground
+    // fills the whole panel: a clear to its colour replaces the full-panel quad (scene_geometry.h),
+    // a fill llvmpipe does per tile without shading four samples a pixel.
+    if (panel.camera.kind == ViewKind::kOverhead) {
+      const Rgb8 g = options.style.ground;
+      glClearColor(g.r / 255.0f, g.g / 255.0f, g.b / 255.0f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     glMatrixMode(GL_PROJECTION);
     const Eigen::Matrix4d clip_from_world = panel.camera.projection * panel.camera.view;
     glLoadMatrixd(clip_from_world.data());

@@ -16,6 +16,7 @@
 #include "models/model_run.h"
 #include "render/camera.h"
 #include "render/frame_renderer.h"
+#include "render/png_frame_writer.h"
 #include "render/png_io.h"
 #include "render/run_media.h"
 #include "render/snapshot_builder.h"
@@ -211,6 +212,9 @@ RenderResult RenderRuns(const RenderJob& job) {
   if (!folder) {
     video = std::make_unique<render::VideoWriter>(job.out, job.width_px, job.height_px, job.fps);
   }
+  // PNG frames are compressed on two threads while the next frame is drawn (zlib level 1).
+  std::unique_ptr<render::PngFrameWriter> frames;
+  if (folder) frames = std::make_unique<render::PngFrameWriter>(2, 1);
   const auto start = std::chrono::steady_clock::now();
   render::Image image;
   for (int k = 0; k < result.frames; ++k) {
@@ -220,7 +224,7 @@ RenderResult RenderRuns(const RenderJob& job) {
     } else {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", k);
-      render::WritePng(job.out / name, image, 1);
+      frames->Write(job.out / name, image);
     }
     if (job.progress && (k % 5 == 4 || k + 1 == result.frames)) {
       Progress(k + 1, result.frames,
@@ -228,6 +232,7 @@ RenderResult RenderRuns(const RenderJob& job) {
     }
   }
   if (video) video->Finish();
+  if (frames) frames->Finish();
   render::WritePng(result.poster, renderer.Render(composer.PanelsAt(result.poster_t_s)));
   if (folder) {
     core::WriteFileAtomically(
