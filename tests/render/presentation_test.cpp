@@ -17,6 +17,7 @@
 #include "render/run_media.h"
 #include "render/snapshot_builder.h"
 #include "render/vehicle_mesh.h"
+#include "tests/render/pixel_count.h"
 #include "tests/render/synthetic_motion.h"
 
 namespace sideswipe::render {
@@ -110,19 +111,7 @@ TEST_F(PresentationTest, TheFollowCameraKeepsTheVehiclesMidpointAtTheImageCentre
   }
 }
 
-int CountNear(const Image& image, Rgb8 color, int tolerance) {
-  int n = 0;
-  for (int row = 0; row < image.height; ++row) {
-    for (int col = 0; col < image.width; ++col) {
-      const Rgb8 p = image.At(col, row);
-      if (std::abs(p.r - color.r) <= tolerance && std::abs(p.g - color.g) <= tolerance &&
-          std::abs(p.b - color.b) <= tolerance) {
-        ++n;
-      }
-    }
-  }
-  return n;
-}
+using testing::CountNear;
 
 TEST_F(PresentationTest, AStillAtPeakForceShowsBothBodiesTheRoadTheArrowAndTheCaption) {
   const double t_s = PosterTime_s(*scenario_, *trajectory_);

@@ -10,6 +10,7 @@
 #include "render/frame_renderer.h"
 #include "render/marker_finder.h"
 #include "render/snapshot_builder.h"
+#include "tests/render/pixel_count.h"
 #include "tests/render/synthetic_motion.h"
 
 namespace sideswipe::render {
@@ -103,19 +104,7 @@ class O3RenderTest : public ::testing::Test {
 core::Scenario* O3RenderTest::scenario_ = nullptr;
 core::Trajectory* O3RenderTest::trajectory_ = nullptr;
 
-int CountNear(const Image& image, Rgb8 color, int tolerance) {
-  int n = 0;
-  for (int row = 0; row < image.height; ++row) {
-    for (int col = 0; col < image.width; ++col) {
-      const Rgb8 p = image.At(col, row);
-      if (std::abs(p.r - color.r) <= tolerance && std::abs(p.g - color.g) <= tolerance &&
-          std::abs(p.b - color.b) <= tolerance) {
-        ++n;
-      }
-    }
-  }
-  return n;
-}
+using testing::CountNear;
 
 TEST_F(O3RenderTest, AFrameShowsTwoVehiclesAndFourMarkers) {
   const SnapshotBuilder builder(*scenario_, *trajectory_);
