@@ -419,6 +419,13 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
   md += MomentumBoundMarkdown(r, h);
 
   md += h + "# What the data cannot decide\n\n";
+  if (r.correlations.empty() && !r.parameters.empty() && r.parameters.front().std_error > 0.0) {
+    md += core::Format(
+        "- No two parameters of the final model have a linearised correlation beyond +/-0.9: "
+        "the %.0f data (priors included) fix each of them on its own, within the errors of the "
+        "parameter table; what they cannot fix is which generic term carries a force (below).\n",
+        r.data_count);
+  }
   if (!r.correlations.empty()) {
     std::string pairs;
     for (const SeriesCorrelation& c : r.correlations) {
@@ -430,12 +437,15 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
         "scalars fix only a combination of the two): " +
         pairs + ".\n";
   }
+  // For each round's best screened term and each added one: the terms it cannot be told from.
   std::string twins;
-  for (const SeriesScreenedTerm& t : r.screened) {
+  for (std::size_t i = 0; i < r.screened.size(); ++i) {
+    const SeriesScreenedTerm& t = r.screened[i];
     if (t.degenerate_with.empty()) continue;
     bool chosen = false;
     for (const std::string& term : r.terms) chosen = chosen || term == t.term;
-    if (!chosen && t.delta_chi2 < 1.0) continue;
+    const bool best_of_round = i == 0 || r.screened[i - 1].round != t.round;
+    if (!chosen && !best_of_round) continue;
     std::string with;
     for (std::size_t i = 0; i < t.degenerate_with.size() && i < 4; ++i)
       with += (with.empty() ? "" : ", ") + ("`" + t.degenerate_with[i] + "`");
