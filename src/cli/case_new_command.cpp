@@ -72,6 +72,9 @@ std::string CaseTemplateText(const CaseNewOptions& o) {
        "checked against the model\n"
        "# peak_ax_g = 0.2           # measured: struck car's peak longitudinal acceleration\n"
        "# crush_depth_in = 0.5      # measured: residual crush on the struck side\n\n";
+  s += "# [evidence]               # measured items with their uncertainty, for the posterior\n"
+       "#                              reconstruction (docs/reconstruction.md \"Evidence\")\n"
+       "# target_delta_v_kph = { value = 4.0, sd = 0.5 }\n\n";
   s += "[effects]\n"
        "# braked_target_mu = 0.7    # measured/assumed: the struck car held on its brakes "
        "(longitudinal tire force)\n\n";

@@ -151,6 +151,12 @@ CaseStudy RunCaseStudy(const core::Scenario& scenario, const CaseOptions& option
     c.evidence.push_back(
         Check("target delta-V", "km/h", *m.delta_v_mps / kKph_mps, r.target_delta_v_mps, kKph_mps));
   }
+  // An [evidence] delta-V (core/evidence_section.h) when [measured] has none.
+  const auto& dv = scenario.evidence[core::EvidenceKind::kTargetDeltaV];
+  if (!m.delta_v_mps && dv) {
+    c.evidence.push_back(
+        Check("target delta-V", "km/h", dv->value / kKph_mps, r.target_delta_v_mps, kKph_mps));
+  }
   if (m.peak_ax_g) {
     c.evidence.push_back(
         Check("target peak a_x", "g", *m.peak_ax_g, r.peak_target_ax_mps2, kG_mps2));
