@@ -17,6 +17,8 @@
 #include "core/scenario_loader.h"
 #include "core/units.h"
 #include "models/model_run.h"
+#include "render/png_io.h"
+#include "render/run_media.h"
 #include "report/case_report.h"
 #include "studies/case_study.h"
 
@@ -62,7 +64,7 @@ report::CaseAnimation Animate(const studies::SceneRun& run, const CaseCommandOpt
   a.height_px = h;
   RenderJob job;
   job.runs = {&run};
-  job.view = "both";
+  job.view = "presentation";
   job.fps = o.fps;
   job.width_px = w;
   job.height_px = h;
@@ -74,9 +76,23 @@ report::CaseAnimation Animate(const studies::SceneRun& run, const CaseCommandOpt
     a.poster_t_s = r.poster_t_s;
     a.mp4 = ReadBytes(r.video);
     a.poster_png = ReadBytes(r.poster);
-    a.stills.push_back({a.poster_png, Format("t = %.3f s, peak contact force: overhead view "
-                                             "(left) and perspective (right)",
-                                             r.poster_t_s)});
+    // Two stills at the peak contact force: the presentation view and the overhead view (the
+    // one to digitise), through render/run_media.h.
+    const std::pair<render::ViewKind, const char*> views[] = {
+        {render::ViewKind::kPresentation, "presentation view, the camera following the contact"},
+        {render::ViewKind::kOverhead, "overhead view of the whole run, fixed scale"}};
+    for (const auto& view : views) {
+      render::StillOptions still;
+      still.width_px = w;
+      still.height_px = h;
+      still.view = view.first;
+      const fs::path png =
+          dir / (view.first == render::ViewKind::kOverhead ? "still_overhead.png"
+                                                           : "still_presentation.png");
+      render::WritePng(png, render::RenderStill(run.scenario, run.trajectory, r.poster_t_s, still));
+      a.stills.push_back({ReadBytes(png),
+                          Format("t = %.3f s, peak contact force: %s", r.poster_t_s, view.second)});
+    }
   } catch (const core::ModelError& e) {
     a.error = e.what();
   } catch (const core::InputError& e) {

@@ -335,8 +335,9 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   h += "<h2 id=\"animation\">Animation of the median case</h2>\n";
   if (an.rendered) {
     h += Format(
-        "<p>%d frames at %.0f fps, %dx%d, spring model; the poster is the moment of "
-        "peak contact force (%.3f s).</p>\n",
+        "<p>%d frames at %.0f fps, %dx%d, spring model, the presentation view (a camera "
+        "that follows the contact); the poster and the stills are the moment of peak contact "
+        "force (%.3f s).</p>\n",
         an.frames, an.fps, an.width_px, an.height_px, an.poster_t_s);
     h += "<video controls muted playsinline preload=\"auto\" poster=\"data:image/png;base64," +
          core::Base64Encode(an.poster_png) +
