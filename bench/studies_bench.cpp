@@ -15,6 +15,7 @@
 #include "studies/edsmac_speed.h"
 #include "studies/model_tuning.h"
 #include "studies/paper_reproduction.h"
+#include "studies/posterior.h"
 #include "studies/reconstruction.h"
 #include "studies/speed_for_angle.h"
 #include "studies/stiffness_tuning.h"
@@ -93,6 +94,26 @@ void BM_Reconstruct10kSamples2Threads(benchmark::State& state) {
   state.counters["simulations"] = evaluations;
 }
 BENCHMARK(BM_Reconstruct10kSamples2Threads)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+
+void BM_PosteriorO4(benchmark::State& state) {
+  // One posterior reconstruction of O4 (docs/reconstruction.md): 1000 samples, root solve,
+  // the [measured] damage length exact, 2 threads.
+  const core::Scenario scenario = core::LoadScenario(bench::TestScene("O4"));
+  studies::PosteriorOptions options;
+  options.samples = 1000;
+  options.threads = 2;
+  int evaluations = 0;
+  double ess = 0.0;
+  for (auto _ : state) {
+    const studies::PosteriorResult r = studies::ReconstructPosterior(scenario, options);
+    evaluations = r.evaluations;
+    ess = r.effective_samples;
+    benchmark::DoNotOptimize(r.closing_speed_mps.p50);
+  }
+  state.counters["simulations"] = evaluations;
+  state.counters["effective_samples"] = ess;
+}
+BENCHMARK(BM_PosteriorO4)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 void BM_ReproduceWithoutRenders(benchmark::State& state) {
   std::vector<core::Scenario> scenarios;

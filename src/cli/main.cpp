@@ -211,6 +211,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   reconstruct_cmd->add_option("--out", reconstruct.out_dir,
                               "Output folder (default: out/<id>/reconstruct)");
+  reconstruct_cmd
+      ->add_option("--method", reconstruct.method,
+                   "auto, root-solve, prior-sampling (posterior, docs/reconstruction.md) "
+                   "or pushforward (unweighted solutions)")
+      ->capture_default_str();
+  reconstruct_cmd->add_option("--min-ess", reconstruct.min_ess,
+                              "Smallest effective sample size accepted (default 30, at most "
+                              "--samples / 2)");
+  reconstruct_cmd->add_option("--speed-prior-kph", reconstruct.speed_prior_kph,
+                              "Prior on the approach speed lo:hi [km/h] (default: [evidence] "
+                              "approach_speed_prior, else 0.5:60)");
 
   cli::RenderOptions render;
   CLI::App* render_cmd =

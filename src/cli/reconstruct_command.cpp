@@ -2,9 +2,12 @@
 // written.
 #include "cli/reconstruct_command.h"
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <initializer_list>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/progress_bar.h"
@@ -18,6 +21,7 @@
 #include "models/model_kind.h"
 #include "models/model_run.h"
 #include "report/study_plots.h"
+#include "studies/posterior.h"
 #include "studies/reconstruction.h"
 #include "studies/uncertain_inputs.h"
 
@@ -86,11 +90,41 @@ studies::RangeOverrides FlagRanges(const ReconstructCommandOptions& o) {
 constexpr int kDefaultSamples = 1000;
 constexpr int kDefaultSamplesScene3d = 200;
 
+/// Smallest effective sample size accepted by default, and its share of the samples at most.
+constexpr double kDefaultMinEss = 30.0;
+constexpr double kMaxDefaultEssShare = 0.5;
+
+/// Writes the outputs both methods share and prints the summary.
+void WriteOutputs(const std::filesystem::path& dir, const core::Scenario& scenario,
+                  const std::string& markdown, const std::string& csv,
+                  std::vector<std::pair<std::string, std::string>> provenance,
+                  const std::optional<std::string>& plot_error, int evaluations) {
+  core::WriteFileAtomically(dir / "reconstruction.md",
+                            "# Reconstruction of " + scenario.id + "\n\n" + markdown);
+  core::WriteFileAtomically(dir / "samples.csv", csv);
+  WriteStudyProvenance(dir, "reconstruct", scenario, provenance);
+  std::cout << markdown;
+  std::cout << Format("(test's own closing speed %.2f km/h; %d simulations)\n",
+                      scenario.impact.approach_speed_mps / core::units::kKph_mps, evaluations);
+  std::cout << "wrote " << (dir / "reconstruction.md").string() << ", "
+            << (dir / "samples.csv").string();
+  if (plot_error) {
+    std::cout << "\n";
+    std::cerr << "sideswipe: warning: " << *plot_error << "\n";
+  } else {
+    std::cout << ", " << (dir / "closing_speed_histogram.png").string() << "\n";
+  }
+}
+
 }  // namespace
 
 int RunReconstruct(const ReconstructCommandOptions& options) {
   using core::units::kKph_mps;
   const models::ModelKind model = models::ParseModelKind(options.model, "--model");
+  const bool pushforward = options.method == "pushforward";
+  const studies::PosteriorMethod method =
+      pushforward ? studies::PosteriorMethod::kAuto
+                  : studies::ParsePosteriorMethod(options.method, "--method");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
   studies::ReconstructOptions o;
   o.solve.model = model;
@@ -101,10 +135,31 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
   o.threads = options.threads;
   o.ranges = FlagRanges(options);
   o.Validate();
+  studies::PosteriorOptions po;
+  po.samples = o.samples;
+  po.seed = o.seed;
+  po.threads = o.threads;
+  po.ranges = o.ranges;
+  po.solve = o.solve;
+  po.method = method;
+  po.min_effective_samples = options.min_ess > 0.0
+                                 ? options.min_ess
+                                 : std::min(kDefaultMinEss, kMaxDefaultEssShare * o.samples);
+  if (!pushforward) po.Validate();
+  po.evidence = studies::EvidenceOf(scenario);
+  if (!options.speed_prior_kph.empty()) {
+    const auto [lo, hi] = ParseInterval(options.speed_prior_kph, "--speed-prior-kph");
+    if (!(lo > 0.0) || !(hi > lo)) {
+      throw core::InputError("--speed-prior-kph", "\"" + options.speed_prior_kph + "\"",
+                             "lo:hi with 0 < lo < hi [km/h]");
+    }
+    po.evidence->approach_speed_prior_mps = std::array<double, 2>{lo * kKph_mps, hi * kKph_mps};
+    po.evidence->prior_written = "--speed-prior-kph " + options.speed_prior_kph;
+  }
   models::RequireCanRun(scenario, model);
   // Every range is checked against the model before any run.
   studies::StudyInputs(scenario, o.ranges, model, "reconstruct");
-  if (!scenario.measured.damage_length_m) {
+  if (pushforward && !scenario.measured.damage_length_m) {
     throw core::InputError(scenario.source_file + ": measured.damage_length", "nothing",
                            "the measured damage length, the evidence `reconstruct` matches");
   }
@@ -113,39 +168,56 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
                                         : std::filesystem::path(options.out_dir);
 
   ProgressBar bar("reconstruct " + scenario.id);
-  o.progress = [&bar](int done, int total) { bar.Update(done, total); };
-  const studies::ReconstructResult r = studies::Reconstruct(scenario, o);
-  bar.Finish();
-
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
-  const std::string markdown = studies::ReconstructMarkdown(r);
-  core::WriteFileAtomically(dir / "reconstruction.md",
-                            "# Reconstruction of " + scenario.id + "\n\n" + markdown);
-  core::WriteFileAtomically(dir / "samples.csv", studies::ReconstructSamplesCsv(r));
+  const auto progress = [&bar](int done, int total) { bar.Update(done, total); };
   std::vector<std::pair<std::string, std::string>> provenance = {
       {"model", JsonString(models::ModelName(model))},
       {"samples", std::to_string(o.samples)},
       {"seed", std::to_string(o.seed)},
       {"threads", std::to_string(o.threads)}};
+  auto make_dir = [&dir]() {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  };
+  if (pushforward) {
+    o.progress = progress;
+    const studies::ReconstructResult r = studies::Reconstruct(scenario, o);
+    bar.Finish();
+    make_dir();
+    provenance.push_back({"method", JsonString("pushforward")});
+    for (const studies::StudyInput& input : r.inputs) {
+      provenance.push_back({"range " + input.path,
+                            JsonString(input.range.written + " (" + input.range.origin + ")")});
+    }
+    const auto plot_error = report::PlotReconstructionHistogram(dir, "closing_speed_histogram", r);
+    WriteOutputs(dir, scenario, studies::ReconstructMarkdown(r), studies::ReconstructSamplesCsv(r),
+                 provenance, plot_error, r.evaluations);
+    return 0;
+  }
+  po.progress = progress;
+  const studies::PosteriorResult r = studies::ReconstructPosterior(scenario, po);
+  bar.Finish();
+  make_dir();
+  provenance.push_back({"method", JsonString(studies::PosteriorMethodName(r.options.method))});
+  provenance.push_back({"min_effective_samples", Format("%g", po.min_effective_samples)});
+  provenance.push_back({"effective_samples", Format("%.6g", r.effective_samples)});
+  provenance.push_back(
+      {"prior approach speed",
+       JsonString(Format("uniform %.6g-%.6g m/s", r.prior_mps[0], r.prior_mps[1]))});
+  for (std::size_t i = 0; i < core::kEvidenceKinds; ++i) {
+    const auto kind = static_cast<core::EvidenceKind>(i);
+    if (const auto& item = r.evidence[kind]) {
+      provenance.push_back({"evidence " + std::string(core::EvidenceName(kind)),
+                            JsonString(item->written + " (" + item->origin + ")")});
+    }
+  }
   for (const studies::StudyInput& input : r.inputs) {
     provenance.push_back(
         {"range " + input.path, JsonString(input.range.written + " (" + input.range.origin + ")")});
   }
-  WriteStudyProvenance(dir, "reconstruct", scenario, provenance);
-  const auto plot_error = report::PlotReconstructionHistogram(dir, "closing_speed_histogram", r);
-  std::cout << markdown;
-  std::cout << Format("(test's own closing speed %.2f km/h; %d simulations)\n",
-                      scenario.impact.approach_speed_mps / kKph_mps, r.evaluations);
-  std::cout << "wrote " << (dir / "reconstruction.md").string() << ", "
-            << (dir / "samples.csv").string();
-  if (plot_error) {
-    std::cout << "\n";
-    std::cerr << "sideswipe: warning: " << *plot_error << "\n";
-  } else {
-    std::cout << ", " << (dir / "closing_speed_histogram.png").string() << "\n";
-  }
+  const auto plot_error = report::PlotPosteriorHistogram(dir, "closing_speed_histogram", r);
+  WriteOutputs(dir, scenario, studies::PosteriorMarkdown(r), studies::PosteriorSamplesCsv(r),
+               provenance, plot_error, r.evaluations);
   return 0;
 }
 

@@ -1,8 +1,11 @@
 // `sideswipe reconstruct SCENE [--model spring|smac|scene3d] [--angle-deg 10:20] [--k-lbf-per-in
 // 100:150] [--patch-width-m 0.10:0.20] [--mu-slide-half-range 0.1] [--mu-tire-half-range 0.1]
 // [--mass-fraction 0.05] [--yaw-inertia-fraction 0.15] [--contact-half-range-m 0.1] [--samples N]
-// [--seed S] [--threads T] [--out DIR] [--set ...]`: Monte Carlo interval of the closing speed that
-// the scene's measured damage length allows (studies/reconstruction.h). The ranges drawn are the
+// [--seed S] [--threads T] [--out DIR] [--set ...] [--method auto|root-solve|prior-sampling|
+// pushforward] [--min-ess N] [--speed-prior-kph lo:hi]`: the posterior interval of the closing
+// speed given the scene's [evidence] (else its measured damage length, exact), studies/posterior.h
+// and docs/reconstruction.md; --method pushforward keeps the former unweighted solutions
+// (studies/reconstruction.h), which the paper's report still shows. The ranges drawn are the
 // scene's [uncertainty] section (its defaults file, then its own keys); each flag given replaces
 // that input's range. Samples default to 1000, 200 with scene3d (about 0.1 s a run). Prints the
 // 5/50/95 percentiles of closing speed, target delta-V and target peak a_x; writes
@@ -36,6 +39,11 @@ struct ReconstructCommandOptions {
   std::uint64_t seed = 1;            ///< Seed (bit-identical results for any thread count).
   int threads = 2;                   ///< Worker threads.
   std::string out_dir;               ///< Output folder ("" = out/<id>/reconstruct).
+  /// auto | root-solve | prior-sampling: the posterior (studies/posterior.h); pushforward: the
+  /// unweighted solutions of studies/reconstruction.h.
+  std::string method = "auto";
+  double min_ess = 0.0;         ///< Smallest ESS accepted (0: 30, at most half the samples).
+  std::string speed_prior_kph;  ///< Prior lo:hi [km/h] ("": [evidence], else the speed range).
 };
 
 /// Runs the subcommand; returns 0.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/scene_schema.h"
@@ -108,6 +109,156 @@ UncertainRange Checked(const KeyInfo& info, const std::string& key, UncertainRan
   return r;
 }
 
+/// A range written as a table: { plus_minus = h }, { plus_minus_percent = p }, or either of those
+/// or bounds = [lo, hi] with distribution = "uniform" | "normal" (normal: sd = s and, with
+/// bounds only, mean = m; all in the key's unit).
+UncertainRange ReadForm(const toml::table& form, const KeyInfo& info, const std::string& key,
+                        const std::string& path, const std::string& written) {
+  const std::string at = path + ": uncertainty.\"" + key + "\"";
+  const std::optional<double> pm = form["plus_minus"].value<double>();
+  const std::optional<double> pct = form["plus_minus_percent"].value<double>();
+  const toml::array* bounds = form["bounds"].as_array();
+  const std::optional<std::string> distribution = form["distribution"].value<std::string>();
+  const std::optional<double> mean = form["mean"].value<double>();
+  const std::optional<double> sd = form["sd"].value<double>();
+  const int range_keys = (pm ? 1 : 0) + (pct ? 1 : 0) + (bounds ? 1 : 0);
+  const std::size_t known =
+      static_cast<std::size_t>(range_keys) + (distribution ? 1 : 0) + (mean ? 1 : 0) + (sd ? 1 : 0);
+  const std::string expected =
+      "{ plus_minus = h }, { plus_minus_percent = p }, or { distribution = \"uniform\" | "
+      "\"normal\", one of bounds = [lo, hi], plus_minus = h, plus_minus_percent = p; normal "
+      "also sd = s > 0 and, with bounds, optionally mean = m inside them }";
+  if (range_keys != 1 || known != form.size() || (bounds && !distribution)) {
+    throw InputError(at, written, expected);
+  }
+  if (form.contains("distribution") && !distribution) throw InputError(at, written, expected);
+  if (distribution && *distribution != "uniform" && *distribution != "normal") {
+    throw InputError(at, "distribution \"" + *distribution + "\"", "\"uniform\" or \"normal\"");
+  }
+  const bool normal = distribution && *distribution == "normal";
+  if (normal != sd.has_value() || (mean && (!normal || !bounds))) {
+    throw InputError(at, written, expected);
+  }
+  UncertainRange range;
+  if (bounds) {
+    const std::optional<double> lo =
+        bounds->size() == 2 ? (*bounds)[0].value<double>() : std::nullopt;
+    const std::optional<double> hi =
+        bounds->size() == 2 ? (*bounds)[1].value<double>() : std::nullopt;
+    if (!lo || !hi) throw InputError(at, written, "bounds = [lo, hi], two numbers");
+    range = Checked(info, key, UncertainRange::Form::kInterval, *lo, *hi, path, written);
+  } else if (pm) {
+    range = Checked(info, key, UncertainRange::Form::kPlusMinus, *pm, *pm, path, written);
+  } else {
+    range = Checked(info, key, UncertainRange::Form::kFraction, *pct / 100.0, *pct / 100.0, path,
+                    written);
+  }
+  if (normal) {
+    if (!std::isfinite(*sd) || !(*sd > 0.0)) {
+      throw InputError(at, "sd = " + Number(*sd), "a standard deviation > 0 in the key's unit");
+    }
+    range.distribution = UncertainRange::Distribution::kNormal;
+    range.sd = *sd * info.factor;
+    if (mean) {
+      range.mean = *mean * info.factor;
+      if (!(range.mean >= range.lo && range.mean <= range.hi)) {
+        throw InputError(at, "mean = " + Number(*mean), "a mean inside the bounds");
+      }
+    }
+  }
+  return range;
+}
+
+/// The input path a correlation names: a path of UncertainInputPaths, or a key with unit suffix.
+std::string CorrelatedInput(const std::string& name, const std::string& at) {
+  if (std::find(kInputs.begin(), kInputs.end(), name) != kInputs.end()) return name;
+  try {
+    return Resolve(name, at).path;
+  } catch (const InputError&) {
+    throw InputError(at, "\"" + name + "\"", "an input the studies can vary: " + InputList());
+  }
+}
+
+/// correlations = [["a", "b", rho], ...]: appends to `out` (a pair given again replaces).
+void ReadCorrelations(const toml::node& node, const std::string& path, UncertaintyParams& out) {
+  const std::string at = path + ": uncertainty.correlations";
+  const std::string expected =
+      "[[\"input a\", \"input b\", rho], ...] with two different inputs and -1 <= rho <= 1";
+  const toml::array* list = node.as_array();
+  if (list == nullptr) throw InputError(at, "not an array", expected);
+  for (const toml::node& entry : *list) {
+    std::ostringstream text;
+    entry.visit([&text](auto&& n) { text << n; });
+    const toml::array* triple = entry.as_array();
+    const std::optional<std::string> a =
+        triple && triple->size() == 3 ? (*triple)[0].value<std::string>() : std::nullopt;
+    const std::optional<std::string> b =
+        triple && triple->size() == 3 ? (*triple)[1].value<std::string>() : std::nullopt;
+    const std::optional<double> rho =
+        triple && triple->size() == 3 ? (*triple)[2].value<double>() : std::nullopt;
+    if (!a || !b || !rho) throw InputError(at, text.str(), expected);
+    const double r = rho.value_or(0.0);
+    if (!(r >= -1.0 && r <= 1.0)) {
+      throw InputError(at, text.str(), "a correlation rho in [-1, 1]");
+    }
+    UncertainCorrelation c;
+    c.a = CorrelatedInput(*a, at);
+    c.b = CorrelatedInput(*b, at);
+    c.rho = r;
+    c.written = path + ": " + text.str();
+    if (c.a == c.b) throw InputError(at, text.str(), expected);
+    std::erase_if(out.correlations, [&c](const UncertainCorrelation& old) {
+      return (old.a == c.a && old.b == c.b) || (old.a == c.b && old.b == c.a);
+    });
+    out.correlations.push_back(std::move(c));
+  }
+}
+
+/// Every correlation joins two inputs that have a range, and the matrix (1 on the diagonal) is
+/// positive definite (a Cholesky factorisation succeeds with pivots above 1e-12).
+void CheckCorrelations(const UncertaintyParams& params, const std::string& path) {
+  const std::string at = path + ": uncertainty.correlations";
+  std::vector<std::string> names;
+  for (const UncertainCorrelation& c : params.correlations) {
+    for (const std::string& input : {c.a, c.b}) {
+      if (!params.inputs.contains(input)) {
+        throw InputError(at, c.written,
+                         "inputs that have a range in [uncertainty] (" + input + " has none)");
+      }
+      if (std::find(names.begin(), names.end(), input) == names.end()) names.push_back(input);
+    }
+  }
+  const std::size_t n = names.size();
+  if (n == 0) return;
+  auto index = [&names](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  std::vector<double> m(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) m[i * n + i] = 1.0;
+  for (const UncertainCorrelation& c : params.correlations) {
+    m[index(c.a) * n + index(c.b)] = m[index(c.b) * n + index(c.a)] = c.rho;
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    double pivot = m[j * n + j];
+    for (std::size_t k = 0; k < j; ++k) pivot -= m[j * n + k] * m[j * n + k];
+    if (!(pivot > 1e-12)) {
+      std::string all;
+      for (const UncertainCorrelation& c : params.correlations) {
+        all += (all.empty() ? "" : ", ") + c.written;
+      }
+      throw InputError(at, all,
+                       "a positive definite correlation matrix (no rho of +/-1, no "
+                       "contradicting triples)");
+    }
+    m[j * n + j] = std::sqrt(pivot);
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double x = m[i * n + j];
+      for (std::size_t k = 0; k < j; ++k) x -= m[i * n + k] * m[j * n + k];
+      m[i * n + j] = x / m[j * n + j];
+    }
+  }
+}
+
 /// Reads the [uncertainty] keys of `root` (file `path`) into `out`; `defaults` marks them so.
 void ReadTable(const toml::table& table, const std::string& path, bool defaults,
                UncertaintyParams& out, std::string* defaults_file) {
@@ -123,6 +274,10 @@ void ReadTable(const toml::table& table, const std::string& path, bool defaults,
                                     "\"../uncertainty/defaults.toml\"");
       }
       *defaults_file = file->get();
+      continue;
+    }
+    if (key == "correlations") {
+      ReadCorrelations(node, path, out);
       continue;
     }
     const KeyInfo info = Resolve(key, path);
@@ -141,15 +296,7 @@ void ReadTable(const toml::table& table, const std::string& path, bool defaults,
       }
       range = Checked(info, key, UncertainRange::Form::kInterval, *lo, *hi, path, written);
     } else if (const toml::table* form = node.as_table()) {
-      const std::optional<double> pm = (*form)["plus_minus"].value<double>();
-      const std::optional<double> pct = (*form)["plus_minus_percent"].value<double>();
-      if (form->size() != 1 || (!pm && !pct)) {
-        throw InputError(path + ": uncertainty.\"" + key + "\"", written,
-                         "{ plus_minus = h } or { plus_minus_percent = p }");
-      }
-      range = pm ? Checked(info, key, UncertainRange::Form::kPlusMinus, *pm, *pm, path, written)
-                 : Checked(info, key, UncertainRange::Form::kFraction, *pct / 100.0, *pct / 100.0,
-                           path, written);
+      range = ReadForm(*form, info, key, path, written);
     } else {
       throw InputError(path + ": uncertainty.\"" + key + "\"", written,
                        "[lo, hi], { plus_minus = h } or { plus_minus_percent = p }");
@@ -205,6 +352,13 @@ UncertaintyParams LoadUncertainty(const std::string& scene_path) {
     ReadTable(*defaults, file.string(), true, params, nullptr);
   }
   for (auto& [path, range] : own.inputs) params.inputs[path] = range;
+  for (UncertainCorrelation& c : own.correlations) {
+    std::erase_if(params.correlations, [&c](const UncertainCorrelation& old) {
+      return (old.a == c.a && old.b == c.b) || (old.a == c.b && old.b == c.a);
+    });
+    params.correlations.push_back(std::move(c));
+  }
+  CheckCorrelations(params, scene_path);
   return params;
 }
 

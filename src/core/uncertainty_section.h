@@ -3,6 +3,12 @@
 //   "impact.approach_angle_deg" = [10.0, 20.0]        an interval, in the key's unit
 //   "contact.mu_slide" = { plus_minus = 0.1 }         the scene's value +/- this (key's unit)
 //   "bullet.mass_kg" = { plus_minus_percent = 5.0 }   the scene's value +/- this percentage
+// or a distribution within one of those ranges (the range bounds it; uniform when not named):
+//   "contact.stiffness_lbf_per_in" = { distribution = "normal", mean = 125.0, sd = 10.0,
+//                                      bounds = [100.0, 150.0] }   a truncated normal
+//   "tires.mu" = { distribution = "normal", sd = 0.05, plus_minus = 0.15 }  mean: scene's value
+// and correlations between inputs that have a range (a Gaussian copula on the drawn uniforms):
+//   correlations = [["bullet.mass", "target.mass", 0.5]]   each rho in [-1, 1], matrix pos. def.
 // and optionally `defaults = "<file>"`, a file (relative to the scene) whose [uncertainty] section
 // holds the defaults that the scene's own keys replace. The studies' flags replace both in turn.
 #pragma once

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "report/animation_section.h"
 #include "report/benchmark_section.h"
+#include "report/calibration_section.h"
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
 #include "report/edsmac_speed_section.h"
@@ -28,6 +29,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendSpeedAngleSection, nullptr},
       {AppendSensitivitySection, nullptr},
       {AppendReconstructionSection, nullptr},
+      {AppendCalibrationSection, nullptr},
       {AppendOverviewSection, nullptr},
       {AppendPerTestSection, nullptr},
       {AppendConventionsSection, nullptr},

@@ -16,6 +16,8 @@ using core::GnuplotQuote;
 using core::RenderGnuplot;
 using studies::kSensitivityOutputNames;
 using studies::Percentiles;
+using studies::PosteriorResult;
+using studies::PosteriorSample;
 using studies::ReconstructResult;
 using studies::ReconstructSample;
 using studies::RelativeChange;
@@ -163,40 +165,40 @@ std::optional<std::string> PlotTornado(const std::filesystem::path& dir, const s
   return RenderGnuplot(plot);
 }
 
-std::optional<std::string> PlotReconstructionHistogram(const std::filesystem::path& dir,
-                                                       const std::string& name,
-                                                       const ReconstructResult& result) {
+namespace {
+
+/// Histogram of `speeds_kph` weighted by `weights` (each sample's share when `weighted`, else a
+/// count) with the 5/50/95 percentile marks `p` [m/s].
+std::optional<std::string> PlotSpeedHistogram(const std::filesystem::path& dir,
+                                              const std::string& name, const std::string& title,
+                                              const std::vector<double>& speeds_kph,
+                                              const std::vector<double>& weights, bool weighted,
+                                              const Percentiles& p) {
   GnuplotPlot plot;
   plot.dir = dir;
   plot.name = name;
-  std::vector<double> speeds_kph;
-  for (const ReconstructSample& s : result.samples) {
-    if (s.solved) speeds_kph.push_back(s.closing_speed_mps / kKph_mps);
-  }
-  std::string data = "# closing_speed_kph_bin_centre count\n";
+  std::string data = weighted ? "# closing_speed_kph_bin_centre posterior_share\n"
+                              : "# closing_speed_kph_bin_centre count\n";
   double width = 1.0;
   if (!speeds_kph.empty()) {
     const auto [lo_it, hi_it] = std::minmax_element(speeds_kph.begin(), speeds_kph.end());
     const double lo = *lo_it;
     const double hi = std::max(*hi_it, lo + 1e-6);
     width = (hi - lo) / kHistogramBins;
-    std::vector<int> counts(kHistogramBins, 0);
-    for (const double v : speeds_kph) {
-      const int bin = std::min(kHistogramBins - 1, static_cast<int>((v - lo) / width));
-      ++counts[static_cast<std::size_t>(bin)];
+    std::vector<double> counts(kHistogramBins, 0.0);
+    for (std::size_t i = 0; i < speeds_kph.size(); ++i) {
+      const int bin = std::min(kHistogramBins - 1, static_cast<int>((speeds_kph[i] - lo) / width));
+      counts[static_cast<std::size_t>(bin)] += weights[i];
     }
     for (int b = 0; b < kHistogramBins; ++b) {
       data += Text("%.6g ", lo + (b + 0.5) * width) +
-              std::to_string(counts[static_cast<std::size_t>(b)]) + "\n";
+              Text("%.6g", counts[static_cast<std::size_t>(b)]) + "\n";
     }
   }
   plot.data_files = {{name + ".dat", data}};
-  const Percentiles& p = result.closing_speed_mps;
-  std::string s = "set title " +
-                  GnuplotQuote("Closing speeds that reproduce the damage of " + result.scene_id +
-                               " (" + std::to_string(result.solved) + " samples)") +
-                  "\n";
-  s += "set xlabel 'closing speed [km/h]'\nset ylabel 'samples'\nset grid\n";
+  std::string s = "set title " + GnuplotQuote(title) + "\n";
+  s += std::string("set xlabel 'closing speed [km/h]'\nset ylabel '") +
+       (weighted ? "posterior share" : "samples") + "'\nset grid\n";
   s += "set style fill solid 0.6 border lc rgb '#08519c'\nset boxwidth " + Text("%.6g", width) +
        "\n";
   const double marks[3] = {p.p5, p.p50, p.p95};
@@ -209,10 +211,41 @@ std::optional<std::string> PlotReconstructionHistogram(const std::filesystem::pa
     s += "set label " + GnuplotQuote(std::string(labels[i]) + Text(" %.2f", x)) + " at " +
          Text("%.6g", x) + ", graph 0.95 offset 0.5,0 font ',9'\n";
   }
-  s += "plot " + GnuplotQuote(name + ".dat") +
-       " using 1:2 with boxes lc rgb '#6baed6' title 'solved samples'\n";
+  s += "plot " + GnuplotQuote(name + ".dat") + " using 1:2 with boxes lc rgb '#6baed6' title " +
+       (weighted ? "'weighted samples'" : "'solved samples'") + "\n";
   plot.script = s;
   return RenderGnuplot(plot);
+}
+
+}  // namespace
+
+std::optional<std::string> PlotReconstructionHistogram(const std::filesystem::path& dir,
+                                                       const std::string& name,
+                                                       const ReconstructResult& result) {
+  std::vector<double> speeds_kph;
+  for (const ReconstructSample& s : result.samples) {
+    if (s.solved) speeds_kph.push_back(s.closing_speed_mps / kKph_mps);
+  }
+  return PlotSpeedHistogram(dir, name,
+                            "Closing speeds that reproduce the damage of " + result.scene_id +
+                                " (" + std::to_string(result.solved) + " samples)",
+                            speeds_kph, std::vector<double>(speeds_kph.size(), 1.0), false,
+                            result.closing_speed_mps);
+}
+
+std::optional<std::string> PlotPosteriorHistogram(const std::filesystem::path& dir,
+                                                  const std::string& name,
+                                                  const PosteriorResult& result) {
+  std::vector<double> speeds_kph, weights;
+  for (const PosteriorSample& s : result.samples) {
+    if (!(s.weight > 0.0)) continue;
+    speeds_kph.push_back(s.run.closing_speed_mps / kKph_mps);
+    weights.push_back(s.weight);
+  }
+  return PlotSpeedHistogram(dir, name,
+                            "Posterior of the closing speed of " + result.scene_id +
+                                Text(" (effective sample size %.0f)", result.effective_samples),
+                            speeds_kph, weights, true, result.closing_speed_mps);
 }
 
 }  // namespace sideswipe::report

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/posterior.h"
 #include "studies/reconstruction.h"
 #include "studies/sensitivity.h"
 #include "studies/speed_for_angle.h"
@@ -31,5 +32,11 @@ std::optional<std::string> PlotTornado(const std::filesystem::path& dir, const s
 std::optional<std::string> PlotReconstructionHistogram(const std::filesystem::path& dir,
                                                        const std::string& name,
                                                        const studies::ReconstructResult& result);
+
+/// `<dir>/<name>.png`: the weighted histogram of the posterior's closing speed [km/h] (each bin
+/// the share of the posterior weight) with its weighted 5/50/95 percentiles.
+std::optional<std::string> PlotPosteriorHistogram(const std::filesystem::path& dir,
+                                                  const std::string& name,
+                                                  const studies::PosteriorResult& result);
 
 }  // namespace sideswipe::report

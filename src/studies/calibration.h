@@ -10,7 +10,7 @@
 // each reconstruction on one thread.
 //
 // How to call it (report, casefile):
-//   studies::CalibrationOptions c;  c.cases = 200;  c.samples_per_case = 48;
+//   studies::CalibrationOptions c;  c.cases = 200;  c.samples_per_case = 100;
 //   const studies::CalibrationResult cal = studies::RunCalibration(o4, c);
 //   c.truth = studies::CalibrationTruth::kHiddenBrakedTarget;
 //   const studies::CalibrationResult mis = studies::RunCalibration(o4, c);
@@ -18,6 +18,7 @@
 //   mis}).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -80,7 +81,7 @@ struct CalibrationResult {
 CalibrationResult RunCalibration(const core::Scenario& scenario, const CalibrationOptions& options);
 
 /// The binomial band [lo, hi] that holds a Binomial(n, p) count with probability >= `mass`
-/// (equal tails), e.g. (200, 0.9, 0.95) -> [172, 188] as the brief's band. Exact sums.
+/// (equal tails, each at most (1 - mass) / 2), e.g. (200, 0.9, 0.95) -> [171, 188]. Exact sums.
 std::array<int, 2> BinomialBand(int n, double p, double mass);
 
 /// Markdown table: truth, cases, coverage, misses below and above, widths, ESS.

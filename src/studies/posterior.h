@@ -11,7 +11,9 @@
 //    derivative is not positive is refused as unsolved.
 //  - kPriorSampling (any model; smac, whose crushed extent is a staircase in speed): draw the
 //    speed from its prior and the inputs, run the model once, weight by every item's likelihood.
-//    An exact damage length is refused here (it needs a noise to weigh by).
+//    An exact damage length is refused here (it needs a noise to weigh by), except with smac,
+//    whose exact damage length is matched within half a ray's width (a uniform likelihood), the
+//    window tune and sweep use.
 // Reported: weighted 5/50/95 percentiles of closing speed, target delta-V and target peak a_x,
 // and the effective sample size (sum w)^2 / sum w^2; below `min_effective_samples` the run is
 // refused (ModelError, exit 3, naming the ESS and what to change). So is a run where no sample
@@ -104,8 +106,8 @@ struct PosteriorResult {
 
 /// The posterior reconstruction of `scenario` (see the top of this file). Throws InputError for a
 /// bad option, a missing damage length, evidence the model cannot compute (crush depth without
-/// the crush model) or an exact damage length with kPriorSampling; ModelError when no sample
-/// reproduces the damage or the effective sample size is below the minimum.
+/// the crush model) or an exact damage length with kPriorSampling on spring or scene3d; ModelError
+/// when no sample reproduces the damage or the effective sample size is below the minimum.
 PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
                                      const PosteriorOptions& options);
 

@@ -2,15 +2,10 @@
 #include "studies/reconstruction.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <random>
-#include <thread>
 
 #include "core/csv_table.h"
 #include "core/errors.h"
@@ -18,6 +13,8 @@
 #include "core/trajectory_summary.h"
 #include "models/model_run.h"
 #include "studies/damage_match.h"
+#include "studies/indexed_workers.h"
+#include "studies/input_draws.h"
 #include "studies/study_run.h"
 
 namespace sideswipe::studies {
@@ -26,57 +23,22 @@ namespace {
 using core::units::kG_mps2;
 using core::units::kKph_mps;
 
-/// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-/// Uniform in [lo, hi) from the top 53 bits: the same on every standard library.
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  return lo + (hi - lo) * u;
-}
-
 std::string Text(const char* format, double value) {
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
 }
 
-/// One draw of `input` around the scene's `value` [SI]: uniform in the range; a plus-minus range
-/// is drawn between its ends and a fraction as the value times a uniform factor.
-double Draw(std::mt19937_64& rng, const StudyInput& input, double value) {
-  const core::UncertainRange& r = input.range;
-  double x = r.form == core::UncertainRange::Form::kFraction
-                 ? value * Uniform(rng, r.lo, r.hi)
-                 : Uniform(rng, r.Low(value), r.High(value));
-  // Every input but the contact point is a non-negative quantity (friction may reach 0).
-  if (input.path != "impact.contact_point_x") x = std::max(0.0, x);
-  return x;
-}
-
 ReconstructSample RunSample(const core::Scenario& scenario, const ReconstructResult& result,
-                            std::uint64_t index, core::Trajectory& scratch) {
+                            const InputSampler& sampler, std::uint64_t index,
+                            core::Trajectory& scratch) {
   const ReconstructOptions& o = result.options;
-  std::mt19937_64 rng(SplitMix64(SplitMix64(o.seed) ^ index));
+  std::mt19937_64 rng = SampleStream(o.seed, index);
   core::Scenario trial = scenario;
-  for (std::size_t i = 0; i < result.inputs.size(); ++i) {
-    SetInput(trial, result.inputs[i].path, Draw(rng, result.inputs[i], result.scene_values[i]));
-  }
-  ReconstructSample s;
-  s.k_N_per_m = trial.contact.law.stiffness_N_per_m;
-  s.angle_rad = trial.impact.approach_angle_rad;
-  s.mu_slide = trial.contact.mu_slide;
-  s.mu_tire = trial.tires.mu;
-  s.bullet_mass_kg = trial.bullet.mass_kg;
-  s.target_mass_kg = trial.target.mass_kg;
-  s.bullet_yaw_inertia_kgm2 = trial.bullet.yaw_inertia_kgm2;
-  s.target_yaw_inertia_kgm2 = trial.target.yaw_inertia_kgm2;
-  s.contact_point_x_m = trial.impact.contact_point_x_m;
-  s.patch_width_m = trial.measured.patch_width_m.value_or(0.0);
+  const std::vector<double> x = sampler.Draw(rng);
+  for (std::size_t i = 0; i < result.inputs.size(); ++i)
+    SetInput(trial, result.inputs[i].path, x[i]);
+  ReconstructSample s = SampleInputs(trial);
 
   const double target_m = MeasureOf(o.solve.model) == DamageMeasure::kCrushedExtent
                               ? result.damage_length_m
@@ -110,6 +72,21 @@ Percentiles PercentilesOf(const std::vector<ReconstructSample>& samples,
 }
 
 }  // namespace
+
+ReconstructSample SampleInputs(const core::Scenario& trial) {
+  ReconstructSample s;
+  s.k_N_per_m = trial.contact.law.stiffness_N_per_m;
+  s.angle_rad = trial.impact.approach_angle_rad;
+  s.mu_slide = trial.contact.mu_slide;
+  s.mu_tire = trial.tires.mu;
+  s.bullet_mass_kg = trial.bullet.mass_kg;
+  s.target_mass_kg = trial.target.mass_kg;
+  s.bullet_yaw_inertia_kgm2 = trial.bullet.yaw_inertia_kgm2;
+  s.target_yaw_inertia_kgm2 = trial.target.yaw_inertia_kgm2;
+  s.contact_point_x_m = trial.impact.contact_point_x_m;
+  s.patch_width_m = trial.measured.patch_width_m.value_or(0.0);
+  return s;
+}
 
 void ReconstructOptions::Validate() const {
   if (samples < 1) throw core::InputError("--samples", std::to_string(samples), "at least 1");
@@ -150,41 +127,15 @@ ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructO
   result.damage_length_m = *scenario.measured.damage_length_m;
   const int n = options.samples;
   result.samples.resize(static_cast<std::size_t>(n));
-
-  std::atomic<int> next{0};
-  std::atomic<int> done{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&]() {
-    core::Trajectory scratch;
-    while (true) {
-      const int i = next.fetch_add(1);
-      if (i >= n) break;
-      try {
+  const InputSampler sampler(result.inputs, result.scene_values, scenario.uncertainty.correlations,
+                             models::ModelName(options.solve.model));
+  RunIndexed(
+      n, options.threads,
+      [&](int i, core::Trajectory& scratch) {
         result.samples[static_cast<std::size_t>(i)] =
-            RunSample(scenario, result, static_cast<std::uint64_t>(i), scratch);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        failed.store(true);
-        next.store(n);
-      }
-      done.fetch_add(1);
-    }
-  };
-  const int threads = std::min(options.threads, n);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  if (options.progress) {
-    while (done.load() < n && !failed.load()) {
-      options.progress(done.load(), n);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-  }
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (options.progress) options.progress(n, n);
+            RunSample(scenario, result, sampler, static_cast<std::uint64_t>(i), scratch);
+      },
+      options.progress);
 
   for (const ReconstructSample& s : result.samples) {
     result.evaluations += s.evaluations;

@@ -11,8 +11,10 @@
 // interpolation between order statistics, Hyndman & Fan type 7).
 //
 // Reproducibility: sample i draws from std::mt19937_64 seeded by SplitMix64 of (seed, i), with
-// uniforms built from the top 53 bits, so the samples (and every figure) are bit-identical for any
-// thread count; threads take sample indices from a shared counter and write into their slot.
+// uniforms built from the top 53 bits (input_draws.h, which also draws truncated normals and
+// correlated inputs when [uncertainty] asks for them), so the samples (and every figure) are
+// bit-identical for any thread count; threads take sample indices from a shared counter and write
+// into their slot.
 #pragma once
 
 #include <cstdint>
@@ -60,6 +62,9 @@ struct ReconstructSample {
   double peak_target_ax_mps2 = 0.0;      ///< Target filtered peak a_x, signed [m/s^2].
   int evaluations = 0;                   ///< Simulations run for this sample.
 };
+
+/// A sample's inputs as `trial` holds them (results left at zero, solved false).
+ReconstructSample SampleInputs(const core::Scenario& trial);
 
 /// 5th, 50th and 95th percentiles [unit of the quantity].
 struct Percentiles {

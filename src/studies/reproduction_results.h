@@ -12,6 +12,7 @@
 
 #include "core/paper_reference.h"
 #include "core/scenario.h"
+#include "studies/calibration.h"
 #include "studies/impulse_comparison.h"
 #include "studies/paper_reproduction.h"
 #include "studies/scene3d_cross_validation.h"
@@ -46,6 +47,10 @@ struct ReproductionResults {
   std::optional<ImpulseComparison> impulse;
   std::string impulse_error;       ///< Why `impulse` is missing.
   Scene3dCrossValidation scene3d;  ///< The 3-D scene on each successful run.
+  /// Calibration of the posterior reconstruction on the calibration test: the calibrated set,
+  /// then the misspecified ones (studies/calibration.h); empty when it failed or was off.
+  std::vector<CalibrationResult> calibration;
+  std::string calibration_error;  ///< Why `calibration` is empty.
 
   /// The spring run of test `id`, or nullptr.
   const SceneRun* Run(const std::string& id) const {
@@ -68,6 +73,11 @@ struct ReproductionOptions {
   std::string version;               ///< Recorded in the results.
   std::string data_dir;              ///< Where the paper reference is read (DATA/reference/...).
   PaperReproductionOptions studies;  ///< Its `progress` also gets the other stages.
+  /// The report-sized calibration (docs/reconstruction.md): its test, cases and samples per case
+  /// (cases 0: off). The slow test runs the full 200 cases.
+  std::string calibration_test = "O4";
+  int calibration_cases = 40;
+  int calibration_samples = 40;
 };
 
 /// Runs every study on `scenarios` (the staged tests, loaded and validated). Never throws a

@@ -1,15 +1,47 @@
 // Every study of `reproduce` into one value (see reproduction_results.h).
-#include "studies/reproduction_results.h"
-
+#include <algorithm>
 #include <exception>
 
 #include "core/errors.h"
+#include "studies/reproduction_results.h"
 
 namespace sideswipe::studies {
 namespace {
 
 void Progress(const ReproductionOptions& options, const std::string& stage, int done, int total) {
   if (options.studies.progress) options.studies.progress(stage, done, total);
+}
+
+/// The report-sized calibration of the posterior reconstruction: calibrated, then a hidden braked
+/// target and the 3-D scene in suspension mode as truths (studies/calibration.h).
+void RunReportCalibration(const std::vector<core::Scenario>& ran,
+                          const ReproductionOptions& options, ReproductionResults& results) {
+  if (options.calibration_cases < 1) return;
+  const auto test = std::find_if(ran.begin(), ran.end(), [&](const core::Scenario& s) {
+    return s.id == options.calibration_test;
+  });
+  if (test == ran.end()) {
+    results.calibration_error = "no test " + options.calibration_test + " ran";
+    return;
+  }
+  for (CalibrationTruth truth :
+       {CalibrationTruth::kSameModel, CalibrationTruth::kHiddenBrakedTarget,
+        CalibrationTruth::kScene3dSuspension}) {
+    CalibrationOptions c;
+    c.cases = options.calibration_cases;
+    c.samples_per_case = options.calibration_samples;
+    c.truth = truth;
+    c.progress = [&options, truth](int done, int total) {
+      Progress(options, "calibration (" + CalibrationTruthName(truth) + ")", done, total);
+    };
+    try {
+      results.calibration.push_back(RunCalibration(*test, c));
+    } catch (const std::exception& e) {
+      results.calibration.clear();
+      results.calibration_error = e.what();
+      return;
+    }
+  }
 }
 
 }  // namespace
@@ -57,6 +89,7 @@ ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& sc
   }
   Progress(options, "3-D scene cross-validation", 0, 1);
   results.scene3d = RunScene3dCrossValidation(ran);
+  RunReportCalibration(ran, options, results);
   return results;
 }
 

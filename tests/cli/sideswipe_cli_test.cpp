@@ -269,9 +269,23 @@ TEST_F(SideswipeCliTest, ReconstructWritesOneRowPerSample) {
       << err_;
   const auto rows = CsvRows(Read(Out() / "samples.csv"));
   ASSERT_EQ(rows.size(), 12u);
-  // Column 13 is the closing speed: every solved sample needs a strike faster than walking pace
-  // and slower than the 60 km/h search limit.
+  // The posterior (default): column 2 is the weight, 17 the closing speed; the weights sum to 1
+  // and every weighted sample needs a strike faster than walking pace and below 60 km/h.
+  double total = 0.0;
   for (const auto& row : rows) {
+    ASSERT_GE(row.size(), 18u);
+    total += std::stod(row[2]);
+    if (row[1] != "true") continue;
+    EXPECT_GT(std::stod(row[17]), 0.1);
+    EXPECT_LT(std::stod(row[17]), 60.0 / 3.6);
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  // The former unweighted solutions: column 13 is the closing speed.
+  ASSERT_EQ(Run("reconstruct " + ShippedScene("O3") +
+                " --method pushforward --samples 12 --threads 1 --out '" + Out().string() + "'"),
+            0)
+      << err_;
+  for (const auto& row : CsvRows(Read(Out() / "samples.csv"))) {
     ASSERT_GE(row.size(), 14u);
     if (row[1] != "true") continue;
     EXPECT_GT(std::stod(row[13]), 0.1);

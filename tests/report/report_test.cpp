@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "report/benchmark_section.h"
+#include "report/calibration_section.h"
 #include "report/staged_tests_section.h"
 
 namespace sideswipe::report {
@@ -166,6 +167,26 @@ TEST(Report, BenchmarkRowCarriesItsIssueTarget) {
                  "| simulations=12 |");
   ExpectContains(md, "| bench_new_name | `BM_Unknown` | 1 us | 1 us | - | - |");
   ExpectContains(md, "on 2 CPUs, load average 1.50");
+}
+
+TEST(Report, CalibrationRowFromAHandBuiltResult) {
+  studies::CalibrationResult cal;
+  cal.scene_id = "O4";
+  cal.options.cases = 60;
+  cal.cases.resize(60);
+  cal.reconstructed = 60;
+  cal.covered = 55;
+  cal.below = 2;
+  cal.above = 3;
+  cal.median_width_mps = 2.5 * kKph_mps;
+  cal.mean_width_mps = 2.6 * kKph_mps;
+  cal.median_effective_samples = 57.0;
+  const std::string md = CalibrationSectionMarkdown({cal});
+  // The equal-tailed 95 % band of Binomial(60, 0.9) is 49-58 (exact sums).
+  EXPECT_NE(md.find("| same model | 60 of 60 | 55 | 2 | 3 | 49-58 | 2.50 | 2.60 | 57.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("uniform in 4.0-9.0 km/h"), std::string::npos) << md;
 }
 
 TEST(BenchmarkResults, ReadsTheProgramNameAndMediansFromGoogleBenchmarkJson) {

@@ -1,0 +1,523 @@
+// The posterior reconstruction (see posterior.h; docs/reconstruction.md).
+#include "studies/posterior.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "core/csv_table.h"
+#include "core/errors.h"
+#include "core/text_format.h"
+#include "core/trajectory_summary.h"
+#include "core/units.h"
+#include "models/model_run.h"
+#include "studies/damage_match.h"
+#include "studies/indexed_workers.h"
+#include "studies/input_draws.h"
+#include "studies/study_run.h"
+
+namespace sideswipe::studies {
+namespace {
+
+using core::EvidenceItem;
+using core::EvidenceKind;
+using core::EvidenceSpread;
+using core::units::kG_mps2;
+using core::units::kKph_mps;
+
+/// Log weight of a sample that the evidence rules out.
+constexpr double kZeroLogWeight = -1e300;
+/// Relative step of the central difference d damage / d v [-], and its floor [m/s].
+constexpr double kSlopeStepFraction = 5e-3;
+constexpr double kSlopeStepFloor_mps = 1e-3;
+/// Normal patch-width evidence becomes a normal truncated to value +/- this many sd [-].
+constexpr double kPatchTruncationSd = 4.0;
+/// Time a run goes on after separation when the evidence has rest positions [s].
+constexpr double kRestHold_s = 3.0;
+/// A vehicle slower than this at the end of the run is at rest [m/s].
+constexpr double kRestSpeed_mps = 0.05;
+
+bool IsRest(EvidenceKind kind) {
+  return kind == EvidenceKind::kTargetRestX || kind == EvidenceKind::kTargetRestY ||
+         kind == EvidenceKind::kBulletRestX || kind == EvidenceKind::kBulletRestY;
+}
+
+/// Log-likelihood of `model` under `item` (constants dropped; they cancel in the weights).
+double LogLikelihood(const EvidenceItem& item, double model) {
+  const double r = model - item.value;
+  if (item.form == EvidenceSpread::kHalfRange) {
+    return std::abs(r) <= item.spread ? 0.0 : kZeroLogWeight;
+  }
+  return -0.5 * (r / item.spread) * (r / item.spread);
+}
+
+/// A noise drawn as the damage item's likelihood assumes (0 when exact).
+double DrawNoise(const EvidenceItem& item, std::mt19937_64& rng) {
+  switch (item.form) {
+    case EvidenceSpread::kExact:
+      return 0.0;
+    case EvidenceSpread::kStandardDeviation:
+      return item.spread * StandardNormal(rng);
+    case EvidenceSpread::kHalfRange:
+      return item.spread * (2.0 * Uniform01(rng) - 1.0);
+  }
+  return 0.0;
+}
+
+/// The items other than the damage length and the patch width, which enter as likelihoods.
+std::vector<EvidenceKind> LikelihoodItems(const core::EvidenceParams& e) {
+  std::vector<EvidenceKind> kinds;
+  for (std::size_t i = 0; i < core::kEvidenceKinds; ++i) {
+    const auto kind = static_cast<EvidenceKind>(i);
+    if (kind == EvidenceKind::kDamageLength || kind == EvidenceKind::kPatchWidth) continue;
+    if (e[kind]) kinds.push_back(kind);
+  }
+  return kinds;
+}
+
+/// The model's value of `kind` in the sample [SI].
+double ModelValue(const PosteriorSample& s, EvidenceKind kind) {
+  switch (kind) {
+    case EvidenceKind::kCrushDepth:
+      return s.crush_depth_m;
+    case EvidenceKind::kTargetDeltaV:
+      return s.run.target_delta_v_mps;
+    case EvidenceKind::kBulletDeltaV:
+      return s.bullet_delta_v_mps;
+    case EvidenceKind::kTargetPeakAx:
+      return std::abs(s.run.peak_target_ax_mps2);
+    case EvidenceKind::kTargetPeakAy:
+      return std::abs(s.target_peak_ay_mps2);
+    case EvidenceKind::kBulletPeakAx:
+      return std::abs(s.bullet_peak_ax_mps2);
+    case EvidenceKind::kBulletPeakAy:
+      return std::abs(s.bullet_peak_ay_mps2);
+    case EvidenceKind::kTargetRestX:
+      return s.target_rest_x_m;
+    case EvidenceKind::kTargetRestY:
+      return s.target_rest_y_m;
+    case EvidenceKind::kBulletRestX:
+      return s.bullet_rest_x_m;
+    case EvidenceKind::kBulletRestY:
+      return s.bullet_rest_y_m;
+    default:
+      return s.damage_m;
+  }
+}
+
+/// Copies the outputs of the run in `scratch` (of `trial`) into `s`.
+void Record(const core::Trajectory& scratch, const core::Scenario& trial, bool need_rest,
+            PosteriorSample& s) {
+  const core::Summary summary = core::Summarize(scratch, trial);
+  s.run.target_delta_v_mps = summary.target.delta_v_mps;
+  s.run.peak_target_ax_mps2 = summary.target.peak_ax_mps2;
+  s.target_peak_ay_mps2 = summary.target.peak_ay_mps2;
+  s.bullet_delta_v_mps = summary.bullet.delta_v_mps;
+  s.bullet_peak_ax_mps2 = summary.bullet.peak_ax_mps2;
+  s.bullet_peak_ay_mps2 = summary.bullet.peak_ay_mps2;
+  s.crush_depth_m = summary.contact.max_crush_m;
+  s.target_rest_x_m = summary.target.final_x_m;
+  s.target_rest_y_m = summary.target.final_y_m;
+  s.bullet_rest_x_m = summary.bullet.final_x_m;
+  s.bullet_rest_y_m = summary.bullet.final_y_m;
+  if (need_rest) {
+    for (const auto* v : {&summary.target, &summary.bullet}) {
+      if (v->final_speed_mps > kRestSpeed_mps) {
+        throw core::ModelError(
+            trial.id + ": a vehicle still moves at " +
+            core::Format("%.2f m/s", v->final_speed_mps) + " " +
+            core::Format("%.1f s", kRestHold_s) +
+            " after separation, so the run gives no rest position to weigh the [evidence] rest "
+            "positions by (the model has no driver braking after the collision); drop them");
+      }
+    }
+  }
+}
+
+struct Setup {
+  const core::Scenario* scenario = nullptr;
+  PosteriorResult* result = nullptr;
+  const InputSampler* sampler = nullptr;
+  std::vector<EvidenceKind> likelihoods;
+  bool need_rest = false;
+};
+
+PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Trajectory& scratch) {
+  const PosteriorResult& r = *setup.result;
+  const PosteriorOptions& o = r.options;
+  std::mt19937_64 rng = SampleStream(o.seed, index);
+  core::Scenario trial = *setup.scenario;
+  if (setup.need_rest) {
+    trial.solver.separation_hold_s = std::max(trial.solver.separation_hold_s, kRestHold_s);
+  }
+  const std::vector<double> x = setup.sampler->Draw(rng);
+  for (std::size_t i = 0; i < r.inputs.size(); ++i) SetInput(trial, r.inputs[i].path, x[i]);
+  PosteriorSample s;
+  s.run = SampleInputs(trial);
+  const EvidenceItem& damage = *r.evidence[EvidenceKind::kDamageLength];
+  const bool extent = MeasureOf(o.solve.model) == DamageMeasure::kCrushedExtent;
+  const double patch_m = extent ? 0.0 : s.run.patch_width_m;
+  double log_w = 0.0;
+
+  if (o.method == PosteriorMethod::kRootSolve) {
+    s.damage_noise_m = DrawNoise(damage, rng);
+    const double target_m = damage.value + s.damage_noise_m - patch_m;
+    if (!(target_m > 0.0)) return s;
+    SpeedSolveOptions solve = o.solve;
+    solve.speed_min_mps = r.prior_mps[0];
+    solve.speed_max_mps = r.prior_mps[1];
+    const SpeedSolution solution = SolveSpeedForSlidingDistance(trial, target_m, solve, scratch);
+    s.run.evaluations = solution.evaluations;
+    if (!solution.solved) return s;
+    const double v = solution.approach_speed_mps;
+    const double h = std::max(kSlopeStepFraction * v, kSlopeStepFloor_mps);
+    trial.impact.approach_speed_mps = v + h;
+    const double up_m = SimulateDamage_m(trial, o.solve.model, scratch);
+    trial.impact.approach_speed_mps = std::max(0.5 * v, v - h);
+    const double down_m = SimulateDamage_m(trial, o.solve.model, scratch);
+    s.ddamage_dv_s = (up_m - down_m) / (v + h - trial.impact.approach_speed_mps);
+    trial.impact.approach_speed_mps = v;
+    s.damage_m = SimulateDamage_m(trial, o.solve.model, scratch) + patch_m;
+    s.run.evaluations += 3;
+    if (!(s.ddamage_dv_s > 0.0)) return s;
+    s.run.approach_speed_mps = v;
+    s.run.closing_speed_mps = solution.closing_speed_mps;
+    // Uniform prior density 1 / (hi - lo) at v, over the slope: the change of variables from
+    // the damage noise to the speed (docs/reconstruction.md "Weights").
+    log_w = -std::log(r.prior_mps[1] - r.prior_mps[0]) - std::log(s.ddamage_dv_s);
+  } else {
+    const double v = r.prior_mps[0] + (r.prior_mps[1] - r.prior_mps[0]) * Uniform01(rng);
+    trial.impact.approach_speed_mps = v;
+    s.damage_m = SimulateDamage_m(trial, o.solve.model, scratch) + patch_m;
+    s.run.evaluations = 1;
+    s.run.approach_speed_mps = v;
+    s.run.closing_speed_mps = ClosingSpeed_mps(trial);
+    log_w = LogLikelihood(damage, s.damage_m);
+  }
+  Record(scratch, trial, setup.need_rest, s);
+  for (const EvidenceKind kind : setup.likelihoods) {
+    log_w += LogLikelihood(*r.evidence[kind], ModelValue(s, kind));
+  }
+  if (!(log_w > kZeroLogWeight / 2)) return s;
+  s.run.solved = true;
+  s.log_weight = log_w;
+  return s;
+}
+
+Percentiles WeightedPercentilesOf(const std::vector<PosteriorSample>& samples,
+                                  double (*value)(const PosteriorSample&)) {
+  std::vector<double> values, weights;
+  for (const PosteriorSample& s : samples) {
+    if (!(s.weight > 0.0)) continue;
+    values.push_back(value(s));
+    weights.push_back(s.weight);
+  }
+  return {WeightedPercentile(values, weights, 0.05), WeightedPercentile(values, weights, 0.50),
+          WeightedPercentile(values, weights, 0.95)};
+}
+
+std::string ItemText(EvidenceKind kind, const EvidenceItem& item) {
+  const std::string spread = item.form == EvidenceSpread::kExact ? "exact"
+                             : item.form == EvidenceSpread::kStandardDeviation
+                                 ? "normal likelihood"
+                                 : "uniform likelihood";
+  (void)kind;
+  return item.written + " (" + spread + ")";
+}
+
+}  // namespace
+
+std::string PosteriorMethodName(PosteriorMethod method) {
+  switch (method) {
+    case PosteriorMethod::kAuto:
+      return "auto";
+    case PosteriorMethod::kRootSolve:
+      return "root-solve";
+    case PosteriorMethod::kPriorSampling:
+      return "prior-sampling";
+  }
+  return "";
+}
+
+PosteriorMethod ParsePosteriorMethod(const std::string& text, const std::string& flag) {
+  for (PosteriorMethod m :
+       {PosteriorMethod::kAuto, PosteriorMethod::kRootSolve, PosteriorMethod::kPriorSampling}) {
+    if (text == PosteriorMethodName(m)) return m;
+  }
+  throw core::InputError(flag, "\"" + text + "\"", "auto, root-solve or prior-sampling");
+}
+
+void PosteriorOptions::Validate() const {
+  if (samples < 1) throw core::InputError("--samples", std::to_string(samples), "at least 1");
+  if (threads < 1) throw core::InputError("--threads", std::to_string(threads), "at least 1");
+  if (!(min_effective_samples >= 1.0) || !(min_effective_samples <= samples)) {
+    throw core::InputError("--min-ess", core::Format("%g", min_effective_samples),
+                           "at least 1 and at most --samples (" + std::to_string(samples) + ")");
+  }
+}
+
+double WeightedPercentile(const std::vector<double>& values, const std::vector<double>& weights,
+                          double q) {
+  std::vector<std::size_t> order;
+  double total = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (weights[i] > 0.0) {
+      order.push_back(i);
+      total += weights[i];
+    }
+  }
+  if (order.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(order.begin(), order.end(),
+            [&values](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  // Mid-point of each sample's share of the weight: p_k = (C_k - w_k / 2) / W.
+  double cumulative = 0.0;
+  double previous_p = 0.0, previous_x = values[order.front()];
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double w = weights[order[k]];
+    const double p = (cumulative + 0.5 * w) / total;
+    const double x = values[order[k]];
+    if (q <= p) {
+      if (k == 0) return x;
+      return previous_x + (x - previous_x) * (q - previous_p) / (p - previous_p);
+    }
+    cumulative += w;
+    previous_p = p;
+    previous_x = x;
+  }
+  return values[order.back()];
+}
+
+core::EvidenceParams EvidenceOf(const core::Scenario& scenario) {
+  core::EvidenceParams e = scenario.evidence;
+  if (!e[EvidenceKind::kDamageLength] && scenario.measured.damage_length_m) {
+    EvidenceItem item;
+    item.value = *scenario.measured.damage_length_m;
+    item.form = EvidenceSpread::kExact;
+    item.origin = scenario.source_file;
+    item.written = core::Format("measured.damage_length = %.3f m", item.value);
+    e[EvidenceKind::kDamageLength] = item;
+  }
+  if (!e[EvidenceKind::kDamageLength]) {
+    throw core::InputError(scenario.source_file + ": evidence.damage_length", "nothing",
+                           "the measured damage length on the target, e.g. damage_length_m = "
+                           "{ value = 0.99, sd = 0.02 } in [evidence] or damage_length_cm = 99 in "
+                           "[measured]");
+  }
+  return e;
+}
+
+PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
+                                     const PosteriorOptions& options) {
+  options.Validate();
+  const models::ModelKind model = options.solve.model;
+  if (model != models::ModelKind::kSmac) RequireTunableLaw(scenario, "reconstruct");
+  models::RequireCanRun(scenario, model);
+  KeepFreedHeapMemory();
+  PosteriorResult result;
+  result.scene_id = scenario.id;
+  result.options = options;
+  result.options.progress = nullptr;
+  result.options.solve.find_bracket = false;
+  PosteriorOptions& o = result.options;
+  if (o.method == PosteriorMethod::kAuto) {
+    o.method = model == models::ModelKind::kSmac ? PosteriorMethod::kPriorSampling
+                                                 : PosteriorMethod::kRootSolve;
+  }
+  result.evidence = options.evidence ? *options.evidence : EvidenceOf(scenario);
+  const core::EvidenceParams& e = result.evidence;
+  if (!e[EvidenceKind::kDamageLength]) {
+    throw core::InputError(scenario.source_file + ": evidence.damage_length", "nothing",
+                           "the measured damage length, the evidence `reconstruct` matches");
+  }
+  if (o.method == PosteriorMethod::kPriorSampling && model == models::ModelKind::kSmac &&
+      e[EvidenceKind::kDamageLength]->form == EvidenceSpread::kExact) {
+    // The crushed extent steps by one ray's width: an exact damage length is matched within half
+    // of it, the window tune and sweep use (damage_match.h), read as a uniform likelihood.
+    core::Trajectory scratch;
+    SimulateDamage_m(scenario, model, scratch);
+    EvidenceItem& exact = *result.evidence[EvidenceKind::kDamageLength];
+    exact.form = EvidenceSpread::kHalfRange;
+    exact.spread = HalfRayWidth_m(scratch, scenario);
+    exact.written += core::Format(" (exact: within half a ray's width, %.3f m)", exact.spread);
+  }
+  const EvidenceItem& damage = *e[EvidenceKind::kDamageLength];
+  if (o.method == PosteriorMethod::kRootSolve && model == models::ModelKind::kSmac) {
+    throw core::InputError("--method", "root-solve with --model smac",
+                           "prior-sampling (the crushed extent is a staircase in speed: it has "
+                           "no slope to weigh a root by)");
+  }
+  if (o.method == PosteriorMethod::kPriorSampling && damage.form == EvidenceSpread::kExact) {
+    throw core::InputError(damage.origin + ": " + damage.written, "an exact damage length",
+                           "{ value = x, sd = s } or { value = x, half_range = h } in [evidence]: "
+                           "prior sampling weighs each run by the damage's likelihood (or "
+                           "--method root-solve)");
+  }
+  if (e[EvidenceKind::kCrushDepth] && model != models::ModelKind::kSmac) {
+    throw core::InputError(e[EvidenceKind::kCrushDepth]->origin + ": evidence." +
+                               e[EvidenceKind::kCrushDepth]->written,
+                           "with --model " + models::ModelName(model),
+                           "--model smac: only the crush model leaves a residual crush depth; "
+                           "drop the crush depth or reconstruct with smac");
+  }
+  result.prior_mps = e.approach_speed_prior_mps
+                         ? *e.approach_speed_prior_mps
+                         : std::array<double, 2>{o.solve.speed_min_mps, o.solve.speed_max_mps};
+  // Patch-width evidence is that input's distribution (unless a flag replaces it).
+  RangeOverrides ranges = o.ranges;
+  if (const auto& patch = e[EvidenceKind::kPatchWidth];
+      patch && CanVary(model, "measured.patch_width") && !ranges.contains("measured.patch_width")) {
+    core::UncertainRange r;
+    const bool normal = patch->form == EvidenceSpread::kStandardDeviation;
+    const double half = normal ? kPatchTruncationSd * patch->spread : patch->spread;
+    r.form = core::UncertainRange::Form::kInterval;
+    r.lo = std::max(0.0, patch->value - half);
+    r.hi = patch->value + half;
+    r.written = patch->written;
+    r.origin = patch->origin;
+    if (normal) {
+      r.distribution = core::UncertainRange::Distribution::kNormal;
+      r.mean = patch->value;
+      r.sd = patch->spread;
+    }
+    ranges["measured.patch_width"] = r;
+  }
+  result.inputs = StudyInputs(scenario, ranges, model, "reconstruct");
+  for (const StudyInput& input : result.inputs) {
+    result.scene_values.push_back(InputValue(scenario, input.path));
+  }
+  const InputSampler sampler(result.inputs, result.scene_values, scenario.uncertainty.correlations,
+                             models::ModelName(model));
+  Setup setup;
+  setup.scenario = &scenario;
+  setup.result = &result;
+  setup.sampler = &sampler;
+  setup.likelihoods = LikelihoodItems(e);
+  setup.need_rest = std::any_of(setup.likelihoods.begin(), setup.likelihoods.end(), IsRest);
+
+  const int n = options.samples;
+  result.samples.resize(static_cast<std::size_t>(n));
+  RunIndexed(
+      n, options.threads,
+      [&](int i, core::Trajectory& scratch) {
+        result.samples[static_cast<std::size_t>(i)] =
+            RunSample(setup, static_cast<std::uint64_t>(i), scratch);
+      },
+      options.progress);
+
+  double max_log = kZeroLogWeight;
+  for (const PosteriorSample& s : result.samples) {
+    result.evaluations += s.run.evaluations;
+    if (s.run.solved) max_log = std::max(max_log, s.log_weight);
+  }
+  double sum = 0.0, sum2 = 0.0;
+  for (PosteriorSample& s : result.samples) {
+    s.weight = s.run.solved ? std::exp(s.log_weight - max_log) : 0.0;
+    sum += s.weight;
+  }
+  for (PosteriorSample& s : result.samples) {
+    if (sum > 0.0) s.weight /= sum;
+    sum2 += s.weight * s.weight;
+    if (s.weight > 0.0) ++result.solved;
+  }
+  if (result.solved == 0) {
+    throw core::ModelError(core::Format(
+        "%s: no approach speed in %.1f-%.1f km/h (the prior) reproduces %.2f m of damage with "
+        "these inputs (%d samples, model %s)",
+        scenario.id.c_str(), result.prior_mps[0] / kKph_mps, result.prior_mps[1] / kKph_mps,
+        damage.value, n, models::ModelName(model).c_str()));
+  }
+  result.effective_samples = 1.0 / sum2;
+  if (result.effective_samples < o.min_effective_samples) {
+    throw core::ModelError(core::Format(
+        "%s: the effective sample size is %.1f of %d samples, below the %.0f needed: the evidence "
+        "is much narrower than the prior (%s); raise --samples, narrow the prior "
+        "(approach_speed_prior_kph in [evidence]) or use --method root-solve",
+        scenario.id.c_str(), result.effective_samples, n, o.min_effective_samples,
+        PosteriorMethodName(o.method).c_str()));
+  }
+  result.closing_speed_mps = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.closing_speed_mps; });
+  result.target_delta_v_mps = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.target_delta_v_mps; });
+  result.peak_target_ax_mps2 = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.peak_target_ax_mps2; });
+  return result;
+}
+
+std::string PosteriorSamplesCsv(const PosteriorResult& r) {
+  using Row = std::pair<std::size_t, const PosteriorSample*>;
+  auto run = [](double ReconstructSample::*field) {
+    return [field](const Row& row) { return core::CsvNumber(row.second->run.*field, "%.17g"); };
+  };
+  auto own = [](double PosteriorSample::*field) {
+    return [field](const Row& row) { return core::CsvNumber(row.second->*field, "%.17g"); };
+  };
+  const core::CsvTable<Row> table({
+      {"sample", [](const Row& row) { return std::to_string(row.first); }},
+      {"weighted", [](const Row& row) { return core::CsvBool(row.second->run.solved); }},
+      {"weight", own(&PosteriorSample::weight)},
+      {"k_N_per_m", run(&ReconstructSample::k_N_per_m)},
+      {"angle_rad", run(&ReconstructSample::angle_rad)},
+      {"mu_slide", run(&ReconstructSample::mu_slide)},
+      {"mu_tire", run(&ReconstructSample::mu_tire)},
+      {"bullet_mass_kg", run(&ReconstructSample::bullet_mass_kg)},
+      {"target_mass_kg", run(&ReconstructSample::target_mass_kg)},
+      {"bullet_yaw_inertia_kgm2", run(&ReconstructSample::bullet_yaw_inertia_kgm2)},
+      {"target_yaw_inertia_kgm2", run(&ReconstructSample::target_yaw_inertia_kgm2)},
+      {"contact_point_x_m", run(&ReconstructSample::contact_point_x_m)},
+      {"patch_width_m", run(&ReconstructSample::patch_width_m)},
+      {"damage_noise_m", own(&PosteriorSample::damage_noise_m)},
+      {"damage_m", own(&PosteriorSample::damage_m)},
+      {"ddamage_dv_s", own(&PosteriorSample::ddamage_dv_s)},
+      {"approach_speed_mps", run(&ReconstructSample::approach_speed_mps)},
+      {"closing_speed_mps", run(&ReconstructSample::closing_speed_mps)},
+      {"target_delta_v_mps", run(&ReconstructSample::target_delta_v_mps)},
+      {"peak_target_ax_mps2", run(&ReconstructSample::peak_target_ax_mps2)},
+      {"evaluations", [](const Row& row) { return std::to_string(row.second->run.evaluations); }},
+  });
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < r.samples.size(); ++i) rows.emplace_back(i, &r.samples[i]);
+  return table.Text(rows);
+}
+
+std::string PosteriorMarkdown(const PosteriorResult& r) {
+  const PosteriorOptions& o = r.options;
+  std::string evidence;
+  for (std::size_t i = 0; i < core::kEvidenceKinds; ++i) {
+    const auto kind = static_cast<EvidenceKind>(i);
+    if (!r.evidence[kind]) continue;
+    evidence += std::string(evidence.empty() ? "" : "; ") + ItemText(kind, *r.evidence[kind]);
+  }
+  std::string inputs;
+  for (std::size_t i = 0; i < r.inputs.size(); ++i) {
+    const bool normal =
+        r.inputs[i].range.distribution == core::UncertainRange::Distribution::kNormal;
+    inputs += std::string(i ? ", " : "") + DisplayOf(r.inputs[i].path).name + " " +
+              RangeText(r.inputs[i], r.scene_values[i]) + (normal ? " (truncated normal)" : "");
+  }
+  std::string md =
+      "Posterior on " + r.scene_id + " (model " + models::ModelName(o.solve.model) + ", method " +
+      PosteriorMethodName(o.method) + ", matching its " + MeasureName(MeasureOf(o.solve.model)) +
+      "). Prior: approach speed uniform in " +
+      core::Format("%.1f-%.1f km/h", r.prior_mps[0] / kKph_mps, r.prior_mps[1] / kKph_mps) +
+      (r.evidence.approach_speed_prior_mps ? " (" + r.evidence.prior_written + ")"
+                                           : " (the speed range)") +
+      "; inputs: " + inputs + ". Evidence: " + evidence + ". " + std::to_string(o.samples) +
+      " samples, seed " + std::to_string(o.seed) + "; " + std::to_string(r.solved) +
+      " with a positive weight, effective sample size " +
+      core::Format("%.1f", r.effective_samples) + ".\n\n";
+  md += "| quantity (weighted) | 5 % | 50 % | 95 % |\n|---|---|---|---|\n";
+  md += core::Format("| closing speed km/h | %.2f | %.2f | %.2f |\n",
+                     r.closing_speed_mps.p5 / kKph_mps, r.closing_speed_mps.p50 / kKph_mps,
+                     r.closing_speed_mps.p95 / kKph_mps);
+  md += core::Format("| target delta-V km/h | %.2f | %.2f | %.2f |\n",
+                     r.target_delta_v_mps.p5 / kKph_mps, r.target_delta_v_mps.p50 / kKph_mps,
+                     r.target_delta_v_mps.p95 / kKph_mps);
+  md += core::Format("| target peak a_x g | %.3f | %.3f | %.3f |\n\n",
+                     r.peak_target_ax_mps2.p5 / kG_mps2, r.peak_target_ax_mps2.p50 / kG_mps2,
+                     r.peak_target_ax_mps2.p95 / kG_mps2);
+  return md;
+}
+
+}  // namespace sideswipe::studies
