@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -12,6 +13,11 @@
 
 namespace sideswipe::analytic {
 namespace {
+
+constexpr int kStickSecantSteps = 4;                // stick solve refinement with driver inputs
+constexpr double kStickRateTolerance_mps2 = 1e-12;  // relative tangential acceleration "zero"
+/// Below this axle speed a sliding axle's direction is the car's travel (no velocity to follow).
+constexpr double kSlideDirectionSpeed_mps = 1e-9;
 
 /// The contact-law effects the crush contact would need a law for: refused (it has its own).
 void RefuseContactLawEffects(const core::Scenario& scenario) {
@@ -35,7 +41,8 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
       friction_(scenario.contact.mu_slide),
       contact_law_(ContactLaw::Of(scenario.contact.law, scenario.effects)),
       effects_(scenario.effects),
-      extra_(scenario, geometry) {
+      extra_(scenario, geometry),
+      driver_{scenario.bullet_driver, scenario.target_driver} {
   if (model == ContactModel::kSmac) {
     RefuseContactLawEffects(scenario);
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
@@ -51,6 +58,12 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
   }
 }
 
+AxleLoads PlanarDynamics::AxleLoadsAt(int vehicle, const PlanarState& /*state*/,
+                                      double tire_fx_N) const {
+  const AxleModel& am = axle_model_[vehicle];
+  return WithLongitudinalTransfer(StaticAxleLoads(am), am, tire_fx_N);
+}
+
 void PlanarDynamics::CommitStep(const PlanarState& state) {
   const bool sprung = effects_.SprungOn();
   const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
@@ -62,7 +75,7 @@ void PlanarDynamics::CommitStep(const PlanarState& state) {
   }
 }
 
-void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
+void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode, double t_s,
                              const ContactKinematics& kin, double normal_N, double tangent_N,
                              std::array<VehicleResponse, 2>& out) const {
   const ContactPairGeometry& g = geometry_;
@@ -76,20 +89,22 @@ void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
   TargetToBulletForce(kin.cos_theta, kin.sin_theta, on_target.fx_N, on_target.fy_N, on_bullet.fx_N,
                       on_bullet.fy_N);
   on_bullet.mz_Nm = g.corner_x_m * on_bullet.fy_N - g.corner_y_m * on_bullet.fx_N;
-  RespondToWrenches(state, mode, on_bullet, on_target, out);
+  RespondToWrenches(state, mode, t_s, on_bullet, on_target, out);
 }
 
-void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
+void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode, double t_s,
                                        const BodyWrench& on_bullet, const BodyWrench& on_target,
                                        std::array<VehicleResponse, 2>& out) const {
   BodyWrench bullet_total = on_bullet, target_total = on_target;  // + generic terms, truths
   extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total);
-  out[0] = SolveVehicle(0, state, mode, bullet_total);
-  out[1] = SolveVehicle(1, state, mode, target_total);
+  out[0] = SolveVehicle(0, state, mode, t_s, bullet_total);
+  out[1] = SolveVehicle(1, state, mode, t_s, target_total);
 }
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
-                                             const PlanarMode& mode, const BodyWrench& w) const {
+                                             const PlanarMode& mode, double t_s,
+                                             const BodyWrench& w) const {
+  if (DriverOn(v)) return SolveDrivenVehicle(v, state, mode, t_s, w);
   const int o = 6 * v;
   const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
   const AxleModel& am = axle_model_[v];
@@ -137,8 +152,121 @@ VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
   return out;
 }
 
-PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const PlanarMode& mode) const {
-  if (smac_) return EvaluateSmac(state, mode);
+VehicleResponse PlanarDynamics::SolveDrivenVehicle(int v, const PlanarState& state,
+                                                   const PlanarMode& mode, double t_s,
+                                                   const BodyWrench& w) const {
+  const int o = 6 * v;
+  const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
+  const AxleModel& am = axle_model_[v];
+  const core::DriverInputs& d = driver_[v];
+  const double mu = am.mu_tire, m = am.mass_kg;
+  const bool active = mode.driver_phase[v] == 1;
+  // Demands: brakes as a deceleration shared between the axles, drive at the driven axle.
+  const double brake_mps2 = active && !d.brakes_locked ? d.BrakeDemand_mps2(t_s) : 0.0;
+  const double share_f =
+      d.brake_front_share >= 0.0
+          ? d.brake_front_share
+          : std::clamp(
+                (am.b_m + am.cg_height_m * brake_mps2 / core::units::kG_mps2) / (am.a_m + am.b_m),
+                0.0, 1.0);
+  const double infinite = std::numeric_limits<double>::infinity();
+  const bool locked = active && d.brakes_locked;
+  const std::array<double, 2> brake_N = {locked ? infinite : m * brake_mps2 * share_f,
+                                         locked ? infinite : m * brake_mps2 * (1.0 - share_f)};
+  std::array<double, 2> drive_N{0.0, 0.0};
+  if (active) drive_N[static_cast<int>(d.driven_axle)] = d.DriveDemand_N(t_s);
+  const double axle_vy[2] = {vl + r * am.a_m, vl - r * am.b_m};
+  // The loads are affine in the total longitudinal tire force (AxleLoadsAt, the one place).
+  const AxleLoads n0 = AxleLoadsAt(v, state, 0.0), n1 = AxleLoadsAt(v, state, 1.0);
+  const double slope[2] = {n1.front_N - n0.front_N, n1.rear_N - n0.rear_N};
+  auto load = [&](int a, double x_total) { return std::max(n0[a] + slope[a] * x_total, 0.0); };
+
+  VehicleResponse out;
+  std::array<double, 2> fx{0.0, 0.0}, slide_fy{0.0, 0.0};
+  double x_total = 0.0;
+  if (mode.tire[v][0] == TireMode::kHeld) {
+    // At rest: the tires hold du/dt = 0; the brakes carry what the drive does not.
+    x_total = -m * vl * r - w.fx_N;
+    const double hold_N = x_total - drive_N[0] - drive_N[1];
+    const double total_load = load(0, x_total) + load(1, x_total);
+    const double hold_share_f = locked ? load(0, x_total) / total_load : share_f;
+    const double hold[2] = {hold_N * hold_share_f, hold_N * (1.0 - hold_share_f)};
+    double margin = infinite;
+    for (int a = 0; a < 2; ++a) {
+      fx[a] = hold[a] + drive_N[a];
+      margin = std::min(
+          {margin, brake_N[a] - std::abs(hold[a]), mu * load(a, x_total) - std::abs(fx[a])});
+    }
+    out.stop_event = margin;
+    out.hold_force_N = hold_N;
+  } else {
+    // Moving: braked and rolling axles give their demand; sliding ones mu*N along their velocity,
+    // N moved by the total force itself (solved in closed form).
+    double known = 0.0, coefficient = 0.0;
+    double cos_slide[2] = {0.0, 0.0}, sin_slide[2] = {0.0, 0.0};
+    bool braking = false;
+    for (int a = 0; a < 2; ++a) {
+      const TireMode tm = mode.tire[v][a];
+      if (tm == TireMode::kSliding) {
+        const double speed = std::hypot(u, axle_vy[a]);
+        cos_slide[a] = speed > kSlideDirectionSpeed_mps ? u / speed : mode.travel[v];
+        sin_slide[a] = speed > kSlideDirectionSpeed_mps ? axle_vy[a] / speed : 0.0;
+        known -= mu * n0[a] * cos_slide[a];
+        coefficient -= mu * slope[a] * cos_slide[a];
+        braking = true;
+      } else {
+        fx[a] = drive_N[a] - (tm == TireMode::kBraked ? mode.travel[v] * brake_N[a] : 0.0);
+        known += fx[a];
+        braking = braking || tm == TireMode::kBraked;
+      }
+    }
+    x_total = known / (1.0 - coefficient);
+    for (int a = 0; a < 2; ++a) {
+      const double circle_N = mu * load(a, x_total);
+      if (mode.tire[v][a] == TireMode::kSliding) {
+        fx[a] = -circle_N * cos_slide[a];
+        slide_fy[a] = -circle_N * sin_slide[a];
+        out.tire_event[a] = d.brakes_locked ? 1.0 : brake_N[a] - circle_N * std::abs(cos_slide[a]);
+      } else {
+        out.tire_event[a] = mode.tire[v][a] == TireMode::kBraked && brake_N[a] > 0.0
+                                ? circle_N - std::abs(fx[a])
+                                : 1.0;
+        fx[a] = std::clamp(fx[a], -circle_N, circle_N);  // a spinning or about-to-lock wheel
+      }
+    }
+    x_total = fx[0] + fx[1];
+    out.stop_event = braking ? mode.travel[v] * u : 1.0;
+  }
+  BodyWrench with_tires = w;
+  with_tires.fx_N += fx[0] + fx[1];
+  const double loads[2] = {load(0, x_total), load(1, x_total)};
+  const AxleModel circles =
+      am.WithLimits(LateralLimit_N(mu, loads[0], fx[0]), LateralLimit_N(mu, loads[1], fx[1]));
+  std::array<AxleLateral, 2> lateral;
+  const double limit[2] = {circles.front_limit_N, circles.rear_limit_N};
+  for (int a = 0; a < 2; ++a) {
+    if (mode.tire[v][a] == TireMode::kSliding) {
+      lateral[a] = {false, slide_fy[a]};
+    } else if (circles.TiresOff()) {
+      lateral[a] = {false, 0.0};
+    } else {
+      lateral[a].grip = mode.axle[v][a] == AxleMode::kGrip;
+      lateral[a].force_N = lateral[a].grip ? 0.0 : SlipSign(mode.axle[v][a]) * limit[a];
+    }
+    out.axle_fx_N[a] = fx[a];
+    out.axle_load_N[a] = loads[a];
+    out.lateral_limit_N[a] = limit[a];
+  }
+  static_cast<AxleResponse&>(out) = SolveAxleForces(circles, lateral, with_tires, u, r);
+  if (mode.tire[v][0] == TireMode::kHeld) out.ax_mps2 = -vl * r;
+  out.u_dot_mps2 = out.ax_mps2 + vl * r;
+  out.rolling_force_N = fx[0] + fx[1];
+  return out;
+}
+
+PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const PlanarMode& mode,
+                                          double t_s) const {
+  if (smac_) return EvaluateSmac(state, mode, t_s);
   PlanarEvaluation e;
   const bool sprung = effects_.SprungOn();
   const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
@@ -164,8 +292,8 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     case ContactMode::kStuck: {
       // The response is affine in the tangential force: find the force that makes dv_t/dt = 0.
       std::array<VehicleResponse, 2> r0, r1;
-      Respond(state, mode, e.kin, e.normal_N, 0.0, r0);
-      Respond(state, mode, e.kin, e.normal_N, 1.0, r1);
+      Respond(state, mode, t_s, e.kin, e.normal_N, 0.0, r0);
+      Respond(state, mode, t_s, e.kin, e.normal_N, 1.0, r1);
       auto rate = [&](const std::array<VehicleResponse, 2>& r) {
         return TangentialSlipRate(geometry_, e.kin, bullet, target,
                                   {r[0].ax_mps2, r[0].ay_mps2, r[0].r_dot_radps2},
@@ -174,6 +302,19 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       const double rate0 = rate(r0);
       const double slope = rate(r1) - rate0;
       e.tangent_N = slope != 0.0 ? -rate0 / slope : 0.0;
+      if (DriverOn(0) || DriverOn(1)) {
+        // A held car's friction circle makes the response slightly non-affine: secant steps.
+        double t_prev = 1.0, g_prev = rate(r1);
+        for (int i = 0; i < kStickSecantSteps; ++i) {
+          Respond(state, mode, t_s, e.kin, e.normal_N, e.tangent_N, r0);
+          const double g = rate(r0);
+          if (std::abs(g) < kStickRateTolerance_mps2 || g == g_prev) break;
+          const double next = e.tangent_N - g * (e.tangent_N - t_prev) / (g - g_prev);
+          t_prev = e.tangent_N;
+          g_prev = g;
+          e.tangent_N = next;
+        }
+      }
       break;
     }
     case ContactMode::kOpen:
@@ -183,10 +324,10 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
   if (active && mode.contact != ContactMode::kStuck) {  // generic terms, truth friction law
     e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N);
   }
-  Respond(state, mode, e.kin, e.normal_N, e.tangent_N, e.vehicle);
+  Respond(state, mode, t_s, e.kin, e.normal_N, e.tangent_N, e.vehicle);
   e.contact_position_m = e.kin.p_x_m;
   e.contact_overlap_m = e.kin.overlap_m;
-  FinishVehicles(state, mode, trig, e);
+  FinishVehicles(state, mode, t_s, trig, e);
 
   switch (mode.contact) {
     case ContactMode::kSlidePositive:
@@ -218,7 +359,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
   return e;
 }
 
-void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& mode,
+void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& mode, double t_s,
                                     const HeadingTrig& trig, PlanarEvaluation& e) const {
   for (int v = 0; v < 2; ++v) {
     const int o = 6 * v;
@@ -256,19 +397,27 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
     const double axle_limit[2] = {am.front_limit_N, am.rear_limit_N};
     for (int a = 0; a < 2; ++a) {
       double& g = e.event[2 * v + a];
-      if (am.TiresOff()) {
-        g = 1.0;
+      if (am.TiresOff() || mode.tire[v][a] == TireMode::kSliding) {
+        g = 1.0;  // a sliding axle's lateral force follows its velocity: no lateral state
       } else if (mode.axle[v][a] == AxleMode::kGrip) {
-        g = axle_limit[a] - std::abs(axle_force[a]);
+        g = (DriverOn(v) ? resp.lateral_limit_N[a] : axle_limit[a]) - std::abs(axle_force[a]);
       } else {
         g = -SlipSign(mode.axle[v][a]) * axle_velocity[a];
       }
+      e.event[kBulletFrontTire + 2 * v + a] = resp.tire_event[a];
+    }
+    e.event[kBulletStop + v] = resp.stop_event;
+    double& window = e.event[kBulletDriver + v];
+    window = 1.0;
+    if (DriverOn(v) && mode.driver_phase[v] == 0) window = driver_[v].start_s - t_s;
+    if (DriverOn(v) && mode.driver_phase[v] == 1 && std::isfinite(driver_[v].end_s)) {
+      window = driver_[v].end_s - t_s;
     }
   }
 }
 
-PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
-                                              const PlanarMode& mode) const {
+PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state, const PlanarMode& mode,
+                                              double t_s) const {
   PlanarEvaluation e;
   const bool sprung = effects_.SprungOn();
   const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
@@ -288,8 +437,8 @@ PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
   }
   e.contact_position_m = f.loaded_rays > 0 ? f.position_m : e.kin.p_x_m;
   e.contact_overlap_m = f.max_overlap_m;
-  RespondToWrenches(state, mode, on_bullet, on_target, e.vehicle);
-  FinishVehicles(state, mode, trig, e);
+  RespondToWrenches(state, mode, t_s, on_bullet, on_target, e.vehicle);
+  FinishVehicles(state, mode, t_s, trig, e);
 
   // Sliding speed at the interface (before any ray loads: the striking corner's).
   const double slip = f.loaded_rays > 0 ? f.slip_mps : e.kin.tangential_slip_mps;

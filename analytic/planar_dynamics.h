@@ -55,9 +55,20 @@ inline bool IsActive(ContactMode m) {
          m == ContactMode::kStuck;
 }
 
+/// Longitudinal state of one axle under driver inputs (docs/driver-inputs.md): rolling (free, or
+/// driven), braked at the demand, sliding (its wheels locked: mu times its load along its sliding
+/// velocity), or held (the vehicle at rest on static friction; both axles together).
+enum class TireMode { kRolling = 0, kBraked, kSliding, kHeld };
+
 /// Discrete state of the run: [vehicle 0 bullet, 1 target][axle 0 front, 1 rear], and the contact.
 struct PlanarMode {
   std::array<std::array<AxleMode, 2>, 2> axle{};
+  /// Longitudinal axle states (all kRolling without driver inputs).
+  std::array<std::array<TireMode, 2>, 2> tire{};
+  /// Direction of travel a braked vehicle's brakes oppose (+1 forward, -1 backward).
+  std::array<int, 2> travel{1, 1};
+  /// Driver-input window per vehicle: 0 before start_s, 1 inside, 2 after end_s.
+  std::array<int, 2> driver_phase{0, 0};
   ContactMode contact = ContactMode::kOpen;
   /// Longitudinal tire mode per vehicle (kFree unless rolling resistance is on).
   std::array<RollMode, 2> roll{RollMode::kFree, RollMode::kFree};
@@ -78,6 +89,15 @@ enum EventIndex : int {
   kBulletRoll,  ///< rolling: speed along the roll; at rest: holding margin c_rr*W - |F_x|
   kTargetRoll,
   kOverlapPeak,  ///< hysteresis: loading: overlap rate; unloading: d_max - d (reloaded past d_max)
+  // Driver inputs (docs/driver-inputs.md); 1 without them.
+  kBulletFrontTire,  ///< braked: mu*N - |X| (locks below 0); sliding: B - mu*N*|cos| (unlocks)
+  kBulletRearTire,
+  kTargetFrontTire,
+  kTargetRearTire,
+  kBulletStop,  ///< braked and moving: travel*u (stops at 0); held: the holding margin
+  kTargetStop,
+  kBulletDriver,  ///< time to the next edge of the driver-input window
+  kTargetDriver,
   kEventCount
 };
 
@@ -87,6 +107,13 @@ struct VehicleResponse : AxleResponse {
   double u_dot_mps2 = 0.0;       ///< du/dt of the wheels' frame [m/s^2].
   double e_ddot_mps2 = 0.0;      ///< d2e/dt2 of the body offset [m/s^2].
   double rolling_force_N = 0.0;  ///< Longitudinal tire force (at rest: what holds it) [N].
+  /// Driver inputs: longitudinal force of each axle, body x [N], and what the events need.
+  std::array<double, 2> axle_fx_N{0.0, 0.0};
+  std::array<double, 2> axle_load_N{0.0, 0.0};      ///< Vertical load of each axle [N].
+  std::array<double, 2> lateral_limit_N{0.0, 0.0};  ///< What the friction circle leaves [N].
+  std::array<double, 2> tire_event{1.0, 1.0};       ///< kBulletFrontTire.. of this vehicle.
+  double stop_event = 1.0;                          ///< kBulletStop of this vehicle.
+  double hold_force_N = 0.0;  ///< Held: the brakes' share of the holding force.
 };
 
 /// Everything known at one (state, mode).
@@ -108,10 +135,19 @@ class PlanarDynamics {
   PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
                  ContactModel model = ContactModel::kSpring);
 
-  /// Evaluates the model at `state` in `mode`.
-  PlanarEvaluation Evaluate(const PlanarState& state, const PlanarMode& mode) const;
+  /// Evaluates the model at `state` in `mode` at time `t_s` (the driver inputs vary in time).
+  PlanarEvaluation Evaluate(const PlanarState& state, const PlanarMode& mode, double t_s) const;
+  /// The driver inputs of `vehicle` (core/driver_inputs.h).
+  const core::DriverInputs& driver(int vehicle) const { return driver_[vehicle]; }
+  /// `vehicle` has driver inputs.
+  bool DriverOn(int vehicle) const { return driver_[vehicle].Any(); }
 
   const AxleModel& axle_model(int vehicle) const { return axle_model_[vehicle]; }
+  /// The axle loads of `vehicle` at `state` under a total longitudinal tire force `tire_fx_N`
+  /// (body x, positive forward) [N]: the static loads moved by every load transfer the model has.
+  /// The one place where loads are computed; the friction circles of the axle solve scale with
+  /// them (tire_axle.h). A further transfer (roll, lateral) belongs here.
+  AxleLoads AxleLoadsAt(int vehicle, const PlanarState& state, double tire_fx_N) const;
   const ContactPairGeometry& geometry() const { return geometry_; }
   const StickSlipFriction& friction() const { return friction_; }
   const ContactLaw& contact_law() const { return contact_law_; }
@@ -151,19 +187,24 @@ class PlanarDynamics {
 
  private:
   /// Both vehicles' responses to a tangential force `tangent_N` on the target.
-  void Respond(const PlanarState& state, const PlanarMode& mode, const ContactKinematics& kin,
-               double normal_N, double tangent_N, std::array<VehicleResponse, 2>& out) const;
+  void Respond(const PlanarState& state, const PlanarMode& mode, double t_s,
+               const ContactKinematics& kin, double normal_N, double tangent_N,
+               std::array<VehicleResponse, 2>& out) const;
   /// Both vehicles' responses to the given contact wrenches (each in its own body frame).
-  void RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
+  void RespondToWrenches(const PlanarState& state, const PlanarMode& mode, double t_s,
                          const BodyWrench& on_bullet, const BodyWrench& on_target,
                          std::array<VehicleResponse, 2>& out) const;
   /// One vehicle's response to its contact wrench (about its body CG), with the effects.
   VehicleResponse SolveVehicle(int vehicle, const PlanarState& state, const PlanarMode& mode,
-                               const BodyWrench& wrench) const;
+                               double t_s, const BodyWrench& wrench) const;
+  /// The same with driver inputs: the longitudinal axle forces, the loads they transfer, the
+  /// friction circles, then the Table 1 solve with what the circles leave (docs/driver-inputs.md).
+  VehicleResponse SolveDrivenVehicle(int vehicle, const PlanarState& state, const PlanarMode& mode,
+                                     double t_s, const BodyWrench& wrench) const;
   /// State derivative and the tire events of `e.vehicle`.
-  void FinishVehicles(const PlanarState& state, const PlanarMode& mode, const HeadingTrig& trig,
-                      PlanarEvaluation& e) const;
-  PlanarEvaluation EvaluateSmac(const PlanarState& state, const PlanarMode& mode) const;
+  void FinishVehicles(const PlanarState& state, const PlanarMode& mode, double t_s,
+                      const HeadingTrig& trig, PlanarEvaluation& e) const;
+  PlanarEvaluation EvaluateSmac(const PlanarState& state, const PlanarMode& mode, double t_s) const;
 
   std::array<AxleModel, 2> axle_model_;
   ContactPairGeometry geometry_;
@@ -174,6 +215,7 @@ class PlanarDynamics {
   std::array<double, 2> rolling_limit_N_{0.0, 0.0};
   std::array<SprungMassModel, 2> sprung_{};
   ExtraForces extra_;  ///< Generic terms and the truth effects (generic_force_terms.h).
+  std::array<core::DriverInputs, 2> driver_;
 };
 
 }  // namespace sideswipe::analytic

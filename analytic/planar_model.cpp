@@ -43,8 +43,8 @@ struct ModeRhs {
   const PlanarDynamics* dynamics;
   const PlanarMode* mode;
   PlanarEvaluation last;
-  PlanarState operator()(double, const PlanarState& y) {
-    last = dynamics->Evaluate(y, *mode);
+  PlanarState operator()(double t, const PlanarState& y) {
+    last = dynamics->Evaluate(y, *mode, t);
     return last.derivative;
   }
 };
@@ -96,6 +96,11 @@ class PlanarRun {
                     : kin.tangential_slip_mps < 0.0 ? ContactMode::kSlideNegative
                                                     : ContactMode::kStuck;
     if (!in_contact) StartWithoutContact(setup);
+    for (int v = 0; v < 2; ++v) {
+      if (!dyn_.DriverOn(v)) continue;
+      mode_.driver_phase[v] = dyn_.driver(v).start_s <= 0.0 ? 1 : 0;
+      if (mode_.driver_phase[v] == 1) StartDriver(v);
+    }
     Resolve();
     traj_.model = dyn_.smac() ? "smac" : "spring";
     traj_.target_crush.clear();
@@ -111,7 +116,7 @@ class PlanarRun {
   void Run() {
     const core::SolverParams& sp = sc_.solver;
     double t = 0.0;
-    PlanarEvaluation e0 = dyn_.Evaluate(y_, mode_);
+    PlanarEvaluation e0 = dyn_.Evaluate(y_, mode_, t_);
     double h = std::min(1e-3, sp.max_step_s);
     Record(0.0, y_, e0.derivative, &e0);
     next_sample_ = 1;
@@ -162,6 +167,7 @@ class PlanarRun {
       h = Integrator::NextStep(h, step.error_norm);
       if (first < 0) {
         t = step.t0_s + step.h_s;
+        t_ = t;
         EmitSamples(step, t);
         y_ = step.y1;
         e0 = e1;
@@ -172,9 +178,10 @@ class PlanarRun {
       } else {
         EmitSamples(step, t_event);
         t = t_event;
+        t_ = t;
         y_ = Integrator::Dense(step, t);
         if (dyn_.HasMemory() && IsActive(mode_.contact)) dyn_.CommitStep(y_);
-        const PlanarEvaluation before = dyn_.Evaluate(y_, mode_);
+        const PlanarEvaluation before = dyn_.Evaluate(y_, mode_, t);
         // Events that fall on the same instant (within the location tolerance) switch together.
         for (int i = 0; i < kEventCount; ++i) {
           if (i == first || (e0.event[i] > 0.0 && before.event[i] <= 0.0)) {
@@ -190,7 +197,7 @@ class PlanarRun {
           traj_.key.target_delta_v_common_mps = DeltaV(1);
         }
         stick_pending_ = false;
-        e0 = dyn_.Evaluate(y_, mode_);
+        e0 = dyn_.Evaluate(y_, mode_, t);
         Track(t, e0);
         h = std::max(h, 1e-6);
       }
@@ -230,6 +237,53 @@ class PlanarRun {
     }
   }
 
+  /// The driver inputs of vehicle v take over (start of their window): brakes on a car at rest
+  /// hold it; on a moving one they brake (or, locked, slide) against its travel.
+  void StartDriver(int v) {
+    if (!dyn_.driver(v).BrakesOn()) return;
+    const double u = y_[6 * v + 3];
+    if (u == 0.0) {
+      mode_.tire[v] = {TireMode::kHeld, TireMode::kHeld};
+      return;
+    }
+    mode_.travel[v] = u > 0.0 ? 1 : -1;
+    const TireMode moving = dyn_.driver(v).brakes_locked ? TireMode::kSliding : TireMode::kBraked;
+    mode_.tire[v] = {moving, moving};
+  }
+
+  /// A held car's brakes give way: it moves against the holding force, braked (locked: sliding).
+  void StartMoving(int v, const PlanarEvaluation& e) {
+    mode_.travel[v] = e.vehicle[v].hold_force_N > 0.0 ? -1 : 1;
+    const TireMode moving = dyn_.driver(v).brakes_locked ? TireMode::kSliding : TireMode::kBraked;
+    mode_.tire[v] = {moving, moving};
+  }
+
+  /// Braked <-> sliding on axle a of vehicle v; an axle that rolls again takes the lateral state
+  /// its sideways velocity gives.
+  void SwitchLock(int v, int a) {
+    TireMode& tm = mode_.tire[v][a];
+    if (tm == TireMode::kBraked) {
+      tm = TireMode::kSliding;
+    } else {
+      tm = TireMode::kBraked;
+      SetLateralFromVelocity(v, a);
+    }
+  }
+
+  /// Lateral axle state from the sideways velocity: slipping against it, or gripping at zero
+  /// (the consistency pass then checks the grip against the limit).
+  void SetLateralFromVelocity(int v, int only_axle = -1) {
+    const AxleModel& am = dyn_.axle_model(v);
+    const double vl = y_[6 * v + 4], r = y_[6 * v + 5];
+    const double axle_v_mps[2] = {vl + am.a_m * r, vl - am.b_m * r};
+    for (int a = 0; a < 2; ++a) {
+      if (only_axle >= 0 && a != only_axle) continue;
+      mode_.axle[v][a] = axle_v_mps[a] > 0.0   ? AxleMode::kSlipNegative
+                         : axle_v_mps[a] < 0.0 ? AxleMode::kSlipPositive
+                                               : AxleMode::kGrip;
+    }
+  }
+
   bool AtRest() const {
     for (int v = 0; v < 2; ++v) {
       if (std::hypot(y_[6 * v + 3], y_[6 * v + 4]) > kRestSpeed_mps) return false;
@@ -255,7 +309,7 @@ class PlanarRun {
   }
 
   double EventValue(const Integrator::Step& step, int index, double t) const {
-    return dyn_.Evaluate(Integrator::Dense(step, t), mode_).event[index];
+    return dyn_.Evaluate(Integrator::Dense(step, t), mode_, t).event[index];
   }
 
   /// The event's root on the step [t0, t1] with g(t0) > 0 >= g(t1) (illinois.h); returns a time
@@ -327,6 +381,43 @@ class PlanarRun {
       }
       return;
     }
+    if (index >= kBulletFrontTire && index <= kTargetRearTire) {
+      const int v = (index - kBulletFrontTire) / 2, a = (index - kBulletFrontTire) % 2;
+      const bool locks = mode_.tire[v][a] == TireMode::kBraked;
+      SwitchLock(v, a);
+      AddEvent(t, std::string(kVehicleName[v]) + " " + kAxleName[a] +
+                      (locks ? " wheels lock: the axle slides" : " wheels roll again, braked"));
+      return;
+    }
+    if (index == kBulletStop || index == kTargetStop) {
+      const int v = index - kBulletStop;
+      if (mode_.tire[v][0] == TireMode::kHeld) {
+        StartMoving(v, e);
+        AddEvent(t, std::string(kVehicleName[v]) + " moves against its brakes");
+      } else {
+        for (int a = 0; a < 2; ++a) {
+          if (mode_.tire[v][a] == TireMode::kSliding) SetLateralFromVelocity(v, a);
+        }
+        mode_.tire[v] = {TireMode::kHeld, TireMode::kHeld};
+        y_[6 * v + 3] = 0.0;
+        AddEvent(t, std::string(kVehicleName[v]) + " comes to rest (its brakes hold it)");
+      }
+      return;
+    }
+    if (index == kBulletDriver || index == kTargetDriver) {
+      const int v = index - kBulletDriver;
+      if (++mode_.driver_phase[v] == 1) {
+        StartDriver(v);
+        AddEvent(t, std::string(kVehicleName[v]) + " driver inputs start");
+      } else {
+        for (int a = 0; a < 2; ++a) {
+          if (mode_.tire[v][a] == TireMode::kSliding) SetLateralFromVelocity(v, a);
+        }
+        mode_.tire[v] = {TireMode::kRolling, TireMode::kRolling};
+        AddEvent(t, std::string(kVehicleName[v]) + " driver inputs end");
+      }
+      return;
+    }
     if (index == kOverlapPeak) {
       mode_.unloading = !mode_.unloading;
       AddEvent(t, mode_.unloading ? "overlap peaks: the contact unloads"
@@ -347,14 +438,17 @@ class PlanarRun {
   /// Makes the mode consistent with the forces it implies (Table 1 limits, Coulomb stick limit).
   void Resolve() {
     for (int pass = 0; pass < kMaxModeIterations; ++pass) {
-      const PlanarEvaluation e = dyn_.Evaluate(y_, mode_);
+      const PlanarEvaluation e = dyn_.Evaluate(y_, mode_, t_);
       bool changed = false;
       for (int v = 0; v < 2; ++v) {
         const AxleModel& am = dyn_.axle_model(v);
         if (am.TiresOff()) continue;
         const double force[2] = {e.vehicle[v].front_force_N, e.vehicle[v].rear_force_N};
-        const double limit[2] = {am.front_limit_N, am.rear_limit_N};
+        const bool driven = dyn_.DriverOn(v);
+        const double limit[2] = {driven ? e.vehicle[v].lateral_limit_N[0] : am.front_limit_N,
+                                 driven ? e.vehicle[v].lateral_limit_N[1] : am.rear_limit_N};
         for (int a = 0; a < 2; ++a) {
+          if (mode_.tire[v][a] == TireMode::kSliding) continue;
           if (mode_.axle[v][a] == AxleMode::kGrip && std::abs(force[a]) > limit[a]) {
             mode_.axle[v][a] = force[a] >= 0.0 ? AxleMode::kSlipPositive : AxleMode::kSlipNegative;
             changed = true;
@@ -365,6 +459,22 @@ class PlanarRun {
         if (mode_.roll[v] == RollMode::kRest && e.event[kBulletRoll + v] < 0.0) {
           mode_.roll[v] = RollDirection(e.vehicle[v].rolling_force_N);
           changed = true;
+        }
+      }
+      for (int v = 0; v < 2; ++v) {
+        if (!dyn_.DriverOn(v)) continue;
+        if (mode_.tire[v][0] == TireMode::kHeld && e.event[kBulletStop + v] < 0.0) {
+          StartMoving(v, e);
+          changed = true;
+          continue;
+        }
+        for (int a = 0; a < 2; ++a) {
+          const TireMode tm = mode_.tire[v][a];
+          if ((tm == TireMode::kBraked || tm == TireMode::kSliding) &&
+              e.event[kBulletFrontTire + 2 * v + a] < 0.0) {
+            SwitchLock(v, a);
+            changed = true;
+          }
         }
       }
       if (mode_.contact == ContactMode::kStuck && e.event[kFriction] < 0.0) {
@@ -404,7 +514,7 @@ class PlanarRun {
       if (ts > t_until + 1e-12) return;
       if (options_.record_forces) {
         const PlanarState y = Integrator::Dense(step, ts);
-        const PlanarEvaluation e = dyn_.Evaluate(y, mode_);
+        const PlanarEvaluation e = dyn_.Evaluate(y, mode_, ts);
         Record(ts, y, e.derivative, &e);
       } else {
         PlanarState y, dydt;
@@ -440,11 +550,16 @@ class PlanarRun {
         vs.ay_mps2 = dydt[o + 4] + vs.u_mps * vs.r_radps;
       }
       vs.yaw_accel_radps2 = dydt[o + 5];
-      vs.front_axle = ToAxleState(mode_.axle[v][0]);
-      vs.rear_axle = ToAxleState(mode_.axle[v][1]);
+      // A locked (sliding) axle slips in every direction.
+      vs.front_axle = mode_.tire[v][0] == TireMode::kSliding ? core::AxleState::kSlip
+                                                             : ToAxleState(mode_.axle[v][0]);
+      vs.rear_axle = mode_.tire[v][1] == TireMode::kSliding ? core::AxleState::kSlip
+                                                            : ToAxleState(mode_.axle[v][1]);
       if (e) {
         vs.front_axle_force_N = e->vehicle[v].front_force_N;
         vs.rear_axle_force_N = e->vehicle[v].rear_force_N;
+        vs.front_axle_fx_N = e->vehicle[v].axle_fx_N[0];
+        vs.rear_axle_fx_N = e->vehicle[v].axle_fx_N[1];
       }
     }
     s.contact.state = ToContactState(mode_.contact);
@@ -465,6 +580,7 @@ class PlanarRun {
   core::PlanarVector v0_[2];  // starting inertial velocities [m/s]
   core::Trajectory& traj_;
   long next_sample_ = 0;
+  double t_ = 0.0;              // time of y_
   bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass
   double peak_normal_N_ = 0.0;
   double peak_overlap_m_ = 0.0;

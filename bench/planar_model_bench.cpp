@@ -42,3 +42,23 @@ void BM_PlanarO3To3s(benchmark::State& state) {
 BENCHMARK(BM_PlanarO3To3s)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+namespace {
+
+// The same run with the target braked at 0.15 g (docs/driver-inputs.md): issue 13 asks for it
+// within 1.5x of the free-rolling run above.
+void BM_PlanarO3BrakedTargetTo3s(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(
+      sideswipe::bench::TestScene("O3"),
+      {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3", "target.driver.brake_g=0.15"});
+  const models::RunOptions options{.record_forces = false};
+  core::Trajectory trajectory;
+  for (auto _ : state) {
+    models::Run(scenario, models::ModelKind::kSpring, trajectory, options);
+    benchmark::DoNotOptimize(trajectory.key.max_position_m);
+  }
+  state.counters["steps"] = trajectory.key.steps;
+}
+BENCHMARK(BM_PlanarO3BrakedTargetTo3s)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

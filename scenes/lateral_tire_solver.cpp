@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/units.h"
+
 namespace sideswipe::scenes {
 namespace {
 
@@ -19,11 +21,37 @@ constexpr double kImpulseTolerance_N_s = 1e-9;
 void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
   btRigidBody& chassis = *getRigidBody();
   const int n = std::min(getNumWheels(), kMaxWheels);
-  const bool rolling = rolling_c_rr_ > 0.0;
+  const double t_s = time_s_;
+  time_s_ += time_step_s;
+  const bool driven = driver_.Any() && driver_.Active(t_s);
+  const bool rolling = rolling_c_rr_ > 0.0 || driven;
+  // Per-wheel brake and drive impulses this step (docs/driver-inputs.md): half an axle's share.
+  std::array<double, kMaxWheels> brake_N_s{}, drive_N_s{};
+  std::array<bool, kMaxWheels> locked{};
+  if (driven) {
+    const double z_mps2 = driver_.brakes_locked ? 0.0 : driver_.BrakeDemand_mps2(t_s);
+    const double wheelbase_m = vehicle_.wheelbase_m;
+    const double share_f = driver_.brake_front_share >= 0.0
+                               ? driver_.brake_front_share
+                               : std::clamp((vehicle_.CgToRearAxle_m() +
+                                             vehicle_.cg_height_m * z_mps2 / core::units::kG_mps2) /
+                                                wheelbase_m,
+                                            0.0, 1.0);
+    const double drive_N = driver_.DriveDemand_N(t_s);
+    for (int i = 0; i < n; ++i) {
+      const bool front = i < 2;
+      const double share = front ? share_f : 1.0 - share_f;
+      brake_N_s[i] = 0.5 * vehicle_.mass_kg * z_mps2 * share * time_step_s;
+      const bool at_driven = front == (driver_.driven_axle == core::DriverInputs::Axle::kFront);
+      drive_N_s[i] = at_driven ? 0.5 * drive_N * time_step_s : 0.0;
+      locked[i] = driver_.brakes_locked;
+    }
+  }
   std::array<btVector3, kMaxWheels> axle, forward, rel_pos;
   std::array<double, kMaxWheels> mass_kg{}, limit_N_s{}, accumulated_N_s{};
   std::array<double, kMaxWheels> forward_mass_kg{}, forward_limit_N_s{}, forward_N_s{};
   std::array<bool, kMaxWheels> on_ground{};
+  std::array<double, kMaxWheels> circle_N_s{};  // mu times the wheel's load, times the step
   for (int i = 0; i < n; ++i) {
     btWheelInfo& wheel = getWheelInfo(i);
     wheel.m_skidInfo = 1.0;
@@ -39,10 +67,18 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     const double load_N_s =
         std::max(0.0, static_cast<double>(wheel.m_wheelsSuspensionForce)) * time_step_s;
     limit_N_s[i] = load_N_s * wheel.m_frictionSlip;
+    circle_N_s[i] = limit_N_s[i];
     if (rolling) {
       forward[i] = normal.cross(axle[i]).normalized();
       forward_mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, forward[i]);
       forward_limit_N_s[i] = load_N_s * rolling_c_rr_;
+    }
+    if (driven) {
+      // A brake force beyond the circle locks the wheel; a drive force is capped by it.
+      locked[i] = locked[i] || brake_N_s[i] > circle_N_s[i];
+      forward_limit_N_s[i] = locked[i] ? circle_N_s[i] : brake_N_s[i];
+      drive_N_s[i] = std::min(drive_N_s[i], circle_N_s[i]);
+      if (drive_N_s[i] > 0.0) chassis.applyImpulse(forward[i] * drive_N_s[i], rel_pos[i]);
     }
   }
   // One wheel direction's Coulomb step: the impulse that would stop the contact point's velocity
@@ -60,11 +96,31 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     double largest_change = 0.0;
     for (int i = 0; i < n; ++i) {
       if (!on_ground[i]) continue;
+      if (driven && !locked[i]) {
+        // The friction circle: the lateral limit is what the longitudinal impulse leaves.
+        const double used_N_s = forward_N_s[i] + drive_N_s[i];
+        limit_N_s[i] =
+            std::sqrt(std::max(circle_N_s[i] * circle_N_s[i] - used_N_s * used_N_s, 0.0));
+      }
       largest_change = std::max(
           largest_change, solve(axle[i], rel_pos[i], mass_kg[i], limit_N_s[i], accumulated_N_s[i]));
       if (rolling) {
         largest_change = std::max(largest_change, solve(forward[i], rel_pos[i], forward_mass_kg[i],
                                                         forward_limit_N_s[i], forward_N_s[i]));
+      }
+      if (locked[i]) {
+        // A locked wheel: both impulses together inside the circle, against the sliding velocity.
+        const double total_N_s = std::hypot(accumulated_N_s[i], forward_N_s[i]);
+        if (total_N_s > circle_N_s[i]) {
+          const double scale = circle_N_s[i] / total_N_s;
+          const double lateral_change = accumulated_N_s[i] * (scale - 1.0);
+          const double forward_change = forward_N_s[i] * (scale - 1.0);
+          chassis.applyImpulse(axle[i] * lateral_change + forward[i] * forward_change, rel_pos[i]);
+          accumulated_N_s[i] += lateral_change;
+          forward_N_s[i] += forward_change;
+          largest_change =
+              std::max({largest_change, std::abs(lateral_change), std::abs(forward_change)});
+        }
       }
     }
     if (largest_change < kImpulseTolerance_N_s) break;

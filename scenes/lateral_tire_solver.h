@@ -14,9 +14,20 @@
 // 1.4 % at 0.25 ms. Here the four lateral impulses are solved together by projected Gauss-Seidel
 // (each wheel's accumulated impulse clamped to its friction limit), which converges to the
 // rigid-grip Coulomb solution. The longitudinal impulses join the same sweeps.
+// Driver inputs (docs/driver-inputs.md) enter here too, since Bullet's setBrake and
+// applyEngineForce act only through the friction update this class replaces: a braked wheel's
+// longitudinal impulse holds its contact point up to the wheel's share of the brake force (static
+// at rest, at that force while rolling); a drive force is a fixed forward impulse at the driven
+// wheels; each wheel's lateral limit is what its friction circle mu*N leaves beside the
+// longitudinal force; a wheel whose brake force would exceed mu*N is locked, and its two
+// impulses together are kept inside the circle, which makes it slide at mu*N against its sliding
+// velocity.
 #pragma once
 
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
+
+#include "core/driver_inputs.h"
+#include "core/vehicle.h"
 
 namespace sideswipe::scenes {
 
@@ -27,9 +38,18 @@ class CoulombGripVehicle : public btRaycastVehicle {
   void updateFriction(btScalar time_step_s) override;
   /// Rolling-resistance coefficient c_rr [-], >= 0 (0: free rolling).
   void set_rolling_resistance(double c_rr) { rolling_c_rr_ = c_rr; }
+  /// The driver inputs of this vehicle, with the vehicle (for the brake shares from the axle
+  /// loads); wheels 0, 1 are the front axle, 2, 3 the rear.
+  void set_driver(const core::DriverInputs& driver, const core::VehicleParams& vehicle) {
+    driver_ = driver;
+    vehicle_ = vehicle;
+  }
 
  private:
   double rolling_c_rr_ = 0.0;
+  core::DriverInputs driver_;
+  core::VehicleParams vehicle_;
+  double time_s_ = 0.0;  ///< Start of the step being solved (the driver inputs vary in time).
 };
 
 }  // namespace sideswipe::scenes

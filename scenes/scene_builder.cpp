@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
+#include "scenes/lateral_tire_solver.h"
 
 namespace sideswipe::scenes {
 namespace {
@@ -57,6 +58,11 @@ Scene3d::Scene3d(const core::Scenario& s) : setup_(analytic::PlaceVehicles(s)) {
                                            corner, c_rr);
   target_ = std::make_unique<SceneVehicle>(*world_, s.target, suspension, s.tires.mu, setup_.target,
                                            std::nullopt, c_rr);
+  // Driver inputs act through the wheels' force solve (scenes/lateral_tire_solver.h).
+  static_cast<CoulombGripVehicle&>(bullet_->raycast_vehicle())
+      .set_driver(s.bullet_driver, s.bullet);
+  static_cast<CoulombGripVehicle&>(target_->raycast_vehicle())
+      .set_driver(s.target_driver, s.target);
   contact_ = std::make_unique<VehicleContact>(
       *world_, *bullet_, *target_, setup_.geometry, s.contact,
       StickSettings{s.scene3d.stick_frequency_hz, s.scene3d.stick_damping_ratio}, s.effects);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/driver_inputs.h"
 #include "core/generic_terms.h"
 #include "core/vehicle.h"
 
@@ -240,6 +241,12 @@ struct Scenario {
   EffectsParams effects;
   UncertaintyParams uncertainty;
   ImpulseParams impulse;
+  DriverInputs bullet_driver;  ///< [bullet.driver] (core/driver_inputs.h)
+  DriverInputs target_driver;  ///< [target.driver]
+  /// The driver inputs of vehicle 0 (bullet) or 1 (target).
+  const DriverInputs& Driver(int vehicle) const {
+    return vehicle == 0 ? bullet_driver : target_driver;
+  }
 };
 
 }  // namespace sideswipe::core

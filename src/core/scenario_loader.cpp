@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/driver_section.h"
 #include "core/errors.h"
 #include "core/scene_schema.h"
 #include "core/uncertainty_section.h"
@@ -165,6 +166,7 @@ Sections ReadScene(const std::string& path) {
       }
       for (const auto& [sub_key, sub_node] : *table) {
         const std::string sub(sub_key.str());
+        if (sub == "driver" && (key == "bullet" || key == "target")) continue;  // driver_section
         sections[key].entries.push_back({sub, ToValue(sub_node), path, key + "." + sub});
       }
     } else if (node.is_array_of_tables() && IsIn(key, ReservedSections())) {
@@ -209,7 +211,7 @@ void ApplyOverride(Sections& sections, const std::string& override_text) {
   const std::size_t dot = path.find('.');
   const std::string section_name = dot == std::string::npos ? "" : path.substr(0, dot);
   const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
-  if (IsIn(section_name, ReservedSections())) return;
+  if (IsIn(section_name, ReservedSections()) || IsDriverPath(path)) return;  // driver_section
   if (section_name == "uncertainty") {
     throw InputError("--set: " + path, "a range of [uncertainty]",
                      "a scene value; the studies' own flags replace [uncertainty] ranges");
@@ -644,6 +646,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
   const ResolvedSection tires = ResolveSection(sections.at("tires"), "tires", path, "tires");
   s.tires.mu = tires.Number("mu", s.tires.mu);
+  LoadDriverSections(path, overrides, s);  // [bullet.driver], [target.driver]: driver_section.h
 
   const ResolvedSection measured =
       ResolveSection(sections.at("measured"), "measured", path, "measured");

@@ -200,6 +200,24 @@ const KeySpec kSchema[] = {
   {.section = "effects", .base = "friction_speed_slope_s_per_m", .range = Range::kClosed,
    .lo = -5.0, .hi = 5.0, .doc = "inter-vehicle friction mu*(1 + slope*|v_s|), 0 = off"},
 
+  // [bullet.driver], [target.driver]: driver inputs (core/driver_inputs.h,
+  // docs/driver-inputs.md); read by core/driver_section.cpp, which also takes each number key with
+  // `_table` after its unit as a [[t_s, value], ...] table.
+  {.section = "driver", .base = "brake", .kind = QK::kAcceleration, .range = Range::kClosed,
+   .lo = 0.0, .hi = 2.0 * units::kG_mps2, .doc = "braking demand as a deceleration (brake_g)"},
+  {.section = "driver", .base = "brake_front_share", .range = Range::kClosed, .lo = 0.0, .hi = 1.0,
+   .doc = "share of the braking force on the front axle (default from the axle loads)"},
+  {.section = "driver", .base = "drive_force", .kind = QK::kForce, .range = Range::kNonNegative,
+   .doc = "drive force at the driven axle"},
+  {.section = "driver", .base = "driven_axle", .type = VT::kString, .choices = "front|rear",
+   .doc = "axle the drive force acts at"},
+  {.section = "driver", .base = "start", .kind = QK::kTime, .range = Range::kNonNegative,
+   .doc = "the inputs act from this time after first contact (default 0)"},
+  {.section = "driver", .base = "end", .kind = QK::kTime, .range = Range::kPositive,
+   .doc = "the inputs act until this time (default: the whole run)"},
+  {.section = "driver", .base = "brakes_locked", .type = VT::kBool,
+   .doc = "all wheels locked: each axle slides at mu times its load"},
+
   // [impulse]: the impulse-momentum model (analytic/impulse_impact.h, docs/impulse-model.md).
   {.section = "impulse", .base = "restitution", .range = Range::kClosed, .lo = 0.0, .hi = 1.0,
    .doc = "normal restitution at the impulse centre, 0 = plastic"},

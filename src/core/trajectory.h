@@ -28,6 +28,8 @@ struct VehicleSample {
   double yaw_accel_radps2 = 0.0;    ///< dr/dt [rad/s^2].
   double front_axle_force_N = 0.0;  ///< Lateral front-axle tire force, body y [N].
   double rear_axle_force_N = 0.0;   ///< Lateral rear-axle tire force, body y [N].
+  double front_axle_fx_N = 0.0;     ///< Longitudinal front-axle force, body x [N] (driver inputs).
+  double rear_axle_fx_N = 0.0;      ///< Longitudinal rear-axle force, body x [N].
   AxleState front_axle = AxleState::kGrip;
   AxleState rear_axle = AxleState::kGrip;
   // 3-D scene only (zero for planar models).

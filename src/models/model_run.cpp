@@ -114,6 +114,30 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
   return "";
 }
 
+/// Refuses driver inputs (core/driver_inputs.h, docs/driver-inputs.md) where they cannot apply:
+/// every model takes them, but not together with the effects that already give the car its own
+/// longitudinal tire force or move its body on the wheels (rolling resistance, the braked-target
+/// truth, sprung-mass compliance), whose forces the friction circles do not share.
+void RequireDriverCanRun(const core::Scenario& scenario, ModelKind kind) {
+  const char* kNames[2] = {"bullet", "target"};
+  for (int v = 0; v < 2; ++v) {
+    const core::DriverInputs& d = scenario.Driver(v);
+    if (!d.Any()) continue;
+    const core::EffectsParams& e = scenario.effects;
+    const char* clash = e.RollingOn()        ? "effects.rolling_resistance_c_rr"
+                        : e.SprungOn()       ? "effects.sprung_frequency_hz"
+                        : e.BrakedTargetOn() ? "effects.braked_target_mu"
+                                             : nullptr;
+    if (clash != nullptr) {
+      throw core::InputError(scenario.source_file + ": " + kNames[v] + ".driver",
+                             std::string("driver inputs with ") + clash + " on",
+                             "one of the two with --model " + ModelName(kind) +
+                                 ": the axles' friction circles do not share that effect's "
+                                 "longitudinal or body force");
+    }
+  }
+}
+
 }  // namespace
 
 void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
@@ -129,6 +153,7 @@ void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
               std::to_string(1.0 / scenario.solver.output_hz) + " s for --model scene3d");
     }
   }
+  RequireDriverCanRun(scenario, kind);
   for (const RequestedEffect& effect : RequestedEffects(scenario.effects)) {
     const std::string why = Refusal(kind, effect);
     if (!why.empty()) {

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "report/animation_section.h"
 #include "report/benchmark_section.h"
+#include "report/braking_section.h"
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
 #include "report/edsmac_speed_section.h"
@@ -35,6 +36,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendCrushComparisonSection, WriteCrushFiles},
       {AppendEdsmacSpeedSection, WriteEdsmacSpeedFiles},
       {AppendImpulseComparisonSection, nullptr},
+      {AppendBrakingSection, WriteBrakingFiles},
       {AppendScene3dSection, nullptr},
       {AppendBenchmarkSection, WriteBenchmarkFiles},
       {AppendDiagnosisSection, WriteDiagnosisFiles},

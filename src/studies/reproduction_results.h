@@ -12,6 +12,7 @@
 
 #include "core/paper_reference.h"
 #include "core/scenario.h"
+#include "studies/braking_study.h"
 #include "studies/impulse_comparison.h"
 #include "studies/paper_reproduction.h"
 #include "studies/scene3d_cross_validation.h"
@@ -44,7 +45,10 @@ struct ReproductionResults {
   std::vector<CrushRun> crush;  ///< The crush model on each successful run, same order.
   /// The impulse model beside the spring model on the successful runs (nullopt: it failed).
   std::optional<ImpulseComparison> impulse;
-  std::string impulse_error;       ///< Why `impulse` is missing.
+  std::string impulse_error;  ///< Why `impulse` is missing.
+  /// The braking study on O3 and O6 (nullopt: it failed).
+  std::optional<BrakingStudy> braking;
+  std::string braking_error;       ///< Why `braking` is missing.
   Scene3dCrossValidation scene3d;  ///< The 3-D scene on each successful run.
 
   /// The spring run of test `id`, or nullptr.

@@ -1,9 +1,8 @@
 // Every study of `reproduce` into one value (see reproduction_results.h).
-#include "studies/reproduction_results.h"
-
 #include <exception>
 
 #include "core/errors.h"
+#include "studies/reproduction_results.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -54,6 +53,12 @@ ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& sc
     results.impulse = CompareImpulseModel(ran);
   } catch (const std::exception& e) {
     results.impulse_error = e.what();
+  }
+  Progress(options, "braking study", 0, 1);
+  try {
+    results.braking = RunBrakingStudy(ran);
+  } catch (const std::exception& e) {
+    results.braking_error = e.what();
   }
   Progress(options, "3-D scene cross-validation", 0, 1);
   results.scene3d = RunScene3dCrossValidation(ran);
