@@ -8,6 +8,7 @@
 #include "report/animation_section.h"
 #include "report/benchmark_section.h"
 #include "report/calibration_section.h"
+#include "report/braking_section.h"
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
 #include "report/edsmac_speed_section.h"
@@ -37,6 +38,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendCrushComparisonSection, WriteCrushFiles},
       {AppendEdsmacSpeedSection, WriteEdsmacSpeedFiles},
       {AppendImpulseComparisonSection, nullptr},
+      {AppendBrakingSection, WriteBrakingFiles},
       {AppendScene3dSection, nullptr},
       {AppendBenchmarkSection, WriteBenchmarkFiles},
       {AppendDiagnosisSection, WriteDiagnosisFiles},

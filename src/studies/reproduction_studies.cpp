@@ -87,6 +87,12 @@ ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& sc
   } catch (const std::exception& e) {
     results.impulse_error = e.what();
   }
+  Progress(options, "braking study", 0, 1);
+  try {
+    results.braking = RunBrakingStudy(ran);
+  } catch (const std::exception& e) {
+    results.braking_error = e.what();
+  }
   Progress(options, "3-D scene cross-validation", 0, 1);
   results.scene3d = RunScene3dCrossValidation(ran);
   RunReportCalibration(ran, options, results);
