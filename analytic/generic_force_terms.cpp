@@ -60,13 +60,40 @@ double FeatureValue(int feature, const TermInputs& in, int vehicle) {
       return fn * sgn_vs;
     case 21:
       return ft * in.travel_m;
+    case 22:
+      return c * std::abs(in.slip_mps);
+    case 23:
+      return std::atan(in.axle_vy_mps / in.axle_speed_mps);
+    case 24:
+      return std::atan(in.axle_vy_mps / in.axle_speed_mps) * in.axle_load_N;
+    case 25:
+      return in.axle_vy_mps;
+    case 26:
+      return in.axle_vy_mps * in.axle_load_N;
     default:
       return 0.0;
   }
 }
 
-double ExtraForces::AxleMu(const core::Scenario& scenario) {
-  return scenario.effects.CorneringOn() ? 0.0 : scenario.tires.mu;
+namespace {
+
+/// The tire-law terms of `vehicle`: its terms at its tire place, and the cornering-tire truth.
+std::vector<core::GenericTerm> TireTerms(const core::EffectsParams& fx, int vehicle) {
+  std::vector<core::GenericTerm> out;
+  const core::TermPlace place = core::TirePlace(vehicle);
+  for (const core::GenericTerm& t : fx.terms) {
+    if (t.place == place) out.push_back(t);
+  }
+  if (fx.CorneringOn()) {
+    out.push_back({place, core::FindTermFeature("alpha*load"), -fx.cornering_coefficient_per_rad});
+  }
+  return out;
+}
+
+}  // namespace
+
+double ExtraForces::AxleMu(const core::Scenario& scenario, int vehicle) {
+  return TireTerms(scenario.effects, vehicle).empty() ? scenario.tires.mu : 0.0;
 }
 
 ExtraForces::ExtraForces(const core::Scenario& scenario, const ContactPairGeometry& geometry)
@@ -76,16 +103,18 @@ ExtraForces::ExtraForces(const core::Scenario& scenario, const ContactPairGeomet
   if (!any_) return;
   terms_ = fx.terms;
   for (const core::GenericTerm& t : terms_) {
-    (core::PlaceBody(t.place) == "contact" ? contact_terms_ : body_terms_) = true;
+    if (t.place == core::TermPlace::kContactFriction) {
+      friction_terms_ = true;
+    } else if (!core::IsLawPlace(t.place)) {
+      (core::PlaceBody(t.place) == "contact" ? contact_terms_ : body_terms_) = true;
+    }
   }
   const ImpactSetup setup = PlaceVehicles(scenario);
   start_ = {setup.bullet, setup.target};
   start_position_m_ = ComputeContactKinematics(geometry_, setup.bullet, setup.target).p_x_m;
   brake_limit_N_ = fx.braked_target_mu * scenario.target.mass_kg * core::units::kG_mps2;
-  cornering_ = fx.cornering_coefficient_per_rad;
-  tire_mu_ = scenario.tires.mu;
-  axles_ = {AxleModel::FromVehicle(scenario.bullet, tire_mu_),
-            AxleModel::FromVehicle(scenario.target, tire_mu_)};
+  tires_ = {TireLaw::Of(scenario.bullet, scenario.tires.mu, TireTerms(fx, 0)),
+            TireLaw::Of(scenario.target, scenario.tires.mu, TireTerms(fx, 1))};
   friction_slope_s_per_m_ = fx.friction_speed_slope_s_per_m;
 }
 
@@ -118,11 +147,26 @@ double ExtraForces::NormalExtra_N(const PlanarBodyState& bullet, const PlanarBod
   return sum;
 }
 
+double ExtraForces::FrictionScale(const PlanarBodyState& bullet, const PlanarBodyState& target,
+                                  const ContactKinematics& kin, double normal_N,
+                                  double tangent_N) const {
+  if (!friction_terms_) return 1.0;
+  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N);
+  double scale = 1.0;
+  for (const core::GenericTerm& t : terms_) {
+    if (t.place == core::TermPlace::kContactFriction) {
+      scale += t.coefficient * FeatureValue(t.feature, in, 1);
+    }
+  }
+  return std::max(scale, 0.0);
+}
+
 double ExtraForces::TangentExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
                                    const ContactKinematics& kin, double normal_N,
                                    double tangent_N) const {
   if (!any_) return 0.0;
   double sum = tangent_N * friction_slope_s_per_m_ * std::abs(kin.tangential_slip_mps);
+  sum += tangent_N * (FrictionScale(bullet, target, kin, normal_N, tangent_N) - 1.0);
   if (!contact_terms_) return sum;
   const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N);
   for (const core::GenericTerm& t : terms_) {
@@ -146,30 +190,14 @@ void ExtraForces::AddBodyWrenches(const PlanarBodyState& bullet, const PlanarBod
     on_target.fx_N -=
         brake_limit_N_ * u / std::sqrt(u * u + kBrakeSmoothing_mps * kBrakeSmoothing_mps);
   }
-  if (cornering_ > 0.0) {
-    for (int v = 0; v < 2; ++v) {
-      const AxleModel& am = axles_[static_cast<std::size_t>(v)];
-      const PlanarBodyState& b = *body[v];
-      const double speed = std::max(std::abs(b.u_mps), kCorneringMinSpeed_mps);
-      const double axle_v[2] = {b.v_mps + b.r_radps * am.a_m, b.v_mps - b.r_radps * am.b_m};
-      const double limit[2] = {am.front_limit_N, am.rear_limit_N};
-      double f[2];
-      for (int a = 0; a < 2; ++a) {
-        const double load_N = tire_mu_ > 0.0 ? limit[a] / tire_mu_ : 0.0;
-        const double alpha = std::atan(axle_v[a] / speed);
-        f[a] = std::clamp(-cornering_ * load_N * alpha, -limit[a], limit[a]);
-      }
-      wrench[v]->fy_N += f[0] + f[1];
-      wrench[v]->mz_Nm += am.a_m * f[0] - am.b_m * f[1];
-    }
-  }
+  for (int v = 0; v < 2; ++v) tires_[static_cast<std::size_t>(v)].AddTo(*body[v], *wrench[v]);
   if (!body_terms_) return;
   const bool in_contact = normal_N > 0.0;
   const ContactKinematics kin = ComputeContactKinematics(geometry_, bullet, target);
   const TermInputs in = Inputs(bullet, target, kin, in_contact, normal_N, tangent_N);
   for (const core::GenericTerm& t : terms_) {
     const int p = static_cast<int>(t.place);
-    if (p >= 6) continue;
+    if (p >= 6) continue;  // contact and law places
     const int v = p / 3;
     const double value = t.coefficient * FeatureValue(t.feature, in, v);
     switch (p % 3) {

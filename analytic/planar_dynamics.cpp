@@ -29,8 +29,8 @@ void RefuseContactLawEffects(const core::Scenario& scenario) {
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
                                ContactModel model)
-    : axle_model_{AxleModel::FromVehicle(scenario.bullet, ExtraForces::AxleMu(scenario)),
-                  AxleModel::FromVehicle(scenario.target, ExtraForces::AxleMu(scenario))},
+    : axle_model_{AxleModel::FromVehicle(scenario.bullet, ExtraForces::AxleMu(scenario, 0)),
+                  AxleModel::FromVehicle(scenario.target, ExtraForces::AxleMu(scenario, 1))},
       geometry_(geometry),
       friction_(scenario.contact.mu_slide),
       contact_law_(ContactLaw::Of(scenario.contact.law, scenario.effects)),
@@ -195,8 +195,10 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     case ContactMode::kSlideNegative:
       e.event[kFriction] = -e.kin.tangential_slip_mps;
       break;
-    case ContactMode::kStuck:
-      e.event[kFriction] = friction_.StickMargin_N(e.normal_N, e.tangent_N);
+    case ContactMode::kStuck:  // the friction-law terms scale the limit (generic_force_terms.h)
+      e.event[kFriction] = friction_.StickMargin_N(
+          e.normal_N * extra_.FrictionScale(bullet, target, e.kin, e.normal_N, e.tangent_N),
+          e.tangent_N);
       break;
     default:
       e.event[kFriction] = 1.0;

@@ -1,7 +1,7 @@
 // Benchmarks of the diagnosis (issue 12 item 5: one time-series diagnosis including discovery at
 // most 10 s on 2 cores): the library stage and verdict on noise-only data (no discovery: it is
-// explained), and a full diagnosis of data with a braked target (outside the library: library,
-// verdict, discovery from the library's model and from the base, carry-over to a second case).
+// explained), and a full diagnosis of data with each spring-model truth outside the library
+// (library, verdict, discovery from the library's model and from the base, carry-over to M6).
 // Synthetic data are made once, outside the timed loop. Report writing and plots are left out.
 #include <benchmark/benchmark.h>
 
@@ -39,10 +39,11 @@ void BM_DiagnoseNoiseOnlyO4(benchmark::State& state) {
 }
 BENCHMARK(BM_DiagnoseNoiseOnlyO4)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
-void BM_DiagnoseWithDiscoveryBrakedTargetO4(benchmark::State& state) {
-  const diagnose::MeasuredCase m = Case("O4", "braked_target", {{"braked_target_mu", 0.1}}, 101);
-  const diagnose::MeasuredCase second =
-      Case("M6", "braked_target", {{"braked_target_mu", 0.1}}, 102);
+/// A full diagnosis of O4 with a truth outside the library, M6 as the carry-over case.
+void DiagnoseTruth(benchmark::State& state, const std::string& effect, const std::string& param,
+                   double value) {
+  const diagnose::MeasuredCase m = Case("O4", effect, {{param, value}}, 101);
+  const diagnose::MeasuredCase second = Case("M6", effect, {{param, value}}, 102);
   int runs = 0;
   for (auto _ : state) {
     const diagnose::DiagnosisResult r = diagnose::Diagnose(m, {}, {second});
@@ -51,7 +52,17 @@ void BM_DiagnoseWithDiscoveryBrakedTargetO4(benchmark::State& state) {
   }
   state.counters["model_runs"] = runs;
 }
-BENCHMARK(BM_DiagnoseWithDiscoveryBrakedTargetO4)
+BENCHMARK_CAPTURE(DiagnoseTruth, BrakedTargetO4, "braked_target", "braked_target_mu", 0.1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(DiagnoseTruth, CorneringTiresO4, "cornering_tires",
+                  "cornering_coefficient_per_rad", 8.0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(DiagnoseTruth, SpeedFrictionO4, "speed_friction", "friction_speed_slope_s_per_m",
+                  -0.5)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -11,47 +11,70 @@ namespace sideswipe::core {
 
 std::string_view PlaceBody(TermPlace place) {
   const int p = static_cast<int>(place);
+  if (place == TermPlace::kBulletTires) return "bullet";
+  if (place == TermPlace::kTargetTires) return "target";
   return p < 3 ? "bullet" : p < 6 ? "target" : "contact";
 }
 
 std::string_view PlaceDirection(TermPlace place) {
   static constexpr std::array<std::string_view, kTermPlaceCount> kNames{
-      "x", "y", "yaw", "x", "y", "yaw", "normal", "tangential"};
+      "x", "y", "yaw", "x", "y", "yaw", "normal", "tangential", "friction", "tires", "tires"};
   return kNames[static_cast<int>(place)];
+}
+
+bool IsLawPlace(TermPlace place) {
+  return place == TermPlace::kContactFriction || place == TermPlace::kBulletTires ||
+         place == TermPlace::kTargetTires;
+}
+
+TermPlace TirePlace(int vehicle) {
+  return vehicle == 0 ? TermPlace::kBulletTires : TermPlace::kTargetTires;
 }
 
 std::string PlaceKey(TermPlace place) {
   return "term_" + std::string(PlaceBody(place)) + "_" + std::string(PlaceDirection(place));
 }
 
-std::string_view PlaceUnit(TermPlace place) { return PlaceDirection(place) == "yaw" ? "N m" : "N"; }
+std::string_view PlaceUnit(TermPlace place) {
+  if (place == TermPlace::kContactFriction) return "-";
+  return PlaceDirection(place) == "yaw" ? "N m" : "N";
+}
 
 const std::vector<TermFeature>& TermFeatures() {
   // Smoothed signs use tanh(x / x_ref) with x_ref 0.05 m/s or 0.05 rad/s (analytic/
-  // generic_force_terms.h): friction-like terms that do not chatter.
+  // generic_force_terms.h): friction-like terms that do not chatter. New features go at the end
+  // (the index is the id).
+  constexpr TermDomain kV = TermDomain::kVehicle, kC = TermDomain::kContact, kA = TermDomain::kAxle;
   static const std::vector<TermFeature> kFeatures = {
-      {"du", "m/s", true, "the vehicle's forward-speed change since first contact"},
-      {"dv", "m/s", true, "the vehicle's lateral-speed change since first contact"},
-      {"r", "rad/s", true, "the vehicle's yaw rate"},
-      {"u", "m/s", true, "the vehicle's forward speed"},
-      {"v", "m/s", true, "the vehicle's lateral speed"},
-      {"sgn_u", "-", true, "the sign of the vehicle's forward speed (friction-like)"},
-      {"sgn_v", "-", true, "the sign of the vehicle's lateral speed (friction-like)"},
-      {"sgn_r", "-", true, "the sign of the vehicle's yaw rate (friction-like)"},
-      {"contact", "-", false, "1 while the vehicles are in contact"},
-      {"d", "m", false, "the overlap"},
-      {"dd", "m/s", false, "the overlap rate"},
-      {"fn", "N", false, "the contact normal force"},
-      {"ft", "N", false, "the contact tangential force"},
-      {"s", "m", false, "the contact point's travel along the side since first contact"},
-      {"vs", "m/s", false, "the sliding speed along the side"},
-      {"sgn_vs", "-", false, "the sign of the sliding speed (friction-like)"},
-      {"fn*d", "N m", false, "the normal force times the overlap"},
-      {"fn*dd", "N m/s", false, "the normal force times the overlap rate"},
-      {"fn*s", "N m", false, "the normal force times the contact point's travel"},
-      {"fn*vs", "N m/s", false, "the normal force times the sliding speed"},
-      {"fn*sgn_vs", "N", false, "the normal force times the sign of the sliding speed"},
-      {"ft*s", "N m", false, "the tangential force times the contact point's travel"},
+      {"du", "m/s", kV, "the vehicle's forward-speed change since first contact"},
+      {"dv", "m/s", kV, "the vehicle's lateral-speed change since first contact"},
+      {"r", "rad/s", kV, "the vehicle's yaw rate"},
+      {"u", "m/s", kV, "the vehicle's forward speed"},
+      {"v", "m/s", kV, "the vehicle's lateral speed"},
+      {"sgn_u", "-", kV, "the sign of the vehicle's forward speed (friction-like)"},
+      {"sgn_v", "-", kV, "the sign of the vehicle's lateral speed (friction-like)"},
+      {"sgn_r", "-", kV, "the sign of the vehicle's yaw rate (friction-like)"},
+      {"contact", "-", kC, "1 while the vehicles are in contact"},
+      {"d", "m", kC, "the overlap"},
+      {"dd", "m/s", kC, "the overlap rate"},
+      {"fn", "N", kC, "the contact normal force"},
+      {"ft", "N", kC, "the contact tangential force"},
+      {"s", "m", kC, "the contact point's travel along the side since first contact"},
+      {"vs", "m/s", kC, "the sliding speed along the side"},
+      {"sgn_vs", "-", kC, "the sign of the sliding speed (friction-like)"},
+      {"fn*d", "N m", kC, "the normal force times the overlap"},
+      {"fn*dd", "N m/s", kC, "the normal force times the overlap rate"},
+      {"fn*s", "N m", kC, "the normal force times the contact point's travel"},
+      {"fn*vs", "N m/s", kC, "the normal force times the sliding speed"},
+      {"fn*sgn_vs", "N", kC, "the normal force times the sign of the sliding speed"},
+      {"ft*s", "N m", kC, "the tangential force times the contact point's travel"},
+      {"abs_vs", "m/s", kC, "the sliding speed's magnitude"},
+      // The slip of one axle (tire laws): its lateral velocity v_axle, its slip angle
+      // atan(v_axle / max(|u|, 1 m/s)) and its static load.
+      {"alpha", "rad", kA, "the axle's slip angle"},
+      {"alpha*load", "N rad", kA, "the axle's slip angle times its load"},
+      {"vy", "m/s", kA, "the axle's lateral slip velocity"},
+      {"vy*load", "N m/s", kA, "the axle's lateral slip velocity times its load"},
   };
   return kFeatures;
 }
@@ -64,9 +87,20 @@ int FindTermFeature(std::string_view name) {
   return -1;
 }
 
+bool FeatureAllowed(TermPlace place, int feature) {
+  if (feature < 0 || feature >= static_cast<int>(TermFeatures().size())) return false;
+  const TermDomain d = TermFeatures()[static_cast<std::size_t>(feature)].domain;
+  if (place == TermPlace::kBulletTires || place == TermPlace::kTargetTires) {
+    return d == TermDomain::kAxle;
+  }
+  if (d == TermDomain::kAxle) return false;
+  return d == TermDomain::kContact || PlaceBody(place) != "contact";
+}
+
 std::string CoefficientUnit(TermPlace place, int feature) {
   const std::string place_unit(PlaceUnit(place));
   const std::string feature_unit(TermFeatures()[static_cast<std::size_t>(feature)].unit);
+  if (place_unit == "-") return feature_unit == "-" ? "-" : "1/(" + feature_unit + ")";
   if (feature_unit == "-") return place_unit;
   if (feature_unit == place_unit) return "-";
   if (place_unit == "N" && feature_unit.rfind("N ", 0) == 0)
@@ -79,9 +113,9 @@ namespace {
 
 std::string FeatureNames(TermPlace place) {
   std::string names;
-  for (const TermFeature& f : TermFeatures()) {
-    if (f.own_vehicle && PlaceBody(place) == "contact") continue;
-    names += (names.empty() ? "" : ", ") + std::string(f.name);
+  for (std::size_t f = 0; f < TermFeatures().size(); ++f) {
+    if (!FeatureAllowed(place, static_cast<int>(f))) continue;
+    names += (names.empty() ? "" : ", ") + std::string(TermFeatures()[f].name);
   }
   return names;
 }
@@ -136,10 +170,9 @@ std::vector<GenericTerm> ParseTerms(TermPlace place, const std::string& text,
     }
     const int feature = FindTermFeature(name);
     if (feature < 0) throw InputError(where, "feature \"" + name + "\"", expected);
-    if (TermFeatures()[static_cast<std::size_t>(feature)].own_vehicle &&
-        PlaceBody(place) == "contact") {
+    if (!FeatureAllowed(place, feature)) {
       throw InputError(where, "feature \"" + name + "\"",
-                       "a contact feature on the contact (" + FeatureNames(place) + ")");
+                       "a feature this place takes (" + FeatureNames(place) + ")");
     }
     out.push_back({place, feature, sign * value});
   }

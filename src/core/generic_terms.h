@@ -1,12 +1,16 @@
 // Generic force terms: the scene format of the force terms the diagnosis discovers (docs/
 // diagnosis.md "The term library"). A term is `coefficient * feature`, where the feature is a
 // function of the state and the contact from a fixed library, acting on one vehicle (a body-frame
-// x force, y force or yaw moment) or on the contact (a normal or a tangential force on the target,
-// its reaction on the bullet). In a scene they are [effects] strings, one per place they act:
+// x force, y force or yaw moment), on the contact (a normal or a tangential force on the target,
+// its reaction on the bullet), or modifying a law: the inter-vehicle friction coefficient
+// (mu times 1 + the sum of the terms) or a vehicle's tire lateral law (each axle's force is the sum
+// of the terms of its slip, capped at mu times the axle load, in place of the grip constraint).
+// In a scene they are [effects] strings, one per place they act:
 //   [effects]
 //   term_target_x = "-2800*sgn_u + 0.05*ft"
-// The coefficient's SI unit is the place's unit (N, or N m for yaw) over the feature's unit
-// (CoefficientUnit). The features are evaluated in analytic/generic_force_terms.h.
+//   term_target_tires = "-8*alpha*load"
+// The coefficient's SI unit is the place's unit (N, N m for yaw, - for the friction scale) over the
+// feature's unit (CoefficientUnit). The features are evaluated in analytic/generic_force_terms.h.
 #pragma once
 
 #include <array>
@@ -26,23 +30,37 @@ enum class TermPlace : int {
   kTargetYaw,
   kContactNormal,
   kContactTangential,
+  kContactFriction,  ///< The sliding friction coefficient times (1 + terms) [-].
+  kBulletTires,      ///< The bullet's tire lateral law, per axle [N].
+  kTargetTires,      ///< The target's tire lateral law, per axle [N].
 };
-inline constexpr int kTermPlaceCount = 8;
+inline constexpr int kTermPlaceCount = 11;
+
+/// What a feature is a function of.
+enum class TermDomain {
+  kVehicle,  ///< The state of the vehicle the term acts on (body places only).
+  kContact,  ///< The contact (any place but the tire laws).
+  kAxle,     ///< The slip of one axle and its load (tire-law places only).
+};
 
 /// "bullet", "target" or "contact".
 std::string_view PlaceBody(TermPlace place);
-/// "x", "y", "yaw", "normal" or "tangential".
+/// "x", "y", "yaw", "normal", "tangential", "friction" or "tires".
 std::string_view PlaceDirection(TermPlace place);
 /// The [effects] key, e.g. "term_target_x".
 std::string PlaceKey(TermPlace place);
-/// "N" or "N m".
+/// "N", "N m", or "-" for the friction scale.
 std::string_view PlaceUnit(TermPlace place);
+/// True for the places whose terms modify a law (the friction coefficient, the tires).
+bool IsLawPlace(TermPlace place);
+/// The tire-law place of vehicle 0 (bullet) or 1 (target).
+TermPlace TirePlace(int vehicle);
 
 /// One feature of the library.
 struct TermFeature {
   std::string_view name;  ///< As written in a scene, e.g. "fn*vs".
   std::string_view unit;  ///< SI unit of the feature, "-" for none.
-  bool own_vehicle;       ///< A state of the vehicle the term acts on (not allowed on the contact).
+  TermDomain domain;
   std::string_view meaning;
 };
 
@@ -50,6 +68,8 @@ struct TermFeature {
 const std::vector<TermFeature>& TermFeatures();
 /// Index of `name` in TermFeatures(), or -1.
 int FindTermFeature(std::string_view name);
+/// True when `feature` may act at `place` (its domain fits the place).
+bool FeatureAllowed(TermPlace place, int feature);
 /// Unit of a coefficient on `feature` at `place`, e.g. "N/(m/s)".
 std::string CoefficientUnit(TermPlace place, int feature);
 

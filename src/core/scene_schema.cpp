@@ -192,6 +192,12 @@ const KeySpec kSchema[] = {
    .doc = "contact normal force terms"},
   {.section = "effects", .base = "term_contact_tangential", .type = VT::kString,
    .doc = "contact tangential force terms"},
+  {.section = "effects", .base = "term_contact_friction", .type = VT::kString,
+   .doc = "friction-law terms: mu_slide times (1 + terms)"},
+  {.section = "effects", .base = "term_bullet_tires", .type = VT::kString,
+   .doc = "bullet tire lateral law per axle (replaces grip), capped at mu*load"},
+  {.section = "effects", .base = "term_target_tires", .type = VT::kString,
+   .doc = "target tire lateral law per axle (replaces grip), capped at mu*load"},
   // Effects outside the diagnosis library (synth truths; analytic/generic_force_terms.h).
   {.section = "effects", .base = "braked_target_mu", .range = Range::kClosed, .lo = 0.0, .hi = 1.5,
    .doc = "braked target: -mu_b*W*sign(u) on the target, 0 = off"},

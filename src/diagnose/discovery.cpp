@@ -3,11 +3,14 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <sstream>
 
 #include "analytic/generic_force_terms.h"
+#include "analytic/tire_slip_law.h"
 #include "core/text_format.h"
 #include "core/units.h"
 
@@ -65,7 +68,7 @@ std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory
   return out;
 }
 
-int VehicleOf(TermPlace place) { return static_cast<int>(place) < 3 ? 0 : 1; }
+int VehicleOf(TermPlace place) { return core::PlaceBody(place) == "bullet" ? 0 : 1; }
 
 double MaxAbsFeature(const std::vector<analytic::TermInputs>& along, int feature, TermPlace place) {
   double m = 0.0;
@@ -115,10 +118,145 @@ double SolveLs(const Eigen::VectorXd& r, const Eigen::VectorXd& k, const std::ve
   return (r + a * c).squaredNorm();
 }
 
+/// True when `model` has terms at `place`.
+bool HasTerms(const core::Scenario& model, TermPlace place) {
+  for (const GenericTerm& t : model.effects.terms) {
+    if (t.place == place) return true;
+  }
+  return false;
+}
+
+int TireVehicle(TermPlace place) { return place == TermPlace::kBulletTires ? 0 : 1; }
+
+/// The tire law of the vehicle of tire place `place` in `model`, with `terms`.
+analytic::TireLaw TireLawOf(const core::Scenario& model, TermPlace place,
+                            std::vector<GenericTerm> terms = {}) {
+  return analytic::TireLaw::Of(TireVehicle(place) == 0 ? model.bullet : model.target,
+                               model.tires.mu, std::move(terms));
+}
+
+/// The coefficient of a tire-law feature that gives, at a representative slip (kRepresentativeSlip
+/// at the speed floor, the mean axle load), the force of a cornering stiffness of
+/// kRepresentativeCornering_per_rad per unit load (a passenger-car tire's order of magnitude).
+double RepresentativeTireCoefficient(const core::Scenario& model, TermPlace place, int feature) {
+  const analytic::TireLaw law = TireLawOf(model, place);
+  analytic::TermInputs in;
+  in.axle_vy_mps = kRepresentativeSlip_mps;
+  in.axle_speed_mps = analytic::kCorneringMinSpeed_mps;
+  in.axle_load_N = 0.5 * (law.front_load_N + law.rear_load_N);
+  const double f = analytic::FeatureValue(feature, in, 0);
+  const double force = -kRepresentativeCornering_per_rad *
+                       std::atan(kRepresentativeSlip_mps / in.axle_speed_mps) * in.axle_load_N;
+  return f != 0.0 ? force / f : 0.0;
+}
+
+/// The grip limit of an axle of mean load on the vehicle of `place` [N].
+double TireLoadScale(const core::Scenario& model, TermPlace place) {
+  const analytic::TireLaw law = TireLawOf(model, place);
+  return law.mu * 0.5 * (law.front_load_N + law.rear_load_N);
+}
+
+/// Largest |feature| of a tire-law feature over both axles along a run.
+double TireFeatureScale(const core::Scenario& model, TermPlace place, int feature,
+                        const std::vector<analytic::TermInputs>& along) {
+  const analytic::TireLaw law = TireLawOf(model, place);
+  double m = 0.0;
+  for (const analytic::TermInputs& in : along) {
+    for (int axle = 0; axle < 2; ++axle) {
+      const analytic::TermInputs a = law.AxleInputs(axle, in.body[TireVehicle(place)]);
+      m = std::max(m, std::abs(analytic::FeatureValue(feature, a, 0)));
+    }
+  }
+  return m;
+}
+
+/// The fitted parameter of term `t`, at index `index` of a scene's terms: linear within
+/// `span`*|c| of its value; the first term of a tire law (whose base, the grip constraint, is the
+/// limit of an infinitely stiff tire) in log space with its sign kept, within a factor
+/// kLawSpan and below kMaxCornering_per_rad's equivalent, so that a fit neither flips the law
+/// into an unstable one nor wanders into stiff runs.
+FitParam CoefficientParam(const core::Scenario& s, const GenericTerm& t, std::size_t index,
+                          double span, const std::string& name) {
+  const double c = t.coefficient;
+  int at_place = 0;
+  for (const GenericTerm& u : s.effects.terms) at_place += u.place == t.place ? 1 : 0;
+  const bool tires = t.place == TermPlace::kBulletTires || t.place == TermPlace::kTargetTires;
+  if (tires && at_place <= 1 && c != 0.0) {
+    const double rep = std::abs(RepresentativeTireCoefficient(s, t.place, t.feature));
+    const double cap = rep * kMaxCornering_per_rad / kRepresentativeCornering_per_rad;
+    const double mag = std::min(std::abs(c), cap);
+    const double sign = c < 0.0 ? -1.0 : 1.0;
+    return {name,
+            std::min(mag / kLawSpan, cap / kLawSpan),
+            std::min(mag * kLawSpan, cap),
+            true,
+            mag,
+            [index, sign](core::Scenario& x, double v) {
+              x.effects.terms[index].coefficient = sign * v;
+            }};
+  }
+  const double w = span * std::abs(c) + 1e-12;
+  return {name,  c - w,
+          c + w, false,
+          c,     [index](core::Scenario& x, double v) {
+            x.effects.terms[index].coefficient = v; }};
+}
+
+/// k (from the model's value, within a factor 1.6) and the coefficients of the terms from
+/// `first_new` on.
+std::vector<FitParam> CoefficientParams(const FitParam& stiffness, const core::Scenario& model,
+                                        std::size_t first_new, double span) {
+  std::vector<FitParam> params{stiffness};
+  params[0].start = model.contact.law.stiffness_N_per_m;
+  params[0].lo = params[0].start / 1.6;
+  params[0].hi = params[0].start * 1.6;
+  for (std::size_t i = first_new; i < model.effects.terms.size(); ++i) {
+    params.push_back(CoefficientParam(model, model.effects.terms[i], i, span,
+                                      "c" + std::to_string(i - first_new)));
+  }
+  return params;
+}
+
 }  // namespace
 
 std::string InterpretTerms(const Discovered& d, const core::Scenario& scene) {
   const bool contact = d.acts_on == "contact";
+  if (d.direction == "tires" || d.direction == "friction") {
+    // A law: the tire lateral law of a vehicle, or the friction coefficient's law.
+    const bool tires = d.direction == "tires";
+    std::ostringstream law;
+    law << (tires ? "a lateral tire law on the " + d.acts_on +
+                        " in place of its tires' grip: each axle's force is"
+                  : "a friction law between the vehicles: the sliding friction coefficient "
+                    "times (1");
+    for (std::size_t i = 0; i < d.terms.size(); ++i) {
+      const DiscoveredTerm& t = d.terms[i];
+      const core::TermFeature& f = core::TermFeatures()[static_cast<std::size_t>(t.term.feature)];
+      const std::string name(f.name);
+      if (tires) {
+        law << (i == 0 ? " " : " plus ");
+        if (name == "alpha*load" || name == "alpha") {
+          law << (t.coefficient <= 0.0 ? "a cornering stiffness of " : "a negative stiffness of ")
+              << Sig(std::abs(t.coefficient)) << (name == "alpha" ? " N" : "")
+              << " per rad of slip angle" << (name == "alpha" ? "" : " times the axle load");
+        } else {
+          law << Sig(t.coefficient) << " " << t.unit << " times " << f.meaning;
+        }
+      } else {
+        law << (t.coefficient < 0.0 ? " - " : " + ") << Sig(std::abs(t.coefficient)) << " "
+            << t.unit << " times " << f.meaning;
+      }
+    }
+    law << (tires
+                ? ", capped at the grip limit (mu times the axle load)"
+                : "), so it " + std::string(d.terms.front().coefficient < 0.0 ? "falls" : "grows") +
+                      " with " +
+                      std::string(core::TermFeatures()[static_cast<std::size_t>(
+                                                           d.terms.front().term.feature)]
+                                      .meaning));
+    law << "; about " << Sig(d.peak_force) << (tires ? " N" : "") << " at its largest";
+    return law.str();
+  }
   std::string where;
   if (contact) {
     where = d.direction == "normal"
@@ -175,7 +313,7 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
   out.free_parameters = reference.free_parameters;
   out.heldout_current = reference.heldout;
   const double current_heldout = reference.heldout;
-  int runs = 0;
+  std::atomic<int> runs{0};
   const SeriesData& data = *first.data;
   auto grid = [&](const core::Scenario& s) { return first.grid(s); };
   const Objective chi2_of = [&](const core::Scenario& s) { return Chi2(data, grid(s)); };
@@ -188,6 +326,51 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
   const std::size_t first_new = model.effects.terms.size();
   std::vector<GenericTerm> chosen_terms;  // in the order chosen
   const std::vector<core::TermFeature>& features = core::TermFeatures();
+  auto with_terms = [first_new](const core::Scenario& base, const std::vector<GenericTerm>& terms) {
+    core::Scenario s = base;
+    s.effects.terms.resize(first_new);
+    for (const GenericTerm& t : terms) s.effects.terms.push_back(t);
+    return s;
+  };
+
+  // The second cases: the starting model's effects, k calibrated once; a candidate is scored
+  // there with its coefficients fixed and only k refitted (the carry-over, used in the selection).
+  struct SecondCase {
+    const DiscoveryCase* c = nullptr;
+    core::Scenario scene;
+    FitParam k;
+    double ln_n = 0.0;
+    double chi2_now = 0.0;  ///< With the terms chosen so far.
+  };
+  std::vector<SecondCase> seconds;
+  for (const DiscoveryCase& c2 : second) {
+    SecondCase sc;
+    sc.c = &c2;
+    sc.scene = c2.scene;
+    sc.scene.effects = current.effects;
+    sc.k = stiffness;
+    sc.k.start = c2.scene.contact.law.stiffness_N_per_m;
+    sc.k.lo = sc.k.start / 3.0;
+    sc.k.hi = sc.k.start * 3.0;
+    sc.ln_n = std::log(std::max(EffectiveCount(*c2.data), 2.0));
+    seconds.push_back(sc);
+  }
+  auto second_score = [&](SecondCase& sc, const std::vector<GenericTerm>& terms, int evaluations) {
+    const Objective chi2_2 = [&sc](const core::Scenario& s) {
+      return Chi2(*sc.c->data, sc.c->grid(s));
+    };
+    const FitOutcome f = FitParameters(with_terms(sc.scene, terms), {sc.k}, chi2_2, evaluations);
+    runs += f.evaluations;
+    return f;
+  };
+  for (SecondCase& sc : seconds) {
+    const FitOutcome f = second_score(sc, {}, options.carry_over_evaluations);
+    sc.chi2_now = f.objective;
+    sc.k.start = f.values[0];  // the selection refits k near the library's calibration
+    sc.k.lo = sc.k.start / 1.6;
+    sc.k.hi = sc.k.start * 1.6;
+  }
+  std::string selection_note;
 
   double chi2_model = chi2_of(current);
   ++runs;
@@ -207,27 +390,48 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
     if (!(peak_normal_N > 0.0)) break;
     const double k_now = model.contact.law.stiffness_N_per_m;
     const double dk = 0.02 * k_now;
+    auto taken = [&](TermPlace place, int f) {
+      for (const GenericTerm& t : chosen_terms) {
+        if (t.place == place && t.feature == f) return true;
+      }
+      return false;
+    };
 
+    // Linear screening: every place whose base is at coefficient 0 (a tire law only once the
+    // vehicle has one; before that its base, the grip constraint, is a limit: law candidates).
     std::vector<Column> cols;
+    std::vector<std::vector<GenericTerm>> law_probes;  // per law candidate, its probe values
     for (int p = 0; p < core::kTermPlaceCount; ++p) {
       const auto place = static_cast<TermPlace>(p);
+      const bool tires = place == TermPlace::kBulletTires || place == TermPlace::kTargetTires;
+      const bool has_law = HasTerms(model, place);
       for (std::size_t f = 0; f < features.size(); ++f) {
-        if (features[f].own_vehicle && core::PlaceBody(place) == "contact") continue;
-        bool taken = false;
-        for (const GenericTerm& t : chosen_terms) {
-          taken = taken || (t.place == place && t.feature == static_cast<int>(f));
+        const int fi = static_cast<int>(f);
+        if (!core::FeatureAllowed(place, fi) || taken(place, fi)) continue;
+        if (tires && !has_law) {
+          const double rep = RepresentativeTireCoefficient(model, place, fi);
+          law_probes.push_back({{place, fi, rep / kLawProbeFactor},
+                                {place, fi, rep},
+                                {place, fi, rep * kLawProbeFactor}});
+          continue;
         }
-        if (taken) continue;
-        const double scale = MaxAbsFeature(along, static_cast<int>(f), place);
+        const double scale =
+            tires ? TireFeatureScale(model, place, fi, along) : MaxAbsFeature(along, fi, place);
         if (!(scale > 1e-9)) continue;
-        const double force =
-            kScreenForceShare * peak_normal_N * (core::PlaceUnit(place) == "N m" ? 1.0 : 1.0);
-        cols.push_back({place, static_cast<int>(f), force / scale, {}});
+        if (place == TermPlace::kContactFriction && !has_law) {
+          // A friction law also changes when the contact sticks or slides, which a small step
+          // does not show: probed as a law too, at +-kFrictionProbeShare of the coefficient.
+          law_probes.push_back({{place, fi, kFrictionProbeShare / scale},
+                                {place, fi, -kFrictionProbeShare / scale}});
+        }
+        const double force = place == TermPlace::kContactFriction ? kScreenFrictionShare
+                             : tires ? kScreenForceShare * TireLoadScale(model, place)
+                                     : kScreenForceShare * peak_normal_N;
+        cols.push_back({place, fi, force / scale, {}});
       }
     }
     // Probe runs: one per column plus k, spread over two threads.
     auto probe = [&](std::size_t begin, std::size_t end) {
-      int n = 0;
       for (std::size_t i = begin; i < end; ++i) {
         core::Scenario s = model;
         s.effects.terms.push_back({cols[i].place, cols[i].feature, cols[i].step});
@@ -236,17 +440,16 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
         } catch (const std::exception&) {
           cols[i].j = Eigen::VectorXd::Zero(base_w.size());
         }
-        ++n;
+        ++runs;
       }
-      return n;
     };
     if (options.parallel) {
       const std::size_t half = cols.size() / 2;
       auto f1 = std::async(std::launch::async, probe, 0, half);
-      runs += probe(half, cols.size());
-      runs += f1.get();
+      probe(half, cols.size());
+      f1.get();
     } else {
-      runs += probe(0, cols.size());
+      probe(0, cols.size());
     }
     Eigen::VectorXd k_col;
     {
@@ -255,26 +458,8 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       k_col = (WeightedResidual(data, grid(s), false) - base_w) / dk;
       ++runs;
     }
-    // Forward stepwise selection.
     std::vector<int> idx;
     double chi2_now = SolveLs(r, k_col, cols, idx, nullptr);
-    if (round == 0) {
-      std::vector<ScreenedTerm> single;
-      for (std::size_t i = 0; i < cols.size(); ++i) {
-        if (cols[i].j.squaredNorm() <= 0.0) continue;
-        const double c2 = SolveLs(r, k_col, cols, {static_cast<int>(i)}, nullptr);
-        single.push_back(
-            {PlaceName(cols[i].place), std::string(features[cols[i].feature].name), chi2_now - c2});
-      }
-      std::sort(single.begin(), single.end(), [](const ScreenedTerm& a, const ScreenedTerm& b) {
-        return a.delta_chi2 > b.delta_chi2;
-      });
-      if (single.size() > 12) single.resize(12);
-      out.screened = single;
-    }
-    // Verify the best linear candidates on full simulations, each fitted with k (the terms chosen
-    // before held), and add the best if it pays its BIC price.
-    const double price = options.bic_threshold + ln_n;
     std::vector<std::pair<double, int>> ranked;
     for (std::size_t i = 0; i < cols.size(); ++i) {
       if (cols[i].j.squaredNorm() <= 0.0) continue;
@@ -282,63 +467,142 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
           {SolveLs(r, k_col, cols, {static_cast<int>(i)}, nullptr), static_cast<int>(i)});
     }
     std::sort(ranked.begin(), ranked.end());
+    if (round == 0) {
+      for (std::size_t i = 0; i < ranked.size() && i < 12; ++i) {
+        const Column& c = cols[static_cast<std::size_t>(ranked[i].second)];
+        out.screened.push_back({PlaceName(c.place), std::string(features[c.feature].name),
+                                chi2_now - ranked[i].first});
+      }
+    }
     if (ranked.size() > static_cast<std::size_t>(kVerifiedCandidates))
       ranked.resize(kVerifiedCandidates);
-    auto verify = [&](int i) {
+    // The law candidates are screened by full runs at a few values (a tire law about a
+    // representative one); the best kVerifiedLawCandidates of them are verified.
+    std::vector<std::pair<double, GenericTerm>> laws;
+    {
+      std::vector<std::pair<std::size_t, GenericTerm>> probes;
+      for (std::size_t g = 0; g < law_probes.size(); ++g) {
+        for (const GenericTerm& t : law_probes[g]) probes.push_back({g, t});
+      }
+      std::vector<double> scores(probes.size(), kFailedObjective);
+      auto law_probe = [&](std::size_t parity) {
+        for (std::size_t i = parity; i < probes.size(); i += 2) {
+          core::Scenario s = model;
+          s.effects.terms.push_back(probes[i].second);
+          try {
+            scores[i] = chi2_of(s);
+          } catch (const std::exception&) {
+          }
+          ++runs;
+        }
+      };
+      if (options.parallel && probes.size() > 1) {
+        auto f1 = std::async(std::launch::async, law_probe, 1);
+        law_probe(0);
+        f1.get();
+      } else {
+        law_probe(0);
+        law_probe(1);
+      }
+      std::vector<std::pair<double, GenericTerm>> best_of(law_probes.size(),
+                                                          {kFailedObjective, GenericTerm{}});
+      for (std::size_t i = 0; i < probes.size(); ++i) {
+        auto& b = best_of[probes[i].first];
+        if (scores[i] < b.first) b = {scores[i], probes[i].second};
+      }
+      for (const auto& b : best_of) {
+        if (b.first < chi2_model) laws.push_back(b);
+      }
+      std::sort(laws.begin(), laws.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (laws.size() > static_cast<std::size_t>(kVerifiedLawCandidates))
+        laws.resize(kVerifiedLawCandidates);
+    }
+    // Verify the candidates on full simulations, each fitted with k (the terms chosen before
+    // held).
+    std::vector<GenericTerm> candidates;
+    for (const auto& [c2, i] : ranked) {
       Eigen::VectorXd coef;
       SolveLs(r, k_col, cols, {i}, &coef);
+      candidates.push_back({cols[static_cast<std::size_t>(i)].place,
+                            cols[static_cast<std::size_t>(i)].feature, coef[1]});
+    }
+    for (const auto& law : laws) candidates.push_back(law.second);
+    auto verify = [&](const GenericTerm& t) {
       core::Scenario s = model;
-      s.effects.terms.push_back({cols[i].place, cols[i].feature, coef[1]});
-      const double c = coef[1], span = 5.0 * std::abs(c) + 1e-12;
+      s.effects.terms.push_back(t);
       std::vector<FitParam> params{stiffness};
       params[0].start = k_now;
       params[0].lo = k_now / 1.6;
       params[0].hi = k_now * 1.6;
-      params.push_back({"c", c - span, c + span, false, c,
-                        [index = s.effects.terms.size() - 1](core::Scenario& x, double v) {
-                          x.effects.terms[index].coefficient = v;
-                        }});
+      params.push_back(CoefficientParam(s, t, s.effects.terms.size() - 1, kVerifySpan, "c"));
       return FitParameters(s, params, chi2_of, options.verify_evaluations,
                            {{0.5, 0.4}, {0.5, 0.6}, {0.5, 0.45}}, 1);
     };
-    std::vector<FitOutcome> verified(ranked.size());
-    if (options.parallel && ranked.size() > 1) {
+    std::vector<FitOutcome> verified(candidates.size());
+    std::vector<double> carried(candidates.size(), 0.0);  // relative chi2 drop on the seconds
+    std::vector<bool> carries(candidates.size(), seconds.empty());
+    const double price = options.bic_threshold + ln_n;
+    auto check = [&](std::size_t i) {
+      verified[i] = verify(candidates[i]);
+      runs += verified[i].evaluations;
+      if (chi2_model - verified[i].objective < price || seconds.empty()) return;
+      std::vector<GenericTerm> terms = chosen_terms;
+      terms.push_back(verified[i].scenario.effects.terms.back());
+      bool all = true;
+      double gain = 0.0;
+      for (SecondCase sc : seconds) {  // a copy per thread
+        const double c2 = second_score(sc, terms, options.selection_evaluations).objective;
+        all = all && sc.chi2_now - c2 > sc.ln_n;
+        gain += (sc.chi2_now - c2) / std::max(sc.chi2_now, 1e-300);
+      }
+      carries[i] = all;
+      carried[i] = gain / static_cast<double>(seconds.size());
+    };
+    if (options.parallel && candidates.size() > 1) {
       auto worker = [&](std::size_t parity) {
-        for (std::size_t i = parity; i < ranked.size(); i += 2)
-          verified[i] = verify(ranked[i].second);
+        for (std::size_t i = parity; i < candidates.size(); i += 2) check(i);
       };
       auto f1 = std::async(std::launch::async, worker, 1);
       worker(0);
       f1.get();
     } else {
-      for (std::size_t i = 0; i < ranked.size(); ++i) verified[i] = verify(ranked[i].second);
+      for (std::size_t i = 0; i < candidates.size(); ++i) check(i);
     }
+    // Take the candidate that pays its price on the first case and carries over to the seconds
+    // with its coefficients fixed; among those, the largest relative chi2 drop over both (a law
+    // predicts the second case, a time basis of the first does not).
     int best = -1;
+    double best_score = 0.0;
+    int first_only = 0;
     for (std::size_t i = 0; i < verified.size(); ++i) {
-      runs += verified[i].evaluations;
-      if (best < 0 || verified[i].objective < verified[static_cast<std::size_t>(best)].objective) {
+      const double drop = chi2_model - verified[i].objective;
+      if (drop < price) continue;
+      if (!carries[i]) {
+        ++first_only;
+        continue;
+      }
+      const double score = drop / std::max(chi2_model, 1e-300) + carried[i];
+      if (best < 0 || score > best_score) {
         best = static_cast<int>(i);
+        best_score = score;
       }
     }
-    if (best < 0 || chi2_model - verified[static_cast<std::size_t>(best)].objective < price) break;
+    if (best < 0) {
+      if (first_only > 0) {
+        selection_note = "round " + std::to_string(round + 1) + ": " + std::to_string(first_only) +
+                         " candidate(s) fit the first case but none predicts the second";
+      }
+      break;
+    }
     model = verified[static_cast<std::size_t>(best)].scenario;
     chi2_model = verified[static_cast<std::size_t>(best)].objective;
     chosen_terms.push_back(model.effects.terms.back());
     if (chosen_terms.size() > 1) {
       // Refit all the discovered coefficients with k on full simulations.
-      std::vector<FitParam> params{stiffness};
-      params[0].start = model.contact.law.stiffness_N_per_m;
-      params[0].lo = params[0].start / 1.6;
-      params[0].hi = params[0].start * 1.6;
-      for (std::size_t i = 0; i < chosen_terms.size(); ++i) {
-        const double c = model.effects.terms[first_new + i].coefficient;
-        const double span = 1.5 * std::abs(c) + 1e-12;
-        params.push_back({"c" + std::to_string(i), c - span, c + span, false, c,
-                          [index = first_new + i](core::Scenario& x, double v) {
-                            x.effects.terms[index].coefficient = v;
-                          }});
-      }
-      const FitOutcome fit = FitParameters(model, params, chi2_of, options.refit_evaluations);
+      const FitOutcome fit =
+          FitParameters(model, CoefficientParams(stiffness, model, first_new, kRefitSpan), chi2_of,
+                        options.refit_evaluations);
       runs += fit.evaluations;
       if (fit.objective < chi2_model) {
         model = fit.scenario;
@@ -348,19 +612,19 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
         chosen_terms[i] = model.effects.terms[first_new + i];
       }
     }
+    for (SecondCase& sc : seconds) {
+      sc.chi2_now = second_score(sc, chosen_terms, options.selection_evaluations).objective;
+    }
   }
   if (chosen_terms.empty()) {
-    out.reason = "no candidate term pays its BIC price in the screening";
+    out.reason =
+        selection_note.empty()
+            ? "no candidate term pays its BIC price"
+            : "no candidate term pays its BIC price and carries over (" + selection_note + ")";
     out.model_runs = runs;
     return out;
   }
 
-  auto with_terms = [&](const core::Scenario& base, const std::vector<GenericTerm>& terms) {
-    core::Scenario s = base;
-    s.effects.terms.resize(first_new);
-    for (const GenericTerm& t : terms) s.effects.terms.push_back(t);
-    return s;
-  };
   // Carry-over on the second cases: k refitted, the terms fixed.
   std::vector<GenericTerm> kept = chosen_terms;
   int passed = 0;
@@ -413,17 +677,7 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
   if (kept.size() != chosen_terms.size()) {
     // Refit what is left on the first case.
     model = with_terms(model, kept);
-    std::vector<FitParam> params{stiffness};
-    params[0].start = model.contact.law.stiffness_N_per_m;
-    params[0].lo = params[0].start / 1.6;
-    params[0].hi = params[0].start * 1.6;
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      const double c = kept[i].coefficient, span = 3.0 * std::abs(c) + 1e-12;
-      params.push_back({"c" + std::to_string(i), c - span, c + span, false, c,
-                        [index = first_new + i](core::Scenario& s, double v) {
-                          s.effects.terms[index].coefficient = v;
-                        }});
-    }
+    const std::vector<FitParam> params = CoefficientParams(stiffness, model, first_new, 3.0);
     const FitOutcome fit = FitParameters(model, params, chi2_of, options.refit_evaluations);
     runs += fit.evaluations;
     model = fit.scenario;
@@ -439,17 +693,7 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
   const double gap_new = MeanGap(ChannelGaps(data, grid(model)));
   ++runs;
   {
-    std::vector<FitParam> params{stiffness};
-    params[0].start = model.contact.law.stiffness_N_per_m;
-    params[0].lo = params[0].start / 1.6;
-    params[0].hi = params[0].start * 1.6;
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      const double c = kept[i].coefficient, span = 1.0 * std::abs(c) + 1e-12;
-      params.push_back({"c" + std::to_string(i), c - span, c + span, false, c,
-                        [index = first_new + i](core::Scenario& s, double v) {
-                          s.effects.terms[index].coefficient = v;
-                        }});
-    }
+    const std::vector<FitParam> params = CoefficientParams(stiffness, model, first_new, 1.0);
     const Objective train = [&](const core::Scenario& s) {
       return Chi2(data, grid(s), Subset::kFitBlocks);
     };
@@ -525,10 +769,20 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       d.terms.push_back(t);
       so_far.push_back(kept[i]);
     }
+    const bool tires = p == TermPlace::kBulletTires || p == TermPlace::kTargetTires;
+    std::vector<GenericTerm> at_place;
+    for (const DiscoveredTerm& t : d.terms) at_place.push_back(t.term);
+    const analytic::TireLaw law = tires ? TireLawOf(model, p, at_place) : analytic::TireLaw{};
     for (const analytic::TermInputs& in : along) {
       double sum = 0.0;
-      for (const DiscoveredTerm& t : d.terms) {
-        sum += t.coefficient * analytic::FeatureValue(t.term.feature, in, VehicleOf(p));
+      if (tires) {
+        for (int axle = 0; axle < 2; ++axle) {
+          sum = std::max(sum, std::abs(law.AxleForce_N(axle, in.body[TireVehicle(p)])));
+        }
+      } else {
+        for (const DiscoveredTerm& t : d.terms) {
+          sum += t.coefficient * analytic::FeatureValue(t.term.feature, in, VehicleOf(p));
+        }
       }
       d.peak_force = std::max(d.peak_force, std::abs(sum));
     }

@@ -37,6 +37,18 @@ inline constexpr int kMaxDiscoveredTerms = 3;      ///< Terms added at most.
 inline constexpr int kVerifiedCandidates = 4;      ///< Best screened candidates fitted in full.
 inline constexpr int kScreenStride = 4;            ///< Every n-th sample of the screening residual.
 inline constexpr double kScreenForceShare = 0.03;  ///< Screening step: share of peak normal force.
+inline constexpr double kScreenFrictionShare = 0.03;  ///< Screening step of the friction scale.
+inline constexpr int kVerifiedLawCandidates = 2;      ///< Best tire-law candidates fitted in full.
+inline constexpr double kLawProbeFactor = 3.0;        ///< Tire-law probes at rep/3, rep, 3*rep.
+inline constexpr double kFrictionProbeShare = 0.3;    ///< Friction-law probes: +-30 % at the peak.
+inline constexpr double kLawSpan = 4.0;  ///< A tire law's first coefficient: within this factor.
+/// A tire law's representative slip and cornering stiffness per unit load (passenger-car order:
+/// 10-20 per rad) and the largest one fitted (stiffer tires make stiff runs) [m/s, 1/rad].
+inline constexpr double kRepresentativeSlip_mps = 0.1;
+inline constexpr double kRepresentativeCornering_per_rad = 12.0;
+inline constexpr double kMaxCornering_per_rad = 40.0;
+inline constexpr double kVerifySpan = 5.0;  ///< A screened coefficient's fit: within 5|c|.
+inline constexpr double kRefitSpan = 1.5;   ///< The joint refit: within 1.5|c| of each.
 
 /// A case as discovery sees it: its data and how a model scores on it.
 struct DiscoveryCase {
@@ -90,7 +102,9 @@ struct DiscoveryOptions {
   int verify_evaluations = 36;  ///< Model runs to fit one screened candidate with k.
   int refit_evaluations = 120;  ///< Model runs of the joint refit.
   int heldout_evaluations = 40;
-  double bic_threshold = 10.0;  ///< kSeriesBicThreshold.
+  int carry_over_evaluations = 40;  ///< Model runs to refit k on a second case (the check).
+  int selection_evaluations = 16;   ///< The same while selecting (k near its calibration).
+  double bic_threshold = 10.0;      ///< kSeriesBicThreshold.
   double min_gap_reduction = 0.05;
   bool parallel = true;
 };

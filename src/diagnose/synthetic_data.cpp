@@ -8,6 +8,8 @@
 #include "core/butterworth_filter.h"
 #include "core/csv_table.h"
 #include "core/errors.h"
+#include "core/generic_terms.h"
+#include "core/units.h"
 #include "diagnose/effect_library.h"
 #include "diagnose/model_channels.h"
 
@@ -42,9 +44,33 @@ const std::vector<std::pair<std::string, std::string>>& TruthEffects() {
       {"braked_target", "braked_target_mu"},
       {"cornering_tires", "cornering_coefficient_per_rad"},
       {"speed_friction", "friction_speed_slope_s_per_m"},
+      // Truths made of generic terms (core/generic_terms.h), added after the discovery was
+      // written, to check it on kinds it was not tuned on (docs/diagnosis.md "Known limits").
+      {"bullet_drag", "bullet_drag_N_s_per_m"},
+      {"braked_bullet", "braked_bullet_mu"},
+      {"load_friction", "friction_load_slope_per_kN"},
   };
   return kTruths;
 }
+
+namespace {
+
+/// The generic-term truths: a viscous drag -c*u on the bullet; a brake -mu_b*W*sgn(u) on the
+/// bullet (the smoothed sign of the term library); an inter-vehicle friction coefficient times
+/// (1 + slope * F_n).
+void AddTermTruth(core::Scenario& s, const std::string& name, double v) {
+  using core::TermPlace;
+  if (name == "bullet_drag") {
+    s.effects.terms.push_back({TermPlace::kBulletX, core::FindTermFeature("u"), -v});
+  } else if (name == "braked_bullet") {
+    s.effects.terms.push_back({TermPlace::kBulletX, core::FindTermFeature("sgn_u"),
+                               -v * s.bullet.mass_kg * core::units::kG_mps2});
+  } else if (name == "load_friction") {
+    s.effects.terms.push_back({TermPlace::kContactFriction, core::FindTermFeature("fn"), v / 1e3});
+  }
+}
+
+}  // namespace
 
 core::Scenario SynthScenario(const core::Scenario& base, const SynthOptions& options) {
   core::Scenario s = base;
@@ -61,6 +87,7 @@ core::Scenario SynthScenario(const core::Scenario& base, const SynthOptions& opt
     if (name == "braked_target") fx.braked_target_mu = v;
     if (name == "cornering_tires") fx.cornering_coefficient_per_rad = v;
     if (name == "speed_friction") fx.friction_speed_slope_s_per_m = v;
+    AddTermTruth(s, name, v);
     return s;
   }
   ApplyEffectParams(s, options.effect, options.params);

@@ -1,9 +1,9 @@
 // Measured-like data from the model with an effect switched on (issue 7, "Proof on hidden-effect
 // data"): the model's channels on a 1 kHz grid from kSynthPreContact_s before first contact,
 // plus white Gaussian noise, plus a constant offset per channel, then the scene's low-pass filter
-// (the paper's 40 Hz, zero-phase), written in the docs/measured-data.md CSV format with '#' comments.
-// Noise and offsets are drawn from a seeded std::mt19937_64, so a seed always gives the same file
-// on one platform.
+// (the paper's 40 Hz, zero-phase), written in the docs/measured-data.md CSV format with '#'
+// comments. Noise and offsets are drawn from a seeded std::mt19937_64, so a seed always gives the
+// same file on one platform.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +23,9 @@ inline constexpr double kSynthEnd_s = 1.8;         ///< Record end after first c
 
 /// Truth effects outside the diagnosis library (core::EffectsParams) and their one parameter:
 /// braked_target (braked_target_mu), cornering_tires (cornering_coefficient_per_rad),
-/// speed_friction (friction_speed_slope_s_per_m).
+/// speed_friction (friction_speed_slope_s_per_m); and, made of generic terms, bullet_drag
+/// (bullet_drag_N_s_per_m), braked_bullet (braked_bullet_mu), load_friction
+/// (friction_load_slope_per_kN: mu_slide times 1 + slope * F_n in kN).
 const std::vector<std::pair<std::string, std::string>>& TruthEffects();
 
 struct SynthOptions {

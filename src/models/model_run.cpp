@@ -55,9 +55,12 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
       }
       return keys;
     }();
-    on.push_back({kKeys[static_cast<int>(t.place)].c_str(), t.coefficient,
-                  contact ? "a generic contact force term" : "a generic body force term", contact,
-                  false, true});
+    const char* what = t.place == core::TermPlace::kContactFriction ? "a friction-law term"
+                       : core::IsLawPlace(t.place)                  ? "a tire-law term"
+                       : contact                                    ? "a generic contact force term"
+                                                                    : "a generic body force term";
+    on.push_back(
+        {kKeys[static_cast<int>(t.place)].c_str(), t.coefficient, what, contact, false, true});
   }
   if (e.BrakedTargetOn()) {
     on.push_back({"braked_target_mu", e.braked_target_mu, "a braked target", false, false, true});

@@ -87,42 +87,76 @@ TEST_P(OutsideLibrary, UnexplainedByTheLibraryThenDiscovered) {
   EXPECT_LT(r.gap_after, r.gap_library);
 }
 
-INSTANTIATE_TEST_SUITE_P(Truths, OutsideLibrary,
-                         ::testing::Values(TruthCase{"braked_target",
-                                                     "braked_target",
-                                                     {{"braked_target_mu", 0.1}},
-                                                     {},
-                                                     models::ModelKind::kSpring,
-                                                     {"target x"}}),
-                         [](const ::testing::TestParamInfo<TruthCase>& info) {
-                           return info.param.name;
-                         });
-
-// Not yet met (measured 2026-12-15, docs/diagnosis.md "Known limits"): cornering tires (no term
-// accepted: the body terms cannot soften the tires' grip constraint; 170 s), speed-dependent
-// friction and the 3-D suspension scene (the terms found on O4 do not carry over to M6 and are
-// all dropped). Run with --gtest_also_run_disabled_tests.
 INSTANTIATE_TEST_SUITE_P(
-    DISABLED_TruthsNotYetDiscovered, OutsideLibrary,
-    ::testing::Values(TruthCase{"cornering_tires",
+    Truths, OutsideLibrary,
+    ::testing::Values(TruthCase{"braked_target",
+                                "braked_target",
+                                {{"braked_target_mu", 0.1}},
+                                {},
+                                models::ModelKind::kSpring,
+                                {"target x"}},
+                      TruthCase{"cornering_tires",
                                 "cornering_tires",
                                 {{"cornering_coefficient_per_rad", 8.0}},
                                 {},
                                 models::ModelKind::kSpring,
-                                {"bullet y", "bullet yaw", "target y", "target yaw"}},
+                                {"bullet y", "bullet yaw", "target y", "target yaw", "bullet tires",
+                                 "target tires"}},
                       TruthCase{"speed_friction",
                                 "speed_friction",
                                 {{"friction_speed_slope_s_per_m", -0.5}},
                                 {},
                                 models::ModelKind::kSpring,
-                                {"contact"}},
-                      TruthCase{"scene3d_suspension",
+                                {"contact"}}),
+    [](const ::testing::TestParamInfo<TruthCase>& info) { return info.param.name; });
+
+// Not yet met (measured 2026-12-15, docs/diagnosis.md "Known limits"): the 3-D suspension scene
+// (library sprung_mass_compliance, chi2 per sample 3.5; four candidates fit O4 but none predicts
+// M6 with its coefficients fixed, so nothing is discovered). Run with
+// --gtest_also_run_disabled_tests.
+INSTANTIATE_TEST_SUITE_P(
+    DISABLED_TruthsNotYetDiscovered, OutsideLibrary,
+    ::testing::Values(TruthCase{"scene3d_suspension",
                                 "",
                                 {},
                                 {"scene3d.mode=\"suspension\""},
                                 models::ModelKind::kScene3d,
                                 {"target y", "target yaw", "bullet y", "bullet yaw", "contact"}}),
     [](const ::testing::TestParamInfo<TruthCase>& info) { return info.param.name; });
+
+// Truths made after the discovery code was written (docs/diagnosis.md "Known limits"), of kinds
+// it was not tuned on.
+INSTANTIATE_TEST_SUITE_P(Unseen, OutsideLibrary,
+                         ::testing::Values(TruthCase{"bullet_drag",
+                                                     "bullet_drag",
+                                                     {{"bullet_drag_N_s_per_m", 400.0}},
+                                                     {},
+                                                     models::ModelKind::kSpring,
+                                                     {"bullet x"}}),
+                         [](const ::testing::TestParamInfo<TruthCase>& info) {
+                           return info.param.name;
+                         });
+
+// Not met (measured 2026-12-15): a hidden brake on the bullet (mu_b 0.08): library
+// rolling_resistance + contact_damping, unexplained (14.5); discovery takes a target x force
+// growing with the contact point's travel (126 N/m), the wrong vehicle, chi2 per sample 14.5 ->
+// 9.2, more than half the excess left. load_friction: see docs/diagnosis.md "Known limits".
+INSTANTIATE_TEST_SUITE_P(DISABLED_Unseen, OutsideLibrary,
+                         ::testing::Values(TruthCase{"braked_bullet",
+                                                     "braked_bullet",
+                                                     {{"braked_bullet_mu", 0.08}},
+                                                     {},
+                                                     models::ModelKind::kSpring,
+                                                     {"bullet x"}},
+                                           TruthCase{"load_friction",
+                                                     "load_friction",
+                                                     {{"friction_load_slope_per_kN", -0.1}},
+                                                     {},
+                                                     models::ModelKind::kSpring,
+                                                     {"contact"}}),
+                         [](const ::testing::TestParamInfo<TruthCase>& info) {
+                           return info.param.name;
+                         });
 
 TEST(OutsideLibrary, NoiseOnlyStaysExplainedWithNothingDiscovered) {
   // Ten noise-only cases: the verdict allows about 5 % false alarms, so at most 2 of 10 may be

@@ -147,6 +147,60 @@ TEST(GenericTerms, ModelsRefuseWhatTheyCannotApply) {
   EXPECT_THROW(models::RequireCanRun(cornering, models::ModelKind::kScene3d), core::InputError);
 }
 
+TEST(GenericTerms, LawPlacesTakeTheirOwnFeatures) {
+  const auto tires = core::ParseTerms(core::TermPlace::kTargetTires, "-8*alpha*load", "t");
+  ASSERT_EQ(tires.size(), 1u);
+  EXPECT_EQ(core::TermFeatures()[tires[0].feature].name, "alpha*load");
+  EXPECT_EQ(core::CoefficientUnit(core::TermPlace::kTargetTires, tires[0].feature), "1/(rad)");
+  EXPECT_EQ(
+      core::CoefficientUnit(core::TermPlace::kContactFriction, core::FindTermFeature("abs_vs")),
+      "1/(m/s)");
+  // A tire law is a law of the axle's slip; the axle's slip is no body force's feature.
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kTargetTires, "2*fn", "t"), core::InputError);
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kTargetX, "2*alpha", "t"), core::InputError);
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kContactFriction, "2*sgn_u", "t"),
+               core::InputError);
+  const core::Scenario law = LoadTest("O4", {"effects.term_target_tires=\"-8*alpha*load\""});
+  EXPECT_NO_THROW(models::RequireCanRun(law, models::ModelKind::kSmac));
+  EXPECT_THROW(models::RequireCanRun(law, models::ModelKind::kScene3d), core::InputError);
+  const core::Scenario friction = LoadTest("O4", {"effects.term_contact_friction=\"-0.3*abs_vs\""});
+  EXPECT_THROW(models::RequireCanRun(friction, models::ModelKind::kSmac), core::InputError);
+}
+
+TEST(GenericTerms, TireLawTermsAreTheCorneringTireTruth) {
+  // The cornering-tire truth is the tire law -C*alpha*load on both vehicles: the same run.
+  const core::Scenario truth = LoadTest("O4", {"effects.cornering_coefficient_per_rad=8"});
+  const core::Scenario terms = LoadTest("O4", {"effects.term_bullet_tires=\"-8*alpha*load\"",
+                                               "effects.term_target_tires=\"-8*alpha*load\""});
+  const core::Trajectory a = models::Run(truth, models::ModelKind::kSpring);
+  const core::Trajectory b = models::Run(terms, models::ModelKind::kSpring);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  constexpr double kSameRun_mps = 1e-12;  // one law, one code path: equal to round-off
+  EXPECT_NEAR(a.samples.back().target.v_mps, b.samples.back().target.v_mps, kSameRun_mps);
+  EXPECT_NEAR(a.samples.back().bullet.u_mps, b.samples.back().bullet.u_mps, kSameRun_mps);
+  // A tire that yields lets the target slide sideways more than the gripping base tires do.
+  const core::Trajectory base = models::Run(LoadTest("O4"), models::ModelKind::kSpring);
+  double max_v = 0.0, max_v_base = 0.0;
+  for (const core::Sample& s : a.samples) max_v = std::max(max_v, std::abs(s.target.v_mps));
+  for (const core::Sample& s : base.samples)
+    max_v_base = std::max(max_v_base, std::abs(s.target.v_mps));
+  EXPECT_GT(max_v, max_v_base);
+}
+
+TEST(GenericTerms, AFrictionLawLowersTheSlidingForce) {
+  // mu_slide times (1 - 0.5): the sliding tangential force halves while the contact slides.
+  const core::Scenario base = LoadTest("O4");
+  const core::Scenario half = LoadTest("O4", {"effects.term_contact_friction=\"-0.5*contact\""});
+  const core::Trajectory a = models::Run(base, models::ModelKind::kSpring);
+  const core::Trajectory b = models::Run(half, models::ModelKind::kSpring);
+  double peak_a = 0.0, peak_b = 0.0;
+  for (const core::Sample& s : a.samples)
+    peak_a = std::max(peak_a, std::abs(s.contact.tangent_force_N));
+  for (const core::Sample& s : b.samples)
+    peak_b = std::max(peak_b, std::abs(s.contact.tangent_force_N));
+  EXPECT_LT(peak_b, 0.8 * peak_a);  // the normal force changes too: not exactly one half
+}
+
 TEST(TruthEffects, BrakedTargetHoldsTheTargetBack) {
   const core::Scenario base = LoadTest("O4");
   const core::Scenario braked = LoadTest("O4", {"effects.braked_target_mu=0.3"});
