@@ -540,7 +540,8 @@ Screening Screen(const std::vector<CaseScorer>& cases, const Fitted& current, in
   for (int p = 0; p < core::kTermPlaceCount; ++p) {
     const auto place = static_cast<core::TermPlace>(p);
     for (std::size_t f = 0; f < features.size(); ++f) {
-      if (features[f].own_vehicle && core::PlaceBody(place) == "contact") continue;
+      // The force places only (law places need discovery.h's law probes).
+      if (!core::FeatureAllowed(place, static_cast<int>(f)) || core::IsLawPlace(place)) continue;
       bool taken = false;
       for (const SeriesGenericTerm& g : layout.model.generic) {
         taken = taken || (g.term.place == place && g.term.feature == static_cast<int>(f));
