@@ -41,7 +41,19 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
   }
   const core::VehicleParams* vehicles[2] = {&scenario.bullet, &scenario.target};
+  if (effects_.BodyRollOn() && effects_.SprungOn()) {
+    throw core::InputError(scenario.source_file + ": effects.sprung_frequency_hz",
+                           std::to_string(effects_.sprung_frequency_hz) + " Hz",
+                           "0 (off) with effects.body_roll, the other model of the body's give on "
+                           "its wheels (docs/body-roll.md)");
+  }
   for (int v = 0; v < 2; ++v) {
+    if (effects_.BodyRollOn()) {
+      const std::string key = std::string(v == 0 ? "bullet" : "target") + "_ride_frequency_hz";
+      roll_[v] =
+          BodyRollModel::Of(*vehicles[v], scenario.suspension.ride[v], scenario.suspension,
+                            scenario.source_file + ": suspension.ride_frequency_hz (" + key + ")");
+    }
     rolling_limit_N_[v] =
         effects_.rolling_resistance_c_rr * vehicles[v]->mass_kg * core::units::kG_mps2;
     if (effects_.SprungOn()) {
@@ -51,19 +63,52 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
   }
 }
 
+ContactFrames PlanarDynamics::Frames(const PlanarState& state) const {
+  ContactFrames f;
+  if (effects_.SprungOn()) {
+    f.bullet = ContactBody(state, 0);
+    f.target = ContactBody(state, 1);
+    f.offset_m = {state[kRigidStateSize], state[kRigidStateSize + 2]};
+    return f;
+  }
+  f.bullet = Body(state, 0);
+  f.target = Body(state, 1);
+  if (!effects_.BodyRollOn()) return f;
+  const double phi[2] = {state[kRigidStateSize], state[kRigidStateSize + 2]};
+  const double phi_rate[2] = {state[kRigidStateSize + 1], state[kRigidStateSize + 3]};
+  f.height = ContactHeightOf(roll_[0], roll_[1], geometry_.corner_y_m,
+                             -geometry_.sigma * geometry_.half_width_m, phi[0], phi[1]);
+  // The striking corner's and the struck side's roll axes at their x (the target's at its CG).
+  const double axis_m[2] = {roll_[0].RollCentreAt_m(geometry_.corner_x_m),
+                            roll_[1].RollCentreAt_m(0.0)};
+  PlanarBodyState* body[2] = {&f.bullet, &f.target};
+  for (int v = 0; v < 2; ++v) {
+    const double lever_m = f.height.height_m - axis_m[v];
+    const double e = lever_m * std::sin(phi[v]);
+    f.roll_arm_m[v] = lever_m * std::cos(phi[v]);
+    const double e_rate = f.roll_arm_m[v] * phi_rate[v];
+    PlanarBodyState& b = *body[v];
+    b.x_m -= std::sin(b.psi_rad) * e;
+    b.y_m += std::cos(b.psi_rad) * e;
+    b.u_mps -= b.r_radps * e;
+    b.v_mps += e_rate;
+    f.offset_m[v] = e;
+  }
+  return f;
+}
+
 void PlanarDynamics::CommitStep(const PlanarState& state) {
-  const bool sprung = effects_.SprungOn();
-  const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
-  const PlanarBodyState target = sprung ? ContactBody(state, 1) : Body(state, 1);
+  const ContactFrames f = Frames(state);
   if (smac_) {
-    smac_->Commit(bullet, target);
+    smac_->Commit(f.bullet, f.target);
   } else if (contact_law_.HasMemory()) {
-    contact_law_.Commit(ComputeContactKinematics(geometry_, bullet, target).overlap_m);
+    contact_law_.Commit(ComputeContactKinematics(geometry_, f.bullet, f.target).overlap_m);
   }
 }
 
 void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
-                             const ContactKinematics& kin, double normal_N, double tangent_N,
+                             const ContactFrames& frames, const ContactKinematics& kin,
+                             double normal_N, double tangent_N,
                              std::array<VehicleResponse, 2>& out) const {
   const ContactPairGeometry& g = geometry_;
   // Target: force (tangent, sigma*normal) at P = (p_x, P_y); Mz = px*Fy - py*Fx.
@@ -76,27 +121,48 @@ void PlanarDynamics::Respond(const PlanarState& state, const PlanarMode& mode,
   TargetToBulletForce(kin.cos_theta, kin.sin_theta, on_target.fx_N, on_target.fy_N, on_bullet.fx_N,
                       on_bullet.fy_N);
   on_bullet.mz_Nm = g.corner_x_m * on_bullet.fy_N - g.corner_y_m * on_bullet.fx_N;
-  RespondToWrenches(state, mode, on_bullet, on_target, out);
+  RespondToWrenches(state, mode, frames, on_bullet, on_target, out);
 }
 
 void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
-                                       const BodyWrench& on_bullet, const BodyWrench& on_target,
+                                       const ContactFrames& frames, const BodyWrench& on_bullet,
+                                       const BodyWrench& on_target,
                                        std::array<VehicleResponse, 2>& out) const {
   BodyWrench bullet_total = on_bullet, target_total = on_target;  // + generic terms, truths
   extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total);
-  out[0] = SolveVehicle(0, state, mode, bullet_total);
-  out[1] = SolveVehicle(1, state, mode, target_total);
+  // Body roll: the contact's body-y force acts at the contact height (body_roll.h).
+  out[0] = SolveVehicle(0, state, mode, bullet_total, frames.offset_m[0],
+                        on_bullet.fy_N * frames.roll_arm_m[0]);
+  out[1] = SolveVehicle(1, state, mode, target_total, frames.offset_m[1],
+                        on_target.fy_N * frames.roll_arm_m[1]);
 }
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
-                                             const PlanarMode& mode, const BodyWrench& w) const {
+                                             const PlanarMode& mode, const BodyWrench& w,
+                                             double offset_m, double contact_roll_Nm) const {
   const int o = 6 * v;
   const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
   const AxleModel& am = axle_model_[v];
   VehicleResponse out;
   const bool sprung = effects_.SprungOn();
   double e = 0.0, e_rate = 0.0;
-  if (!sprung) {
+  if (effects_.BodyRollOn()) {
+    // Table 1 on the roll axis' point with the roll equation eliminated (body_roll.h).
+    const BodyRollModel& rm = roll_[v];
+    const double phi = state[kRigidStateSize + 2 * v],
+                 phi_rate = state[kRigidStateSize + 2 * v + 1];
+    const RollCoupling c = CoupleRoll(rm, phi, phi_rate, w.fy_N, contact_roll_Nm);
+    AxleModel axis = am;
+    axis.mass_kg = c.effective_mass_kg;
+    // The contact moment is about the contact frame; about the axis point it gains -e*F_x.
+    const BodyWrench on_axis{w.fx_N, c.lateral_force_N, w.mz_Nm - offset_m * w.fx_N};
+    static_cast<AxleResponse&>(out) =
+        SolveAxleForces(axis, mode.axle[v][0], mode.axle[v][1], on_axis, u, r);
+    out.e_ddot_mps2 = c.RollAcceleration(out.ay_mps2, rm.AxisInertia_kgm2());
+    // The CG moves along body y by h sin(phi): its rate enters the longitudinal balance.
+    e_rate = rm.Arm_m() * std::cos(phi) * phi_rate;
+    out.ax_mps2 = (w.fx_N + 2.0 * am.mass_kg * r * e_rate) / am.mass_kg;
+  } else if (!sprung) {
     static_cast<AxleResponse&>(out) =
         SolveAxleForces(am, mode.axle[v][0], mode.axle[v][1], w, u, r);
   } else {
@@ -108,7 +174,7 @@ VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
     AxleModel wheels = am;
     wheels.mass_kg = sm.unsprung_kg;
     // The contact moment is about the body CG; about the wheels' reference it gains -e*F_x.
-    const BodyWrench on_wheels{w.fx_N, suspension_N, w.mz_Nm - e * w.fx_N};
+    const BodyWrench on_wheels{w.fx_N, suspension_N, w.mz_Nm - offset_m * w.fx_N};
     static_cast<AxleResponse&>(out) =
         SolveAxleForces(wheels, mode.axle[v][0], mode.axle[v][1], on_wheels, u, r);
     out.ax_mps2 = (w.fx_N + 2.0 * sm.sprung_kg * r * e_rate) / am.mass_kg;
@@ -140,9 +206,10 @@ VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
 PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const PlanarMode& mode) const {
   if (smac_) return EvaluateSmac(state, mode);
   PlanarEvaluation e;
-  const bool sprung = effects_.SprungOn();
-  const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
-  const PlanarBodyState target = sprung ? ContactBody(state, 1) : Body(state, 1);
+  const ContactFrames frames = Frames(state);
+  const PlanarBodyState& bullet = frames.bullet;
+  const PlanarBodyState& target = frames.target;
+  e.height = frames.height;
   const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
   e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
   const bool active = IsActive(mode.contact);
@@ -164,8 +231,8 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     case ContactMode::kStuck: {
       // The response is affine in the tangential force: find the force that makes dv_t/dt = 0.
       std::array<VehicleResponse, 2> r0, r1;
-      Respond(state, mode, e.kin, e.normal_N, 0.0, r0);
-      Respond(state, mode, e.kin, e.normal_N, 1.0, r1);
+      Respond(state, mode, frames, e.kin, e.normal_N, 0.0, r0);
+      Respond(state, mode, frames, e.kin, e.normal_N, 1.0, r1);
       auto rate = [&](const std::array<VehicleResponse, 2>& r) {
         return TangentialSlipRate(geometry_, e.kin, bullet, target,
                                   {r[0].ax_mps2, r[0].ay_mps2, r[0].r_dot_radps2},
@@ -183,7 +250,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
   if (active && mode.contact != ContactMode::kStuck) {  // generic terms, truth friction law
     e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N);
   }
-  Respond(state, mode, e.kin, e.normal_N, e.tangent_N, e.vehicle);
+  Respond(state, mode, frames, e.kin, e.normal_N, e.tangent_N, e.vehicle);
   e.contact_position_m = e.kin.p_x_m;
   e.contact_overlap_m = e.kin.overlap_m;
   FinishVehicles(state, mode, trig, e);
@@ -270,9 +337,10 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
 PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
                                               const PlanarMode& mode) const {
   PlanarEvaluation e;
-  const bool sprung = effects_.SprungOn();
-  const PlanarBodyState bullet = sprung ? ContactBody(state, 0) : Body(state, 0);
-  const PlanarBodyState target = sprung ? ContactBody(state, 1) : Body(state, 1);
+  const ContactFrames frames = Frames(state);
+  const PlanarBodyState& bullet = frames.bullet;
+  const PlanarBodyState& target = frames.target;
+  e.height = frames.height;
   const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
   e.kin = ComputeContactKinematics(geometry_, bullet, target, trig);
   const bool active = IsActive(mode.contact);
@@ -288,7 +356,7 @@ PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state,
   }
   e.contact_position_m = f.loaded_rays > 0 ? f.position_m : e.kin.p_x_m;
   e.contact_overlap_m = f.max_overlap_m;
-  RespondToWrenches(state, mode, on_bullet, on_target, e.vehicle);
+  RespondToWrenches(state, mode, frames, on_bullet, on_target, e.vehicle);
   FinishVehicles(state, mode, trig, e);
 
   // Sliding speed at the interface (before any ray loads: the striking corner's).

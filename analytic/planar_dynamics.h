@@ -15,7 +15,9 @@
 // models; the contact-law effects (damping, progressive stiffness, hysteresis) are terms of the
 // spring contact's ContactLaw (contact_law.h; its deepest overlap is memory committed like the
 // crush) and the crush contact refuses them. With no effect on, the states 12-15 stay zero and
-// every value equals the base model's.
+// every value equals the base model's. Body roll (body_roll.h; effects.body_roll) uses the same
+// states 12-15 for the roll angle and rate (phi, dphi/dt) of bullet and target: it refuses the
+// sprung-mass effect, the other model of the body's give on its wheels.
 // Every wrench on a body (contact, and any further generic term) meets the vehicles' solve in one
 // place, RespondToWrenches.
 #pragma once
@@ -25,6 +27,7 @@
 #include <cmath>
 #include <memory>
 
+#include "analytic/body_roll.h"
 #include "analytic/contact_geometry.h"
 #include "analytic/contact_law.h"
 #include "analytic/generic_force_terms.h"
@@ -37,7 +40,8 @@
 
 namespace sideswipe::analytic {
 
-/// bullet (x, y, psi, u, v, r), target (same), then the body offsets (e, de/dt) of bullet, target.
+/// bullet (x, y, psi, u, v, r), target (same), then the body offsets (e, de/dt) of bullet, target
+/// (body roll: the roll angles and rates (phi, dphi/dt)).
 inline constexpr int kStateSize = 16;
 inline constexpr int kRigidStateSize = 12;  ///< States of the rigid-body model (no body offsets).
 using PlanarState = Eigen::Matrix<double, kStateSize, 1>;
@@ -99,7 +103,17 @@ struct PlanarEvaluation {
   double tangent_N = 0.0;           ///< Tangential force on the target, target x [N].
   double contact_position_m = 0.0;  ///< Contact position along the side, target x [m].
   double contact_overlap_m = 0.0;   ///< Overlap (spring: d_lat; crush: largest ray overlap) [m].
+  ContactHeight height;             ///< Contact height and trace drop (body roll; else zero).
   std::array<double, kEventCount> event{};
+};
+
+/// The two bodies as the contact sees them: moved along body y by `offset_m` (the sprung-mass
+/// offset e, or the roll's (h_c - h_rc) sin(phi) at the contact height), with their rates.
+struct ContactFrames {
+  PlanarBodyState bullet, target;
+  std::array<double, 2> offset_m{0.0, 0.0};    ///< Lateral shift at the contact [m].
+  std::array<double, 2> roll_arm_m{0.0, 0.0};  ///< Body roll: (h_c - h_rc) cos(phi) [m].
+  ContactHeight height;
 };
 
 /// The fixed parts of a run: vehicles, contact pair, laws.
@@ -129,8 +143,14 @@ class PlanarDynamics {
   double rolling_limit_N(int vehicle) const { return rolling_limit_N_[vehicle]; }
   /// Deepest overlap so far (hysteresis memory) [m].
   double max_overlap_m() const { return contact_law_.max_overlap_m(); }
-  /// State components the integrator's error norm counts (12 without body offsets).
-  int NormSize() const { return effects_.SprungOn() ? kStateSize : kRigidStateSize; }
+  /// State components the integrator's error norm counts (12 without body offsets or roll).
+  int NormSize() const {
+    return effects_.SprungOn() || effects_.BodyRollOn() ? kStateSize : kRigidStateSize;
+  }
+  /// The roll constants of `vehicle` (body roll on).
+  const BodyRollModel& roll_model(int vehicle) const { return roll_[vehicle]; }
+  /// The bodies as the contact sees them at `state`.
+  ContactFrames Frames(const PlanarState& state) const;
 
   static PlanarBodyState Body(const PlanarState& s, int vehicle) {
     const int o = 6 * vehicle;
@@ -151,15 +171,18 @@ class PlanarDynamics {
 
  private:
   /// Both vehicles' responses to a tangential force `tangent_N` on the target.
-  void Respond(const PlanarState& state, const PlanarMode& mode, const ContactKinematics& kin,
-               double normal_N, double tangent_N, std::array<VehicleResponse, 2>& out) const;
+  void Respond(const PlanarState& state, const PlanarMode& mode, const ContactFrames& frames,
+               const ContactKinematics& kin, double normal_N, double tangent_N,
+               std::array<VehicleResponse, 2>& out) const;
   /// Both vehicles' responses to the given contact wrenches (each in its own body frame).
   void RespondToWrenches(const PlanarState& state, const PlanarMode& mode,
-                         const BodyWrench& on_bullet, const BodyWrench& on_target,
-                         std::array<VehicleResponse, 2>& out) const;
-  /// One vehicle's response to its contact wrench (about its body CG), with the effects.
+                         const ContactFrames& frames, const BodyWrench& on_bullet,
+                         const BodyWrench& on_target, std::array<VehicleResponse, 2>& out) const;
+  /// One vehicle's response to its wrench (about its body CG), with the effects; `offset_m` is the
+  /// contact frame's shift, `contact_roll_Nm` the contact's roll moment (body roll).
   VehicleResponse SolveVehicle(int vehicle, const PlanarState& state, const PlanarMode& mode,
-                               const BodyWrench& wrench) const;
+                               const BodyWrench& wrench, double offset_m,
+                               double contact_roll_Nm) const;
   /// State derivative and the tire events of `e.vehicle`.
   void FinishVehicles(const PlanarState& state, const PlanarMode& mode, const HeadingTrig& trig,
                       PlanarEvaluation& e) const;
@@ -173,6 +196,7 @@ class PlanarDynamics {
   core::EffectsParams effects_;
   std::array<double, 2> rolling_limit_N_{0.0, 0.0};
   std::array<SprungMassModel, 2> sprung_{};
+  std::array<BodyRollModel, 2> roll_{};
   ExtraForces extra_;  ///< Generic terms and the truth effects (generic_force_terms.h).
 };
 

@@ -246,7 +246,8 @@ class PlanarRun {
         if (i < kRigidStateSize) {
           msg << "planar model: the " << kVehicleName[i / 6] << " " << kNames[i % 6];
         } else {
-          msg << "planar model: the " << kVehicleName[(i - kRigidStateSize) / 2] << " body offset";
+          msg << "planar model: the " << kVehicleName[(i - kRigidStateSize) / 2]
+              << (dyn_.effects().BodyRollOn() ? " body roll" : " body offset");
         }
         msg << " became non-finite near t = " << t << " s";
         throw core::ModelError(msg.str());
@@ -428,7 +429,18 @@ class PlanarRun {
       vs.u_mps = y[o + 3];
       vs.v_mps = y[o + 4];
       vs.r_radps = y[o + 5];
-      if (dyn_.effects().SprungOn()) {
+      if (dyn_.effects().BodyRollOn()) {
+        // Accelerometer at the CG, h*sin(phi) along body y from the roll axis (body_roll.h).
+        const double h_m = dyn_.roll_model(v).Arm_m();
+        const double phi = y[kRigidStateSize + 2 * v], phi_rate = y[kRigidStateSize + 2 * v + 1];
+        const double phi_acc = dydt[kRigidStateSize + 2 * v + 1];
+        const double e_m = h_m * std::sin(phi), e_rate = h_m * std::cos(phi) * phi_rate;
+        const double e_acc = h_m * (std::cos(phi) * phi_acc - std::sin(phi) * phi_rate * phi_rate);
+        vs.ax_mps2 = dydt[o + 3] - dydt[o + 5] * e_m - vs.r_radps * e_rate -
+                     (vs.v_mps + e_rate) * vs.r_radps;
+        vs.ay_mps2 = dydt[o + 4] + e_acc + (vs.u_mps - vs.r_radps * e_m) * vs.r_radps;
+        vs.roll_rad = phi;
+      } else if (dyn_.effects().SprungOn()) {
         // Accelerometer on the body (sprung_mass.h): velocity (u - r*e, v + de/dt).
         const double e_m = y[kRigidStateSize + 2 * v], e_rate = y[kRigidStateSize + 2 * v + 1];
         vs.ax_mps2 = dydt[o + 3] - dydt[o + 5] * e_m - vs.r_radps * e_rate -
@@ -455,6 +467,11 @@ class PlanarRun {
       s.contact.position_m = e->contact_position_m;
     }
     if (const SmacContact* smac = dyn_.smac()) s.contact.max_crush_m = smac->MaxTargetCrush_m();
+    if (dyn_.effects().BodyRollOn()) {
+      const ContactHeight h = e ? e->height : dyn_.Frames(y).height;
+      s.contact.height_m = h.height_m;
+      s.contact.trace_drop_m = h.TraceDrop_m();
+    }
   }
 
   const core::Scenario& sc_;

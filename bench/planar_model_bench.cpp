@@ -2,9 +2,13 @@
 // (`solver.end_time_s=3`), record_forces off, the Trajectory reused. The counter
 // `peak_ax_rel_diff` is the relative difference of the target's filtered peak a_x against a run
 // with a 100x smaller largest step and 100x tighter tolerances (docs/model.md asks < 0.1 %).
+// BM_PlanarO3WithRollTo3s: the same run with `effects.body_roll=true` (docs/body-roll.md; issue 16
+// asks for at most 3x BM_PlanarO3To3s).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "bench/bench_data.h"
 #include "core/scenario_loader.h"
@@ -18,9 +22,10 @@ using namespace sideswipe;
 /// Refinement factor of the reference run's largest step and tolerances [-].
 constexpr double kRefinement = 100.0;
 
-void BM_PlanarO3To3s(benchmark::State& state) {
-  const core::Scenario scenario = core::LoadScenario(
-      bench::TestScene("O3"), {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3"});
+void RunPlanarO3To3s(benchmark::State& state, bool roll) {
+  std::vector<std::string> set = {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3"};
+  if (roll) set.push_back("effects.body_roll=true");
+  const core::Scenario scenario = core::LoadScenario(bench::TestScene("O3"), set);
   const models::RunOptions options{.record_forces = false};
   core::Trajectory trajectory;
   for (auto _ : state) {
@@ -39,6 +44,9 @@ void BM_PlanarO3To3s(benchmark::State& state) {
   state.counters["peak_ax_rel_diff"] = std::abs(peak - peak_fine) / std::abs(peak_fine);
   state.counters["steps"] = trajectory.key.steps;
 }
+void BM_PlanarO3To3s(benchmark::State& state) { RunPlanarO3To3s(state, false); }
+void BM_PlanarO3WithRollTo3s(benchmark::State& state) { RunPlanarO3To3s(state, true); }
 BENCHMARK(BM_PlanarO3To3s)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanarO3WithRollTo3s)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -20,7 +20,7 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
   btRigidBody& chassis = *getRigidBody();
   const int n = std::min(getNumWheels(), kMaxWheels);
   const bool rolling = rolling_c_rr_ > 0.0;
-  std::array<btVector3, kMaxWheels> axle, forward, rel_pos;
+  std::array<btVector3, kMaxWheels> axle, forward, rel_pos, ground_pos;
   std::array<double, kMaxWheels> mass_kg{}, limit_N_s{}, accumulated_N_s{};
   std::array<double, kMaxWheels> forward_mass_kg{}, forward_limit_N_s{}, forward_N_s{};
   std::array<bool, kMaxWheels> on_ground{};
@@ -33,15 +33,17 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     btVector3 a = wheel.m_raycastInfo.m_wheelAxleWS;
     a -= normal * a.dot(normal);
     axle[i] = a.normalized();
-    const btVector3& contact = wheel.m_raycastInfo.m_contactPointWS;
+    const btVector3& ground = wheel.m_raycastInfo.m_contactPointWS;
+    const btVector3 contact = ground + normal * roll_centre_m_[wheel.m_bIsFrontWheel ? 0 : 1];
     rel_pos[i] = contact - chassis.getCenterOfMassPosition();
+    ground_pos[i] = ground - chassis.getCenterOfMassPosition();
     mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, axle[i]);
     const double load_N_s =
         std::max(0.0, static_cast<double>(wheel.m_wheelsSuspensionForce)) * time_step_s;
     limit_N_s[i] = load_N_s * wheel.m_frictionSlip;
     if (rolling) {
       forward[i] = normal.cross(axle[i]).normalized();
-      forward_mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, forward[i]);
+      forward_mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(ground, forward[i]);
       forward_limit_N_s[i] = load_N_s * rolling_c_rr_;
     }
   }
@@ -63,8 +65,9 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
       largest_change = std::max(
           largest_change, solve(axle[i], rel_pos[i], mass_kg[i], limit_N_s[i], accumulated_N_s[i]));
       if (rolling) {
-        largest_change = std::max(largest_change, solve(forward[i], rel_pos[i], forward_mass_kg[i],
-                                                        forward_limit_N_s[i], forward_N_s[i]));
+        largest_change =
+            std::max(largest_change, solve(forward[i], ground_pos[i], forward_mass_kg[i],
+                                           forward_limit_N_s[i], forward_N_s[i]));
       }
     }
     if (largest_change < kImpulseTolerance_N_s) break;

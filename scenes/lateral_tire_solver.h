@@ -14,6 +14,9 @@
 // 1.4 % at 0.25 ms. Here the four lateral impulses are solved together by projected Gauss-Seidel
 // (each wheel's accumulated impulse clamped to its friction limit), which converges to the
 // rigid-grip Coulomb solution. The longitudinal impulses join the same sweeps.
+// Roll centres ([suspension], docs/body-roll.md): a wheel's lateral impulse acts (and its grip
+// holds the velocity) at the point its axle's roll-centre height above the contact point, where the
+// suspension's lateral links reach the body; 0 keeps it at the ground contact.
 #pragma once
 
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
@@ -27,9 +30,15 @@ class CoulombGripVehicle : public btRaycastVehicle {
   void updateFriction(btScalar time_step_s) override;
   /// Rolling-resistance coefficient c_rr [-], >= 0 (0: free rolling).
   void set_rolling_resistance(double c_rr) { rolling_c_rr_ = c_rr; }
+  /// Roll-centre heights of the front and rear axle above the ground [m], >= 0.
+  void set_roll_centres(double front_m, double rear_m) {
+    roll_centre_m_[0] = front_m;
+    roll_centre_m_[1] = rear_m;
+  }
 
  private:
   double rolling_c_rr_ = 0.0;
+  double roll_centre_m_[2] = {0.0, 0.0};
 };
 
 }  // namespace sideswipe::scenes

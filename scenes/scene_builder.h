@@ -18,8 +18,9 @@
 
 namespace sideswipe::scenes {
 
-/// Suspension of `scenario`'s mode (the same tuning for both vehicles).
-SuspensionTuning SuspensionOf(const core::Scenario& scenario);
+/// Suspension of `vehicle` (0 bullet, 1 target) in `scenario`'s mode: rigid mode's stiff tuning, or
+/// the [suspension] section's ride and roll centres (core/suspension_section.h).
+SuspensionTuning SuspensionOf(const core::Scenario& scenario, int vehicle);
 
 class Scene3d {
  public:

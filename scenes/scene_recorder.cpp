@@ -69,6 +69,15 @@ void SceneRecorder::Sample(double t) {
   s.contact.position_m = c.position_m;
   s.contact.height_m = c.height_m;
   const RigVehicleState b = scene_.bullet().State(), tg = scene_.target().State();
+  // Trace drop (docs/body-roll.md): the struck side's rise at the contact minus the striking
+  // corner's, from heave, roll and pitch.
+  const analytic::ContactPairGeometry& g = scene_.setup().geometry;
+  const double corner_rise_m = b.heave_m - g.corner_y_m * std::sin(b.attitude.roll_rad) +
+                               g.corner_x_m * std::sin(b.attitude.pitch_rad);
+  const double door_rise_m = tg.heave_m +
+                             g.sigma * g.half_width_m * std::sin(tg.attitude.roll_rad) +
+                             c.position_m * std::sin(tg.attitude.pitch_rad);
+  s.contact.trace_drop_m = door_rise_m - corner_rise_m;
   inertial_v_.push_back(
       {b.inertial_vx_mps, b.inertial_vy_mps, tg.inertial_vx_mps, tg.inertial_vy_mps});
   // Tire slip events, at sample resolution.

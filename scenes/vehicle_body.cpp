@@ -92,6 +92,7 @@ SceneVehicle::SceneVehicle(PhysicsWorld& world, const core::VehicleParams& p,
   btRaycastVehicle::btVehicleTuning tuning;
   auto vehicle = std::make_unique<CoulombGripVehicle>(tuning, body_.get(), raycaster_.get());
   vehicle->set_rolling_resistance(rolling_c_rr);
+  vehicle->set_roll_centres(suspension.roll_centre_front_m, suspension.roll_centre_rear_m);
   vehicle_ = std::move(vehicle);
   // Right index 0 picks the axle column of the wheel basis; up index 1 is the chassis' Y (up).
   // The forward index only orients the cosmetic wheel spin and the speed read-out (unused).

@@ -8,6 +8,7 @@
 // influence 1).
 // Suspension: each wheel's spring carries its static share of the weight (front W*b/(2L), rear
 // W*a/(2L)) at natural frequency f, so k_i = m_i (2 pi f)^2 with m_i = load_i / g and every wheel
+// (the lateral tire forces reach the body at each axle's roll-centre height, SuspensionTuning)
 // deflects g / (2 pi f)^2 at rest (the body rides level); damping c_i = 2 zeta (2 pi f) m_i.
 // btRaycastVehicle takes both per unit chassis mass. The wheel rays see only the ground plane.
 // Frames: bullet_frames.h (chassis local X forward, Y up, Z right).
@@ -41,6 +42,10 @@ class GroundOnlyRaycaster : public btVehicleRaycaster {
 struct SuspensionTuning {
   double frequency_hz = 1.5;   ///< Heave natural frequency of each corner [Hz], > 0.
   double damping_ratio = 0.3;  ///< Damping ratio [-], >= 0.
+  /// Height above ground at which each axle's lateral tire force reaches the body: its roll
+  /// centre (lateral_tire_solver.h) [m]; 0: at the wheels' ground contact.
+  double roll_centre_front_m = 0.0;
+  double roll_centre_rear_m = 0.0;
 };
 
 /// The vehicle's state in the rig's frames.

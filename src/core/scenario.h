@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/generic_terms.h"
+#include "core/suspension_section.h"
 #include "core/vehicle.h"
 
 namespace sideswipe::core {
@@ -96,14 +97,13 @@ struct SolverParams {
 /// Settings of the Bullet 3-D scene ([scene3d] section; scenes/ reads them).
 struct Scene3dParams {
   /// kRigid: suspension so stiff that roll and pitch stay below 0.1 deg (the planar model's
-  /// flat-riding bodies); kSuspension: a car-like suspension that lets the bodies roll and pitch.
+  /// flat-riding bodies); kSuspension: the car-like suspension of the scene's [suspension] section
+  /// (Scenario::suspension), which lets the bodies roll and pitch.
   enum class Mode { kRigid, kSuspension };
   Mode mode = Mode::kRigid;
-  double suspension_frequency_hz = 1.5;   ///< Heave natural frequency, suspension mode [Hz].
-  double suspension_damping_ratio = 0.3;  ///< Suspension damping ratio, suspension mode [-].
-  double rigid_frequency_hz = 15.0;       ///< Heave natural frequency, rigid mode [Hz].
-  double rigid_damping_ratio = 0.7;       ///< Suspension damping ratio, rigid mode [-].
-  double time_step_s = 0.0005;            ///< Fixed Bullet step [s] (a divisor of 1/output_hz).
+  double rigid_frequency_hz = 15.0;  ///< Heave natural frequency, rigid mode [Hz].
+  double rigid_damping_ratio = 0.7;  ///< Suspension damping ratio, rigid mode [-].
+  double time_step_s = 0.0005;       ///< Fixed Bullet step [s] (a divisor of 1/output_hz).
   /// Natural frequency of the regularised stick (tangential spring against the pair's effective
   /// mass) [Hz]; its period must span many steps.
   double stick_frequency_hz = 40.0;
@@ -145,6 +145,9 @@ struct EffectsParams {
   double sprung_frequency_hz = 0.0;
   /// sprung_mass_compliance: damping ratio of body on wheels [-].
   double sprung_damping_ratio = 0.3;
+  /// body_roll: each body rolls on the [suspension] section's roll stiffness
+  /// (analytic/body_roll.h).
+  bool body_roll = false;
   /// Generic force terms (core/generic_terms.h): what the diagnosis discovers; any run applies
   /// them.
   std::vector<GenericTerm> terms;
@@ -163,10 +166,11 @@ struct EffectsParams {
   bool ProgressiveOn() const { return progressive_k2_N_per_m2 != 0.0; }
   bool HysteresisOn() const { return hysteresis_ku_over_k > 1.0; }
   bool SprungOn() const { return sprung_frequency_hz > 0.0; }
+  bool BodyRollOn() const { return body_roll; }
   /// Any effect that changes the normal force law.
   bool ContactLawOn() const { return DampingOn() || ProgressiveOn() || HysteresisOn(); }
-  /// Any of the diagnosis library's five effects.
-  bool AnyLibraryOn() const { return RollingOn() || ContactLawOn() || SprungOn(); }
+  /// Any of the diagnosis library's six effects.
+  bool AnyLibraryOn() const { return RollingOn() || ContactLawOn() || SprungOn() || BodyRollOn(); }
   bool TermsOn() const { return !terms.empty(); }
   bool BrakedTargetOn() const { return braked_target_mu > 0.0; }
   bool CorneringOn() const { return cornering_coefficient_per_rad > 0.0; }
@@ -175,7 +179,9 @@ struct EffectsParams {
   bool ExtraForcesOn() const {
     return TermsOn() || BrakedTargetOn() || CorneringOn() || FrictionSpeedOn();
   }
-  bool AnyOn() const { return RollingOn() || ContactLawOn() || SprungOn() || ExtraForcesOn(); }
+  bool AnyOn() const {
+    return RollingOn() || ContactLawOn() || SprungOn() || BodyRollOn() || ExtraForcesOn();
+  }
 };
 
 /// One uncertain input of a scene's [uncertainty] section (docs/measured-data.md "Uncertainty"):
@@ -236,6 +242,7 @@ struct Scenario {
   MeasuredValues measured;
   SolverParams solver;
   Scene3dParams scene3d;
+  SuspensionParams suspension;  ///< [suspension]: core/suspension_section.h
   SmacParams smac;
   EffectsParams effects;
   UncertaintyParams uncertainty;

@@ -17,6 +17,7 @@
 
 #include "core/errors.h"
 #include "core/scene_schema.h"
+#include "core/suspension_section.h"
 #include "core/uncertainty_section.h"
 #include "core/units.h"
 
@@ -220,6 +221,7 @@ void ApplyOverride(Sections& sections, const std::string& override_text) {
                      "a section of " + SectionList());
   }
   const KeyMatch match = MatchKey(section_name, key);
+  if (section_name == "scene3d") RejectMovedScene3dKey(key, "--set: " + path);
   if (match.spec == nullptr) {
     throw InputError("--set: " + path, "an unknown key",
                      "a key of [" + section_name + "]: " + KeyList(section_name));
@@ -693,14 +695,12 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
         "a filter cut-off below half the output rate (" + FormatNumber(0.5 * p.output_hz) + " Hz)");
   }
 
+  for (const Entry& e : sections.at("scene3d").entries) RejectMovedScene3dKey(e.key, e.Where());
   const ResolvedSection scene3d =
       ResolveSection(sections.at("scene3d"), "scene3d", path, "scene3d");
   Scene3dParams& q = s.scene3d;
   q.mode = scene3d.Text("mode", "rigid") == "suspension" ? Scene3dParams::Mode::kSuspension
                                                          : Scene3dParams::Mode::kRigid;
-  q.suspension_frequency_hz = scene3d.Number("suspension_frequency", q.suspension_frequency_hz);
-  q.suspension_damping_ratio =
-      scene3d.Number("suspension_damping_ratio", q.suspension_damping_ratio);
   q.rigid_frequency_hz = scene3d.Number("rigid_frequency", q.rigid_frequency_hz);
   q.rigid_damping_ratio = scene3d.Number("rigid_damping_ratio", q.rigid_damping_ratio);
   q.time_step_s = scene3d.Number("time_step", q.time_step_s);
@@ -708,6 +708,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   q.stick_damping_ratio = scene3d.Number("stick_damping_ratio", q.stick_damping_ratio);
   // That the step divides the output interval is the 3-D scene's own requirement: checked when
   // that model runs (models::RequireCanRun), so a planar run may sample at any rate.
+
+  const ResolvedSection suspension =  // [suspension]: core/suspension_section.h
+      ResolveSection(sections.at("suspension"), "suspension", path, "suspension");
+  s.suspension = SuspensionFrom([&](std::string_view base) { return suspension.Optional(base); });
 
   // [smac]: optional; once given, every key is required (its values live in data/, not in code):
   // the scene's own, then those of the defaults file it names (data/smac/edsmac_defaults.toml).
@@ -744,6 +748,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   }
   fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
   fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
+  if (const Resolved* roll = effects.Find("body_roll")) fx.body_roll = roll->boolean;
   for (int p = 0; p < kTermPlaceCount; ++p) {
     const auto place = static_cast<TermPlace>(p);
     const std::string key = PlaceKey(place);

@@ -128,10 +128,6 @@ const KeySpec kSchema[] = {
 
   // [scene3d]: the Bullet 3-D scene (scenes/).
   {.section = "scene3d", .base = "mode", .type = VT::kString, .choices = "rigid|suspension"},
-  {.section = "scene3d", .base = "suspension_frequency", .kind = QK::kFrequency,
-   .range = Range::kPositive, .doc = "heave natural frequency, suspension mode"},
-  {.section = "scene3d", .base = "suspension_damping_ratio", .range = Range::kClosed, .lo = 0.0,
-   .hi = 2.0},
   {.section = "scene3d", .base = "rigid_frequency", .kind = QK::kFrequency,
    .range = Range::kPositive, .doc = "heave natural frequency, rigid mode"},
   {.section = "scene3d", .base = "rigid_damping_ratio", .range = Range::kClosed, .lo = 0.0,
@@ -141,6 +137,27 @@ const KeySpec kSchema[] = {
    .range = Range::kPositive, .doc = "regularised stick: tangential spring frequency"},
   {.section = "scene3d", .base = "stick_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0},
+
+  // [suspension]: shared by the 3-D scene's suspension mode and the planar body roll
+  // (core/suspension_section.h); the bullet_/target_ keys replace the shared ones for one vehicle.
+  {.section = "suspension", .base = "ride_frequency", .kind = QK::kFrequency,
+   .range = Range::kPositive, .doc = "heave natural frequency of both vehicles"},
+  {.section = "suspension", .base = "bullet_ride_frequency", .kind = QK::kFrequency,
+   .range = Range::kPositive, .doc = "heave natural frequency of the bullet"},
+  {.section = "suspension", .base = "target_ride_frequency", .kind = QK::kFrequency,
+   .range = Range::kPositive, .doc = "heave natural frequency of the target"},
+  {.section = "suspension", .base = "damping_ratio", .range = Range::kClosed, .lo = 0.0, .hi = 2.0,
+   .doc = "suspension damping ratio of both vehicles"},
+  {.section = "suspension", .base = "bullet_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0, .doc = "suspension damping ratio of the bullet"},
+  {.section = "suspension", .base = "target_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0, .doc = "suspension damping ratio of the target"},
+  {.section = "suspension", .base = "roll_centre_height_front", .kind = QK::kLength,
+   .range = Range::kClosed, .lo = 0.0, .hi = 2.5, .doc = "roll-centre height, front axle"},
+  {.section = "suspension", .base = "roll_centre_height_rear", .kind = QK::kLength,
+   .range = Range::kClosed, .lo = 0.0, .hi = 2.5, .doc = "roll-centre height, rear axle"},
+  {.section = "suspension", .base = "anti_roll_share", .range = Range::kClosed, .lo = 0.0,
+   .hi = 0.9, .doc = "share of the roll stiffness from anti-roll bars"},
 
   // [smac]: the EDSMAC-style crush contact model (analytic/smac_contact.h). All keys are required
   // once the section is given (checked by the loader); restitution C1, C2 keep EDSMAC's inch units.
@@ -179,6 +196,8 @@ const KeySpec kSchema[] = {
    .range = Range::kNonNegative, .doc = "sprung_mass_compliance: body-on-wheels frequency, 0 = off"},
   {.section = "effects", .base = "sprung_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0, .doc = "sprung_mass_compliance: damping ratio"},
+  {.section = "effects", .base = "body_roll", .type = VT::kBool,
+   .doc = "body_roll: bodies roll on the [suspension] data"},
   // Generic force terms (core/generic_terms.h), "c*feature + ..." per place they act.
   {.section = "effects", .base = "term_bullet_x", .type = VT::kString, .doc = "bullet x force terms"},
   {.section = "effects", .base = "term_bullet_y", .type = VT::kString, .doc = "bullet y force terms"},
@@ -210,9 +229,9 @@ const KeySpec kSchema[] = {
 };
 // clang-format on
 
-constexpr std::array<std::string_view, 11> kSections{"bullet", "target",   "impact", "contact",
-                                                     "tires",  "measured", "solver", "scene3d",
-                                                     "smac",   "effects",  "impulse"};
+constexpr std::array<std::string_view, 12> kSections{
+    "bullet", "target",  "impact",     "contact", "tires",   "measured",
+    "solver", "scene3d", "suspension", "smac",    "effects", "impulse"};
 // [uncertainty] is neither: its keys are --set paths, read by core/uncertainty_section.cpp.
 constexpr std::array<std::string_view, 0> kReserved{};
 

@@ -30,7 +30,7 @@ struct VehicleSample {
   double rear_axle_force_N = 0.0;   ///< Lateral rear-axle tire force, body y [N].
   AxleState front_axle = AxleState::kGrip;
   AxleState rear_axle = AxleState::kGrip;
-  // 3-D scene only (zero for planar models).
+  // 3-D scene (roll also with the planar body-roll effect; zero otherwise).
   double roll_rad = 0.0;   ///< Body roll, right side down positive [rad].
   double pitch_rad = 0.0;  ///< Body pitch, nose up positive [rad].
   double heave_m = 0.0;    ///< CG rise above its static height [m].
@@ -43,8 +43,11 @@ struct ContactSample {
   double normal_force_N = 0.0;   ///< Force on the target along its side's inward normal [N].
   double tangent_force_N = 0.0;  ///< Force on the target along its +x [N].
   double position_m = 0.0;       ///< Contact position along the side, target-frame x, s(t) [m].
-  double height_m = 0.0;         ///< Contact height above ground (3-D scene) [m].
-  double max_crush_m = 0.0;      ///< Largest permanent crush so far (crush model) [m].
+  double height_m = 0.0;         ///< Contact height above ground (3-D scene, body roll) [m].
+  /// How much lower on the target's side the contact sits than with unrolled bodies: the struck
+  /// side's rise minus the striking corner's (3-D scene, body roll; docs/body-roll.md) [m].
+  double trace_drop_m = 0.0;
+  double max_crush_m = 0.0;  ///< Largest permanent crush so far (crush model) [m].
 };
 
 struct Sample {

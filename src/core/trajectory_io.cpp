@@ -65,6 +65,7 @@ const CsvTable<Sample>& TimeseriesTable() {
         {"contact_state_enum",
          [](const ContactSample& c) { return static_cast<double>(static_cast<int>(c.state)); }},
         {"contact_height_m", [](const ContactSample& c) { return c.height_m; }},
+        {"contact_trace_drop_m", [](const ContactSample& c) { return c.trace_drop_m; }},
         {"contact_max_crush_m", [](const ContactSample& c) { return c.max_crush_m; }},
     };
     for (const auto& column : contact_columns) {
@@ -179,13 +180,20 @@ json ScenarioJson(const Scenario& s) {
             {"max_steps", s.solver.max_steps}}},
           {"scene3d",
            {{"mode", s.scene3d.mode == Scene3dParams::Mode::kRigid ? "rigid" : "suspension"},
-            {"suspension_frequency_hz", s.scene3d.suspension_frequency_hz},
-            {"suspension_damping_ratio", s.scene3d.suspension_damping_ratio},
             {"rigid_frequency_hz", s.scene3d.rigid_frequency_hz},
             {"rigid_damping_ratio", s.scene3d.rigid_damping_ratio},
             {"time_step_s", s.scene3d.time_step_s},
             {"stick_frequency_hz", s.scene3d.stick_frequency_hz},
-            {"stick_damping_ratio", s.scene3d.stick_damping_ratio}}}};
+            {"stick_damping_ratio", s.scene3d.stick_damping_ratio}}},
+          {"suspension",
+           {{"bullet_ride_frequency_hz", s.suspension.ride[0].frequency_hz},
+            {"bullet_damping_ratio", s.suspension.ride[0].damping_ratio},
+            {"target_ride_frequency_hz", s.suspension.ride[1].frequency_hz},
+            {"target_damping_ratio", s.suspension.ride[1].damping_ratio},
+            {"roll_centre_height_front_m", s.suspension.roll_centre_front_m},
+            {"roll_centre_height_rear_m", s.suspension.roll_centre_rear_m},
+            {"anti_roll_share", s.suspension.anti_roll_share}}},
+          {"effects", {{"body_roll", s.effects.body_roll}}}};
 }
 
 json VehicleSummaryJson(const VehicleSummary& v) {
@@ -195,6 +203,7 @@ json VehicleSummaryJson(const VehicleSummary& v) {
           {"peak_ax_raw_g", Number(v.peak_ax_raw_mps2 / kG_mps2)},
           {"peak_ay_raw_g", Number(v.peak_ay_raw_mps2 / kG_mps2)},
           {"peak_yaw_rate_dps", Number(v.peak_yaw_rate_radps / kDeg_rad)},
+          {"peak_roll_deg", Number(v.peak_roll_rad / kDeg_rad)},
           {"delta_v_kph", Number(v.delta_v_mps / kKph_mps)},
           {"delta_v_end_kph", Number(v.delta_v_end_mps / kKph_mps)},
           {"delta_v_peak_kph", Number(v.delta_v_peak_mps / kKph_mps)},
@@ -251,7 +260,8 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
         {"patch_width_source", m.patch_width_m ? "measured" : "default 0.15 m"},
         {"peak_normal_force_N", Number(c.peak_normal_force_N)},
         {"peak_overlap_m", Number(c.peak_overlap_m)},
-        {"max_crush_m", Number(c.max_crush_m)}}},
+        {"max_crush_m", Number(c.max_crush_m)},
+        {"trace_drop_m", Number(c.trace_drop_m)}}},
       {"measured",
        {{"target_peak_ax_g", Optional(m.peak_ax_g)},
         {"target_peak_ay_g", Optional(m.peak_ay_g)},

@@ -63,7 +63,7 @@ VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
                                 double push_sign, double filter_hz, bool reached_common_velocity,
                                 double delta_v_common_mps) {
   const std::vector<Sample>& samples = trajectory.samples;
-  std::vector<double> ax, ay, r;
+  std::vector<double> ax, ay, r, roll;
   ax.reserve(samples.size());
   ay.reserve(samples.size());
   r.reserve(samples.size());
@@ -74,6 +74,7 @@ VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
     ax.push_back(s.ax_mps2);
     ay.push_back(s.ay_mps2);
     r.push_back(s.r_radps);
+    roll.push_back(s.roll_rad);
     const std::array<double, 2> v = InertialVelocity(s);
     const double dv = std::hypot(v[0] - v0[0], v[1] - v0[1]);
     summary.delta_v_peak_mps = std::max(summary.delta_v_peak_mps, dv);
@@ -87,6 +88,7 @@ VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
   summary.peak_ay_mps2 = PeakWithSign(ay_f, push_sign);
   summary.peak_ay_opposite_mps2 = PeakWithSign(ay_f, -push_sign);
   summary.peak_yaw_rate_radps = SignedPeak(r);
+  summary.peak_roll_rad = SignedPeak(roll);
   summary.delta_v_mps = reached_common_velocity ? delta_v_common_mps : summary.delta_v_end_mps;
   const VehicleSample& last = pick(samples.back());
   summary.final_x_m = last.x_m;
@@ -142,6 +144,9 @@ Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   c.peak_overlap_m = key.peak_overlap_m;
   for (const Sample& s : trajectory.samples) {
     c.max_crush_m = std::max(c.max_crush_m, s.contact.max_crush_m);
+    if (s.contact.state != ContactState::kOpen) {
+      c.trace_drop_m = std::max(c.trace_drop_m, s.contact.trace_drop_m);
+    }
   }
   summary.end_time_s = last_t_s;
   summary.end_reason = key.end_reason;

@@ -1,6 +1,7 @@
-// Summary quantities of a recorded trajectory (docs/model.md "Outputs"): peaks raw and filtered as the
-// test data were (1 kHz, 2nd-order Butterworth 40 Hz forward and backward), delta-V at first common
-// velocity, at the end and its largest value, contact duration, sliding distance, damage length.
+// Summary quantities of a recorded trajectory (docs/model.md "Outputs"): peaks raw and filtered as
+// the test data were (1 kHz, 2nd-order Butterworth 40 Hz forward and backward), delta-V at first
+// common velocity, at the end and its largest value, contact duration, sliding distance, damage
+// length.
 #pragma once
 
 #include <string>
@@ -17,9 +18,10 @@ struct VehicleSummary {
   double peak_ax_raw_mps2 = 0.0;       ///< Unfiltered a_x peak [m/s^2].
   double peak_ay_raw_mps2 = 0.0;       ///< Unfiltered a_y peak [m/s^2].
   double peak_yaw_rate_radps = 0.0;    ///< Yaw rate, signed sample of largest magnitude [rad/s].
-  double delta_v_mps = 0.0;            ///< |dV| at first common velocity (or at the end) [m/s].
-  double delta_v_end_mps = 0.0;        ///< |dV| at the end of the run [m/s].
-  double delta_v_peak_mps = 0.0;       ///< Largest |dV| over the run [m/s].
+  double peak_roll_rad = 0.0;    ///< Body roll, signed sample of largest magnitude [rad] (0: flat).
+  double delta_v_mps = 0.0;      ///< |dV| at first common velocity (or at the end) [m/s].
+  double delta_v_end_mps = 0.0;  ///< |dV| at the end of the run [m/s].
+  double delta_v_peak_mps = 0.0;  ///< Largest |dV| over the run [m/s].
   double final_x_m = 0.0, final_y_m = 0.0, final_psi_rad = 0.0;  ///< Pose at the end.
   double final_speed_mps = 0.0;                                  ///< CG speed at the end [m/s].
 };
@@ -36,6 +38,8 @@ struct ContactSummary {
   double peak_normal_force_N = 0.0;  ///< [N].
   double peak_overlap_m = 0.0;       ///< [m].
   double max_crush_m = 0.0;          ///< Largest permanent crush (crush model) [m].
+  /// Largest trace drop while in contact (body roll, 3-D scene; docs/body-roll.md) [m].
+  double trace_drop_m = 0.0;
 };
 
 struct Summary {

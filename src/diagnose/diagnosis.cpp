@@ -54,6 +54,10 @@ std::vector<FitParam> CandidateParams(const std::string& effect, double k_N_per_
                         if (effect == "sprung_mass_compliance") {
                           values = {fx.sprung_frequency_hz, fx.sprung_damping_ratio};
                         }
+                        if (effect == "body_roll") {
+                          const core::RideTuning& ride = s.suspension.ride[1];
+                          values = {ride.frequency_hz, ride.damping_ratio};
+                        }
                         values[i] = v;
                         ApplyEffect(s, effect, values);
                       }});
@@ -108,6 +112,10 @@ NamedValues ParametersOf(const core::Scenario& s, const std::vector<std::string>
     if (e == "sprung_mass_compliance") {
       out.push_back({"fs_hz", fx.sprung_frequency_hz});
       out.push_back({"zeta_s", fx.sprung_damping_ratio});
+    }
+    if (e == "body_roll") {
+      out.push_back({"fr_hz", s.suspension.ride[1].frequency_hz});
+      out.push_back({"zeta_r", s.suspension.ride[1].damping_ratio});
     }
   }
   return out;
@@ -527,6 +535,10 @@ std::string FinalSceneToml(const DiagnosisResult& r) {
   if (fx.SprungOn()) {
     out << "sprung_frequency_hz = " << fx.sprung_frequency_hz
         << "\nsprung_damping_ratio = " << fx.sprung_damping_ratio << "\n";
+  }
+  if (fx.BodyRollOn()) {
+    out << "body_roll = true  # ride_frequency_hz = " << m.suspension.ride[1].frequency_hz
+        << ", damping_ratio = " << m.suspension.ride[1].damping_ratio << " in [suspension]\n";
   }
   if (fx.BrakedTargetOn()) out << "braked_target_mu = " << fx.braked_target_mu << "\n";
   if (fx.CorneringOn()) {

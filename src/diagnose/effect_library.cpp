@@ -12,6 +12,9 @@ const std::vector<EffectSpec>& EffectLibrary() {
       {"progressive_stiffness", {{"k2_N_per_m2", 1e3, 1e6, true}}},
       {"contact_hysteresis", {{"ku_over_k", 1.1, 20.0, true}}},
       {"sprung_mass_compliance", {{"fs_hz", 0.6, 8.0, true}, {"zeta_s", 0.05, 1.0, false}}},
+      // Ride frequency and damping of both vehicles' [suspension] (docs/body-roll.md); below
+      // about 0.6 Hz the roll stiffness no longer holds the paper's cars against gravity.
+      {"body_roll", {{"fr_hz", 0.8, 4.0, true}, {"zeta_r", 0.05, 1.0, false}}},
   };
   return kLibrary;
 }
@@ -22,7 +25,7 @@ const EffectSpec& FindEffect(const std::string& name) {
   }
   throw core::InputError("effect", name,
                          "one of rolling_resistance, contact_damping, progressive_stiffness, "
-                         "contact_hysteresis, sprung_mass_compliance");
+                         "contact_hysteresis, sprung_mass_compliance, body_roll");
 }
 
 void SetStiffness(core::Scenario& scenario, double k_N_per_m) {
@@ -45,9 +48,12 @@ void ApplyEffect(core::Scenario& scenario, const std::string& effect,
     fx.progressive_k2_N_per_m2 = values[0];
   } else if (effect == "contact_hysteresis") {
     fx.hysteresis_ku_over_k = values[0];
-  } else {
+  } else if (effect == "sprung_mass_compliance") {
     fx.sprung_frequency_hz = values[0];
     fx.sprung_damping_ratio = values[1];
+  } else {
+    fx.body_roll = true;
+    for (core::RideTuning& ride : scenario.suspension.ride) ride = {values[0], values[1]};
   }
 }
 

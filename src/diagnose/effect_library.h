@@ -25,7 +25,7 @@ struct EffectSpec {
   std::vector<EffectParam> params;  ///< Its own parameters (not k).
 };
 
-/// The five effects, in the order of docs/measured-data.md.
+/// The six effects, in the order of docs/measured-data.md (body_roll: docs/body-roll.md).
 const std::vector<EffectSpec>& EffectLibrary();
 /// The spec of `name`; throws InputError naming the known effects.
 const EffectSpec& FindEffect(const std::string& name);

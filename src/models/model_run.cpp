@@ -46,6 +46,9 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
     on.push_back(
         {"sprung_frequency_hz", e.sprung_frequency_hz, "sprung-mass compliance", false, true});
   }
+  if (e.BodyRollOn()) {  // 1 = true (analytic/body_roll.h)
+    on.push_back({"body_roll", 1.0, "body roll", false, true});
+  }
   for (const core::GenericTerm& t : e.terms) {
     const bool contact = core::PlaceBody(t.place) == "contact";
     static const std::array<std::string, core::kTermPlaceCount> kKeys = [] {
@@ -75,11 +78,12 @@ std::vector<RequestedEffect> RequestedEffects(const core::EffectsParams& e) {
 
 /// Why `kind` cannot apply `effect`, or empty when it can. What each model applies:
 ///   spring   every effect (the planar dynamics and the spring contact's law);
-///   smac     rolling resistance and sprung-mass compliance (the shared planar dynamics); not the
+///   smac     rolling resistance, sprung-mass compliance and body roll (the shared planar
+///            dynamics); not the
 ///            contact-law effects: the crush contact has its own force and restitution law;
 ///   scene3d  the contact-law effects (the contact callback's law) and rolling resistance (the
-///            wheels' force solve); not sprung-mass compliance, which approximates in the plane
-///            what the 3-D bodies' suspensions already are.
+///            wheels' force solve); not sprung-mass compliance or body roll, which approximate in
+///            the plane what the 3-D bodies' suspensions already are.
 /// Generic terms and the synth truths (analytic/generic_force_terms.h): spring all; smac the body
 /// terms, the braked target and the cornering tires (they act on the shared planar wrenches), not
 /// the contact terms or the speed-dependent friction; scene3d none.
@@ -105,9 +109,10 @@ std::string Refusal(ModelKind kind, const RequestedEffect& effect) {
                (effect.contact_law ? std::string("") : std::string(" or --model smac"));
       }
       if (effect.sprung_mass) {
-        return "the scene3d model's bodies already ride on their suspensions, which is what "
-               "sprung-mass compliance approximates in the plane; leave it off there, or run "
-               "--model spring or --model smac";
+        return "the scene3d model's bodies already ride on their suspensions, which is what " +
+               std::string(effect.what) +
+               " approximates in the plane; leave it off there (scene3d.mode = \"suspension\" "
+               "rolls the 3-D bodies), or run --model spring or --model smac";
       }
       return "";
   }

@@ -1,9 +1,11 @@
 // Every study of `reproduce` into one value (see reproduction_results.h).
-#include "studies/reproduction_results.h"
-
+#include <algorithm>
 #include <exception>
+#include <filesystem>
 
 #include "core/errors.h"
+#include "core/scenario_loader.h"
+#include "studies/reproduction_results.h"
 
 namespace sideswipe::studies {
 namespace {
@@ -56,7 +58,16 @@ ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& sc
     results.impulse_error = e.what();
   }
   Progress(options, "3-D scene cross-validation", 0, 1);
-  results.scene3d = RunScene3dCrossValidation(ran);
+  // The body-roll check's own scenes outside the staged tests (docs/body-roll.md).
+  std::vector<std::string> roll_files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(options.data_dir + "/roll", ec)) {
+    if (entry.path().extension() == ".toml") roll_files.push_back(entry.path().string());
+  }
+  std::sort(roll_files.begin(), roll_files.end());
+  std::vector<core::Scenario> roll_scenes;
+  for (const std::string& file : roll_files) roll_scenes.push_back(core::LoadScenario(file, {}));
+  results.scene3d = RunScene3dCrossValidation(ran, {"O3", "O6"}, roll_scenes);
   return results;
 }
 

@@ -38,8 +38,8 @@ RollStudy RunRollStudy(const core::Scenario& rigid_scene, const core::Summary& p
   r.early_window_s = kEarlyWindow_s;
   core::Scenario s = rigid_scene;
   s.scene3d.mode = core::Scene3dParams::Mode::kSuspension;
-  r.suspension_frequency_hz = s.scene3d.suspension_frequency_hz;
-  r.suspension_damping_ratio = s.scene3d.suspension_damping_ratio;
+  r.suspension_frequency_hz = s.suspension.ride[1].frequency_hz;
+  r.suspension_damping_ratio = s.suspension.ride[1].damping_ratio;
   try {
     const core::Trajectory t = models::Run(s, models::ModelKind::kScene3d);
     r.suspension = core::Summarize(t, s);
@@ -75,6 +75,63 @@ RollStudy RunRollStudy(const core::Scenario& rigid_scene, const core::Summary& p
 
 }  // namespace
 
+RollCheck RunRollCheck(const core::Scenario& scenario) {
+  RollCheck r;
+  r.id = scenario.id;
+  r.measured = scenario.measured;
+  r.early_window_s = kEarlyWindow_s;
+  try {
+    core::Scenario flat = scenario;
+    flat.effects.body_roll = false;
+    const core::Trajectory flat_t = models::Run(flat, models::ModelKind::kSpring);
+    r.flat = core::Summarize(flat_t, flat);
+    r.flat_early_force_N = EarlyMeanForce_N(flat_t, kEarlyWindow_s);
+    core::Scenario planar = scenario;
+    planar.effects.body_roll = true;
+    const core::Trajectory planar_t = models::Run(planar, models::ModelKind::kSpring);
+    r.planar = core::Summarize(planar_t, planar);
+    core::Scenario suspension = scenario;
+    suspension.effects.body_roll = false;
+    suspension.scene3d.mode = core::Scene3dParams::Mode::kSuspension;
+    const core::Trajectory t = models::Run(suspension, models::ModelKind::kScene3d);
+    r.scene3d = core::Summarize(t, suspension);
+    r.planar_early_force_N = EarlyMeanForce_N(planar_t, kEarlyWindow_s);
+    r.scene3d_early_force_N = EarlyMeanForce_N(t, kEarlyWindow_s);
+    const analytic::ContactPairGeometry g = analytic::PlaceVehicles(suspension).geometry;
+    for (const core::Sample& x : t.samples) {
+      if (x.contact.state == core::ContactState::kOpen) continue;
+      const double roll_drop_m = g.sigma * g.half_width_m * std::sin(x.target.roll_rad) +
+                                 g.corner_y_m * std::sin(x.bullet.roll_rad);
+      r.scene3d_roll_drop_m = std::max(r.scene3d_roll_drop_m, roll_drop_m);
+    }
+  } catch (const core::ModelError& e) {
+    r.error = e.what();
+  } catch (const core::InputError& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+RollVerdict JudgeRoll(const RollCheck& c, const scenes::RollCrossValidationTolerances& tol) {
+  RollVerdict v;
+  if (!c.error.empty()) return v;
+  auto within = [](double planar, double scene3d, double tolerance) {
+    return std::abs(planar - scene3d) <= tolerance * std::abs(scene3d);
+  };
+  v.peak_ax = within(c.planar.target.peak_ax_mps2, c.scene3d.target.peak_ax_mps2, tol.peak_ax);
+  v.peak_roll =
+      within(c.planar.target.peak_roll_rad, c.scene3d.target.peak_roll_rad, tol.peak_roll);
+  v.common_velocity_time =
+      c.scene3d.contact.reached_common_velocity &&
+      within(c.planar.contact.time_to_common_velocity_s,
+             c.scene3d.contact.time_to_common_velocity_s, tol.common_velocity_time);
+  v.sliding_distance = within(c.planar.contact.sliding_distance_m,
+                              c.scene3d.contact.sliding_distance_m, tol.sliding_distance);
+  v.trace_drop =
+      std::abs(c.planar.contact.trace_drop_m - c.scene3d.contact.trace_drop_m) <= tol.trace_drop_m;
+  return v;
+}
+
 bool WithinTolerances(const Scene3dCheck& c, const scenes::CrossValidationTolerances& tol) {
   return c.error.empty() && c.scene3d.contact.reached_common_velocity &&
          Within(c.planar.target.peak_ax_mps2, c.scene3d.target.peak_ax_mps2, tol.peak_ax) &&
@@ -87,8 +144,11 @@ bool WithinTolerances(const Scene3dCheck& c, const scenes::CrossValidationTolera
 }
 
 Scene3dCrossValidation RunScene3dCrossValidation(const std::vector<core::Scenario>& scenarios,
-                                                 const std::vector<std::string>& roll_tests) {
+                                                 const std::vector<std::string>& roll_tests,
+                                                 const std::vector<core::Scenario>& roll_scenes) {
   Scene3dCrossValidation result;
+  for (const core::Scenario& s : scenarios) result.roll_checks.push_back(RunRollCheck(s));
+  for (const core::Scenario& s : roll_scenes) result.roll_checks.push_back(RunRollCheck(s));
   for (const core::Scenario& scenario : scenarios) {
     core::Scenario rigid = scenario;
     rigid.scene3d.mode = core::Scene3dParams::Mode::kRigid;

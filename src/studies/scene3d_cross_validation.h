@@ -34,8 +34,8 @@ struct Scene3dCheck {
 /// One test of the roll study in suspension mode.
 struct RollStudy {
   std::string id;
-  std::string error;  ///< ModelError of the suspension run; empty when it ran.
-  double suspension_frequency_hz = 0.0;
+  std::string error;                     ///< ModelError of the suspension run; empty when it ran.
+  double suspension_frequency_hz = 0.0;  ///< Target ride frequency, [suspension] [Hz].
   double suspension_damping_ratio = 0.0;
   double peak_roll_rad = 0.0;  ///< Target roll of largest magnitude [rad].
   double peak_roll_t_s = 0.0;
@@ -50,20 +50,56 @@ struct RollStudy {
   core::Summary planar, suspension;
 };
 
+/// One scene with body roll: the planar spring model with effects.body_roll against the 3-D scene
+/// in suspension mode, the same [suspension] data and k (docs/body-roll.md).
+struct RollCheck {
+  std::string id;
+  std::string error;  ///< Error of either run; empty when both ran.
+  core::Summary planar, scene3d;
+  core::Summary flat;                  ///< The planar model without roll, same k.
+  double flat_early_force_N = 0.0;     ///< Mean normal force over the early window, flat planar.
+  double early_window_s = 0.0;         ///< "Early contact": [0, this] [s].
+  core::MeasuredValues measured;       ///< The scene's Table 3 values (staged tests).
+  double planar_early_force_N = 0.0;   ///< Mean normal force over the early window, planar roll.
+  double scene3d_early_force_N = 0.0;  ///< Same, 3-D suspension.
+  /// The 3-D trace drop's part from the two bodies' roll alone (no heave or pitch) [m].
+  double scene3d_roll_drop_m = 0.0;
+};
+
 struct Scene3dCrossValidation {
   scenes::CrossValidationTolerances tolerances = scenes::kCrossValidation;
-  std::vector<Scene3dCheck> checks;  ///< In test order.
-  std::vector<RollStudy> roll;       ///< The roll-study tests that ran in rigid mode.
+  scenes::RollCrossValidationTolerances roll_tolerances = scenes::kRollCrossValidation;
+  std::vector<Scene3dCheck> checks;    ///< In test order.
+  std::vector<RollStudy> roll;         ///< The roll-study tests that ran in rigid mode.
+  std::vector<RollCheck> roll_checks;  ///< Planar body roll against 3-D suspension, per scene.
 };
 
 /// Whether a check is within every tolerance (and the 3-D run reached a common velocity).
 bool WithinTolerances(const Scene3dCheck& check,
                       const scenes::CrossValidationTolerances& tolerances);
 
-/// Runs the cross-validation on `scenarios` (each at its scene stiffness) and the roll study on
-/// `roll_tests` among them. Never throws a ModelError: a failed run carries its message.
-Scene3dCrossValidation RunScene3dCrossValidation(const std::vector<core::Scenario>& scenarios,
-                                                 const std::vector<std::string>& roll_tests = {
-                                                     "O3", "O6"});
+/// Each tolerance of a roll check: target peak a_x, peak roll, time to common velocity, sliding
+/// distance, trace drop (true: within).
+struct RollVerdict {
+  bool peak_ax = false, peak_roll = false, common_velocity_time = false, sliding_distance = false,
+       trace_drop = false;
+  bool All() const {
+    return peak_ax && peak_roll && common_velocity_time && sliding_distance && trace_drop;
+  }
+};
+RollVerdict JudgeRoll(const RollCheck& check, const scenes::RollCrossValidationTolerances& tol);
+
+/// The planar body roll against the 3-D suspension scene on `scenario` (at its own k and
+/// [suspension] data). Never throws a ModelError or InputError: a failed run carries its message.
+RollCheck RunRollCheck(const core::Scenario& scenario);
+
+/// Runs the cross-validation on `scenarios` (each at its scene stiffness), the roll study on
+/// `roll_tests` among them, and the body-roll check on every scenario and then on `roll_scenes`
+/// (scenes outside the staged tests, data/roll). Never throws a ModelError: a failed run carries
+/// its message.
+Scene3dCrossValidation RunScene3dCrossValidation(
+    const std::vector<core::Scenario>& scenarios,
+    const std::vector<std::string>& roll_tests = {"O3", "O6"},
+    const std::vector<core::Scenario>& roll_scenes = {});
 
 }  // namespace sideswipe::studies

@@ -105,7 +105,7 @@ TEST(Gap, NrmseDefinitionAndWindowsAboveNoise) {
 }
 
 TEST(EffectLibrary, NamesParametersAndValidation) {
-  ASSERT_EQ(EffectLibrary().size(), 5u);
+  ASSERT_EQ(EffectLibrary().size(), 6u);
   core::Scenario s = LoadTest("O3");
   ApplyEffectParams(s, "progressive_stiffness", {{"k1_N_per_m", 20000.0}, {"k2_N_per_m2", 5e4}});
   EXPECT_DOUBLE_EQ(s.contact.law.stiffness_N_per_m, 20000.0);

@@ -88,10 +88,10 @@ TEST(SceneBuilderTest, WheelsCarryTheWeightInTheStaticAxleSplitAtRideHeight) {
 TEST(SceneBuilderTest, ModePicksTheSuspension) {
   const core::Scenario rigid = LoadTest("O3", {"scene3d.mode=\"rigid\""});
   const core::Scenario car = LoadTest("O3", {"scene3d.mode=\"suspension\""});
-  EXPECT_EQ(SuspensionOf(rigid).frequency_hz, rigid.scene3d.rigid_frequency_hz);
-  EXPECT_EQ(SuspensionOf(car).frequency_hz, car.scene3d.suspension_frequency_hz);
-  EXPECT_EQ(SuspensionOf(car).damping_ratio, car.scene3d.suspension_damping_ratio);
-  EXPECT_GT(SuspensionOf(rigid).frequency_hz, 5.0 * SuspensionOf(car).frequency_hz);
+  EXPECT_EQ(SuspensionOf(rigid, 1).frequency_hz, rigid.scene3d.rigid_frequency_hz);
+  EXPECT_EQ(SuspensionOf(car, 1).frequency_hz, car.suspension.ride[1].frequency_hz);
+  EXPECT_EQ(SuspensionOf(car, 0).damping_ratio, car.suspension.ride[0].damping_ratio);
+  EXPECT_GT(SuspensionOf(rigid, 0).frequency_hz, 5.0 * SuspensionOf(car, 0).frequency_hz);
 }
 
 TEST(SceneBuilderTest, StickTooFastForTheStepIsRefusedNamingTheKey) {
