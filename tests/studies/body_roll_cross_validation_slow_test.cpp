@@ -3,14 +3,16 @@
 // peak a_x, peak roll, time to common velocity and sliding distance within the tolerances of
 // scenes/cross_validation_tolerances.h. The trace drop misses its 3 mm where the 3-D bodies' pitch
 // and heave lift the striking corner (the planar model has roll only): there the planar drop is
-// checked against the 3-D drop of the two bodies' roll alone, within the same 3 mm, and the full
-// 3-D drop must be the smaller (pitch and heave only ever take from it here).
+// checked against the 3-D drop of the two bodies' roll alone, within 3 mm plus what the 10 % roll
+// tolerance moves that difference of two rises by, and the full 3-D drop must be the smaller
+// (pitch and heave only ever take from it here).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <string>
 
+#include "analytic/impact_setup.h"
 #include "core/scenario_loader.h"
 #include "studies/scene3d_cross_validation.h"
 
@@ -41,7 +43,12 @@ TEST_P(BodyRollCrossValidation, PlanarRollMatchesTheSuspensionScene) {
   EXPECT_TRUE(v.common_velocity_time) << id;
   EXPECT_TRUE(v.sliding_distance) << id;
   if (!v.trace_drop) {
-    EXPECT_NEAR(c.planar.contact.trace_drop_m, c.scene3d_roll_drop_m, tol.trace_drop_m) << id;
+    const analytic::ContactPairGeometry g = analytic::PlaceVehicles(s).geometry;
+    const double rises_m = g.half_width_m * std::abs(std::sin(c.scene3d.target.peak_roll_rad)) +
+                           std::abs(g.corner_y_m * std::sin(c.scene3d.bullet.peak_roll_rad));
+    EXPECT_NEAR(c.planar.contact.trace_drop_m, c.scene3d_roll_drop_m,
+                tol.trace_drop_m + tol.peak_roll * rises_m)
+        << id;
     EXPECT_LT(c.scene3d.contact.trace_drop_m, c.scene3d_roll_drop_m) << id;
   }
 }
