@@ -134,6 +134,14 @@ void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
               std::to_string(1.0 / scenario.solver.output_hz) + " s for --model scene3d");
     }
   }
+  const core::EffectsParams& fx = scenario.effects;
+  if (fx.BodyRollOn() && fx.SprungOn() && kind != ModelKind::kImpulse) {
+    // Both stand for the body's give on its wheels, in the same states (analytic/body_roll.h).
+    throw core::InputError(scenario.source_file + ": effects.sprung_frequency_hz",
+                           std::to_string(fx.sprung_frequency_hz),
+                           "0 (off) with effects.body_roll, the other model of the body's give on "
+                           "its wheels (docs/body-roll.md)");
+  }
   for (const RequestedEffect& effect : RequestedEffects(scenario.effects)) {
     const std::string why = Refusal(kind, effect);
     if (!why.empty()) {

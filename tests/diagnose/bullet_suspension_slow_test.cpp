@@ -38,13 +38,14 @@ TEST(BulletSuspension, DiagnosedAgainstPlanarBaseNamesSprungMassCompliance) {
   const DiagnosisResult r = Diagnose(measured);
   std::cout << "scene3d suspension O4: effect " << r.effect << ", gap " << r.gap_before << " -> "
             << r.gap_after << ", " << r.seconds << " s\n";
-  ASSERT_EQ(r.effect, "sprung_mass_compliance");
-  double fs_hz = 0.0;
+  // With body_roll in the library (docs/body-roll.md) the diagnosis names the roll itself.
+  ASSERT_EQ(r.effect, "body_roll");
+  double fr_hz = 0.0;
   for (const auto& [name, value] : r.parameters) {
-    if (name == "fs_hz") fs_hz = value;
+    if (name == "fr_hz") fr_hz = value;
   }
-  EXPECT_GE(fs_hz, kBodyModeLow_hz);
-  EXPECT_LE(fs_hz, kBodyModeHigh_hz);
+  EXPECT_GE(fr_hz, kBodyModeLow_hz);
+  EXPECT_LE(fr_hz, kBodyModeHigh_hz);
   EXPECT_LT(r.gap_after, (1.0 - kGapShare) * r.gap_before);
 }
 
