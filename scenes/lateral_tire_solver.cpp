@@ -47,7 +47,7 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
       locked[i] = driver_.brakes_locked;
     }
   }
-  std::array<btVector3, kMaxWheels> axle, forward, rel_pos;
+  std::array<btVector3, kMaxWheels> axle, forward, rel_pos, ground_pos;
   std::array<double, kMaxWheels> mass_kg{}, limit_N_s{}, accumulated_N_s{};
   std::array<double, kMaxWheels> forward_mass_kg{}, forward_limit_N_s{}, forward_N_s{};
   std::array<bool, kMaxWheels> on_ground{};
@@ -61,8 +61,10 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     btVector3 a = wheel.m_raycastInfo.m_wheelAxleWS;
     a -= normal * a.dot(normal);
     axle[i] = a.normalized();
-    const btVector3& contact = wheel.m_raycastInfo.m_contactPointWS;
+    const btVector3& ground = wheel.m_raycastInfo.m_contactPointWS;
+    const btVector3 contact = ground + normal * roll_centre_m_[wheel.m_bIsFrontWheel ? 0 : 1];
     rel_pos[i] = contact - chassis.getCenterOfMassPosition();
+    ground_pos[i] = ground - chassis.getCenterOfMassPosition();
     mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, axle[i]);
     const double load_N_s =
         std::max(0.0, static_cast<double>(wheel.m_wheelsSuspensionForce)) * time_step_s;
@@ -70,7 +72,7 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
     circle_N_s[i] = limit_N_s[i];
     if (rolling) {
       forward[i] = normal.cross(axle[i]).normalized();
-      forward_mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(contact, forward[i]);
+      forward_mass_kg[i] = 1.0 / chassis.computeImpulseDenominator(ground, forward[i]);
       forward_limit_N_s[i] = load_N_s * rolling_c_rr_;
     }
     if (driven) {
@@ -78,7 +80,7 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
       locked[i] = locked[i] || brake_N_s[i] > circle_N_s[i];
       forward_limit_N_s[i] = locked[i] ? circle_N_s[i] : brake_N_s[i];
       drive_N_s[i] = std::min(drive_N_s[i], circle_N_s[i]);
-      if (drive_N_s[i] > 0.0) chassis.applyImpulse(forward[i] * drive_N_s[i], rel_pos[i]);
+      if (drive_N_s[i] > 0.0) chassis.applyImpulse(forward[i] * drive_N_s[i], ground_pos[i]);
     }
   }
   // One wheel direction's Coulomb step: the impulse that would stop the contact point's velocity
@@ -105,8 +107,9 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
       largest_change = std::max(
           largest_change, solve(axle[i], rel_pos[i], mass_kg[i], limit_N_s[i], accumulated_N_s[i]));
       if (rolling) {
-        largest_change = std::max(largest_change, solve(forward[i], rel_pos[i], forward_mass_kg[i],
-                                                        forward_limit_N_s[i], forward_N_s[i]));
+        largest_change =
+            std::max(largest_change, solve(forward[i], ground_pos[i], forward_mass_kg[i],
+                                           forward_limit_N_s[i], forward_N_s[i]));
       }
       if (locked[i]) {
         // A locked wheel: both impulses together inside the circle, against the sliding velocity.
@@ -115,7 +118,8 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
           const double scale = circle_N_s[i] / total_N_s;
           const double lateral_change = accumulated_N_s[i] * (scale - 1.0);
           const double forward_change = forward_N_s[i] * (scale - 1.0);
-          chassis.applyImpulse(axle[i] * lateral_change + forward[i] * forward_change, rel_pos[i]);
+          chassis.applyImpulse(axle[i] * lateral_change, rel_pos[i]);
+          chassis.applyImpulse(forward[i] * forward_change, ground_pos[i]);
           accumulated_N_s[i] += lateral_change;
           forward_N_s[i] += forward_change;
           largest_change =

@@ -22,6 +22,10 @@
 // longitudinal force; a wheel whose brake force would exceed mu*N is locked, and its two
 // impulses together are kept inside the circle, which makes it slide at mu*N against its sliding
 // velocity.
+//
+// Roll centres ([suspension], docs/body-roll.md): a wheel's lateral impulse acts (and its grip
+// holds the velocity) at the point its axle's roll-centre height above the contact point, where the
+// suspension's lateral links reach the body; 0 keeps it at the ground contact.
 #pragma once
 
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
@@ -44,12 +48,18 @@ class CoulombGripVehicle : public btRaycastVehicle {
     driver_ = driver;
     vehicle_ = vehicle;
   }
+  /// Roll-centre heights of the front and rear axle above the ground [m], >= 0.
+  void set_roll_centres(double front_m, double rear_m) {
+    roll_centre_m_[0] = front_m;
+    roll_centre_m_[1] = rear_m;
+  }
 
  private:
   double rolling_c_rr_ = 0.0;
   core::DriverInputs driver_;
   core::VehicleParams vehicle_;
   double time_s_ = 0.0;  ///< Start of the step being solved (the driver inputs vary in time).
+  double roll_centre_m_[2] = {0.0, 0.0};
 };
 
 }  // namespace sideswipe::scenes
