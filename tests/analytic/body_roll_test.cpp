@@ -175,14 +175,14 @@ TEST(BodyRoll, StaticContactForceGivesTheStaticRollAngle) {
     for (int v = 0; v < 2; ++v) {
       // phi'' is affine in phi near the root: one secant step per pass.
       const int i = kRigidStateSize + 2 * v;
-      const double a0 = dyn.Evaluate(y, mode).vehicle[v].e_ddot_mps2;
+      const double a0 = dyn.Evaluate(y, mode, 0.0).vehicle[v].e_ddot_mps2;
       PlanarState y1 = y;
       y1[i] += 1e-4;
-      const double a1 = dyn.Evaluate(y1, mode).vehicle[v].e_ddot_mps2;
+      const double a1 = dyn.Evaluate(y1, mode, 0.0).vehicle[v].e_ddot_mps2;
       y[i] -= a0 * 1e-4 / (a1 - a0);
     }
   }
-  const PlanarEvaluation e = dyn.Evaluate(y, mode);
+  const PlanarEvaluation e = dyn.Evaluate(y, mode, 0.0);
   ASSERT_GT(e.normal_N, 1000.0);
   for (int v = 0; v < 2; ++v) EXPECT_NEAR(e.vehicle[v].e_ddot_mps2, 0.0, 1e-9);
   // Both at rest on gripping tires: the axis points do not accelerate.
