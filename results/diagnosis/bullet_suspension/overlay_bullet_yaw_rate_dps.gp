@@ -5,4 +5,4 @@ set title 'O4: bullet_yaw_rate_dps'
 set xlabel 't [s]'
 set ylabel 'dps'
 set grid
-plot 'overlay_bullet_yaw_rate_dps.dat' u 1:2 w l lc rgb '#999999' t 'data (offset removed)', '' u 1:3 w l lw 2 lc rgb '#1f77b4' t 'base model', '' u 1:4 w l lw 2 dt 2 lc rgb '#d62728' t 'final: sprung_mass_compliance'
+plot 'overlay_bullet_yaw_rate_dps.dat' u 1:2 w l lc rgb '#999999' t 'data (offset removed)', '' u 1:3 w l lw 2 lc rgb '#1f77b4' t 'base model', '' u 1:4 w l lw 2 dt 2 lc rgb '#d62728' t 'final: body_roll'
