@@ -88,7 +88,7 @@ endfunction()
 
 # --- Libraries. --------------------------------------------------------------------------------
 sideswipe_add_library(core src/core Eigen3::Eigen)
-# toml++ and nlohmann-json stay private: only scenario_loader.cpp and trajectory_io.cpp include them.
+# toml++ and nlohmann-json stay private to sideswipe_core (toml_file.h is its one TOML reader).
 target_link_libraries(sideswipe_core PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 sideswipe_add_library(analytic analytic sideswipe_core)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/toml_file.h"
 #include "core/units.h"
 
 namespace sideswipe::core {
@@ -125,17 +126,6 @@ EvidenceItem ReadItem(const toml::node& node, const ItemSpec& spec, double facto
   return item;
 }
 
-toml::table Parse(const std::string& path) {
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream out;
-    out << path << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": TOML syntax error: " << e.description();
-    throw InputError(out.str());
-  }
-}
-
 }  // namespace
 
 std::string_view EvidenceName(EvidenceKind kind) {
@@ -144,7 +134,7 @@ std::string_view EvidenceName(EvidenceKind kind) {
 
 EvidenceParams LoadEvidence(const std::string& scene_path) {
   EvidenceParams evidence;
-  const toml::table root = Parse(scene_path);
+  const toml::table root = ParseTomlFile(scene_path);
   const toml::node* node = root.get("evidence");
   if (node == nullptr) return evidence;
   const toml::table* table = node->as_table();

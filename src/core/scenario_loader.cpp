@@ -20,6 +20,7 @@
 #include "core/evidence_section.h"
 #include "core/scene_schema.h"
 #include "core/suspension_section.h"
+#include "core/toml_file.h"
 #include "core/uncertainty_section.h"
 #include "core/units.h"
 
@@ -126,21 +127,6 @@ Value ToValue(const toml::node& node) {
   return value;
 }
 
-toml::table ParseFile(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw InputError(path + ": file not found or not a regular file");
-  }
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream out;
-    out << path << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": TOML syntax error: " << e.description();
-    throw InputError(out.str());
-  }
-}
-
 bool IsIn(std::string_view name, std::span<const std::string_view> names) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
@@ -154,7 +140,7 @@ std::string SectionList() {
 
 /// The scene file as sections; section "" holds the top-level keys.
 Sections ReadScene(const std::string& path) {
-  const toml::table root = ParseFile(path);
+  const toml::table root = ParseTomlFile(path);
   Sections sections;
   sections[""].name = "";
   for (std::string_view name : SceneSections()) sections[std::string(name)].name = name;
@@ -438,7 +424,7 @@ ResolvedSection ResolveSection(const Section& section, const std::string& schema
 
 /// Vehicle entries of a vehicle file (origin: that file; keys shown without a section).
 Section ReadVehicleFile(const std::string& path) {
-  const toml::table root = ParseFile(path);
+  const toml::table root = ParseTomlFile(path);
   Section section;
   section.name = "vehicle";
   for (const auto& [key_node, node] : root) {

@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/scene_schema.h"
+#include "core/toml_file.h"
 
 namespace sideswipe::core {
 namespace {
@@ -313,24 +314,13 @@ const toml::table* UncertaintyTable(const toml::table& root, const std::string& 
   throw InputError(path + ": uncertainty", "not a table", "an [uncertainty] section");
 }
 
-toml::table Parse(const std::string& path) {
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream out;
-    out << path << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": TOML syntax error: " << e.description();
-    throw InputError(out.str());
-  }
-}
-
 }  // namespace
 
 std::span<const std::string_view> UncertainInputPaths() { return kInputs; }
 
 UncertaintyParams LoadUncertainty(const std::string& scene_path) {
   UncertaintyParams params;
-  const toml::table root = Parse(scene_path);
+  const toml::table root = ParseTomlFile(scene_path);
   const toml::table* table = UncertaintyTable(root, scene_path);
   if (table == nullptr) return params;
   UncertaintyParams own;
@@ -343,7 +333,7 @@ UncertaintyParams LoadUncertainty(const std::string& scene_path) {
       throw InputError(scene_path + ": uncertainty.defaults", "\"" + params.defaults_file + "\"",
                        "an existing defaults file (" + file.string() + " not found)");
     }
-    const toml::table defaults_root = Parse(file.string());
+    const toml::table defaults_root = ParseTomlFile(file.string());
     const toml::table* defaults = UncertaintyTable(defaults_root, file.string());
     if (defaults == nullptr) {
       throw InputError(file.string() + ": [uncertainty]", "nothing",
