@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
       ->add_option("--set", reproduce.sets,
                    "Override a value in every test, section.key=value (repeatable)")
       ->allow_extra_args(false);
+  reproduce_cmd->add_flag("--quick", reproduce.quick,
+                          "For quick checks only: no series diagnosis, calibration or EDSMAC-speed "
+                          "study, 200 reconstruction samples");
 
   cli::TuneCommandOptions tune;
   CLI::App* tune_cmd =

@@ -22,6 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Reconstruction samples of `reproduce --quick` (the full report draws 2000).
+constexpr int kQuickReconstructionSamples = 200;
+
 std::vector<core::Scenario> LoadTests(const ReproduceOptions& options) {
   const fs::path tests_dir = fs::path(options.data_dir) / "tests";
   std::error_code ec;
@@ -106,6 +109,12 @@ int RunReproduce(const ReproduceOptions& options) {
   studies::ReproductionOptions run;
   run.version = Version();
   run.data_dir = options.data_dir;
+  if (options.quick) {
+    run.series = false;
+    run.calibration_cases = 0;
+    run.studies.edsmac_speed = false;
+    run.studies.reconstruction.samples = kQuickReconstructionSamples;
+  }
   std::string stage_shown;
   ProgressBar bar("studies");
   run.studies.progress = [&](const std::string& stage, int done, int total) {

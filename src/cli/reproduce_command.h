@@ -3,6 +3,7 @@
 // (diagnose/reproduction.h), renders the animation from its runs, and has the report module
 // (report/report.h) write OUT/REPORT.md, its CSV tables and plots. Runs no benchmark: the table
 // comes from the benchmark programs' own JSON output (scripts/run). Progress goes to stderr.
+// `--quick` leaves the slowest studies out, for checks of the command itself.
 #pragma once
 
 #include <string>
@@ -15,6 +16,10 @@ struct ReproduceOptions {
   std::string data_dir = "data";    ///< Data folder holding tests/ and vehicles/.
   std::vector<std::string> sets;    ///< Overrides applied to every test.
   std::string benchmarks;           ///< Google Benchmark JSON file or folder of them ("": none).
+  /// For quick checks (CI): the same runs and report without the series diagnosis, the
+  /// calibration and the EDSMAC-speed study, and with 200 reconstruction samples instead of 2000
+  /// (seconds instead of minutes). Never for results: the report says what was left out.
+  bool quick = false;
 };
 
 /// Runs the subcommand; returns 0, or 3 when a run failed with a ModelError (the report is still

@@ -64,8 +64,7 @@ std::string HumanSummary(const SceneRun& run) {
                   sum.contact.max_crush_m * 1000.0, sum.contact.max_crush_m / 0.0254) +
            Measured(m.crush_depth_m, "%.1f mm", 0.001) + "\n";
   }
-  out += Format("  end               %s at %.3f s%s\n", sum.end_reason.c_str(), sum.end_time_s,
-                sum.hit_step_limit ? " (step limit reached)" : "");
+  out += Format("  end               %s at %.3f s\n", sum.end_reason.c_str(), sum.end_time_s);
   return out;
 }
 

@@ -94,6 +94,36 @@ void Pass(const BiquadCoefficients& c, const std::array<double, 2>& zi, double* 
 
 }  // namespace
 
+void FiltFiltInterleaved(const BiquadCoefficients& c, std::size_t lanes,
+                         std::vector<double>& signals) {
+  if (lanes == 0 || signals.size() % lanes != 0) {
+    throw std::invalid_argument("FiltFiltInterleaved: size is not a multiple of the lane count");
+  }
+  const std::size_t n = signals.size() / lanes;
+  if (n < 2) return;
+  constexpr std::size_t kDefaultPad = 9;  // scipy: 3 * max(len(a), len(b)).
+  const std::size_t pad = std::min(kDefaultPad, n - 1);
+  const std::size_t m = n + 2 * pad;
+  // Odd extension of each signal: 2*x[0] - x[pad..1], x, 2*x[n-1] - x[n-2..n-1-pad].
+  std::vector<double> buffer(m * lanes);
+  const double* x = signals.data();
+  for (std::size_t j = 0; j < lanes; ++j) {
+    for (std::size_t k = pad, i = 0; k >= 1; --k, ++i)
+      buffer[i * lanes + j] = 2.0 * x[j] - x[k * lanes + j];
+    for (std::size_t k = 1; k <= pad; ++k) {
+      buffer[(pad + n - 1 + k) * lanes + j] =
+          2.0 * x[(n - 1) * lanes + j] - x[(n - 1 - k) * lanes + j];
+    }
+  }
+  std::copy(signals.begin(), signals.end(),
+            buffer.begin() + static_cast<std::ptrdiff_t>(pad * lanes));
+  const std::array<double, 2> zi = SteadyStateInitialState(c);
+  Pass(c, zi, buffer.data(), m, lanes, lanes, /*backward=*/false);
+  Pass(c, zi, buffer.data(), m, lanes, lanes, /*backward=*/true);
+  const auto first = buffer.begin() + static_cast<std::ptrdiff_t>(pad * lanes);
+  std::copy(first, first + static_cast<std::ptrdiff_t>(n * lanes), signals.begin());
+}
+
 std::vector<std::vector<double>> FiltFiltEach(const BiquadCoefficients& c,
                                               const std::vector<std::vector<double>>& signals) {
   if (signals.empty()) return {};
@@ -102,26 +132,15 @@ std::vector<std::vector<double>> FiltFiltEach(const BiquadCoefficients& c,
     if (x.size() != n) throw std::invalid_argument("FiltFiltEach: signals of different lengths");
   }
   if (n < 2) return signals;
-  constexpr std::size_t kDefaultPad = 9;  // scipy: 3 * max(len(a), len(b)).
-  const std::size_t pad = std::min(kDefaultPad, n - 1);
   const std::size_t lanes = signals.size();
-  const std::size_t m = n + 2 * pad;
-  // Odd extension of each signal: 2*x[0] - x[pad..1], x, 2*x[n-1] - x[n-2..n-1-pad].
-  std::vector<double> buffer(m * lanes);
+  std::vector<double> interleaved(n * lanes);
   for (std::size_t j = 0; j < lanes; ++j) {
-    const std::vector<double>& x = signals[j];
-    std::size_t i = 0;
-    for (std::size_t k = pad; k >= 1; --k) buffer[(i++) * lanes + j] = 2.0 * x.front() - x[k];
-    for (std::size_t k = 0; k < n; ++k) buffer[(i++) * lanes + j] = x[k];
-    for (std::size_t k = 1; k <= pad; ++k)
-      buffer[(i++) * lanes + j] = 2.0 * x.back() - x[n - 1 - k];
+    for (std::size_t k = 0; k < n; ++k) interleaved[k * lanes + j] = signals[j][k];
   }
-  const std::array<double, 2> zi = SteadyStateInitialState(c);
-  Pass(c, zi, buffer.data(), m, lanes, lanes, /*backward=*/false);
-  Pass(c, zi, buffer.data(), m, lanes, lanes, /*backward=*/true);
+  FiltFiltInterleaved(c, lanes, interleaved);
   std::vector<std::vector<double>> out(lanes, std::vector<double>(n));
   for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t j = 0; j < lanes; ++j) out[j][k] = buffer[(k + pad) * lanes + j];
+    for (std::size_t j = 0; j < lanes; ++j) out[j][k] = interleaved[k * lanes + j];
   }
   return out;
 }

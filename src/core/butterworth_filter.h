@@ -39,6 +39,13 @@ std::vector<double> FiltFilt(const BiquadCoefficients& c, const std::vector<doub
 std::vector<std::vector<double>> FiltFiltEach(const BiquadCoefficients& c,
                                               const std::vector<std::vector<double>>& signals);
 
+/// FiltFiltEach of `lanes` signals stored interleaved in `signals` (sample k of signal j at
+/// k * lanes + j), filtered in place: every value equals FiltFilt of its signal bit for bit. The
+/// summary builds its four accelerations this way and saves the copies of FiltFiltEach. Throws
+/// std::invalid_argument when the size is not a multiple of `lanes`.
+void FiltFiltInterleaved(const BiquadCoefficients& c, std::size_t lanes,
+                         std::vector<double>& signals);
+
 /// Convenience: zero-phase 2nd-order Butterworth low-pass of `x` sampled at `sample_hz` [Hz].
 std::vector<double> LowPassZeroPhase(const std::vector<double>& x, double cutoff_hz,
                                      double sample_hz);

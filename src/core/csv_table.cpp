@@ -2,6 +2,7 @@
 #include "core/csv_table.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 #include "core/text_format.h"
@@ -29,6 +30,23 @@ std::string CsvNumber(double value, const char* format) {
   const std::to_chars_result r =
       std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
   return std::string(text, r.ptr);
+}
+
+void AppendCsvNumber(std::string& out, double value, int precision) {
+  // Whole numbers of a few digits (zeros, flags, states: most cells of a time history) print
+  // as their digits under "%g" at any precision of at least 2.
+  if (value == 0.0 && !std::signbit(value)) {
+    out += '0';
+    return;
+  }
+  if (precision >= 2 && (value == 1.0 || value == 2.0)) {
+    out += value == 1.0 ? '1' : '2';
+    return;
+  }
+  char text[64];
+  const std::to_chars_result r =
+      std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
+  out.append(text, r.ptr);
 }
 
 std::string CsvNumber(const std::optional<double>& value, const char* format) {

@@ -66,6 +66,9 @@ class CsvTable {
 
 /// `value` in printf `format` (default "%.6g", the tables' six significant digits).
 std::string CsvNumber(double value, const char* format = "%.6g");
+/// Appends `value` as "%.<precision>g" prints it (precision 1 to 17) to `out`, without a
+/// temporary string: the cell writer of large tables (the time history's 250,000 cells).
+void AppendCsvNumber(std::string& out, double value, int precision);
 /// As above, or an empty cell when `value` is missing.
 std::string CsvNumber(const std::optional<double>& value, const char* format = "%.6g");
 /// "true" or "false".

@@ -78,7 +78,6 @@ struct KeyInstants {
   double max_position_m = 0.0;             ///< Largest s over the contact [m].
   double peak_normal_force_N = 0.0;        ///< Largest normal force [N].
   double peak_overlap_m = 0.0;             ///< Largest overlap [m].
-  bool hit_step_limit = false;             ///< The run stopped at its step limit.
   std::string end_reason;                  ///< Why the run ended.
   int steps = 0;                           ///< Integrator steps taken.
 };

@@ -19,8 +19,19 @@ using units::kDeg_rad;
 using units::kG_mps2;
 using units::kKph_mps;
 
+/// Significant digits of a time-history cell.
+constexpr int kCellDigits = 10;
+/// Size at which the time history's text goes to the file [bytes].
+constexpr std::size_t kBlockBytes = 64 * 1024;
+/// Longest cell of ten significant digits with its separator ("-1.234567891e-300,") [bytes].
+constexpr std::size_t kLongestCellBytes = 20;
+
 /// A time-history cell: ten significant digits.
-std::string Cell(double value) { return CsvNumber(value, "%.10g"); }
+std::string Cell(double value) {
+  std::string cell;
+  AppendCsvNumber(cell, value, kCellDigits);
+  return cell;
+}
 
 /// The columns of timeseries.csv as cells: ten significant digits of each column's value.
 const CsvTable<Sample>& TimeseriesTable() {
@@ -239,7 +250,24 @@ void WriteTimeseriesCsv(const std::filesystem::path& path, const Trajectory& tra
         << "# axle *_slip_bool: 1 slipping, 0 gripping; contact_state_enum: 0 open, 1 sliding, "
            "2 stuck; contact forces on the target (fn into its side, ft along its +x)\n"
         << table.HeaderLine();
-    for (const Sample& s : trajectory.samples) out << table.Line(s);
+    // The cells straight into one reused buffer (AppendCsvNumber, the characters of Cell()),
+    // handed to the stream in blocks: the time history is the largest table the rig writes, and
+    // a block that stays in the cache costs no fresh pages.
+    const std::vector<TimeseriesColumn>& columns = TimeseriesColumns();
+    std::string block;
+    block.reserve(kBlockBytes + columns.size() * kLongestCellBytes);
+    for (const Sample& s : trajectory.samples) {
+      for (std::size_t i = 0; i < columns.size(); ++i) {
+        if (i) block += ',';
+        AppendCsvNumber(block, columns[i].value(s), kCellDigits);
+      }
+      block += '\n';
+      if (block.size() >= kBlockBytes) {
+        out.write(block.data(), static_cast<std::streamsize>(block.size()));
+        block.clear();
+      }
+    }
+    out.write(block.data(), static_cast<std::streamsize>(block.size()));
   });
 }
 
@@ -281,7 +309,6 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
         {"sliding_distance_m", Optional(m.SlidingDistance_m())}}},
       {"end_time_s", Number(summary.end_time_s)},
       {"end_reason", summary.end_reason},
-      {"hit_step_limit", summary.hit_step_limit},
       {"steps", trajectory.key.steps},
       {"events", events},
       {"provenance",

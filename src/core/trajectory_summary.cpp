@@ -9,8 +9,8 @@
 #include "core/trajectory_summary.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <vector>
 
@@ -25,42 +25,38 @@ constexpr double kPreContactPad_s = 0.1;
 /// Patch width used for the damage length when the scene gives none [m] (mid of 0.10-0.20 m).
 constexpr double kDefaultPatchWidth_m = 0.15;
 
-/// Signed sample of largest magnitude (0 for an empty signal).
-double SignedPeak(const std::vector<double>& x) {
-  double peak = 0.0;
-  for (double v : x) {
-    if (std::abs(v) > std::abs(peak)) peak = v;
-  }
-  return peak;
+/// Signed value of largest magnitude seen so far: `x` replaces `peak` when larger in magnitude.
+void KeepSignedPeak(double x, double& peak) {
+  if (std::abs(x) > std::abs(peak)) peak = x;
 }
 
-/// Largest sample with the sign of `sign` (+1 or -1), signed; 0 when there is none.
-double PeakWithSign(const std::vector<double>& x, double sign) {
-  double peak = 0.0;
-  for (double v : x) {
-    if (v * sign > peak * sign) peak = v;
-  }
-  return peak;
+/// Largest value with the sign of `sign` (+1 or -1) seen so far, signed (0 when there is none).
+void KeepPeakWithSign(double x, double sign, double& peak) {
+  if (x * sign > peak * sign) peak = x;
 }
 
-/// The filtered a_x and a_y of the bullet and the target (in that order), filtered together
-/// (FiltFiltEach: the same values as one signal at a time, in a quarter of the time).
-std::vector<std::vector<double>> FilteredAccelerations(const Trajectory& trajectory,
-                                                       double cutoff_hz) {
+/// Lanes of the filtered accelerations: bullet a_x, a_y, target a_x, a_y.
+constexpr std::size_t kFilterLanes = 4;
+
+/// The filtered a_x and a_y of the bullet and the target, interleaved (sample i of lane j at
+/// (pad + i) * 4 + j, lanes as kFilterLanes), filtered together (FiltFiltInterleaved: the same
+/// values as one signal at a time). Returns the pad in samples.
+std::size_t FilteredAccelerations(const Trajectory& trajectory, double cutoff_hz,
+                                  std::vector<double>& filtered) {
   const std::vector<Sample>& samples = trajectory.samples;
   const auto pad = static_cast<std::size_t>(std::lround(kPreContactPad_s * trajectory.sample_hz));
-  std::vector<std::vector<double>> padded(4, std::vector<double>(pad + samples.size(), 0.0));
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    padded[0][pad + i] = samples[i].bullet.ax_mps2;
-    padded[1][pad + i] = samples[i].bullet.ay_mps2;
-    padded[2][pad + i] = samples[i].target.ax_mps2;
-    padded[3][pad + i] = samples[i].target.ay_mps2;
+  filtered.assign((pad + samples.size()) * kFilterLanes, 0.0);
+  double* row = filtered.data() + pad * kFilterLanes;
+  for (const Sample& s : samples) {
+    row[0] = s.bullet.ax_mps2;
+    row[1] = s.bullet.ay_mps2;
+    row[2] = s.target.ax_mps2;
+    row[3] = s.target.ay_mps2;
+    row += kFilterLanes;
   }
-  std::vector<std::vector<double>> filtered =
-      FiltFiltEach(DesignButterworthLowPass(cutoff_hz, trajectory.sample_hz), padded);
-  for (std::vector<double>& y : filtered)
-    y.erase(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(pad));
-  return filtered;
+  FiltFiltInterleaved(DesignButterworthLowPass(cutoff_hz, trajectory.sample_hz), kFilterLanes,
+                      filtered);
+  return pad;
 }
 
 /// Inertial CG velocity (X, Y) of a vehicle sample [m/s].
@@ -70,38 +66,34 @@ std::array<double, 2> InertialVelocity(const VehicleSample& s) {
   return {c * s.u_mps - sn * s.v_mps, sn * s.u_mps + c * s.v_mps};
 }
 
-VehicleSummary SummarizeVehicle(const Trajectory& trajectory,
-                                const std::function<const VehicleSample&(const Sample&)>& pick,
-                                double push_sign, const std::vector<double>& ax_f,
-                                const std::vector<double>& ay_f, bool reached_common_velocity,
+/// The summary of the vehicle `Sample::*vehicle`, in one pass over the samples; its filtered
+/// a_x and a_y are lanes `lane` and `lane + 1` of `filtered` (FilteredAccelerations).
+VehicleSummary SummarizeVehicle(const Trajectory& trajectory, VehicleSample Sample::*vehicle,
+                                double push_sign, const std::vector<double>& filtered,
+                                std::size_t pad, std::size_t lane, bool reached_common_velocity,
                                 double delta_v_common_mps) {
   const std::vector<Sample>& samples = trajectory.samples;
-  std::vector<double> ax, ay, r, roll;
-  ax.reserve(samples.size());
-  ay.reserve(samples.size());
-  r.reserve(samples.size());
-  const std::array<double, 2> v0 = InertialVelocity(pick(samples.front()));
+  const std::array<double, 2> v0 = InertialVelocity(samples.front().*vehicle);
   VehicleSummary summary;
+  const double* row = filtered.data() + pad * kFilterLanes + lane;
   for (const Sample& sample : samples) {
-    const VehicleSample& s = pick(sample);
-    ax.push_back(s.ax_mps2);
-    ay.push_back(s.ay_mps2);
-    r.push_back(s.r_radps);
-    roll.push_back(s.roll_rad);
+    const VehicleSample& s = sample.*vehicle;
+    KeepSignedPeak(s.ax_mps2, summary.peak_ax_raw_mps2);
+    KeepPeakWithSign(s.ay_mps2, push_sign, summary.peak_ay_raw_mps2);
+    KeepSignedPeak(row[0], summary.peak_ax_mps2);
+    KeepPeakWithSign(row[1], push_sign, summary.peak_ay_mps2);
+    KeepPeakWithSign(row[1], -push_sign, summary.peak_ay_opposite_mps2);
+    KeepSignedPeak(s.r_radps, summary.peak_yaw_rate_radps);
+    KeepSignedPeak(s.roll_rad, summary.peak_roll_rad);
+    row += kFilterLanes;
     const std::array<double, 2> v = InertialVelocity(s);
-    const double dv = std::hypot(v[0] - v0[0], v[1] - v0[1]);
+    const double dx = v[0] - v0[0], dy = v[1] - v0[1];
+    const double dv = std::sqrt(dx * dx + dy * dy);
     summary.delta_v_peak_mps = std::max(summary.delta_v_peak_mps, dv);
     summary.delta_v_end_mps = dv;
   }
-  summary.peak_ax_raw_mps2 = SignedPeak(ax);
-  summary.peak_ay_raw_mps2 = PeakWithSign(ay, push_sign);
-  summary.peak_ax_mps2 = SignedPeak(ax_f);
-  summary.peak_ay_mps2 = PeakWithSign(ay_f, push_sign);
-  summary.peak_ay_opposite_mps2 = PeakWithSign(ay_f, -push_sign);
-  summary.peak_yaw_rate_radps = SignedPeak(r);
-  summary.peak_roll_rad = SignedPeak(roll);
   summary.delta_v_mps = reached_common_velocity ? delta_v_common_mps : summary.delta_v_end_mps;
-  const VehicleSample& last = pick(samples.back());
+  const VehicleSample& last = samples.back().*vehicle;
   summary.final_x_m = last.x_m;
   summary.final_y_m = last.y_m;
   summary.final_psi_rad = last.psi_rad;
@@ -122,15 +114,13 @@ Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   }
   const KeyInstants& key = trajectory.key;
   const double target_push = scenario.impact.struck_side == StruckSide::kLeft ? 1.0 : -1.0;
-  const std::vector<std::vector<double>> filtered =
-      FilteredAccelerations(trajectory, scenario.solver.filter_hz);
+  std::vector<double> filtered;
+  const std::size_t pad = FilteredAccelerations(trajectory, scenario.solver.filter_hz, filtered);
   Summary summary;
-  summary.target = SummarizeVehicle(
-      trajectory, [](const Sample& s) -> const VehicleSample& { return s.target; }, target_push,
-      filtered[2], filtered[3], key.reached_common_velocity, key.target_delta_v_common_mps);
-  summary.bullet = SummarizeVehicle(
-      trajectory, [](const Sample& s) -> const VehicleSample& { return s.bullet; }, -target_push,
-      filtered[0], filtered[1], key.reached_common_velocity, key.bullet_delta_v_common_mps);
+  summary.target = SummarizeVehicle(trajectory, &Sample::target, target_push, filtered, pad, 2,
+                                    key.reached_common_velocity, key.target_delta_v_common_mps);
+  summary.bullet = SummarizeVehicle(trajectory, &Sample::bullet, -target_push, filtered, pad, 0,
+                                    key.reached_common_velocity, key.bullet_delta_v_common_mps);
 
   const double last_t_s = trajectory.samples.back().t_s;
   ContactSummary& c = summary.contact;
@@ -163,7 +153,6 @@ Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   }
   summary.end_time_s = last_t_s;
   summary.end_reason = key.end_reason;
-  summary.hit_step_limit = key.hit_step_limit;
   return summary;
 }
 

@@ -48,7 +48,6 @@ struct Summary {
   ContactSummary contact;
   double end_time_s = 0.0;
   std::string end_reason;
-  bool hit_step_limit = false;
 };
 
 /// Derives the summary of `trajectory`; `scenario` supplies the sign of the push, the starting

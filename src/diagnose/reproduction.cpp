@@ -11,6 +11,10 @@ Reproduction RunReproduction(const std::vector<core::Scenario>& scenarios,
   r.studies = studies::RunReproductionStudies(scenarios, options);
   if (options.studies.progress) options.studies.progress("diagnosis", 0, 1);
   r.diagnosis = RunReproductionDiagnosis(r.studies.runs);
+  if (!options.series) {
+    r.series_error = "left out by `reproduce --quick` (docs/architecture.md)";
+    return r;
+  }
   if (options.studies.progress) options.studies.progress("series diagnosis", 0, 1);
   std::vector<MeasuredCase> cases;
   for (const studies::SceneRun& run : r.studies.runs) cases.push_back({run.scenario, std::nullopt});

@@ -12,8 +12,8 @@
 
 #include "core/paper_reference.h"
 #include "core/scenario.h"
-#include "studies/calibration.h"
 #include "studies/braking_study.h"
+#include "studies/calibration.h"
 #include "studies/impulse_comparison.h"
 #include "studies/paper_reproduction.h"
 #include "studies/scene3d_cross_validation.h"
@@ -82,6 +82,9 @@ struct ReproductionOptions {
   std::string calibration_test = "O4";
   int calibration_cases = 40;
   int calibration_samples = 40;
+  /// Run the series diagnosis of the staged tests (docs/series.md); `reproduce --quick` leaves it
+  /// out.
+  bool series = true;
 };
 
 /// Runs every study on `scenarios` (the staged tests, loaded and validated). Never throws a

@@ -1,7 +1,8 @@
 // `reproduce --out DIR` swaps its folder in whole (core/atomic_folder.h): killed with SIGKILL at
 // random moments, DIR is the old folder untouched or the complete new one, never a mix, and a
-// first run killed leaves no DIR at all. Several reproduce runs (about 3 minutes each on 2 cores
-// when the machine is otherwise idle), hence slow.
+// first run killed leaves no DIR at all. The runs are real reproduce runs with `--quick`
+// (docs/architecture.md: the same steps and report writer, the slowest studies left out), six of
+// them, hence slow.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -38,8 +39,9 @@ class ReproduceAtomicTest : public sideswipe::testing::CliTest {
 
   /// Starts `reproduce` into `out` with the extra `args`; stderr goes to `log`.
   pid_t Start(const fs::path& out, const std::vector<std::string>& args, const fs::path& log) {
-    std::vector<std::string> words = {sideswipe::testing::kBinary,    "reproduce", "--data",
-                                      (kSourceDir / "data").string(), "--out",     out.string()};
+    std::vector<std::string> words = {
+        sideswipe::testing::kBinary,    "reproduce", "--quick",   "--data",
+        (kSourceDir / "data").string(), "--out",     out.string()};
     words.insert(words.end(), args.begin(), args.end());
     const pid_t pid = fork();
     if (pid == 0) {
@@ -77,10 +79,7 @@ class ReproduceAtomicTest : public sideswipe::testing::CliTest {
   }
 };
 
-// Disabled until it has run once: it needs several full reproduce runs (each several minutes
-// since the series, the calibration and the braking study joined the report), which did not fit
-// in the CI budget of this session. Run with --gtest_also_run_disabled_tests.
-TEST_F(ReproduceAtomicTest, DISABLED_KilledAtAnyMomentTheFolderIsTheOldOneOrTheWholeNewOne) {
+TEST_F(ReproduceAtomicTest, KilledAtAnyMomentTheFolderIsTheOldOneOrTheWholeNewOne) {
   const fs::path out = dir_ / "results";
   const fs::path log = dir_ / "reproduce.log";
   std::mt19937 random(15);  // fixed: the moments are the same on every run of the test

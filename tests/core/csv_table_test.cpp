@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,23 @@ TEST(CsvTable, HeaderAndCellsComeFromTheSameColumns) {
   const std::vector<const Row*> pointers = {&rows[1]};
   EXPECT_EQ(table.Text(pointers), "id,speed_kph,measured,note\nM2,8,,\"said \"\"stop\"\"\"\n");
   EXPECT_EQ(CsvBool(true), "true");
+}
+
+// The time history's cell writer gives printf's characters for "%.10g" and "%.6g", its shortcuts
+// for whole numbers included (a CSV diff against the old writer would show any difference).
+TEST(CsvTable, AppendedNumbersArePrintfCharacters) {
+  const std::vector<double> values = {
+      0.0,         -0.0,   1.0,    2.0,   -1.0,      3.0,         0.5,  1e-300,       1e300,
+      123456789.0, 1.0e10, 2.5e-5, -9.81, 1.0 / 3.0, 299792458.0, 1e-7, 12345678901.0};
+  for (const int precision : {6, 10}) {
+    for (const double v : values) {
+      char expected[64];
+      std::snprintf(expected, sizeof expected, "%.*g", precision, v);
+      std::string cell = "x,";
+      AppendCsvNumber(cell, v, precision);
+      EXPECT_EQ(cell, std::string("x,") + expected) << v << " at precision " << precision;
+    }
+  }
 }
 
 }  // namespace
