@@ -42,7 +42,7 @@ std::vector<std::string> CaptionLines(const FrameSnapshot& frame, const Presenta
            h.bullet_speed_kph, h.target_speed_kph),
       Line("CONTACT FORCE %.2f KN   ROLL: BULLET %+.1f DEG, TARGET %+.1f DEG (RIGHT SIDE DOWN +)",
            f_kN, frame.bullet.roll_rad * kDeg_per_rad, frame.target.roll_rad * kDeg_per_rad),
-      Line("ORANGE ARROW: CONTACT FORCE ON THE TARGET, 1 M PER %.1f KN.  DARK BAND: DAMAGE TRACE."
+      Line("ORANGE ARROW: CONTACT FORCE ON THE TARGET, 1 M PER %.1f KN.  YELLOW BAND: DAMAGE TRACE."
            "  GROUND BAR: %.0f M IN 1 M BLOCKS.  LANES %.1f M (DRAWN, NOT SURVEYED).",
            1e-3 * style.arrow_N_per_m, style.scale_bar_m, frame.road.lane_width_m)};
 }

@@ -96,6 +96,9 @@ struct FrameSnapshot {
   ContactSnapshot contact;
   HudValues hud;
   RoadSnapshot road;
+  /// The run records a body roll of either vehicle (3-D scene, body-roll runs): the presentation
+  /// view adds its view from behind (presentation_insets.h).
+  bool run_has_roll = false;
 };
 
 }  // namespace sideswipe::render

@@ -103,8 +103,10 @@ void AddGroundText(const std::string& text, const Vector3d& anchor, const Vector
   }
 }
 
-void AddGround(const FrameSnapshot& frame, const Camera& camera, const PresentationStyle& style,
-               TriangleBatch& out) {
+}  // namespace
+
+void AddPresentationGround(const FrameSnapshot& frame, const Camera& camera,
+                           const PresentationStyle& style, TriangleBatch& out) {
   const Vector3d eye = EyeOf(camera);
   AddSky(eye, style, out);
   out.AddQuad({eye.x() - kGroundHalf_m, eye.y() - kGroundHalf_m, 0.0},
@@ -158,7 +160,8 @@ void AddGround(const FrameSnapshot& frame, const Camera& camera, const Presentat
   }
 }
 
-void AddShadow(const VehicleSnapshot& v, const PresentationStyle& style, TriangleBatch& out) {
+void AddVehicleShadow(const VehicleSnapshot& v, const PresentationStyle& style,
+                      TriangleBatch& out) {
   const Vector3d sun = style.lighting.to_sun_inertial;
   const double reach = 0.45 / std::max(0.2, -sun.z());  // shadow of the body's middle height
   const double ox = -sun.x() * reach, oy = -sun.y() * reach;
@@ -172,6 +175,8 @@ void AddShadow(const VehicleSnapshot& v, const PresentationStyle& style, Triangl
               Scale(style.asphalt, 0.45));
 }
 
+namespace {
+
 double ContactHeight_m(const FrameSnapshot& frame, const PresentationStyle& style) {
   const VehicleSnapshot& t = frame.target;
   const double h =
@@ -181,7 +186,9 @@ double ContactHeight_m(const FrameSnapshot& frame, const PresentationStyle& styl
   return lo < hi ? std::clamp(h, lo, hi) : 0.5 * (t.sill_height_m + t.belt_height_m);
 }
 
-void AddTrace(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh) {
+}  // namespace
+
+void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh) {
   std::vector<Point2> points = frame.contact.damage_trace_target_m;
   if (points.empty()) return;
   if (points.size() == 1) points.push_back({points[0].x + 0.01, points[0].y});
@@ -242,8 +249,6 @@ void AddContactForce(const FrameSnapshot& frame, const PresentationStyle& style,
            style.arrow, mesh);
 }
 
-}  // namespace
-
 Eigen::Vector3d EyeOf(const Camera& camera) {
   const Eigen::Matrix3d r = camera.view.block<3, 3>(0, 0);
   return -r.transpose() * camera.view.block<3, 1>(0, 3);
@@ -251,13 +256,13 @@ Eigen::Vector3d EyeOf(const Camera& camera) {
 
 void BuildPresentationGeometry(const FrameSnapshot& frame, const Camera& camera,
                                const PresentationStyle& style, TriangleBatch& out) {
-  AddGround(frame, camera, style, out);
-  AddShadow(frame.target, style, out);
-  AddShadow(frame.bullet, style, out);
+  AddPresentationGround(frame, camera, style, out);
+  AddVehicleShadow(frame.target, style, out);
+  AddVehicleShadow(frame.bullet, style, out);
   LitMesh mesh(out, style.lighting);
   AddVehicleMesh(frame.target, style.look, mesh);
   AddVehicleMesh(frame.bullet, style.look, mesh);
-  AddTrace(frame, style, mesh);
+  AddDamageTrace(frame, style, mesh);
   AddContactForce(frame, style, mesh);
 }
 

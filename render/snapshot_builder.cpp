@@ -120,6 +120,9 @@ SnapshotBuilder::SnapshotBuilder(const core::Scenario& scenario, const core::Tra
     ++height_count;
   }
   contact_height_m_ = height_count > 0 ? height_sum_m / height_count : 0.0;
+  for (const core::Sample& s : trajectory_.samples) {
+    has_roll_ = has_roll_ || s.bullet.roll_rad != 0.0 || s.target.roll_rad != 0.0;
+  }
   if (trajectory_.has_forces) {
     for (const core::Sample& s : trajectory_.samples) {
       if (!InContact(s.contact)) continue;
@@ -203,6 +206,7 @@ FrameSnapshot SnapshotBuilder::At(double t_s) const {
   }
 
   frame.road = road_;
+  frame.run_has_roll = has_roll_;
   frame.hud.model = model_;
   frame.hud.title = title_;
   frame.hud.t_s = t_s;

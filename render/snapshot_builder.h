@@ -66,6 +66,7 @@ class SnapshotBuilder {
   std::string model_;
   RoadSnapshot road_;
   double contact_height_m_ = 0.0;  ///< Mean contact height over the contact (0: not known) [m].
+  bool has_roll_ = false;          ///< Some sample has a nonzero roll of either vehicle.
 };
 
 }  // namespace sideswipe::render

@@ -99,6 +99,27 @@ void AddEndDetails(const VehicleProfile& p, const BodyPose& pose, const VehicleL
   }
 }
 
+/// A two-box body's (SUV's) unpainted cladding: a dark band along the bottom of both sides that
+/// follows the sill and the wheel arches, as on most SUVs and crossovers.
+void AddCladding(const VehicleProfile& p, const BodyPose& pose, const VehicleLook& look,
+                 LitMesh& mesh) {
+  if (!p.two_box) return;
+  constexpr double kBand_m = 0.12;
+  const std::vector<double> xs = Stations(p);
+  for (double side : {-1.0, 1.0}) {
+    const double y = side * (p.half_w + kDetailOffset_m);
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+      const double xa = xs[i], xb = xs[i + 1];
+      const double ba = p.Bottom(xa), bb = p.Bottom(xb);
+      const double ta = std::min(ba + kBand_m, p.Top(xa) - kChamfer_m - 0.05);
+      const double tb = std::min(bb + kBand_m, p.Top(xb) - kChamfer_m - 0.05);
+      if (ta <= ba || tb <= bb) continue;
+      mesh.Quad(pose.At(xa, y, ba), pose.At(xb, y, bb), pose.At(xb, y, tb), pose.At(xa, y, ta),
+                look.trim, pose.Direction(0, side, 0));
+    }
+  }
+}
+
 /// Door seams on both sides: thin dark strips just off the side faces.
 void AddDoorSeams(const VehicleProfile& p, const BodyPose& pose, const VehicleLook& look,
                   LitMesh& mesh) {
@@ -234,6 +255,7 @@ void AddVehicleMesh(const VehicleSnapshot& v, const VehicleLook& look, LitMesh& 
   AddLowerBody(p, pose, v.body_color, look, mesh);
   AddEndDetails(p, pose, look, mesh);
   AddDoorSeams(p, pose, look, mesh);
+  AddCladding(p, pose, look, mesh);
   AddGlasshouse(p, pose, v.body_color, look, mesh);
   AddWheels(v, look, mesh);
 }

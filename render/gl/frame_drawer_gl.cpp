@@ -22,6 +22,7 @@
 #include "render/frame_drawer.h"
 #include "render/gl/osmesa_context.h"
 #include "render/hud_overlay.h"
+#include "render/presentation_insets.h"
 #include "render/triangle_batch.h"
 
 namespace sideswipe::render {
@@ -194,7 +195,46 @@ class OsmesaFrameDrawer final : public FrameDrawer {
       }
       Draw(batch);
     }
+    if (presentation) {
+      for (const Inset& inset :
+           PresentationInsets(panel.frame, w, h, options.presentation.insets)) {
+        DrawInset(panel, inset);
+      }
+    }
     glDisable(GL_SCISSOR_TEST);
+  }
+
+  /// An inset over the panel (presentation_insets.h): its border and backdrop cleared within a
+  /// scissor, the depth reset there, its scene, then its title band.
+  void DrawInset(const Panel& panel, const Inset& inset) {
+    const PanelRect& r = inset.rect;
+    const int left = panel.left_px + r.left_px;
+    const int y_gl = context.height() - (panel.top_px + r.top_px) - r.height_px;
+    const int b = inset.border_px;
+    const Rgb8 border = options.presentation.insets.frame;
+    glScissor(left - b, y_gl - b, r.width_px + 2 * b, r.height_px + 2 * b);
+    glClearColor(border.r / 255.0f, border.g / 255.0f, border.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const Rgb8 sky = options.presentation.sky_horizon;
+    glScissor(left, y_gl, r.width_px, r.height_px);
+    glClearColor(sky.r / 255.0f, sky.g / 255.0f, sky.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glViewport(left, y_gl, r.width_px, r.height_px);
+    glMatrixMode(GL_PROJECTION);
+    const Eigen::Matrix4d clip_from_world = inset.camera.projection * inset.camera.view;
+    glLoadMatrixd(clip_from_world.data());
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    batch.clear();
+    BuildInsetGeometry(panel.frame, inset, options.presentation, batch);
+    Draw(batch);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glLoadIdentity();
+    glOrtho(0.0, r.width_px, r.height_px, 0.0, -1.0, 1.0);
+    batch.clear();
+    BuildInsetLabel(panel.frame, inset, batch);
+    Draw(batch);
   }
 
   void Render(const std::vector<Panel>& panels, Image& out) override {

@@ -2,7 +2,8 @@
 // mesh spans its vehicle's length, width and height; Lambert shading gives the ambient share in
 // shadow and the full share facing the sun; the follow camera keeps the vehicles' midpoint at the
 // image centre; a still of O3 at peak force shows both paints, the road, the arrow and a caption
-// whose speeds are the run's.
+// whose speeds are the run's; the damage inset shows the scrape the striking car hides, its length
+// the trace's; the roll inset appears only for a run that records roll.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "render/follow_camera.h"
 #include "render/lit_mesh.h"
 #include "render/presentation_geometry.h"
+#include "render/presentation_insets.h"
 #include "render/run_media.h"
 #include "render/snapshot_builder.h"
 #include "render/vehicle_mesh.h"
@@ -141,6 +143,72 @@ TEST_F(PresentationTest, AStillAtPeakForceShowsBothBodiesTheRoadTheArrowAndTheCa
                 f.bullet.speed_mps / core::units::kKph_mps);
   EXPECT_NE(lines[0].find(expected), std::string::npos) << lines[0];
   EXPECT_GT(f.bullet.speed_mps, 0.5);  // O3's bullet is still moving at peak force
+}
+
+/// Pixels of `image` inside `rect` within `tolerance` of `color` in every channel.
+int CountNearIn(const Image& image, const PanelRect& rect, Rgb8 color, int tolerance) {
+  int n = 0;
+  for (int row = rect.top_px; row < rect.top_px + rect.height_px; ++row) {
+    for (int col = rect.left_px; col < rect.left_px + rect.width_px; ++col) {
+      const Rgb8 p = image.At(col, row);
+      if (std::abs(p.r - color.r) <= tolerance && std::abs(p.g - color.g) <= tolerance &&
+          std::abs(p.b - color.b) <= tolerance) {
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+TEST_F(PresentationTest, TheDamageInsetShowsTheScrapeTheStrikingCarHides) {
+  const double t_s = PosterTime_s(*scenario_, *trajectory_);
+  const FrameSnapshot f = SnapshotBuilder(*scenario_, *trajectory_).At(t_s);
+  StillOptions options;
+  options.width_px = 960;
+  options.height_px = 540;
+  const PresentationStyle& style = options.renderer.presentation;
+  const std::vector<Inset> insets =
+      PresentationInsets(f, options.width_px, options.height_px, style.insets);
+  ASSERT_EQ(insets.size(), 1u);  // the planar run records no roll: no view from behind
+  const Inset& inset = insets[0];
+  // The scrape's face: the target's struck side, lit by the sun.
+  const double side = f.road.struck_side_sign;
+  const Rgb8 scrape =
+      LitColor(style.trace, BodyPose(f.target, true).Direction(0, side, 0), style.lighting);
+  // Its expected area in the inset: the trace length times the band's height, at the inset's
+  // scale at the side (a telephoto view square to the side: the scale varies by a few percent).
+  const double length_m = DamageTraceLength_m(f);
+  ASSERT_GT(length_m, 0.5);  // O3's bullet has slid along the side by its peak force
+  const BodyPose pose(f.target, false);
+  const Eigen::Vector2d p0 = inset.camera.ProjectToPixel(pose.At(0.0, side * 0.5, 0.5));
+  const Eigen::Vector2d p1 = inset.camera.ProjectToPixel(pose.At(1.0, side * 0.5, 0.5));
+  const double px_per_m = (p1 - p0).norm();
+  const double expected_px = length_m * 2.0 * style.trace_half_height_m * px_per_m * px_per_m;
+  const Image with = RenderStill(*scenario_, *trajectory_, t_s, options);
+  // Edge pixels blend with the body; at least half the band is the scrape's own colour.
+  constexpr int kTolerance = 4;
+  const int in_inset = CountNearIn(with, inset.rect, scrape, kTolerance);
+  EXPECT_GT(in_inset, 0.5 * expected_px) << expected_px;
+  EXPECT_LT(in_inset, 1.5 * expected_px) << expected_px;
+  // Without the inset the same place shows the main view, where the bullet covers the scrape.
+  options.renderer.presentation.insets.damage = false;
+  const Image without = RenderStill(*scenario_, *trajectory_, t_s, options);
+  EXPECT_LT(CountNearIn(without, inset.rect, scrape, kTolerance), 0.05 * expected_px);
+}
+
+TEST_F(PresentationTest, TheRollInsetAppearsOnlyForARunThatRecordsRoll) {
+  FrameSnapshot f = SnapshotBuilder(*scenario_, *trajectory_).At(1.0);
+  EXPECT_FALSE(f.run_has_roll);  // the planar spring model keeps both bodies flat
+  const InsetStyle style;
+  EXPECT_EQ(PresentationInsets(f, 1920, 1080, style).size(), 1u);
+  f.run_has_roll = true;
+  f.target.roll_rad = 4.5 * M_PI / 180.0;
+  const std::vector<Inset> insets = PresentationInsets(f, 1920, 1080, style);
+  ASSERT_EQ(insets.size(), 2u);
+  EXPECT_EQ(insets[1].kind, InsetKind::kRoll);
+  EXPECT_NE(InsetTitle(f, InsetKind::kRoll).find("TARGET +4.5 DEG"), std::string::npos);
+  // Too narrow a panel (one of two side by side at 640 px) has none.
+  EXPECT_TRUE(PresentationInsets(f, 320, 360, style).empty());
 }
 
 }  // namespace
