@@ -73,6 +73,20 @@ std::optional<report::RenderedAnimation> RenderAnimation(const studies::Reproduc
   } catch (const std::exception& e) {
     outcome.error = e.what();
   }
+  RenderJob presentation;
+  presentation.runs = {spring};
+  presentation.view = "presentation";
+  presentation.fps = a.presentation_fps;
+  presentation.width_px = a.presentation_width_px;
+  presentation.height_px = a.presentation_height_px;
+  presentation.end_s = a.presentation_end_s;
+  presentation.out = out / a.presentation_file;
+  presentation.progress = false;
+  try {
+    outcome.presentation_frames = RenderRuns(presentation).frames;
+  } catch (const std::exception& e) {
+    outcome.presentation_error = e.what();
+  }
   return outcome;
 }
 

@@ -33,6 +33,9 @@ struct RenderedAnimation {
   int frames = 0;
   double poster_t_s = 0.0;  ///< Time of the poster frame [s].
   std::string error;        ///< Why it could not be rendered (empty when it was).
+  /// The presentation-view video of the same test (render/presentation_geometry.h).
+  int presentation_frames = 0;
+  std::string presentation_error;  ///< Why it could not be rendered (empty when it was).
 };
 
 /// Everything a section reads.

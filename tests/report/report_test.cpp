@@ -223,5 +223,24 @@ TEST(BenchmarkResults, ReadsTheProgramNameAndMediansFromGoogleBenchmarkJson) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Report, TheAnimationSectionLinksThePresentationVideoFromItsPosterBeforeTheOverheadGif) {
+  const diagnose::Reproduction results = HandBuiltResults();
+  RenderedAnimation animation;
+  animation.frames = 31;
+  animation.presentation_frames = 91;
+  const std::string md = ReportOf(results, {}, animation);
+  const std::string link =
+      "[![O3 presentation view at peak contact force](O3_presentation.png)](O3_presentation.mp4)";
+  ExpectContains(md, link);
+  ExpectContains(md, "91 frames at 30 frames/s, 1280x720");
+  ExpectContains(md, "![O3 animation](O3_animation.gif)");
+  EXPECT_LT(md.find(link), md.find("![O3 animation](O3_animation.gif)"));
+  // A failed presentation render is said, and the overhead GIF is still linked.
+  animation.presentation_error = "no OSMesa context";
+  const std::string failed = ReportOf(results, {}, animation);
+  ExpectContains(failed, "The presentation video could not be rendered: no OSMesa context");
+  ExpectContains(failed, "![O3 animation](O3_animation.gif)");
+}
+
 }  // namespace
 }  // namespace sideswipe::report
