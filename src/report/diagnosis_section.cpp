@@ -58,9 +58,10 @@ void AppendSuspensionCase(const diagnose::ReproductionDiagnosis& d, std::string&
     md += ")";
   }
   md += ", gap " + F("%.4f", r.gap_before) + " -> " + F("%.4f", r.gap_after) + " in " +
-        F("%.1f", r.seconds) + " s. Body roll on the suspension is what " +
-        "`sprung_mass_compliance` lumps into a lateral body-on-wheels compliance. Full "
-        "report with overlays: `diagnosis/bullet_suspension/REPORT.md`.\n\n" +
+        F("%.1f", r.seconds) +
+        " s. The 3-D bodies roll, heave and pitch on their springs; the planar `body_roll` "
+        "effect has the roll alone (docs/body-roll.md), so what it leaves is the heave and "
+        "pitch. Full report with overlays: `diagnosis/bullet_suspension/REPORT.md`.\n\n" +
         diagnose::CandidateTable(r) + "\n";
 }
 
