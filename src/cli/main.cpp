@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
                    "Override a value in every test, section.key=value (repeatable)")
       ->allow_extra_args(false);
   reproduce_cmd->add_flag("--quick", reproduce.quick,
-                          "For quick checks only: no series diagnosis, calibration or EDSMAC-speed "
+                          "For quick checks only: no diagnoses, calibration or EDSMAC-speed "
                           "study, 200 reconstruction samples");
 
   cli::TuneCommandOptions tune;

@@ -124,7 +124,7 @@ int RunReproduce(const ReproduceOptions& options) {
   run.version = Version();
   run.data_dir = options.data_dir;
   if (options.quick) {
-    run.series = false;
+    run.diagnoses = false;
     run.calibration_cases = 0;
     run.studies.edsmac_speed = false;
     run.studies.reconstruction.samples = kQuickReconstructionSamples;

@@ -16,9 +16,10 @@ struct ReproduceOptions {
   std::string data_dir = "data";    ///< Data folder holding tests/ and vehicles/.
   std::vector<std::string> sets;    ///< Overrides applied to every test.
   std::string benchmarks;           ///< Google Benchmark JSON file or folder of them ("": none).
-  /// For quick checks (CI): the same runs and report without the series diagnosis, the
-  /// calibration and the EDSMAC-speed study, and with 200 reconstruction samples instead of 2000
-  /// (seconds instead of minutes). Never for results: the report says what was left out.
+  /// For quick checks (CI): the same runs and report without the diagnosis cases, the series
+  /// diagnosis, the calibration and the EDSMAC-speed study, and with 200 reconstruction samples
+  /// instead of 2000 (seconds of computation instead of minutes). Never for results: the report
+  /// says what was left out.
   bool quick = false;
 };
 

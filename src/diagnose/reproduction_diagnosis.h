@@ -50,6 +50,8 @@ struct ReproductionDiagnosis {
   std::vector<CaseDiagnosis> paper_tests;     ///< Each staged test on its scalars, in test order.
   std::vector<GeneratedDiagnosis> generated;  ///< Cases whose test ran, in the fixed order.
   double seconds = 0.0;                       ///< Wall time of all the diagnoses [s].
+  /// No case ran: `reproduce --quick` leaves the diagnoses out (docs/architecture.md).
+  bool left_out = false;
 };
 
 /// The fixed set of generated cases.

@@ -154,6 +154,10 @@ void AppendDiagnosisSection(const ReportInput& input, std::string& md) {
       "justifies it (dBIC below the threshold with the estimated noise and the effective "
       "sample count of the 40 Hz-filtered data, a better held-out score, and at least 5 % less "
       "gap), or `none`.\n\n";
+  if (d.left_out) {
+    md += "No diagnosis case ran: `reproduce --quick` leaves them out.\n\n";
+    return;
+  }
   AppendSuspensionCase(d, md);
   AppendPaperTests(d, md);
   AppendGeneratedCases(d, md);

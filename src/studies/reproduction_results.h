@@ -82,9 +82,9 @@ struct ReproductionOptions {
   std::string calibration_test = "O4";
   int calibration_cases = 40;
   int calibration_samples = 40;
-  /// Run the series diagnosis of the staged tests (docs/series.md); `reproduce --quick` leaves it
-  /// out.
-  bool series = true;
+  /// Run the diagnosis cases and the series diagnosis of the staged tests (docs/series.md);
+  /// `reproduce --quick` leaves them out.
+  bool diagnoses = true;
 };
 
 /// Runs every study on `scenarios` (the staged tests, loaded and validated). Never throws a
