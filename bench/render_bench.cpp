@@ -1,6 +1,7 @@
 // Renderer benchmarks: frames a second of O3 at 1280x720 with encoding excluded (draw, resolve and
 // read back; target >= 150 frames/s, and a drawn 4x frame at most 1.5 times an empty one), the
-// same for scene geometry alone, the presentation view at 1920x1080, PNG frames (one file, and a
+// same for scene geometry alone and without parts of the scene, the presentation view at 1920x1080
+// and 1280x720 with 1, 2 or 4 samples, PNG frames (one file, and a
 // folder through the writer threads; target >= 60 frames/s) and the wall time of a 1.5 s event
 // rendered to MP4 at 60 frames/s through ffmpeg (target <= 10 s). Frame benchmarks also report
 // the process's CPU time (llvmpipe's threads included), steadier than wall time on a loaded
@@ -66,6 +67,32 @@ BENCHMARK(BM_RenderFrame1280x720)
     ->Arg(4)
     ->Arg(2)
     ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+/// Where the drawn 4x frame's time goes (docs/rendering.md "Speed"): range(0) 0 draws the O3
+/// frame without its 1 m grid, 1 without its HUD, 2 the bodies alone (neither).
+void BM_RenderFrameParts1280x720(benchmark::State& state) {
+  const render::SnapshotBuilder builder(O3(), O3Run());
+  render::RendererOptions options;
+  const int part = static_cast<int>(state.range(0));
+  if (part != 1) options.style.grid_half_extent_m = 0.0;
+  render::FrameRenderer renderer(1280, 720, options);
+  render::Image image;
+  int k = 0;
+  for (auto _ : state) {
+    render::Panel panel = O3Panel(builder, (k++ % 90) / 60.0, 1280, 720);
+    panel.hud = part == 0;
+    renderer.Render({panel}, image);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+BENCHMARK(BM_RenderFrameParts1280x720)
+    ->ArgName("part")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
@@ -154,6 +181,7 @@ BENCHMARK(BM_WritePng1280x720)
     ->Arg(1)
     ->Arg(6)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 /// A folder of 30 PNG frames through the writer's `range(0)` threads at level 1, as
@@ -179,26 +207,40 @@ BENCHMARK(BM_PngFolder1280x720)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-/// The presentation view of O3 at 1920x1080, 4x antialiasing (draw, resolve, read back).
-void BM_PresentationFrame1920x1080(benchmark::State& state) {
+/// The presentation view of O3 (draw, resolve, read back) at range(0) x range(0) * 9 / 16 pixels
+/// with range(1) samples per pixel, its insets drawn when range(2) is 1 (presentation_insets.h):
+/// the settings docs/rendering.md "Speed" compares for video.
+void BM_PresentationFrame(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = w * 9 / 16;
   const render::SnapshotBuilder builder(O3(), O3Run());
   const render::FollowCamera camera(builder, builder.EndTime_s());
-  render::FrameRenderer renderer(1920, 1080);
+  render::RendererOptions options;
+  options.samples = static_cast<int>(state.range(1));
+  options.presentation.insets.damage = state.range(2) != 0;
+  render::FrameRenderer renderer(w, h, options);
   render::Image image;
   int k = 0;
   for (auto _ : state) {
     const double t_s = (k++ % 90) / 60.0;
     render::Panel panel;
-    panel.camera = camera.At(t_s, 1920, 1080);
+    panel.camera = camera.At(t_s, w, h);
     panel.frame = builder.At(t_s);
     renderer.Render({panel}, image);
   }
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PresentationFrame1920x1080)
+BENCHMARK(BM_PresentationFrame)
+    ->ArgNames({"width", "samples", "insets"})
+    ->Args({1920, 4, 1})
+    ->Args({1920, 4, 0})
+    ->Args({1920, 2, 1})
+    ->Args({1920, 1, 1})
+    ->Args({1280, 4, 1})
+    ->Args({1280, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -200,8 +200,13 @@ void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, 
     const Point2& b = points[i + 1];
     const double side = a.y < 0.0 ? -1.0 : 1.0;
     const double y = a.y + side * 0.006;
-    mesh.Quad(pose.At(a.x, y, h - dh), pose.At(b.x, y, h - dh), pose.At(b.x, y, h + dh),
-              pose.At(a.x, y, h + dh), style.trace, pose.Direction(0, side, 0));
+    // On the panel only: above a wheel arch's cut, not across the opening.
+    const double la = std::max(h - dh, profile.Bottom(a.x)),
+                 lb = std::max(h - dh, profile.Bottom(b.x));
+    if (la < h + dh && lb < h + dh) {
+      mesh.Quad(pose.At(a.x, y, la), pose.At(b.x, y, lb), pose.At(b.x, y, h + dh),
+                pose.At(a.x, y, h + dh), style.trace, pose.Direction(0, side, 0));
+    }
     // Repeated on the bevel along the side's top edge, which a raised camera sees past the
     // striking vehicle.
     const double hw = 0.5 * frame.target.width_m, ch = kChamfer_m, out = 0.005;

@@ -204,21 +204,36 @@ class OsmesaFrameDrawer final : public FrameDrawer {
     glDisable(GL_SCISSOR_TEST);
   }
 
-  /// An inset over the panel (presentation_insets.h): its border and backdrop cleared within a
-  /// scissor, the depth reset there, its scene, then its title band.
+  /// Fills the current viewport with `color` at the far depth, whatever the depth there: a clear
+  /// drawn as a quad, since a scissored glClear in the middle of a frame may make llvmpipe flush
+  /// the tiles drawn so far (on the loaded machine the two were within the noise, docs/rendering.md
+  /// "Speed").
+  void FillViewportFar(Rgb8 color) {
+    constexpr double kFar = 0.99999;  // beyond any scene depth (far plane 300 m), inside the clip
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glDepthFunc(GL_ALWAYS);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    batch.clear();
+    batch.AddQuad({-1, -1, kFar}, {1, -1, kFar}, {1, 1, kFar}, {-1, 1, kFar}, color);
+    Draw(batch);
+    glDepthFunc(GL_LEQUAL);
+  }
+
+  /// An inset over the panel (presentation_insets.h): its border and backdrop filled, the depth
+  /// reset there, its scene, then its title band.
   void DrawInset(const Panel& panel, const Inset& inset) {
     const PanelRect& r = inset.rect;
     const int left = panel.left_px + r.left_px;
     const int y_gl = context.height() - (panel.top_px + r.top_px) - r.height_px;
     const int b = inset.border_px;
-    const Rgb8 border = options.presentation.insets.frame;
+    glViewport(left - b, y_gl - b, r.width_px + 2 * b, r.height_px + 2 * b);
     glScissor(left - b, y_gl - b, r.width_px + 2 * b, r.height_px + 2 * b);
-    glClearColor(border.r / 255.0f, border.g / 255.0f, border.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    const Rgb8 sky = options.presentation.sky_horizon;
+    FillViewportFar(options.presentation.insets.frame);
+    glViewport(left, y_gl, r.width_px, r.height_px);
     glScissor(left, y_gl, r.width_px, r.height_px);
-    glClearColor(sky.r / 255.0f, sky.g / 255.0f, sky.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    FillViewportFar(options.presentation.sky_horizon);
     glViewport(left, y_gl, r.width_px, r.height_px);
     glMatrixMode(GL_PROJECTION);
     const Eigen::Matrix4d clip_from_world = inset.camera.projection * inset.camera.view;

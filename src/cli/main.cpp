@@ -245,6 +245,11 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--end-s", render.end_s, "Last rendered time [s] (default: whole run)");
   render_cmd->add_option("--still-s", render.still_s,
                          "Only the frame at this time [s], to --out X.png");
+  render_cmd
+      ->add_option("--samples", render.samples,
+                   "Antialiasing samples per pixel: 1, 2 or 4 (1 draws PNG frames for "
+                   "digitising several times faster)")
+      ->capture_default_str();
   render_cmd->add_option("--out", render.out,
                          "FILE.mp4, FILE.gif or DIR/ for PNG frames (default: "
                          "out/<id>/<id>_<model>.mp4); a poster PNG is written beside it");

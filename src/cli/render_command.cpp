@@ -185,9 +185,14 @@ RenderResult RenderRuns(const RenderJob& job) {
   if (!(job.fps > 0.0) || job.fps > 1000.0) {
     throw core::InputError("--fps", Format("%g", job.fps), "a frame rate in (0, 1000]");
   }
+  if (job.samples != 1 && job.samples != 2 && job.samples != 4) {
+    throw core::InputError("--samples", std::to_string(job.samples), "1, 2 or 4");
+  }
   const std::string view = ResolveView(job.view, job.out);
   const FrameComposer composer(job, view);
-  render::FrameRenderer renderer(job.width_px, job.height_px);
+  render::RendererOptions renderer_options;
+  renderer_options.samples = job.samples;
+  render::FrameRenderer renderer(job.width_px, job.height_px, renderer_options);
   RenderResult result;
   if (still) {
     if (!job.out.parent_path().empty()) fs::create_directories(job.out.parent_path());
@@ -274,6 +279,7 @@ int RunRender(const RenderOptions& options) {
   job.scale_mm_per_px = options.scale_mm_per_px;
   job.end_s = options.end_s;
   job.still_s = options.still_s;
+  job.samples = options.samples;
   job.out = out;
   const RenderResult result = RenderRuns(job);
   if (still) {

@@ -30,6 +30,7 @@ struct RenderOptions {
   double scale_mm_per_px = 0.0;    ///< Overhead scale [mm/px]; 0: fit the event to the frame.
   double end_s = 0.0;              ///< Last rendered time [s]; 0: the whole run.
   double still_s = -1.0;           ///< >= 0: only the frame at this time [s], to --out FILE.png.
+  int samples = 4;  ///< Antialiasing samples per pixel: 1, 2 or 4 (docs/rendering.md "Speed").
   std::string out;  ///< FILE.mp4, FILE.gif or DIR/; empty: out/<id>/<id>_<model>.mp4.
 };
 
@@ -43,6 +44,7 @@ struct RenderJob {
   double scale_mm_per_px = 0.0;  ///< 0: fit.
   double end_s = 0.0;            ///< 0: the longest run's end.
   double still_s = -1.0;         ///< >= 0: only the frame at this time, to `out` (.png).
+  int samples = 4;               ///< As RenderOptions::samples.
   std::filesystem::path out;     ///< .mp4, .gif, or a folder for PNG frames.
   bool progress = true;          ///< Progress line on stderr.
 };
