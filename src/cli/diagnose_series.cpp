@@ -52,6 +52,12 @@ json SeriesJson(const diagnose::SeriesResult& r) {
   j["patch_sigma_m"] = r.patch_sigma_m;
   j["seconds"] = r.seconds;
   j["model_runs"] = r.model_runs;
+  json phases = json::array();
+  for (const diagnose::SeriesPhase& p : r.phases) {
+    phases.push_back(
+        {{"phase", p.name}, {"round", p.round}, {"model_runs", p.runs}, {"seconds", p.seconds}});
+  }
+  j["phases"] = phases;
   json candidates = json::array();
   for (const diagnose::SeriesCandidate& c : r.candidates) {
     candidates.push_back({{"round", c.round},
@@ -62,9 +68,17 @@ json SeriesJson(const diagnose::SeriesResult& r) {
                           {"delta_bic", c.delta_bic},
                           {"leave_one_out_current", c.loo_current},
                           {"leave_one_out", c.loo},
+                          {"leave_one_out_folds", c.loo_folds},
                           {"justified", c.justified},
                           {"verdict", c.verdict}});
     if (c.screen_delta_chi2 > 0.0) candidates.back()["screen_delta_chi2"] = c.screen_delta_chi2;
+    if (!c.refused.empty() || c.failed) {
+      // Not fitted: no chi2 or dBIC to give.
+      for (const char* key : {"chi2", "delta_bic", "free_parameters", "shared"})
+        candidates.back().erase(key);
+      if (!c.refused.empty()) candidates.back()["refused"] = c.refused;
+      candidates.back()["failed"] = c.failed;
+    }
   }
   j["candidates"] = candidates;
   json screened = json::array();

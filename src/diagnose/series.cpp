@@ -8,7 +8,9 @@
 #include <cmath>
 #include <functional>
 #include <future>
+#include <limits>
 #include <map>
+#include <mutex>
 #include <nlopt.hpp>
 #include <optional>
 
@@ -20,13 +22,21 @@
 #include "diagnose/effect_library.h"
 #include "diagnose/gap.h"
 #include "diagnose/model_channels.h"
+#include "diagnose/series_limits.h"
 #include "models/model_run.h"
+#include "studies/indexed_workers.h"
 #include "studies/stiffness_tuning.h"
 
 namespace sideswipe::diagnose {
 namespace {
 
 constexpr double kKph = core::units::kKph_mps;
+/// A local fit stops when its last 2 n + 2 evaluations (the points BOBYQA needs to rebuild its
+/// model of n parameters) lowered the series chi2 by less than this in all: the search decides at
+/// dBIC -6 and the report gives chi2 to 0.1, so smaller gains change no decision [-].
+constexpr double kFitStallChi2 = 0.05;
+/// Worker threads of the leave-one-test-out folds (issue 12 sets the series budget on 2 cores).
+constexpr int kSeriesThreads = 2;
 
 std::string Fixed(double v, int digits) { return core::Format("%.*f", digits, v); }
 
@@ -158,6 +168,10 @@ FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
   FitResult best;
   std::vector<double> best_x;
   int evaluations = 0;
+  nlopt::opt* running = nullptr;  // the local run in progress, stopped when it stalls
+  double run_best = kFailedObjective;
+  int since_gain = 0;
+  const int stall_window = static_cast<int>(2 * n + 2);
   auto score = [&](const std::vector<double>& x) {
     std::vector<double> v(n);
     for (std::size_t j = 0; j < n; ++j) v[j] = FromUnit(layout.slots[j], x[j]);
@@ -168,6 +182,14 @@ FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
       f = kFailedObjective;
     }
     ++evaluations;
+    if (running) {
+      if (f < run_best - kFitStallChi2) {
+        run_best = f;
+        since_gain = 0;
+      } else if (++since_gain > stall_window) {
+        running->force_stop();
+      }
+    }
     if (f < best.chi2) {
       best.chi2 = f;
       best.values = v;
@@ -194,14 +216,19 @@ FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
         &score);
     opt.set_maxeval(left);
     opt.set_xtol_abs(1e-4);
+
     opt.set_initial_step(std::vector<double>(n, 0.06));
     std::vector<double> x = scored[static_cast<std::size_t>(run)].second;
     double f = 0.0;
+    running = &opt;
+    run_best = scored[static_cast<std::size_t>(run)].first;
+    since_gain = 0;
     try {
       opt.optimize(x, f);
     } catch (const std::exception&) {
-      // Budget or round-off stop: the best point seen is kept.
+      // Budget, stall or round-off stop: the best point seen is kept.
     }
+    running = nullptr;
   }
   if (best.values.empty()) {
     for (std::size_t j = 0; j < n; ++j) best.values.push_back(layout.slots[j].parameter.value);
@@ -386,6 +413,25 @@ Fitted FitModel(const std::vector<CaseScorer>& cases, const SeriesModel& model,
   return f;
 }
 
+/// Why the model cannot apply `model` (a combination it refuses, models::RequireCanRun), checked
+/// on every case at the starting values; "" when it can. A refused candidate is not fitted.
+std::string Refusal(const std::vector<CaseScorer>& cases, const SeriesModel& model,
+                    const std::vector<int>& active, const std::vector<SeriesParameter>& previous,
+                    const std::vector<double>& k_paper, const SeriesOptions& options) {
+  const Layout layout = MakeLayout(cases, model, active, previous, k_paper, options);
+  std::vector<double> values;
+  for (const Slot& s : layout.slots) values.push_back(s.parameter.value);
+  for (int i : active) {
+    try {
+      models::RequireCanRun(SceneOf(cases[static_cast<std::size_t>(i)], i, layout, values),
+                            models::ModelKind::kSpring);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+  }
+  return "";
+}
+
 /// The held-out prediction of case `j` from a model fitted without it: shared and per-pair
 /// values from `fitted`, the nominal speed, and (k per test) k tuned to its damage length.
 struct Prediction {
@@ -429,32 +475,49 @@ Prediction Predict(const std::vector<CaseScorer>& cases, int j, const Fitted& fi
 
 struct LeaveOneOut {
   double score = 0.0;
-  std::vector<Prediction> predictions;  ///< Per case.
+  std::vector<Prediction> predictions;  ///< Per case (complete unless stopped).
+  int folds = 0;                        ///< Folds computed.
+  bool stopped = false;  ///< The score passed `stop_at` before every fold was computed.
 };
 
+/// Fit on all but one test, predict it, for every test. The folds run on two worker threads in
+/// turn; once the held-out chi2 of the folds done reaches `stop_at` (the score a candidate must
+/// beat), the remaining folds are skipped: the candidate cannot pass, and its score is a lower
+/// bound.
 LeaveOneOut LeaveOneTestOut(const std::vector<CaseScorer>& cases, const Fitted& full,
                             const std::vector<double>& k_paper, const SeriesOptions& options,
-                            std::atomic<long>& runs, bool parallel) {
+                            std::atomic<long>& runs, bool parallel,
+                            double stop_at = std::numeric_limits<double>::infinity()) {
   const int n = static_cast<int>(cases.size());
-  auto fold = [&](int j) {
+  LeaveOneOut out;
+  out.predictions.resize(static_cast<std::size_t>(n));
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  std::mutex mutex;
+  double partial = 0.0;
+  auto fold = [&](int j, core::Trajectory&) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (partial >= stop_at) return;
+    }
     std::vector<int> active;
     for (int i : full.layout.active) {
       if (i != j) active.push_back(i);
     }
     const Fitted f = FitModel(cases, full.layout.model, active, full.parameters, k_paper, options,
                               "", options.heldout_evaluations, 1);
-    return Predict(cases, j, f, runs);
+    Prediction p = Predict(cases, j, f, runs);
+    const std::lock_guard<std::mutex> lock(mutex);
+    partial += p.chi2;
+    done[static_cast<std::size_t>(j)] = 1;
+    out.predictions[static_cast<std::size_t>(j)] = std::move(p);
   };
-  LeaveOneOut out;
-  out.predictions.resize(static_cast<std::size_t>(n));
-  if (parallel) {
-    std::vector<std::future<Prediction>> futures;
-    for (int j = 0; j < n; ++j) futures.push_back(std::async(std::launch::async, fold, j));
-    for (int j = 0; j < n; ++j) out.predictions[static_cast<std::size_t>(j)] = futures[j].get();
-  } else {
-    for (int j = 0; j < n; ++j) out.predictions[static_cast<std::size_t>(j)] = fold(j);
+  studies::RunIndexed(n, parallel ? kSeriesThreads : 1, fold, {});
+  for (int j = 0; j < n; ++j) {
+    if (!done[static_cast<std::size_t>(j)]) continue;
+    out.score += out.predictions[static_cast<std::size_t>(j)].chi2;
+    ++out.folds;
   }
-  for (const Prediction& p : out.predictions) out.score += p.chi2;
+  out.stopped = out.folds < n;
   return out;
 }
 
@@ -788,6 +851,18 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     paper[static_cast<std::size_t>(i)] = s;
   }
 
+  // Model runs and wall time per phase of the search (the profile of docs/series.md "Speed").
+  long runs_mark = runs.load();
+  auto mark_time = t0;
+  auto mark = [&](const std::string& phase, int round) {
+    const auto now = std::chrono::steady_clock::now();
+    const long now_runs = runs.load();
+    r.phases.push_back({phase, round, now_runs - runs_mark,
+                        std::chrono::duration<double>(now - mark_time).count()});
+    runs_mark = now_runs;
+    mark_time = now;
+  };
+  mark("paper's model (k tuned per test)", 0);
   const double log_n = std::log(r.data_count);
   SeriesModel model;
   Fitted current =
@@ -796,6 +871,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
   LeaveOneOut loo_current =
       LeaveOneTestOut(cases, current, k_paper, options, runs, options.parallel);
   r.loo_base = loo_current.score;
+  mark("series base: fit and leave-one-test-out", 0);
 
   double chi2_before_discovery = -1.0;  // the model's chi2 before its first generic term
   for (int round = 1; round <= options.max_rounds; ++round) {
@@ -809,6 +885,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     std::map<std::string, double> screen_drop;
     if (discover) {
       const Screening screening = Screen(cases, current, round, options.parallel);
+      mark("screening of the generic terms", round);
       for (std::size_t i = 0; i < screening.ranked.size(); ++i) {
         if (i < 12) r.screened.push_back(screening.ranked[i]);
         if (static_cast<int>(i) < options.screened_candidates) {
@@ -839,16 +916,21 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
         m.effects.push_back(term);
         new_effect = term;
       }
-      o.fitted = FitModel(cases, m, all, current.parameters, k_paper, options, new_effect,
-                          options.fit_evaluations, 2);
       SeriesCandidate& c = o.candidate;
       c.round = round;
       c.term = term;
+      c.loo_current = loo_current.score;
+      c.refused = Refusal(cases, m, all, current.parameters, k_paper, options);
+      if (!c.refused.empty()) {
+        c.verdict = "refused: " + c.refused;
+        return o;
+      }
+      o.fitted = FitModel(cases, m, all, current.parameters, k_paper, options, new_effect,
+                          options.fit_evaluations, 2);
       c.chi2 = o.fitted.fit.chi2;
       c.free_parameters = FreeParameters(o.fitted.layout);
       const int dp = c.free_parameters - FreeParameters(current.layout);
       c.delta_bic = dp * log_n + c.chi2;  // less the current chi2, once it is polished
-      c.loo_current = loo_current.score;
       if (screen_drop.count(term)) c.screen_delta_chi2 = screen_drop.at(term);
       for (const SeriesParameter& p : o.fitted.parameters) {
         if (p.scope == "series") c.shared.push_back(p);
@@ -874,9 +956,16 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
       for (const std::string& t : open) outcomes.push_back(evaluate(t));
     }
     const Fitted refit = options.parallel ? polished.get() : polish();
+    mark("candidate fits and the current model's refit", round);
     if (refit.fit.chi2 < current.fit.chi2) current = refit;
     for (Outcome& o : outcomes) {
       SeriesCandidate& c = o.candidate;
+      if (!c.refused.empty()) continue;
+      if (!(c.chi2 < kFailedObjective)) {
+        c.failed = true;
+        c.verdict = "failed: no run of the series finished in the fit";
+        continue;
+      }
       c.delta_bic -= current.fit.chi2;
       c.verdict = "dBIC " + Fixed(c.delta_bic, 1) + " above -" + Fixed(kScalarBicThreshold, 0);
     }
@@ -884,7 +973,8 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     // does is the justified term of lowest BIC.
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      if (outcomes[i].candidate.delta_bic < -kScalarBicThreshold) order.push_back(i);
+      const SeriesCandidate& c = outcomes[i].candidate;
+      if (c.refused.empty() && !c.failed && c.delta_bic < -kScalarBicThreshold) order.push_back(i);
     }
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return outcomes[a].candidate.delta_bic < outcomes[b].candidate.delta_bic;
@@ -897,12 +987,19 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
         c.verdict = "not checked: a term of lower BIC passed first";
         continue;
       }
-      o.loo = LeaveOneTestOut(cases, o.fitted, k_paper, options, runs, options.parallel);
+      o.loo = LeaveOneTestOut(cases, o.fitted, k_paper, options, runs, options.parallel,
+                              loo_current.score);
       c.loo = o.loo.score;
-      c.justified = c.loo < loo_current.score;
+      c.loo_folds = o.loo.folds;
+      c.justified = !o.loo.stopped && c.loo < loo_current.score;
       c.verdict = c.justified ? "justified" : "leave-one-test-out score does not improve";
+      if (o.loo.stopped) {
+        c.verdict += core::Format(" (stopped after %d of %zu folds: already above %.1f)",
+                                  o.loo.folds, cases.size(), loo_current.score);
+      }
       if (c.justified) best = static_cast<int>(i);
     }
+    mark("leave-one-test-out checks", round);
     for (const Outcome& o : outcomes) r.candidates.push_back(o.candidate);
     if (best < 0) break;
     Outcome& w = outcomes[static_cast<std::size_t>(best)];
@@ -1008,6 +1105,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     const core::Trajectory traj = models::Run(s, models::ModelKind::kSpring);
     const core::Summary sum = core::Summarize(traj, s);
     t.separated = sum.contact.separated;
+    t.target_peak_roll_rad = sum.target.peak_roll_rad;
     t.delta_v_peak_fitted_mps = sum.target.delta_v_peak_mps;
     core::Scenario sp = paper[static_cast<std::size_t>(i)];
     sp.solver.end_time_s = s.solver.end_time_s;
@@ -1027,6 +1125,8 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     r.tests.push_back(t);
   }
   for (Discovered& d : r.discovered) d.interpretation = InterpretTerms(d, cases.front().scene);
+  r.limits = ScalingLimits(r.tests);
+  mark("final model: errors, per-test tables", 0);
   r.model_runs = runs.load();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

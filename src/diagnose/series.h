@@ -96,11 +96,16 @@ struct SeriesCandidate {
   int free_parameters = 0;
   double delta_bic = 0.0;
   double loo_current = 0.0;  ///< Leave-one-out score of the current model.
-  double loo = 0.0;          ///< With the term.
+  double loo = 0.0;          ///< With the term (a lower bound when loo_folds < the tests).
+  int loo_folds = 0;         ///< Folds computed before the score passed loo_current.
   bool justified = false;
   std::string verdict;
   std::vector<SeriesParameter> shared;  ///< The fitted shared parameters.
   double screen_delta_chi2 = 0.0;       ///< Generic terms: linearised chi2 drop of the screening.
+  /// Why the model refuses the term with the current model (e.g. two models of the body's give
+  /// on its wheels): not fitted, chi2 and dBIC are not set. "" when the term was fitted.
+  std::string refused;
+  bool failed = false;  ///< No run of the series finished anywhere in the fit.
 };
 
 /// A generic term of the screening: its linearised effect on the series chi2, the nuisance
@@ -148,8 +153,25 @@ struct SeriesTestResult {
   /// The largest |delta-V| of the target over the run (an integrated accelerometer's reading),
   /// paper's model and final model [m/s].
   double delta_v_peak_paper_mps = 0.0, delta_v_peak_fitted_mps = 0.0;
-  bool separated = false;           ///< Final model: contact opened before the end.
-  double bullet_final_u_mps = 0.0;  ///< Final model: bullet forward speed at the end.
+  double target_peak_roll_rad = 0.0;  ///< Final model: target body roll (0: flat model).
+  bool separated = false;             ///< Final model: contact opened before the end.
+  double bullet_final_u_mps = 0.0;    ///< Final model: bullet forward speed at the end.
+};
+
+/// The smallest mean absolute error a model whose response scales with the closing speed can
+/// reach on the measurements (series_limits.h).
+struct SeriesLimit {
+  std::string quantity;    ///< "peak_ax", "delta_v", "duration", "peak_ax+delta_v".
+  std::string model;       ///< The scaling assumed, in words.
+  double floor_mae = 0.0;  ///< Smallest mean absolute relative error over the tests [-].
+};
+
+/// Model runs and wall time of one phase of the search (round 0: before or after the rounds).
+struct SeriesPhase {
+  std::string name;
+  int round = 0;
+  long runs = 0;
+  double seconds = 0.0;
 };
 
 struct SeriesResult {
@@ -172,6 +194,8 @@ struct SeriesResult {
   double speed_sigma_kph = 0.0, patch_sigma_m = 0.0;
   double seconds = 0.0;
   long model_runs = 0;
+  std::vector<SeriesPhase> phases;  ///< In order; their runs add up to model_runs.
+  std::vector<SeriesLimit> limits;  ///< Floors of the mean absolute errors under speed scaling.
 };
 
 /// Diagnoses `cases` together. Throws InputError for fewer than two cases, a case with neither

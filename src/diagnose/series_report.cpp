@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/text_format.h"
 #include "core/units.h"
@@ -66,6 +67,9 @@ std::string CandidateLine(const SeriesResult& r, const std::string& term) {
   bool added = false;
   for (const std::string& t : r.terms) added = added || t == term;
   // The last round that tried it: the term's own evidence there.
+  if (!c->refused.empty() || c->failed) {
+    return "`" + term + "` not added (" + core::Format("round %d: ", c->round) + c->verdict + ")";
+  }
   return "`" + term + "` " + (added ? "**added**" : "not added") +
          core::Format(" (round %d: ", c->round) + Params(c->shared) +
          core::Format("; dBIC %.1f", c->delta_bic) +
@@ -184,6 +188,107 @@ std::string MomentumBoundMarkdown(const SeriesResult& r, const std::string& h) {
   return md;
 }
 
+/// The final model's target roll per test, when it rolls.
+std::string RollLine(const SeriesResult& r) {
+  std::string out;
+  for (const SeriesTestResult& t : r.tests) {
+    if (t.target_peak_roll_rad == 0.0) continue;
+    out += (out.empty() ? "" : ", ") + t.id +
+           core::Format(" %.1f deg", std::abs(t.target_peak_roll_rad) * 180.0 / std::numbers::pi);
+  }
+  return out.empty() ? out : "; the final model's largest target roll: " + out;
+}
+
+/// What a parameter at the bound of its range says: the data ask for a value the range (a
+/// physical one) does not allow. The range is reported, not widened.
+std::string BoundNotes(const SeriesResult& r) {
+  std::string md;
+  for (const SeriesParameter& p : r.parameters) {
+    if (!p.at_bound || p.name == "closing_speed_kph" || p.name == "k_N_per_m") continue;
+    std::string why;
+    if (p.name == "fs_hz" || p.name == "fr_hz") {
+      why = core::Format(
+          "the data ask for a body-on-wheels frequency below %.2g Hz, softer than any car's "
+          "(a body's ride frequency is about 1-1.5 Hz). The range is not widened: in a model "
+          "whose forces scale with the closing speed the duration is one per bumper pair, and "
+          "a slower body is the only way such a model lengthens the contact towards Table 3's "
+          "0.82-1.10 s (\"What limits the fit\" below). The body term stands in part for the "
+          "duration's definition, not only for the cars",
+          p.value);
+    } else if (p.name == "zeta_s" || p.name == "zeta_r") {
+      why = core::Format(
+          "the least damping the range allows (%.2g): the data ask for a body that gives back "
+          "what it stores, more rebound than the damping of a car's suspension",
+          p.value);
+    } else {
+      why = "the data ask for a value beyond the range the library searches";
+    }
+    md += "- `" + p.name + "` at the bound of its range: " + why + ".\n";
+  }
+  return md.empty() ? md : md + "\n";
+}
+
+/// The floors of series_limits.h beside what the series reached.
+std::string LimitsMarkdown(const SeriesResult& r, const std::vector<SeriesErrorSummary>& errors,
+                           const std::string& h) {
+  if (r.limits.empty()) return "";
+  std::string md = h + "# What limits the fit\n\n";
+  md +=
+      "A linear contact spring, a linear body compliance and a friction proportional to the "
+      "normal force, with the tires in neutral, give forces that scale with the closing speed: "
+      "the target's peak a_x and delta-V grow in proportion to it and the duration does not "
+      "change with it (the series model's durations above are one per bumper pair). The "
+      "measurements alone then fix the smallest mean absolute error such a model can reach, "
+      "whatever its parameters (per pair, the best constant of proportionality; "
+      "src/diagnose/series_limits.h). The tires' Coulomb limits and the body roll's geometry "
+      "break the scaling only a little at these speeds.\n\n";
+  md += "| quantity | the model assumed | smallest mean abs error | series reached | goal |\n";
+  md += "|---|---|---|---|---|\n";
+  for (const SeriesLimit& l : r.limits) {
+    std::string reached = "-", goal = "-";
+    for (const SeriesErrorSummary& e : errors) {
+      if (e.quantity == l.quantity || (l.quantity == "delta_v (bound)" && e.quantity == "delta_v"))
+        reached = core::Format("%.1f %%", 100.0 * e.fitted_abs);
+      if (e.quantity == l.quantity && e.goal) goal = core::Format("%.0f %%", 100.0 * *e.goal);
+    }
+    if (l.quantity == "peak_ax+delta_v") {
+      double sum = 0.0;
+      for (const SeriesErrorSummary& e : errors) {
+        if (e.quantity == "peak_ax" || e.quantity == "delta_v") sum += e.fitted_abs;
+      }
+      reached = core::Format("%.1f %% (sum)", 100.0 * sum);
+      goal = "10 % (sum of 5 + 5)";
+    }
+    const std::string label = l.quantity == "peak_ax+delta_v" ? std::string("peak a_x + delta-V")
+                              : l.quantity == "delta_v (bound)"
+                                  ? std::string("delta-V, momentum bound alone")
+                                  : std::string(LabelOf(l.quantity));
+    md += "| " + label + " | " + l.model + core::Format(" | %.1f %% | ", 100.0 * l.floor_mae) +
+          reached + " | " + goal + " |\n";
+  }
+  md +=
+      "\nAt the nominal speeds these floors are above the goals for a_x and delta-V: only "
+      "speeds moved off their nominal values (within their prior), or a response that does not "
+      "scale with speed, can bring the series below them, and the ratio of a_x to delta-V, "
+      "which no speed changes, leaves their sum above the floor of the last row. The paper's "
+      "own k per test escapes the a_x floor by giving each test its own constant; the series "
+      "asks the evidence rule for it (`k_per_test` rows above).\n\n";
+  return md;
+}
+
+/// Model runs and wall time per phase of the search.
+std::string PhasesMarkdown(const SeriesResult& r, const std::string& h) {
+  if (r.phases.empty()) return "";
+  std::string md = h + "# Where the time goes\n\n";
+  md += "| round | phase | model runs | wall s |\n|---|---|---|---|\n";
+  for (const SeriesPhase& p : r.phases) {
+    if (p.runs == 0 && p.seconds < 0.05) continue;
+    md += (p.round > 0 ? core::Format("| %d | ", p.round) : std::string("| - | ")) + p.name +
+          core::Format(" | %ld | %.1f |\n", p.runs, p.seconds);
+  }
+  return md + "\n";
+}
+
 }  // namespace
 
 std::vector<SeriesErrorSummary> SeriesErrors(const SeriesResult& r) {
@@ -280,6 +385,7 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
     }
   }
   md += "\n";
+  md += BoundNotes(r);
 
   md += h + "# Candidate terms\n\n";
   md +=
@@ -291,6 +397,12 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "| round | term | shared parameters | chi2 | free | dBIC | leave-one-out (current -> "
       "with it) | verdict |\n|---|---|---|---|---|---|---|---|\n";
   for (const SeriesCandidate& c : r.candidates) {
+    if (!c.refused.empty() || c.failed) {
+      // Not fitted (refused) or no run finished: no chi2 to show.
+      md += core::Format("| %d | %s | - | - | - | - | - | ", c.round, c.term.c_str()) + c.verdict +
+            " |\n";
+      continue;
+    }
     md += core::Format("| %d | %s | ", c.round, c.term.c_str()) + Params(c.shared) +
           core::Format(" | %.1f | %d | %.1f | ", c.chi2, c.free_parameters, c.delta_bic) +
           (c.loo > 0.0 ? core::Format("%.1f -> %.1f", c.loo_current, c.loo) : std::string("-")) +
@@ -369,6 +481,7 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
             ? "**Goal met**: the one series model beats every Table 3 goal with its fit.\n\n"
             : "**Goal not met**: the series model misses at least one Table 3 goal (rows marked "
               "**no** above).\n\n";
+  md += LimitsMarkdown(r, errors, h);
 
   md += h + "# The paper's own account, weighed\n\n";
   md +=
@@ -379,7 +492,8 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "- *The target rolled on its suspension*: a body moving on its wheels is what "
       "`sprung_mass_compliance` lumps into a lateral compliance (the paper's Discussion asks "
       "for that two-degree-of-freedom body). " +
-      CandidateLine(r, "sprung_mass_compliance") + ".\n";
+      CandidateLine(r, "sprung_mass_compliance") + "; `body_roll` rolls each body on its " +
+      "suspension (docs/body-roll.md): " + CandidateLine(r, "body_roll") + RollLine(r) + ".\n";
   std::string slow;
   for (const char* id : {"M2", "O2"}) {
     const SeriesTestResult* t = TestOf(r, id);
@@ -515,6 +629,7 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       "the model's is the time to the first common velocity. A systematic difference in "
       "definition looks like a missing term and cannot be told apart from one with these "
       "data.\n\n";
+  md += PhasesMarkdown(r, h);
   return md;
 }
 

@@ -11,6 +11,7 @@
 #include "../shipped_scenes.h"
 #include "core/errors.h"
 #include "core/units.h"
+#include "diagnose/series_limits.h"
 #include "diagnose/series_synthetic.h"
 
 namespace sideswipe::diagnose {
@@ -93,6 +94,78 @@ TEST(SeriesDiscovery, ScreeningRanksTermsByALinearisedDropNoLargerThanTheChi2) {
     if (c.term.rfind("term_", 0) == 0) ++generic_candidates;
   }
   EXPECT_EQ(generic_candidates, kSeriesScreenedCandidates);
+}
+
+/// A test of one bumper pair with the given measured scalars (SI) and nominal speed.
+SeriesTestResult LimitTest(const std::string& pair, double speed_kph, double ax, double dv,
+                           double duration_s, double bound_mps) {
+  SeriesTestResult t;
+  t.pair = pair;
+  t.speed_nominal_kph = speed_kph;
+  t.bound_nominal_mps = bound_mps;
+  for (const auto& [name, value] :
+       {std::pair<std::string, double>{"peak_ax", ax}, {"delta_v", dv}, {"duration", duration_s}}) {
+    SeriesQuantityRow row;
+    row.quantity.name = name;
+    row.quantity.measured = value;
+    row.quantity.uncertainty = 1.0;
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+double FloorOf(const std::vector<SeriesLimit>& limits, const std::string& q) {
+  for (const SeriesLimit& l : limits) {
+    if (l.quantity == q) return l.floor_mae;
+  }
+  ADD_FAILURE() << "no limit for " << q;
+  return -1.0;
+}
+
+TEST(SeriesLimits, FloorsOfAModelThatScalesWithSpeed) {
+  // Pair A: a_x exactly proportional to speed (1 and 2 at 1 and 2 km/h), one duration, delta-V
+  // at its bound: every floor 0 there. Pair B: a_x 1 and 3 at 1 and 2 km/h; the best constant
+  // meets one test: c = 1 leaves |2 - 3| / 3 = 1/3, c = 1.5 leaves 0.5, so 1/3, or 1/12 over the
+  // four tests. Durations 1 and 1.5 s: at c = 1 s the second is off by 0.5 / 1.5 = 1/3, at
+  // c = 1.5 s the first by 0.5: 1/12 again. Delta-V 1.2 against a
+  // bound of 1 in pair B's first test: 0.2 / 1.2 above it whatever the share (at most 1), so
+  // 1/24 over the four. Exact but for round-off (1e-12).
+  const std::vector<SeriesTestResult> tests = {
+      LimitTest("A", 1.0, 1.0, 1.0, 1.0, 1.0), LimitTest("A", 2.0, 2.0, 1.0, 1.0, 1.0),
+      LimitTest("B", 1.0, 1.0, 1.2, 1.0, 1.0), LimitTest("B", 2.0, 3.0, 2.0, 1.5, 2.0)};
+  const std::vector<SeriesLimit> limits = ScalingLimits(tests);
+  EXPECT_NEAR(FloorOf(limits, "peak_ax"), (1.0 / 3.0) / 4.0, 1e-12);
+  EXPECT_NEAR(FloorOf(limits, "duration"), (1.0 / 3.0) / 4.0, 1e-12);
+  EXPECT_NEAR(FloorOf(limits, "delta_v (bound)"), (0.2 / 1.2) / 4.0, 1e-12);
+  // Pair B's delta-V share is capped at the whole bound: c = 1 leaves only the first test's 1/6.
+  EXPECT_NEAR(FloorOf(limits, "delta_v"), (0.2 / 1.2) / 4.0, 1e-12);
+}
+
+TEST(SeriesRefusal, TwoModelsOfTheBodysGiveAreNotFittedTogether) {
+  // body_roll and sprung_mass_compliance are refused together (models::RequireCanRun): once one
+  // is in the model, the other must be listed "refused: ..." naming the key, and not fitted.
+  SeriesOptions o;
+  o.terms = {"sprung_mass_compliance", "body_roll"};
+  o.max_rounds = 2;
+  o.fit_evaluations = 40;
+  o.heldout_evaluations = 10;
+  o.parallel = false;
+  MeasuredCase a{LoadTest("O2"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
+  const SeriesResult r = DiagnoseSeries({a, b}, o);
+  ASSERT_EQ(r.terms.size(), 1u) << "round 1 added no body term on O2 and O4";
+  const std::string other =
+      r.terms.front() == "body_roll" ? "sprung_mass_compliance" : std::string("body_roll");
+  bool seen = false;
+  for (const SeriesCandidate& c : r.candidates) {
+    if (c.round != 2 || c.term != other) continue;
+    seen = true;
+    EXPECT_EQ(c.verdict.rfind("refused: ", 0), 0u) << c.verdict;
+    EXPECT_NE(c.refused.find("sprung_frequency_hz"), std::string::npos) << c.refused;
+    EXPECT_EQ(c.chi2, 0.0);
+    EXPECT_TRUE(c.shared.empty());
+    EXPECT_FALSE(c.justified);
+  }
+  EXPECT_TRUE(seen);
 }
 
 TEST(SeriesInput, OneCaseIsRefused) {
