@@ -70,6 +70,14 @@ double FeatureValue(int feature, const TermInputs& in, int vehicle) {
       return in.axle_vy_mps;
     case 26:
       return in.axle_vy_mps * in.axle_load_N;
+    // Truth features (core/generic_terms.cpp): a quadratic drag's speed term, the sign of the
+    // overlap rate, the normal force while the bumpers unload (smoothed as the signs).
+    case 27:
+      return b.u_mps * std::abs(b.u_mps);
+    case 28:
+      return c * std::tanh(in.overlap_rate_mps / kSignSpeedScale_mps);
+    case 29:
+      return fn * 0.5 * (1.0 - std::tanh(in.overlap_rate_mps / kSignSpeedScale_mps));
     default:
       return 0.0;
   }

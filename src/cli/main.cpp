@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
   synth_cmd
       ->add_option("--effect", synth.effect,
                    "Effect name (library, or braked_target, cornering_tires, "
-                   "speed_friction), or none")
+                   "speed_friction, bullet_drag, braked_bullet, load_friction, quadratic_drag, "
+                   "loading_friction, rebound_push), or none")
       ->capture_default_str();
   synth_cmd->add_option("--param", synth.params, "Effect parameter name=value (repeatable)")
       ->allow_extra_args(false);

@@ -9,6 +9,11 @@
 
 namespace sideswipe::core {
 
+namespace {
+/// Names of the features only synth's truths use.
+constexpr std::string_view kTruthFeaturePrefix = "truth_";
+}  // namespace
+
 std::string_view PlaceBody(TermPlace place) {
   const int p = static_cast<int>(place);
   if (place == TermPlace::kBulletTires) return "bullet";
@@ -75,6 +80,12 @@ const std::vector<TermFeature>& TermFeatures() {
       {"alpha*load", "N rad", kA, "the axle's slip angle times its load"},
       {"vy", "m/s", kA, "the axle's lateral slip velocity"},
       {"vy*load", "N m/s", kA, "the axle's lateral slip velocity times its load"},
+      // Truth features (the prefix kTruthFeaturePrefix): synth's truths made after the discovery
+      // code, of kinds it holds no feature for (docs/diagnosis.md "Proof outside the library").
+      // No place takes them (FeatureAllowed), so neither a scene nor the discovery can use them.
+      {"truth_u_abs_u", "m2/s2", kV, "the vehicle's forward speed times its magnitude"},
+      {"truth_sgn_dd", "-", kC, "the sign of the overlap rate (loading +, unloading -)"},
+      {"truth_fn_unloading", "N", kC, "the normal force while the overlap shrinks"},
   };
   return kFeatures;
 }
@@ -89,6 +100,9 @@ int FindTermFeature(std::string_view name) {
 
 bool FeatureAllowed(TermPlace place, int feature) {
   if (feature < 0 || feature >= static_cast<int>(TermFeatures().size())) return false;
+  if (TermFeatures()[static_cast<std::size_t>(feature)].name.rfind(kTruthFeaturePrefix, 0) == 0) {
+    return false;
+  }
   const TermDomain d = TermFeatures()[static_cast<std::size_t>(feature)].domain;
   if (place == TermPlace::kBulletTires || place == TermPlace::kTargetTires) {
     return d == TermDomain::kAxle;

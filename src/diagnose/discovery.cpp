@@ -286,7 +286,8 @@ std::string InterpretTerms(const Discovered& d, const core::Scenario& scene) {
     out << (i == 0 ? " " : "; and ");
     if (name.rfind("sgn_", 0) == 0 && name != "fn*sgn_vs") {
       out << "of constant size " << Sig(std::abs(t.coefficient)) << " " << t.unit << " that "
-          << (t.coefficient < 0.0 ? "opposes" : "follows") << " " << f.meaning.substr(12)
+          << (t.coefficient < 0.0 ? "opposes" : "follows") << " "
+          << f.meaning.substr(12, f.meaning.find(" (friction-like)") - 12)
           << (t.coefficient < 0.0 ? " (friction-like, as a dragging brake or tire would give"
                                   : " (")
           << (d.direction == "x" && !contact
@@ -481,8 +482,67 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
                                 chi2_now - ranked[i].first});
       }
     }
-    if (ranked.size() > static_cast<std::size_t>(kVerifiedCandidates))
-      ranked.resize(kVerifiedCandidates);
+    // A one-step nonlinear screen: the kNonlinearScreen best by the linear drop are each run in
+    // full at their linear estimate (k at its own), and ranked by that run's chi2. A large
+    // missing force (a brake of a tenth of a vehicle's weight) changes when the contact sticks
+    // and how far the vehicles travel, so the linear drop misranks it; one run at the estimate
+    // sees what the force really does.
+    {
+      const std::size_t n_nl = std::min(ranked.size(), static_cast<std::size_t>(kNonlinearScreen));
+      std::vector<double> actual(n_nl, kFailedObjective);
+      auto nl_probe = [&](std::size_t parity) {
+        for (std::size_t i = parity; i < n_nl; i += 2) {
+          Eigen::VectorXd coef;
+          SolveLs(r, k_col, cols, {ranked[i].second}, &coef);
+          const Column& c = cols[static_cast<std::size_t>(ranked[i].second)];
+          core::Scenario s = model;
+          stiffness.set(s, std::clamp(k_now + coef[0], k_now / 1.6, k_now * 1.6));
+          s.effects.terms.push_back({c.place, c.feature, coef[1]});
+          try {
+            actual[i] = chi2_of(s);
+          } catch (const std::exception&) {
+          }
+          ++runs;
+        }
+      };
+      if (options.parallel && n_nl > 1) {
+        auto f1 = std::async(std::launch::async, nl_probe, 1);
+        nl_probe(0);
+        f1.get();
+      } else {
+        nl_probe(0);
+        nl_probe(1);
+      }
+      // The linear drop of a column scales its run's chi2 into the linear ranking's terms.
+      for (std::size_t i = 0; i < n_nl; ++i) ranked[i].first = actual[i] - chi2_model + chi2_now;
+      std::sort(ranked.begin(), ranked.begin() + static_cast<long>(n_nl));
+      ranked.resize(n_nl);
+    }
+    // The best kVerifiedCandidates overall, and the best of each other place whose linear drop
+    // is at least kPlaceDropShare of the best: the columns of one place are strongly correlated
+    // (a force on the target that grows with the overlap, its travel or the normal force), and a
+    // far-from-linear case (a large missing force) must not let them crowd out the place where
+    // the force really acts, which only a full fit can tell.
+    {
+      std::vector<std::pair<double, int>> kept;
+      std::vector<int> per_place(core::kTermPlaceCount, 0);  // candidates kept per place
+      const double best_drop = ranked.empty() ? 0.0 : chi2_now - ranked.front().first;
+      int extra = 0;
+      for (std::size_t i = 0; i < ranked.size(); ++i) {
+        const auto place =
+            static_cast<std::size_t>(cols[static_cast<std::size_t>(ranked[i].second)].place);
+        if (i < static_cast<std::size_t>(kVerifiedCandidates)) {
+          kept.push_back(ranked[i]);
+          per_place[place] = kVerifiedCandidates;  // a place of the best ones needs no more
+        } else if (per_place[place] < kPerPlaceCandidates && extra < kExtraPlaceCandidates &&
+                   chi2_now - ranked[i].first >= kPlaceDropShare * best_drop) {
+          kept.push_back(ranked[i]);
+          ++per_place[place];
+          ++extra;
+        }
+      }
+      ranked = kept;
+    }
     // The law candidates are screened by full runs at a few values (a tire law about a
     // representative one); the best kVerifiedLawCandidates of them are verified.
     std::vector<std::pair<double, GenericTerm>> laws;

@@ -34,8 +34,15 @@
 
 namespace sideswipe::diagnose {
 
-inline constexpr int kMaxDiscoveredTerms = 3;      ///< Terms added at most.
-inline constexpr int kVerifiedCandidates = 4;      ///< Best screened candidates fitted in full.
+inline constexpr int kMaxDiscoveredTerms = 3;  ///< Terms added at most.
+inline constexpr int kVerifiedCandidates = 4;  ///< Best screened candidates fitted in full.
+/// Besides those, the best kPerPlaceCandidates of each other place (kExtraPlaceCandidates in all)
+/// are fitted in full when their chi2 drop is at least kPlaceDropShare of the best one's.
+inline constexpr int kPerPlaceCandidates = 2;
+inline constexpr int kExtraPlaceCandidates = 4;
+/// Best linear candidates run in full at their linear estimate to rank them.
+inline constexpr int kNonlinearScreen = 24;
+inline constexpr double kPlaceDropShare = 0.5;
 inline constexpr int kScreenStride = 4;            ///< Every n-th sample of the screening residual.
 inline constexpr double kScreenForceShare = 0.03;  ///< Screening step: share of peak normal force.
 inline constexpr double kScreenFrictionShare = 0.03;  ///< Screening step of the friction scale.

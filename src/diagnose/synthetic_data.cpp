@@ -49,6 +49,11 @@ const std::vector<std::pair<std::string, std::string>>& TruthEffects() {
       {"bullet_drag", "bullet_drag_N_s_per_m"},
       {"braked_bullet", "braked_bullet_mu"},
       {"load_friction", "friction_load_slope_per_kN"},
+      // Truths of kinds the term library holds no feature for (truth features, core/
+      // generic_terms.cpp), added after the discovery's last change.
+      {"quadratic_drag", "bullet_drag_N_s2_per_m2"},
+      {"loading_friction", "friction_loading_share"},
+      {"rebound_push", "rebound_push_share"},
   };
   return kTruths;
 }
@@ -57,7 +62,11 @@ namespace {
 
 /// The generic-term truths: a viscous drag -c*u on the bullet; a brake -mu_b*W*sgn(u) on the
 /// bullet (the smoothed sign of the term library); an inter-vehicle friction coefficient times
-/// (1 + slope * F_n).
+/// (1 + slope * F_n); and, of truth features no place of the library takes: a drag on the bullet
+/// that grows with the square of its speed (-c*u*|u|, a scrubbing part); a friction coefficient
+/// times (1 + share * sgn(overlap rate)), higher while the bumper digs in than while it unloads; a
+/// bumper that pushes back at rebound, the normal force times (1 + share) while the overlap
+/// shrinks.
 void AddTermTruth(core::Scenario& s, const std::string& name, double v) {
   using core::TermPlace;
   if (name == "bullet_drag") {
@@ -67,6 +76,14 @@ void AddTermTruth(core::Scenario& s, const std::string& name, double v) {
                                -v * s.bullet.mass_kg * core::units::kG_mps2});
   } else if (name == "load_friction") {
     s.effects.terms.push_back({TermPlace::kContactFriction, core::FindTermFeature("fn"), v / 1e3});
+  } else if (name == "quadratic_drag") {
+    s.effects.terms.push_back({TermPlace::kBulletX, core::FindTermFeature("truth_u_abs_u"), -v});
+  } else if (name == "loading_friction") {
+    s.effects.terms.push_back(
+        {TermPlace::kContactFriction, core::FindTermFeature("truth_sgn_dd"), v});
+  } else if (name == "rebound_push") {
+    s.effects.terms.push_back(
+        {TermPlace::kContactNormal, core::FindTermFeature("truth_fn_unloading"), v});
   }
 }
 

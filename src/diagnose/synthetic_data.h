@@ -25,7 +25,10 @@ inline constexpr double kSynthEnd_s = 1.8;         ///< Record end after first c
 /// braked_target (braked_target_mu), cornering_tires (cornering_coefficient_per_rad),
 /// speed_friction (friction_speed_slope_s_per_m); and, made of generic terms, bullet_drag
 /// (bullet_drag_N_s_per_m), braked_bullet (braked_bullet_mu), load_friction
-/// (friction_load_slope_per_kN: mu_slide times 1 + slope * F_n in kN).
+/// (friction_load_slope_per_kN: mu_slide times 1 + slope * F_n in kN); and of truth features the
+/// discovery never offers: quadratic_drag (bullet_drag_N_s2_per_m2: -c*u*|u| on the bullet),
+/// loading_friction (friction_loading_share: mu_slide times 1 + share * sgn(overlap
+/// rate)), rebound_push (rebound_push_share: the normal force times 1 + share while unloading).
 const std::vector<std::pair<std::string, std::string>>& TruthEffects();
 
 struct SynthOptions {

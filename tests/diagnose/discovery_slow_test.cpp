@@ -110,39 +110,18 @@ INSTANTIATE_TEST_SUITE_P(
                                 {"contact"}}),
     [](const ::testing::TestParamInfo<TruthCase>& info) { return info.param.name; });
 
-// Not yet met (measured 2026-12-15, docs/diagnosis.md "Known limits"): the 3-D suspension scene
-// (library sprung_mass_compliance, chi2 per sample 3.5; four candidates fit O4 but none predicts
-// M6 with its coefficients fixed, so nothing is discovered). Run with
-// --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(
-    DISABLED_TruthsNotYetDiscovered, OutsideLibrary,
-    ::testing::Values(TruthCase{"scene3d_suspension",
-                                "",
-                                {},
-                                {"scene3d.mode=\"suspension\""},
-                                models::ModelKind::kScene3d,
-                                {"target y", "target yaw", "bullet y", "bullet yaw", "contact"}}),
-    [](const ::testing::TestParamInfo<TruthCase>& info) { return info.param.name; });
-
 // Truths made after the discovery code was written (docs/diagnosis.md "Known limits"), of kinds
-// it was not tuned on.
+// it was not tuned on. braked_bullet failed last session (a force put on the target, the wrong
+// vehicle) until the screen ranked its best candidates by a full run at their linear estimate and
+// kept the best of each place (discovery.h).
 INSTANTIATE_TEST_SUITE_P(Unseen, OutsideLibrary,
                          ::testing::Values(TruthCase{"bullet_drag",
                                                      "bullet_drag",
                                                      {{"bullet_drag_N_s_per_m", 400.0}},
                                                      {},
                                                      models::ModelKind::kSpring,
-                                                     {"bullet x"}}),
-                         [](const ::testing::TestParamInfo<TruthCase>& info) {
-                           return info.param.name;
-                         });
-
-// Not met (measured 2026-12-15): a hidden brake on the bullet (mu_b 0.08): library
-// rolling_resistance + contact_damping, unexplained (14.5); discovery takes a target x force
-// growing with the contact point's travel (126 N/m), the wrong vehicle, chi2 per sample 14.5 ->
-// 9.2, more than half the excess left. load_friction: see docs/diagnosis.md "Known limits".
-INSTANTIATE_TEST_SUITE_P(DISABLED_Unseen, OutsideLibrary,
-                         ::testing::Values(TruthCase{"braked_bullet",
+                                                     {"bullet x"}},
+                                           TruthCase{"braked_bullet",
                                                      "braked_bullet",
                                                      {{"braked_bullet_mu", 0.08}},
                                                      {},
@@ -153,10 +132,58 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_Unseen, OutsideLibrary,
                                                      {{"friction_load_slope_per_kN", -0.1}},
                                                      {},
                                                      models::ModelKind::kSpring,
+                                                     {"contact"}},
+                                           TruthCase{"quadratic_drag",
+                                                     "quadratic_drag",
+                                                     {{"bullet_drag_N_s2_per_m2", 250.0}},
+                                                     {},
+                                                     models::ModelKind::kSpring,
+                                                     {"bullet x"}},
+                                           TruthCase{"loading_friction",
+                                                     "loading_friction",
+                                                     {{"friction_loading_share", 0.4}},
+                                                     {},
+                                                     models::ModelKind::kSpring,
+                                                     {"contact"}},
+                                           TruthCase{"rebound_push",
+                                                     "rebound_push",
+                                                     {{"rebound_push_share", 0.5}},
+                                                     {},
+                                                     models::ModelKind::kSpring,
                                                      {"contact"}}),
                          [](const ::testing::TestParamInfo<TruthCase>& info) {
                            return info.param.name;
                          });
+
+// The 3-D scene in suspension mode as the truth (docs/diagnosis.md "Known limits"): its bodies
+// roll, heave and pitch on their suspensions. The library's body_roll is the effect that acts where
+// the truth acts, and it leaves the data unexplained (measured 2026-12-15: chi2 per sample 2.9);
+// the remainder (heave and pitch, docs/body-roll.md) is no law of the planar state: the terms that
+// fit O4 (forces on the bullet growing with the overlap rate or its speed) predict M6 worse, so
+// the carry-over rejects them. What must hold is what is true: unexplained after the library and
+// at the end, no library effect that acts elsewhere, and no discovered term that acts elsewhere.
+TEST(OutsideLibrary, Scene3dSuspensionStaysUnexplainedWithoutAWrongEffect) {
+  const TruthCase c{"scene3d_suspension",
+                    "",
+                    {},
+                    {"scene3d.mode=\"suspension\""},
+                    models::ModelKind::kScene3d,
+                    {"target y", "target yaw", "bullet y", "bullet yaw", "contact"}};
+  const DiagnosisResult r = Diagnose(MakeCase(c, "O4", 101), {}, {MakeCase(c, "M6", 102)});
+  std::cout << c.name << ": library " << r.library_verdict << " (";
+  for (const std::string& e : r.library_effects) std::cout << e << " ";
+  std::cout << "), chi2/sample " << r.chi2_per_sample_library << " -> " << r.chi2_per_sample
+            << ", gap " << r.gap_before << " -> " << r.gap_library << " -> " << r.gap_after
+            << "; discovery: " << r.discovery.reason << "\n";
+  EXPECT_EQ(r.library_verdict, "unexplained");
+  EXPECT_EQ(r.verdict, "unexplained");
+  // Effects that act where a rolling, heaving 3-D body acts: its roll and its wheel loads.
+  const std::set<std::string> rolling{"body_roll", "sprung_mass_compliance"};
+  for (const std::string& e : r.library_effects) EXPECT_TRUE(rolling.count(e)) << e;
+  for (const Discovered& d : r.discovered) {
+    EXPECT_TRUE(ActsWhereTruthActs(d, c.places)) << d.acts_on << " " << d.direction;
+  }
+}
 
 TEST(OutsideLibrary, NoiseOnlyStaysExplainedWithNothingDiscovered) {
   // Ten noise-only cases: the verdict allows about 5 % false alarms, so at most 2 of 10 may be

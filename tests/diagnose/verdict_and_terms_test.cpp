@@ -12,8 +12,10 @@
 #include "core/generic_terms.h"
 #include "core/scenario_loader.h"
 #include "core/trajectory_summary.h"
+#include "core/units.h"
 #include "diagnose/adequacy.h"
 #include "diagnose/gap.h"
+#include "diagnose/synthetic_data.h"
 #include "models/model_run.h"
 
 namespace sideswipe::diagnose {
@@ -214,6 +216,33 @@ TEST(TruthEffects, BrakedTargetHoldsTheTargetBack) {
   for (const core::Sample& s : a.samples)
     max_u_free = std::max(max_u_free, std::abs(s.target.u_mps));
   EXPECT_GT(max_u_free, 0.2);
+}
+
+TEST(TruthEffects, QuadraticDragIsATruthFeatureThatActsAsItsLaw) {
+  // synth's quadratic_drag uses a truth feature: no place of the term library takes it (a scene
+  // cannot name it, the discovery never offers it), and at first contact it decelerates the
+  // bullet by c u0^2 / m beyond the base run.
+  const int f = core::FindTermFeature("truth_u_abs_u");
+  ASSERT_GE(f, 0);
+  for (int p = 0; p < core::kTermPlaceCount; ++p) {
+    EXPECT_FALSE(core::FeatureAllowed(static_cast<core::TermPlace>(p), f)) << p;
+  }
+  EXPECT_THROW(core::ParseTerms(core::TermPlace::kBulletX, "-100*truth_u_abs_u", "k"),
+               core::InputError);
+  const core::Scenario base = LoadTest("O4");
+  SynthOptions o;
+  o.effect = "quadratic_drag";
+  o.params = {{"bullet_drag_N_s2_per_m2", 250.0}};
+  const core::Scenario dragged = SynthScenario(base, o);
+  const core::Trajectory a = models::Run(base, models::ModelKind::kSpring);
+  const core::Trajectory b = models::Run(dragged, models::ModelKind::kSpring);
+  ASSERT_GT(a.samples.size(), 2u);
+  const double u0 = a.samples.front().bullet.u_mps;
+  const double expected_mps2 = -250.0 * u0 * u0 / base.bullet.mass_kg;
+  // At the first sample the contact force of both runs is the same (zero overlap); 1 % covers
+  // the sample's own time step.
+  const double extra_mps2 = b.samples.front().bullet.ax_mps2 - a.samples.front().bullet.ax_mps2;
+  EXPECT_NEAR(extra_mps2, expected_mps2, 0.01 * std::abs(expected_mps2));
 }
 
 }  // namespace
