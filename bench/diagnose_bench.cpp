@@ -71,6 +71,13 @@ BENCHMARK_CAPTURE(DiagnoseTruth, SpeedFrictionO4, "speed_friction", "friction_sp
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
+// A truth of a feature the term library does not offer (docs/diagnosis.md "Proof outside the
+// library").
+BENCHMARK_CAPTURE(DiagnoseTruth, LoadingFrictionO4, "loading_friction", "friction_loading_share",
+                  0.4)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 void BM_SeriesSevenScalarTestsSmallBudget(benchmark::State& state) {
   std::vector<diagnose::MeasuredCase> cases;
