@@ -188,7 +188,8 @@ double ContactHeight_m(const FrameSnapshot& frame, const PresentationStyle& styl
 
 }  // namespace
 
-void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh) {
+void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh,
+                    bool on_bevel) {
   std::vector<Point2> points = frame.contact.damage_trace_target_m;
   if (points.empty()) return;
   if (points.size() == 1) points.push_back({points[0].x + 0.01, points[0].y});
@@ -209,6 +210,7 @@ void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, 
     }
     // Repeated on the bevel along the side's top edge, which a raised camera sees past the
     // striking vehicle.
+    if (!on_bevel) continue;
     const double hw = 0.5 * frame.target.width_m, ch = kChamfer_m, out = 0.005;
     const double ta = profile.Top(a.x), tb = profile.Top(b.x);
     mesh.Quad(pose.At(a.x, side * (hw + out), ta - ch), pose.At(b.x, side * (hw + out), tb - ch),

@@ -57,7 +57,9 @@ Eigen::Vector3d EyeOf(const Camera& camera);
 void AddPresentationGround(const FrameSnapshot& frame, const Camera& camera,
                            const PresentationStyle& style, TriangleBatch& out);
 void AddVehicleShadow(const VehicleSnapshot& v, const PresentationStyle& style, TriangleBatch& out);
-void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh);
+/// `on_bevel` false: the scrape on the side only, without its copy on the bevel for raised cameras.
+void AddDamageTrace(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh,
+                    bool on_bevel = true);
 void AddContactForce(const FrameSnapshot& frame, const PresentationStyle& style, LitMesh& mesh);
 
 /// All triangles of `frame` in the presentation view seen by `camera` (for the sky and the

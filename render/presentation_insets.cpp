@@ -116,7 +116,8 @@ void BuildInsetGeometry(const FrameSnapshot& frame, const Inset& inset,
   AddVehicleShadow(frame.target, style, out);
   LitMesh mesh(out, style.lighting);
   AddVehicleMesh(frame.target, style.look, mesh);
-  AddDamageTrace(frame, style, mesh);
+  // Square to the side, the scrape is seen where it is: no copy on the bevel above it.
+  AddDamageTrace(frame, style, mesh, false);
   if (inset.kind == InsetKind::kDamage) {
     AddSideRuler(frame, style, out);
   } else {
