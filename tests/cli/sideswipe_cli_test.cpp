@@ -320,6 +320,22 @@ TEST_F(SideswipeCliTest, DigitizeFindsBothCarsInEveryRenderedFrame) {
   EXPECT_EQ(CsvRows(Read(frames / "digitized.csv")).size(), 7u);
 }
 
+TEST_F(SideswipeCliTest, DigitizeFindsBothCarsInFramesRenderedWithoutAntialiasing) {
+  // --samples 1, the setting docs/rendering.md names for digitising folders.
+  const fs::path frames = dir_ / "frames";
+  ASSERT_EQ(Run("render " + ShippedScene("O3") +
+                " --size 320x180 --fps 20 --end-s 0.3 --scale-mm-per-px 32 --samples 1 --out '" +
+                frames.string() + "/'"),
+            0)
+      << err_;
+  ASSERT_EQ(Run("digitize '" + frames.string() + "' --scale-mm-per-px 32 --fps 20"), 0) << err_;
+  EXPECT_NE(out_.find("bullet markers in 7, target in 7"), std::string::npos) << out_;
+  // Only 1, 2 and 4 samples exist: anything else is refused, naming the option and the value.
+  EXPECT_EQ(Run("render " + ShippedScene("O3") + " --samples 3 --out '" + frames.string() + "/'"),
+            2);
+  EXPECT_NE(err_.find("--samples: got 3, expected 1, 2 or 4"), std::string::npos) << err_;
+}
+
 TEST_F(SideswipeCliTest, SynthWithoutNoiseIsTheModelsFilteredChannel) {
   ASSERT_EQ(Run("simulate " + ShippedScene("O3") + " --out '" + Out().string() + "'"), 0) << err_;
   const double peak_g = json::parse(Read(Out() / "summary.json"))["target"]["peak_ax_g"];
