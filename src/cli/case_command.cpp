@@ -133,11 +133,7 @@ int RunCase(const CaseCommandOptions& options) {
     throw core::InputError("--threads", std::to_string(options.threads), "at least 1");
   }
   models::RequireCanRun(scenario, models::ModelKind::kSpring);
-  if (!scenario.measured.damage_length_m) {
-    throw core::InputError(scenario.source_file + ": measured.damage_length", "nothing",
-                           "the damage length measured on the struck car, the evidence a case "
-                           "reconstructs from");
-  }
+  studies::EvidenceOf(scenario);  // a case without a damage length is bad input, before any run
   const fs::path dir =
       options.out_dir.empty() ? fs::path("out") / scenario.id / "case" : fs::path(options.out_dir);
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
@@ -158,7 +154,7 @@ int RunCase(const CaseCommandOptions& options) {
     co.threads = options.threads;
     co.progress = [&bar](int done, int total) { bar.Update(done, total); };
     co.step = [&bar](const std::string& what) {
-      if (what != "reconstruction") {
+      if (what.rfind("reconstruction", 0) != 0) {
         bar.Finish();
         std::cerr << "case " << what << "\n";
       }
@@ -186,15 +182,24 @@ int RunCase(const CaseCommandOptions& options) {
     if (!study.no_solution.empty()) {
       std::cout << "case " << scenario.id << ": " << study.no_solution << "\n";
     } else {
-      const studies::ReconstructResult& r = study.reconstruction;
+      const studies::PosteriorResult& r = study.reconstruction;
       std::cout << Format(
-          "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% interval over %d of %d "
-          "samples), struck car delta-V %.1f-%.1f km/h, peak a_x %.2f-%.2f g\n",
+          "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% posterior interval, "
+          "effective sample size %.0f of %d), struck car delta-V %.1f-%.1f km/h, peak a_x "
+          "%.2f-%.2f g\n",
           scenario.id.c_str(), r.closing_speed_mps.p5 / kKph_mps,
-          r.closing_speed_mps.p95 / kKph_mps, r.closing_speed_mps.p50 / kKph_mps, r.solved,
-          static_cast<int>(r.samples.size()), r.target_delta_v_mps.p5 / kKph_mps,
+          r.closing_speed_mps.p95 / kKph_mps, r.closing_speed_mps.p50 / kKph_mps,
+          r.effective_samples, r.options.samples, r.target_delta_v_mps.p5 / kKph_mps,
           r.target_delta_v_mps.p95 / kKph_mps, r.peak_target_ax_mps2.p5 / kG_mps2,
           r.peak_target_ax_mps2.p95 / kG_mps2);
+      if (!study.few_samples.empty())
+        std::cout << "case " << scenario.id << ": " << study.few_samples << "\n";
+    }
+    if (!study.braking.empty()) {
+      std::cout << "case " << scenario.id << ": braking: "
+                << (study.braking_note.empty() ? "no hypothesis reproduces the evidence"
+                                               : study.braking_note)
+                << "\n";
     }
     for (const std::string& w : files.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
     if (!input.animation.rendered) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/braking_question_section.h"
 #include "core/driver_inputs.h"
 #include "core/evidence_section.h"
 #include "core/generic_terms.h"
@@ -268,6 +269,8 @@ struct Scenario {
   EvidenceParams evidence;     ///< [evidence]: core/evidence_section.h.
   DriverInputs bullet_driver;  ///< [bullet.driver] (core/driver_inputs.h)
   DriverInputs target_driver;  ///< [target.driver]
+  /// [braking_question]: core/braking_question_section.h
+  BrakingQuestion braking_question;
   /// The driver inputs of vehicle 0 (bullet) or 1 (target).
   const DriverInputs& Driver(int vehicle) const {
     return vehicle == 0 ? bullet_driver : target_driver;

@@ -149,9 +149,10 @@ Sections ReadScene(const std::string& path) {
     if (const toml::table* table = node.as_table()) {
       if (IsIn(key, ReservedSections()) || key == "uncertainty") continue;  // uncertainty_section
       if (key == "evidence") continue;                                      // evidence_section
+      if (key == "braking_question") continue;  // braking_question_section
       if (!IsIn(key, SceneSections())) {
         throw InputError(path + ": [" + key + "]", "an unknown section",
-                         "one of " + SectionList() + ", uncertainty, evidence");
+                         "one of " + SectionList() + ", uncertainty, evidence, braking_question");
       }
       for (const auto& [sub_key, sub_node] : *table) {
         const std::string sub(sub_key.str());
@@ -637,6 +638,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   const ResolvedSection tires = ResolveSection(sections.at("tires"), "tires", path, "tires");
   s.tires.mu = tires.Number("mu", s.tires.mu);
   LoadDriverSections(path, overrides, s);  // [bullet.driver], [target.driver]: driver_section.h
+  s.braking_question = LoadBrakingQuestion(path, s.tires.mu);  // braking_question_section.h
 
   const ResolvedSection measured =
       ResolveSection(sections.at("measured"), "measured", path, "measured");

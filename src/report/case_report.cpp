@@ -1,6 +1,7 @@
 // The case report's HTML page (see case_report.h).
 #include "report/case_report.h"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -56,14 +57,23 @@ std::string PlotImg(const std::filesystem::path& plot_dir, const std::string& na
          "</figcaption></figure>";
 }
 
-std::string Kph(double mps) { return Format("%.1f", mps / kKph_mps); }
-std::string Gees(double mps2) { return Format("%.2f", mps2 / kG_mps2); }
+/// A number the page shows, marked with the SI value results.json holds for it (the <data>
+/// element), so a reader or a test can find each in results.json.
+std::string Num(double si, double scale, const char* format) {
+  if (!std::isfinite(si)) return "&ndash;";
+  return Format("<data value=\"%.17g\">", si) + Format(format, si / scale) + "</data>";
+}
+std::string Kph(double mps) { return Num(mps, kKph_mps, "%.1f"); }
+std::string Gees(double mps2) { return Num(mps2, kG_mps2, "%.2f"); }
 
 std::string Interval(const Percentiles& p, double scale, const char* format) {
   if (std::isnan(p.p50)) return "&ndash;";
-  return Format(format, p.p5 / scale) + " &ndash; " + Format(format, p.p95 / scale) + " (median " +
-         Format(format, p.p50 / scale) + ")";
+  return Num(p.p5, scale, format) + " &ndash; " + Num(p.p95, scale, format) + " (median " +
+         Num(p.p50, scale, format) + ")";
 }
+
+/// An evidence check's numbers are in its display unit; results.json holds them so.
+std::string Shown(double value, const char* format) { return Num(value, 1.0, format); }
 
 /// The time histories of the median case: contact forces and the target's accelerations.
 std::optional<std::string> PlotTimeHistories(const std::filesystem::path& dir,
@@ -122,7 +132,8 @@ void InputsTable(std::string& html, const std::string& title, const std::string&
                            v.key.ends_with(".vehicle") || v.key.ends_with(".defaults");
     if (reference) continue;
     const std::string cls = core::StatusClass(v.status);
-    Row(html, {"<code>" + HtmlEscape(v.key) + "</code>", HtmlEscape(v.value),
+    // The value as its file writes it (results.json "input_statuses" holds the same text).
+    Row(html, {"<code>" + HtmlEscape(v.key) + "</code>", "<code>" + HtmlEscape(v.value) + "</code>",
                "<span class=\"st " + cls + "\">" + cls +
                    (v.status.empty() || v.status == cls ? "" : " (" + HtmlEscape(v.status) + ")") +
                    "</span>",
@@ -175,7 +186,9 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
                                 const std::filesystem::path& plot_dir) {
   const CaseStudy& c = *input.study;
   const core::Scenario& s = c.scenario;
-  const studies::ReconstructResult& r = c.reconstruction;
+  const studies::PosteriorResult& r = c.reconstruction;
+  const int samples = r.options.samples;
+  const bool answered = c.no_solution.empty();
   CaseReportFiles files;
   std::string& h = files.html;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
@@ -187,12 +200,13 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
        HtmlEscape(s.target.name) + " (struck, " +
        (s.impact.struck_side == core::StruckSide::kLeft ? "left" : "right") + " side). sideswipe " +
        HtmlEscape(input.version) + ", case file <code>" + HtmlEscape(input.case_file) +
-       "</code>, " + std::to_string(r.samples.size()) + " samples, seed " +
-       std::to_string(r.options.seed) + ".</p>\n";
+       "</code>, " + std::to_string(samples) + " samples, seed " + std::to_string(r.options.seed) +
+       ".</p>\n";
 
   // The answer.
+  const std::string prior = Kph(r.prior_mps[0]) + " &ndash; " + Kph(r.prior_mps[1]) + " km/h";
   h += "<h2 id=\"answer\">Answer</h2>\n";
-  if (!c.no_solution.empty()) {
+  if (!answered) {
     h += "<div class=\"answer nosol\"><p class=\"big\">The evidence cannot be reproduced: " +
          HtmlEscape(c.no_solution) +
          ".</p><p>Check the damage length and the uncertainty ranges; no interval is given.</p>"
@@ -200,30 +214,44 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   } else {
     h += "<div class=\"answer\"><p class=\"big\">Closing speed " +
          Interval(r.closing_speed_mps, kKph_mps, "%.1f") +
-         " km/h</p>\n<p>90 % interval (5th to "
-         "95th percentile) over the " +
-         std::to_string(r.solved) + " of " + std::to_string(r.samples.size()) +
-         " input samples that reproduce the damage. The struck car's delta-V " +
-         Interval(r.target_delta_v_mps, kKph_mps, "%.1f") +
-         " km/h; its peak longitudinal "
-         "acceleration " +
-         Interval(r.peak_target_ax_mps2, kG_mps2, "%.2f") + " g.</p></div>\n";
+         " km/h</p>\n<p>90 % posterior interval (weighted 5th to 95th percentile) of the spring "
+         "model's reconstruction, with the striking car's approach speed uniform in " +
+         prior +
+         " before the evidence (the prior), every evidence item below and the inputs "
+         "drawn from their ranges; effective sample size " +
+         Num(r.effective_samples, 1.0, "%.0f") + " of " + std::to_string(samples) +
+         " samples. The struck car's delta-V " + Interval(r.target_delta_v_mps, kKph_mps, "%.1f") +
+         " km/h; its peak longitudinal acceleration " +
+         Interval(r.peak_target_ax_mps2, kG_mps2, "%.2f") + " g.</p>\n";
+    if (c.favoured >= 0) {
+      h += "<p>Braking: " + HtmlEscape(c.braking_note) +
+           "; the interval above is under that hypothesis (see <a href=\"#braking\">Braking</a>)."
+           "</p>\n";
+    }
+    if (!c.few_samples.empty()) h += "<p class=\"warn\">" + HtmlEscape(c.few_samples) + ".</p>\n";
+    h += "</div>\n";
   }
 
   // Evidence.
   h += "<h2 id=\"evidence\">Evidence</h2>\n";
-  Head(h, {"item", "measured", "model 5 % &ndash; 95 % (median)", "verdict"});
-  for (const studies::EvidenceCheck& e : c.evidence) {
-    const std::string model =
-        e.matched ? "solved for in every sample"
-        : e.model ? Format("%.2f &ndash; %.2f (%.2f)", e.model->p5, e.model->p95, e.model->p50)
-                  : "&ndash;";
-    Row(h, {HtmlEscape(e.name), Format("%.2f ", e.measured) + HtmlEscape(e.unit), model,
-            HtmlEscape(e.verdict)});
+  Head(h, {"item", "measured", "uncertainty", "how it enters",
+           "posterior 5 % &ndash; 95 % (median)", "verdict"});
+  for (const studies::EvidenceCheck& e : c.evidence_checks) {
+    const std::string model = e.model ? Shown(e.model->p5, "%.2f") + " &ndash; " +
+                                            Shown(e.model->p95, "%.2f") + " (" +
+                                            Shown(e.model->p50, "%.2f") + ")"
+                                      : "&ndash;";
+    const std::string spread = e.spread > 0.0
+                                   ? HtmlEscape(e.spread_kind) + " " + Shown(e.spread, "%.3g")
+                                   : HtmlEscape(e.spread_kind);
+    Row(h, {HtmlEscape(e.name), Shown(e.measured, "%.2f") + " " + HtmlEscape(e.unit), spread,
+            HtmlEscape(e.use), model, HtmlEscape(e.verdict)});
   }
   h += "</tbody></table>\n<p>The damage length is what each sample's speed is solved to "
-       "reproduce; every other measured item is checked against the interval the reconstruction "
-       "gives for it, an item outside it says the inputs or the model miss something.</p>\n";
+       "reproduce. An item with an uncertainty is a likelihood: it weighs each sample by how "
+       "well the sample's run reproduces it, so several items combine. The posterior's interval "
+       "beside each item shows what the weighted samples give for it; an item far outside it "
+       "says the inputs or the model miss something.</p>\n";
 
   // Inputs.
   h += "<h2 id=\"inputs\">Inputs and their status</h2>\n<p>Every value as written, with the "
@@ -235,12 +263,16 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   InputsTable(h, "Striking vehicle", s.bullet.source_file);
   InputsTable(h, "Struck vehicle", s.target.source_file);
 
-  h += "<h3>Uncertain inputs drawn by the reconstruction</h3>\n";
-  Head(h, {"input", "range", "from"});
+  h += "<h3>Prior and the uncertain inputs drawn by the reconstruction</h3>\n<p>Prior on the "
+       "striking car's approach speed: uniform in " +
+       prior + " (" + HtmlEscape(r.evidence.prior_written) + ").</p>\n";
+  Head(h, {"input", "range", "distribution", "from"});
   for (std::size_t i = 0; i < r.inputs.size(); ++i) {
     const studies::StudyInput& in = r.inputs[i];
+    const bool normal = in.range.distribution == core::UncertainRange::Distribution::kNormal;
     Row(h, {HtmlEscape(studies::DisplayOf(in.path).name),
-            HtmlEscape(studies::RangeText(in, r.scene_values[i])), HtmlEscape(in.range.origin)});
+            HtmlEscape(studies::RangeText(in, r.scene_values[i])),
+            normal ? "normal, cut at the range" : "uniform", HtmlEscape(in.range.origin)});
   }
   h += "</tbody></table>\n";
 
@@ -249,18 +281,23 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   h += "<h2 id=\"method\">Method</h2>\n";
   h += "<p>The collision is modelled as two rigid bodies in the plane joined, while they "
        "overlap, by one lumped contact spring across the struck side with sliding friction along "
-       "it; each axle's tires grip up to the Coulomb limit and then slide. This is the planar "
-       "sideswipe model of the SAE 2004 paper the rig reproduces (docs/model.md), checked there "
-       "against seven staged tests.</p>\n";
+       "it; each axle's tires grip up to the Coulomb limit and then slide, and a braked car's "
+       "tires share that limit with their braking force (docs/driver-inputs.md). This is the "
+       "planar sideswipe model of the SAE 2004 paper the rig reproduces (docs/model.md), checked "
+       "there against seven staged tests.</p>\n";
   h += "<p>The damage on the struck side fixes the " + HtmlEscape(measure) +
        " the model must produce, but not the speed: a stiffer contact, a steeper angle or more "
-       "friction give the same damage at another speed. So each of " +
-       std::to_string(r.samples.size()) +
-       " samples draws every uncertain input from its range (table above), solves the striking "
-       "car's approach speed that reproduces the damage within 1 mm, and records the closing "
-       "speed, the struck car's delta-V at the first common velocity and its peak acceleration. "
-       "The answer is the 5th, 50th and 95th percentile of the solved samples.</p>\n";
-  h += "<p>The median case is the solved sample nearest the median closing speed; its time "
+       "friction give the same damage at another speed. The reconstruction is a Bayesian "
+       "posterior (docs/reconstruction.md): each of " +
+       std::to_string(samples) +
+       " samples draws every uncertain input from its distribution (table above), solves the "
+       "striking car's approach speed that reproduces the damage, and is weighted by the prior "
+       "density of that speed over the slope of damage against speed there, times the "
+       "likelihood of every other evidence item. The answer is the weighted 5th, 50th and 95th "
+       "percentile. When a case leaves a car's braking open, this runs once per hypothesis, and "
+       "each hypothesis's mean weight (its marginal likelihood) says how well it explains the "
+       "evidence; their ratio is the Bayes factor.</p>\n";
+  h += "<p>The median case is the weighted sample nearest the median closing speed; its time "
        "histories and animation are shown below. The sensitivity study moves each input to the "
        "ends of its range around the median case, once with the stiffness held and once with "
        "the stiffness re-tuned so the damage still matches. The crush model (EDSMAC-style, "
@@ -269,20 +306,21 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
 
   // Results.
   h += "<h2 id=\"results\">Results</h2>\n";
-  if (!c.no_solution.empty()) {
+  if (!answered) {
     h += "<p class=\"warn\">" + HtmlEscape(c.no_solution) + ".</p>\n";
   } else {
-    Head(h, {"quantity", "5 %", "50 %", "95 %"});
+    Head(h, {"quantity (weighted)", "5 %", "50 %", "95 %"});
     auto prow = [&h](const char* name, const Percentiles& p, double scale, const char* f) {
-      Row(h, {name, Format(f, p.p5 / scale), Format(f, p.p50 / scale), Format(f, p.p95 / scale)});
+      Row(h, {name, Num(p.p5, scale, f), Num(p.p50, scale, f), Num(p.p95, scale, f)});
     };
     prow("closing speed [km/h]", r.closing_speed_mps, kKph_mps, "%.2f");
     prow("struck car delta-V [km/h]", r.target_delta_v_mps, kKph_mps, "%.2f");
     prow("struck car peak a_x [g]", r.peak_target_ax_mps2, kG_mps2, "%.3f");
     h += "</tbody></table>\n";
     h += PlotImg(plot_dir, "closing_speed_histogram",
-                 PlotReconstructionHistogram(plot_dir, "closing_speed_histogram", r),
-                 "Closing speeds of the solved samples with their 5/50/95 % percentiles",
+                 PlotPosteriorHistogram(plot_dir, "closing_speed_histogram", r),
+                 "Posterior of the closing speed (each bar its share of the weight) with the "
+                 "weighted 5/50/95 % percentiles",
                  files.warnings);
   }
   h += "<h3>Sensitivity around the median case</h3>\n";
@@ -299,8 +337,8 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
     const core::Summary& m = c.median->summary;
     h += "<p>Approach speed " + Kph(c.median->scenario.impact.approach_speed_mps) +
          " km/h, closing speed " + Kph(c.median->scenario.impact.ClosingSpeed_mps()) +
-         " km/h, contact " + Format("%.3f", m.contact.duration_s) + " s, sliding distance " +
-         Format("%.3f", m.contact.sliding_distance_m) + " m, struck car delta-V " +
+         " km/h, contact " + Num(m.contact.duration_s, 1.0, "%.3f") + " s, sliding distance " +
+         Num(m.contact.sliding_distance_m, 1.0, "%.3f") + " m, struck car delta-V " +
          Kph(m.target.delta_v_mps) + " km/h, peak a_x " + Gees(m.target.peak_ax_mps2) +
          " g (filtered 40 Hz).</p>\n";
     h += PlotImg(plot_dir, "time_histories", PlotTimeHistories(plot_dir, *c.median),
@@ -328,8 +366,45 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
     }
   }
   h += "</tbody></table>\n";
-  h += "<h3>Braking</h3>\n<p>" + HtmlEscape(c.braking_note) + ".</p>\n";
 
+  // Braking.
+  h += "<h3 id=\"braking\">Braking</h3>\n";
+  if (c.braking.empty()) {
+    h += "<p>The braking question is " + HtmlEscape(c.braking_note) + ".</p>\n";
+  } else {
+    h += "<p>The case leaves the " +
+         std::string(s.braking_question.vehicle == "bullet" ? "striking" : "struck") +
+         " car's braking open; the reconstruction ran under each hypothesis with the same prior, "
+         "inputs and evidence. " +
+         HtmlEscape(c.braking_note.empty()
+                        ? std::string("No hypothesis reproduces the evidence")
+                        : std::string(1, static_cast<char>(std::toupper(c.braking_note[0]))) +
+                              c.braking_note.substr(1)) +
+         ".</p>\n";
+    Head(h, {"hypothesis", "driver inputs", "closing speed [km/h]", "struck car delta-V [km/h]",
+             "effective samples", "ln marginal likelihood (&plusmn; MC error)",
+             "log<sub>10</sub> Bayes factor vs the favoured", "probability (equal prior odds)"});
+    for (const studies::BrakingAnswer& b : c.braking) {
+      if (!b.solved) {
+        Row(h,
+            {HtmlEscape(b.label), HtmlEscape(b.written.empty() ? "none" : b.written), "&ndash;",
+             "&ndash;", "&ndash;", HtmlEscape(b.note), "&ndash;", Num(b.probability, 1.0, "%.3f")});
+        continue;
+      }
+      const studies::PosteriorResult& p = b.posterior;
+      Row(h,
+          {HtmlEscape(b.label), HtmlEscape(b.written.empty() ? "none" : b.written),
+           Interval(p.closing_speed_mps, kKph_mps, "%.1f"),
+           Interval(p.target_delta_v_mps, kKph_mps, "%.1f"), Num(p.effective_samples, 1.0, "%.0f"),
+           Num(p.log_evidence, 1.0, "%.2f") + " &plusmn; " + Num(p.log_evidence_se, 1.0, "%.2f"),
+           Num(b.log10_bayes_factor, 1.0, "%.2f"), Num(b.probability, 1.0, "%.3f")});
+    }
+    h += "</tbody></table>\n<p>The marginal likelihood is the mean weight over all samples: the "
+         "probability density of the evidence under that hypothesis, before the evidence is "
+         "seen. Only evidence the hypotheses predict differently (here the struck car's "
+         "motion) can tell them apart; the damage length alone is reproduced under each at some "
+         "speed.</p>\n";
+  }
   // Animation.
   const CaseAnimation& an = input.animation;
   h += "<h2 id=\"animation\">Animation of the median case</h2>\n";
@@ -361,13 +436,16 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
        "<li>Low-speed sideswipes only: closing speeds up to 60 km/h, bodies that stay on their "
        "wheels and do not interlock (docs/input-bounds.md).</li>\n"
        "<li>The spring model has no crush: the damage length is the sliding distance plus the "
-       "contact-patch width. Crush depth, paint transfer and rest positions are not matched.</li>\n"
+       "contact-patch width. A crush depth is compared with the crush model's answer only; paint "
+       "transfer is not matched.</li>\n"
        "<li>Bodies ride flat in the spring and crush models (no roll, pitch or suspension); the "
        "3-D scene has them and is shown beside.</li>\n"
-       "<li>The interval holds only as far as the ranges do: an input outside its range, or an "
-       "effect the model lacks (a steered or braking striking car, tire forces beyond the "
-       "Coulomb limit), moves the truth outside it. The 90 % is the share of the drawn inputs, "
-       "not a calibrated probability.</li>\n"
+       "<li>The interval holds only as far as the prior and the ranges do: an input outside its "
+       "range, or an effect the model lacks (a steered striking car, tire forces beyond the "
+       "Coulomb limit), moves the truth outside it. Where the model is right the 90 % is "
+       "calibrated: on synthetic cases drawn from the prior (docs/reconstruction.md, "
+       "simulation-based calibration) the 90 % interval held the truth within its binomial "
+       "band; truths with an effect the model lacks are covered less often.</li>\n"
        "<li>The stiffness is drawn from the range the paper tuned for one pair of cars; other "
        "structures may be stiffer or softer.</li>\n</ul>\n";
 

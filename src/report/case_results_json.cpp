@@ -6,6 +6,7 @@
 
 #include "core/trajectory_io.h"
 #include "core/units.h"
+#include "core/value_status.h"
 #include "models/model_kind.h"
 #include "report/case_report.h"
 
@@ -50,29 +51,32 @@ json CaseJson(const studies::SensitivityCase& c) {
   return j;
 }
 
-}  // namespace
-
-std::string CaseResultsJson(const CaseReportInput& input) {
-  const studies::CaseStudy& c = *input.study;
-  const studies::ReconstructResult& r = c.reconstruction;
-  json j;
-  j["case_id"] = c.scenario.id;
-  j["title"] = c.scenario.title;
-  j["case_file"] = input.case_file;
-  j["version"] = input.version;
-  j["command"] = input.command;
-
+json PosteriorJson(const studies::PosteriorResult& r) {
   json rec;
   rec["model"] = models::ModelName(r.options.solve.model);
-  rec["samples"] = r.samples.size();
+  rec["method"] = studies::PosteriorMethodName(r.options.method);
+  rec["samples"] = r.options.samples;
   rec["solved"] = r.solved;
   rec["seed"] = r.options.seed;
   rec["evaluations"] = r.evaluations;
-  rec["damage_length_m"] = r.damage_length_m;
-  rec["no_solution"] = c.no_solution;
+  rec["effective_samples"] = Number(r.effective_samples);
+  rec["log_evidence"] = Number(r.log_evidence);
+  rec["log_evidence_se"] = Number(r.log_evidence_se);
+  rec["prior_approach_speed_mps"] = {Number(r.prior_mps[0]), Number(r.prior_mps[1])};
+  rec["prior_written"] = r.evidence.prior_written;
   rec["closing_speed_mps"] = PercentilesJson(r.closing_speed_mps);
   rec["target_delta_v_mps"] = PercentilesJson(r.target_delta_v_mps);
   rec["peak_target_ax_mps2"] = PercentilesJson(r.peak_target_ax_mps2);
+  json evidence = json::object();
+  for (std::size_t i = 0; i < core::kEvidenceKinds; ++i) {
+    const auto kind = static_cast<core::EvidenceKind>(i);
+    if (const auto& item = r.evidence[kind]) {
+      evidence[std::string(core::EvidenceName(kind))] = {{"value_si", Number(item->value)},
+                                                         {"spread_si", Number(item->spread)},
+                                                         {"written", item->written}};
+    }
+  }
+  rec["evidence"] = evidence;
   json inputs = json::array();
   for (std::size_t i = 0; i < r.inputs.size(); ++i) {
     const core::UncertainRange& range = r.inputs[i].range;
@@ -81,27 +85,49 @@ std::string CaseResultsJson(const CaseReportInput& input) {
                       {"scene_value_si", Number(v)},
                       {"low_si", Number(range.Low(v))},
                       {"high_si", Number(range.High(v))},
+                      {"normal", range.distribution == core::UncertainRange::Distribution::kNormal},
                       {"written", range.written},
                       {"origin", range.origin}});
   }
   rec["inputs"] = inputs;
-  json closing = json::array();
-  for (const studies::ReconstructSample& s : r.samples) {
-    closing.push_back(s.solved ? json(s.closing_speed_mps) : json(nullptr));
+  json closing = json::array(), weights = json::array();
+  for (const studies::PosteriorSample& s : r.samples) {
+    closing.push_back(s.run.solved ? json(s.run.closing_speed_mps) : json(nullptr));
+    weights.push_back(s.weight);
   }
   rec["sample_closing_speed_mps"] = closing;
-  j["reconstruction"] = rec;
+  rec["sample_weight"] = weights;
+  return rec;
+}
+
+}  // namespace
+
+std::string CaseResultsJson(const CaseReportInput& input) {
+  const studies::CaseStudy& c = *input.study;
+  const studies::PosteriorResult& r = c.reconstruction;
+  json j;
+  j["case_id"] = c.scenario.id;
+  j["title"] = c.scenario.title;
+  j["case_file"] = input.case_file;
+  j["version"] = input.version;
+  j["command"] = input.command;
+
+  j["reconstruction"] = PosteriorJson(r);
+  j["reconstruction"]["no_solution"] = c.no_solution;
+  j["reconstruction"]["few_samples"] = c.few_samples;
+  j["reconstruction"]["damage_length_m"] =
+      Number(c.evidence[core::EvidenceKind::kDamageLength]->value);
 
   json evidence = json::array();
-  for (const studies::EvidenceCheck& e : c.evidence) {
+  for (const studies::EvidenceCheck& e : c.evidence_checks) {
     json item = {{"name", e.name},
                  {"unit", e.unit},
-                 {"measured", e.measured},
-                 {"matched", e.matched},
+                 {"measured", Number(e.measured)},
+                 {"spread", Number(e.spread)},
+                 {"spread_kind", e.spread_kind},
+                 {"use", e.use},
                  {"verdict", e.verdict}};
-    if (e.model) {
-      item["model"] = {{"p5", e.model->p5}, {"p50", e.model->p50}, {"p95", e.model->p95}};
-    }
+    if (e.model) item["model"] = PercentilesJson(*e.model);
     evidence.push_back(item);
   }
   j["evidence"] = evidence;
@@ -146,7 +172,21 @@ std::string CaseResultsJson(const CaseReportInput& input) {
     answers.push_back(item);
   }
   j["models"] = answers;
-  j["braking"] = {{"note", c.braking_note}};
+  json hypotheses = json::array();
+  for (const studies::BrakingAnswer& b : c.braking) {
+    json item = {{"label", b.label},
+                 {"driver", b.written},
+                 {"solved", b.solved},
+                 {"note", b.note},
+                 {"probability", Number(b.probability)},
+                 {"log10_bayes_factor", Number(b.log10_bayes_factor)}};
+    if (b.solved) item["posterior"] = PosteriorJson(b.posterior);
+    hypotheses.push_back(item);
+  }
+  j["braking"] = {{"note", c.braking_note},
+                  {"vehicle", c.scenario.braking_question.vehicle},
+                  {"favoured", c.favoured},
+                  {"hypotheses", hypotheses}};
 
   const CaseAnimation& an = input.animation;
   j["animation"] = {{"rendered", an.rendered},     {"error", an.error},
@@ -154,6 +194,23 @@ std::string CaseResultsJson(const CaseReportInput& input) {
                     {"width_px", an.width_px},     {"height_px", an.height_px},
                     {"poster_t_s", an.poster_t_s}, {"mp4_bytes", an.mp4.size()}};
   j["resolved_scene"] = json::parse(core::ResolvedScenarioJson(c.scenario));
+  // Every value of the three input files as written, with its status: the report's input tables.
+  json statuses = json::array();
+  for (const std::string& file :
+       {c.scenario.source_file, c.scenario.bullet.source_file, c.scenario.target.source_file}) {
+    try {
+      for (const core::ValueStatus& v : core::ReadValueStatuses(file)) {
+        statuses.push_back({{"file", file},
+                            {"key", v.key},
+                            {"value", v.value},
+                            {"status", v.status},
+                            {"note", v.note}});
+      }
+    } catch (const std::exception& e) {
+      statuses.push_back({{"file", file}, {"error", e.what()}});
+    }
+  }
+  j["input_statuses"] = statuses;
   return j.dump(2) + "\n";
 }
 

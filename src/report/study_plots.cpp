@@ -147,7 +147,19 @@ std::optional<std::string> PlotTornado(const std::filesystem::path& dir, const s
                            "re-tuned, high end"};
   const double offsets[4][2] = {{-0.40, -0.02}, {-0.40, -0.02}, {0.02, 0.40}, {0.02, 0.40}};
   for (int o = 0; o < 4; ++o) {
-    s += "set title " + GnuplotQuote(EnhancedTextEscape(kSensitivityOutputNames[o])) + "\n";
+    // An output whose baseline is 0 (a held car's peak a_x or delta-V) has no relative change:
+    // its panel gets a fixed axis, since gnuplot cannot autoscale a column of NaN.
+    bool any = false;
+    for (const SensitivityInput& input : study.inputs) {
+      for (const auto* outputs :
+           {&input.low.direct, &input.high.direct, &input.low.retuned, &input.high.retuned}) {
+        any = any || RelativeChange(study, *outputs, o).has_value();
+      }
+    }
+    s += "set title " +
+         GnuplotQuote(EnhancedTextEscape(kSensitivityOutputNames[o]) +
+                      (any ? "" : " (no relative change: its baseline is 0)")) +
+         "\n" + (any ? "set autoscale x\n" : "set xrange [-1:1]\n");
     s += std::string(o == 0 ? "set key at screen 0.5, 0.955 center top horizontal font ',9'\n"
                             : "unset key\n");
     s += "plot ";

@@ -76,36 +76,6 @@ std::vector<EvidenceKind> LikelihoodItems(const core::EvidenceParams& e) {
   return kinds;
 }
 
-/// The model's value of `kind` in the sample [SI].
-double ModelValue(const PosteriorSample& s, EvidenceKind kind) {
-  switch (kind) {
-    case EvidenceKind::kCrushDepth:
-      return s.crush_depth_m;
-    case EvidenceKind::kTargetDeltaV:
-      return s.run.target_delta_v_mps;
-    case EvidenceKind::kBulletDeltaV:
-      return s.bullet_delta_v_mps;
-    case EvidenceKind::kTargetPeakAx:
-      return std::abs(s.run.peak_target_ax_mps2);
-    case EvidenceKind::kTargetPeakAy:
-      return std::abs(s.target_peak_ay_mps2);
-    case EvidenceKind::kBulletPeakAx:
-      return std::abs(s.bullet_peak_ax_mps2);
-    case EvidenceKind::kBulletPeakAy:
-      return std::abs(s.bullet_peak_ay_mps2);
-    case EvidenceKind::kTargetRestX:
-      return s.target_rest_x_m;
-    case EvidenceKind::kTargetRestY:
-      return s.target_rest_y_m;
-    case EvidenceKind::kBulletRestX:
-      return s.bullet_rest_x_m;
-    case EvidenceKind::kBulletRestY:
-      return s.bullet_rest_y_m;
-    default:
-      return s.damage_m;
-  }
-}
-
 /// Copies the outputs of the run in `scratch` (of `trial`) into `s`.
 void Record(const core::Trajectory& scratch, const core::Scenario& trial, bool need_rest,
             PosteriorSample& s) {
@@ -197,7 +167,7 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
   }
   Record(scratch, trial, setup.need_rest, s);
   for (const EvidenceKind kind : setup.likelihoods) {
-    log_w += LogLikelihood(*r.evidence[kind], ModelValue(s, kind));
+    log_w += LogLikelihood(*r.evidence[kind], EvidenceValue(s, kind));
   }
   if (!(log_w > kZeroLogWeight / 2)) return s;
   s.run.solved = true;
@@ -227,6 +197,35 @@ std::string ItemText(EvidenceKind kind, const EvidenceItem& item) {
 }
 
 }  // namespace
+
+double EvidenceValue(const PosteriorSample& s, EvidenceKind kind) {
+  switch (kind) {
+    case EvidenceKind::kCrushDepth:
+      return s.crush_depth_m;
+    case EvidenceKind::kTargetDeltaV:
+      return s.run.target_delta_v_mps;
+    case EvidenceKind::kBulletDeltaV:
+      return s.bullet_delta_v_mps;
+    case EvidenceKind::kTargetPeakAx:
+      return std::abs(s.run.peak_target_ax_mps2);
+    case EvidenceKind::kTargetPeakAy:
+      return std::abs(s.target_peak_ay_mps2);
+    case EvidenceKind::kBulletPeakAx:
+      return std::abs(s.bullet_peak_ax_mps2);
+    case EvidenceKind::kBulletPeakAy:
+      return std::abs(s.bullet_peak_ay_mps2);
+    case EvidenceKind::kTargetRestX:
+      return s.target_rest_x_m;
+    case EvidenceKind::kTargetRestY:
+      return s.target_rest_y_m;
+    case EvidenceKind::kBulletRestX:
+      return s.bullet_rest_x_m;
+    case EvidenceKind::kBulletRestY:
+      return s.bullet_rest_y_m;
+    default:
+      return s.damage_m;
+  }
+}
 
 std::string PosteriorMethodName(PosteriorMethod method) {
   switch (method) {
@@ -414,14 +413,21 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   for (PosteriorSample& s : result.samples) {
     s.weight = s.run.solved ? std::exp(s.log_weight - max_log) : 0.0;
     sum += s.weight;
+    sum2 += s.weight * s.weight;
   }
+  // Mean weight and its standard error, both scaled by exp(-max_log) (see log_evidence).
+  const double mean_w = sum / n;
+  const double var_w = std::max(0.0, sum2 / n - mean_w * mean_w);
+  result.log_evidence = sum > 0.0 ? max_log + std::log(mean_w) : kZeroLogWeight;
+  result.log_evidence_se = sum > 0.0 ? std::sqrt(var_w / n) / mean_w : 0.0;
+  sum2 = 0.0;
   for (PosteriorSample& s : result.samples) {
     if (sum > 0.0) s.weight /= sum;
     sum2 += s.weight * s.weight;
     if (s.weight > 0.0) ++result.solved;
   }
   if (result.solved == 0) {
-    throw core::ModelError(core::Format(
+    throw NoPosteriorSolution(core::Format(
         "%s: no approach speed in %.1f-%.1f km/h (the prior) reproduces %.2f m of damage with "
         "these inputs (%d samples, model %s)",
         scenario.id.c_str(), result.prior_mps[0] / kKph_mps, result.prior_mps[1] / kKph_mps,

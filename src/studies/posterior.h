@@ -37,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "core/scenario.h"
 #include "studies/reconstruction.h"
 #include "studies/speed_for_angle.h"
@@ -102,6 +103,19 @@ struct PosteriorResult {
   Percentiles target_delta_v_mps;        ///< Weighted [m/s].
   Percentiles peak_target_ax_mps2;       ///< Weighted, signed as the summary's [m/s^2].
   int evaluations = 0;                   ///< Simulations run in total.
+  /// Natural log of the mean unnormalised weight over all samples: the marginal likelihood of
+  /// the evidence under the scene's model and prior, up to a constant that is the same for any
+  /// scene given the same evidence, so two scenes' difference is the log Bayes factor.
+  double log_evidence = 0.0;
+  /// Monte Carlo standard error of log_evidence (of the mean weight, relative to it) [-].
+  double log_evidence_se = 0.0;
+};
+
+/// Thrown when no sample reproduces the damage (a ModelError: `reconstruct` exits 3; the case
+/// study states it as its answer).
+class NoPosteriorSolution : public core::ModelError {
+ public:
+  using core::ModelError::ModelError;
 };
 
 /// The posterior reconstruction of `scenario` (see the top of this file). Throws InputError for a
@@ -110,6 +124,10 @@ struct PosteriorResult {
 /// when no sample reproduces the damage or the effective sample size is below the minimum.
 PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
                                      const PosteriorOptions& options);
+
+/// The model's value of evidence item `kind` in sample `s` [SI] (peaks as magnitudes; the damage
+/// length for kDamageLength and kPatchWidth).
+double EvidenceValue(const PosteriorSample& s, core::EvidenceKind kind);
 
 /// Weighted percentile `q` in [0, 1]: the inverse of the weighted empirical CDF with linear
 /// interpolation between the mid-points of the sorted samples' weights (equal weights give

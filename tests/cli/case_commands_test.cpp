@@ -1,16 +1,21 @@
 // End-to-end checks of `case`, `case new` and `vehicle new` (docs/case.md): `vehicle new` writes a
 // loadable file whose yaw inertia is the stated rule m*a*b and whose every value not given is
 // marked `estimate`; `case new` writes a template that loads as written; a vehicle file missing a
-// key exits 2 naming the file and the key; damage no speed can give is an answer (exit 0, the
-// message on the console, in report.html and in results.json), not a crash; a bad option writes
-// nothing; a case's report embeds every image as a data: URI and results.json holds the interval
-// the console prints; a missing OpenGL module leaves a report that says so.
+// key, a bad distribution or correlation in [uncertainty] and a bad [braking_question] exit 2
+// naming the file, the key, the value and what was expected, before any run; damage no speed can
+// give is an answer (exit 0, the message on the console, in report.html and in results.json), not
+// a crash; a bad option writes nothing; a case's report embeds every image as a data: URI, every
+// number it shows is in results.json, and results.json holds the interval the console prints; a
+// missing OpenGL module leaves a report that says so.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 #include <string>
 
 #include "core/scenario_loader.h"
@@ -32,6 +37,39 @@ class CaseCommandsTest : public sideswipe::testing::CliTest {
   static nlohmann::json ReadJson(const fs::path& path) {
     std::ifstream in(path);
     return nlohmann::json::parse(in);
+  }
+  /// A copy of the data folders a case needs in the scratch folder, with the light case's file
+  /// edited: each line that starts with `replace[i].first` becomes `replace[i].second` ("" drops
+  /// it), and `append` is added at the end. Returns the copied case file.
+  fs::path EditedLightCase(const std::vector<std::pair<std::string, std::string>>& replace,
+                           const std::string& append = "") {
+    for (const char* folder : {"vehicles", "smac", "uncertainty"}) {
+      fs::copy(kSourceDir / "data" / folder, dir_ / folder, fs::copy_options::recursive);
+    }
+    fs::create_directories(dir_ / "cases");
+    const fs::path file = dir_ / "cases" / "light.toml";
+    std::ifstream in(kSourceDir / "data/cases/light_civic_into_rav4.toml");
+    std::ofstream out(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      for (const auto& [start, with] : replace) {
+        if (line.rfind(start, 0) == 0) line = with;
+      }
+      out << line << "\n";
+    }
+    out << append;
+    return file;
+  }
+  /// Runs `case` on `file` and expects exit 2 with a message holding every one of `parts`, and
+  /// no output folder.
+  void ExpectBadInput(const fs::path& file, const std::vector<std::string>& parts) {
+    const fs::path out = dir_ / "out";
+    EXPECT_EQ(Run("case '" + file.string() + "' --no-animation --out '" + out.string() + "'"), 2)
+        << err_;
+    for (const std::string& part : parts) {
+      EXPECT_NE(err_.find(part), std::string::npos) << "missing \"" << part << "\" in " << err_;
+    }
+    EXPECT_FALSE(fs::exists(out));
   }
 };
 
@@ -111,19 +149,68 @@ TEST_F(CaseCommandsTest, VehicleFileMissingAKeyExitsTwoNamingFileAndKey) {
 }
 
 TEST_F(CaseCommandsTest, UnreproducibleDamageIsAnAnswerNotACrash) {
+  // 9 m of damage: no closing speed up to 60 km/h slides that far along the RAV4, under either
+  // braking hypothesis. The case's answer is that sentence (exit 0), as docs/case.md says.
+  const fs::path file = EditedLightCase(
+      {{"damage_length_m =", "damage_length_m = { value = 9.0, sd = 0.03 }  # measured: test"}});
   const fs::path out = dir_ / "out";
-  ASSERT_EQ(Run("case " + LightCase() +
-                " --set measured.damage_length_m=9 --samples 16"
-                " --no-animation --out '" +
-                out.string() + "'"),
-            0)
+  ASSERT_EQ(
+      Run("case '" + file.string() + "' --samples 16 --no-animation --out '" + out.string() + "'"),
+      0)
       << err_;
-  const std::string message = "reproduces 9.00 m of damage with these inputs";
+  const std::string message =
+      "no closing speed in 0.5-60 km/h reproduces 9.00 m of damage with these inputs";
   EXPECT_NE(out_.find(message), std::string::npos) << out_;
   EXPECT_NE(Read(out / "report.html").find(message), std::string::npos);
   const nlohmann::json j = ReadJson(out / "results.json");
-  EXPECT_EQ(j["reconstruction"]["solved"], 0);
+  EXPECT_NE(j["reconstruction"]["no_solution"].get<std::string>().find(message), std::string::npos);
   EXPECT_TRUE(j["reconstruction"]["closing_speed_mps"]["p50"].is_null());
+  EXPECT_EQ(j["braking"]["favoured"], -1);
+}
+
+TEST_F(CaseCommandsTest, NormalBoundsReversedExitTwo) {
+  ExpectBadInput(EditedLightCase({{"\"tires.mu\" =",
+                                   "\"tires.mu\" = { distribution = \"normal\", sd = "
+                                   "0.05, bounds = [0.9, 0.7] }"}}),
+                 {"light.toml", "tires.mu", "0.9", "expected"});
+}
+
+TEST_F(CaseCommandsTest, UnknownDistributionExitsTwo) {
+  ExpectBadInput(EditedLightCase({{"\"tires.mu\" =",
+                                   "\"tires.mu\" = { distribution = \"cauchy\", plus_minus = "
+                                   "0.1 }"}}),
+                 {"light.toml", "tires.mu", "cauchy", "expected"});
+}
+
+TEST_F(CaseCommandsTest, CorrelationOutsideUnitIntervalExitsTwo) {
+  ExpectBadInput(EditedLightCase({{"\"tires.mu\" =",
+                                   "\"tires.mu\" = { plus_minus = 0.1 }\ncorrelations = "
+                                   "[[\"bullet.mass\", \"target.mass\", 1.5]]"}}),
+                 {"light.toml", "correlations", "1.5", "expected"});
+}
+
+TEST_F(CaseCommandsTest, CorrelationOfAnUnknownInputExitsTwo) {
+  ExpectBadInput(EditedLightCase({{"\"tires.mu\" =",
+                                   "\"tires.mu\" = { plus_minus = 0.1 }\ncorrelations = "
+                                   "[[\"bullet.mass\", \"bullet.colour\", 0.5]]"}}),
+                 {"light.toml", "correlations", "bullet.colour", "expected"});
+}
+
+TEST_F(CaseCommandsTest, BrakingHypothesisAboveTheTireLimitExitsTwo) {
+  ExpectBadInput(EditedLightCase({{"hypotheses =",
+                                   "hypotheses = [{ label = \"free\" }, { label = "
+                                   "\"hard\", brake_g = 1.2 }]"}}),
+                 {"light.toml", "braking_question.hypotheses[1]", "brake_g", "1.2", "expected"});
+}
+
+TEST_F(CaseCommandsTest, BrakingQuestionBesideTheDriverSectionExitsTwo) {
+  ExpectBadInput(EditedLightCase({}, "\n[target.driver]\nbrakes_locked = true\n"),
+                 {"light.toml", "braking_question", "target.driver", "expected"});
+}
+
+TEST_F(CaseCommandsTest, BrakingQuestionWithOneHypothesisExitsTwo) {
+  ExpectBadInput(EditedLightCase({{"hypotheses =", "hypotheses = [{ label = \"free\" }]"}}),
+                 {"light.toml", "braking_question.hypotheses", "1 hypotheses", "at least two"});
 }
 
 TEST_F(CaseCommandsTest, BadOptionWritesNothing) {
@@ -167,6 +254,30 @@ TEST_F(CaseCommandsTest, ReportIsSelfContainedAndResultsHoldTheInterval) {
   EXPECT_NE(console.find(expected), std::string::npos) << console << " vs " << expected;
   EXPECT_EQ(j["reconstruction"]["samples"], 24);
   EXPECT_FALSE(j["animation"]["rendered"].get<bool>());
+
+  // Every number the page shows is marked with the value results.json holds (<data value>), and
+  // each of those values is in results.json, exactly (both print 17 significant digits).
+  std::set<double> numbers;
+  std::function<void(const nlohmann::json&)> collect = [&](const nlohmann::json& node) {
+    if (node.is_number()) numbers.insert(node.get<double>());
+    if (node.is_structured()) {
+      for (const auto& child : node) collect(child);
+    }
+  };
+  collect(j);
+  const std::regex data_value("<data value=\"([^\"]+)\">");
+  int shown = 0;
+  for (std::sregex_iterator it(html.begin(), html.end(), data_value), end; it != end; ++it) {
+    const double value = std::stod((*it)[1].str());
+    EXPECT_TRUE(numbers.contains(value)) << "shown but not in results.json: " << (*it)[1].str();
+    ++shown;
+  }
+  // The answer, the evidence table, the percentile table, the braking table, the median case
+  // and the models' table hold at least this many.
+  EXPECT_GE(shown, 40);
+  // A table cell that is a bare number is one the reader cannot trace: none may be.
+  const std::regex bare_cell("<td>-?[0-9][0-9.]*</td>");
+  EXPECT_FALSE(std::regex_search(html, bare_cell));
 }
 
 }  // namespace
