@@ -22,6 +22,7 @@
 #include "render/frame_drawer.h"
 #include "render/gl/osmesa_context.h"
 #include "render/hud_overlay.h"
+#include "render/presentation_insets.h"
 #include "render/triangle_batch.h"
 
 namespace sideswipe::render {
@@ -194,7 +195,61 @@ class OsmesaFrameDrawer final : public FrameDrawer {
       }
       Draw(batch);
     }
+    if (presentation) {
+      for (const Inset& inset :
+           PresentationInsets(panel.frame, w, h, options.presentation.insets)) {
+        DrawInset(panel, inset);
+      }
+    }
     glDisable(GL_SCISSOR_TEST);
+  }
+
+  /// Fills the current viewport with `color` at the far depth, whatever the depth there: a clear
+  /// drawn as a quad, since a scissored glClear in the middle of a frame may make llvmpipe flush
+  /// the tiles drawn so far (on the loaded machine the two were within the noise, docs/rendering.md
+  /// "Speed").
+  void FillViewportFar(Rgb8 color) {
+    constexpr double kFar = 0.99999;  // beyond any scene depth (far plane 300 m), inside the clip
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glDepthFunc(GL_ALWAYS);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    batch.clear();
+    batch.AddQuad({-1, -1, kFar}, {1, -1, kFar}, {1, 1, kFar}, {-1, 1, kFar}, color);
+    Draw(batch);
+    glDepthFunc(GL_LEQUAL);
+  }
+
+  /// An inset over the panel (presentation_insets.h): its border and backdrop filled, the depth
+  /// reset there, its scene, then its title band.
+  void DrawInset(const Panel& panel, const Inset& inset) {
+    const PanelRect& r = inset.rect;
+    const int left = panel.left_px + r.left_px;
+    const int y_gl = context.height() - (panel.top_px + r.top_px) - r.height_px;
+    const int b = inset.border_px;
+    glViewport(left - b, y_gl - b, r.width_px + 2 * b, r.height_px + 2 * b);
+    glScissor(left - b, y_gl - b, r.width_px + 2 * b, r.height_px + 2 * b);
+    FillViewportFar(options.presentation.insets.frame);
+    glViewport(left, y_gl, r.width_px, r.height_px);
+    glScissor(left, y_gl, r.width_px, r.height_px);
+    FillViewportFar(options.presentation.sky_horizon);
+    glViewport(left, y_gl, r.width_px, r.height_px);
+    glMatrixMode(GL_PROJECTION);
+    const Eigen::Matrix4d clip_from_world = inset.camera.projection * inset.camera.view;
+    glLoadMatrixd(clip_from_world.data());
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    batch.clear();
+    BuildInsetGeometry(panel.frame, inset, options.presentation, batch);
+    Draw(batch);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glLoadIdentity();
+    glOrtho(0.0, r.width_px, r.height_px, 0.0, -1.0, 1.0);
+    batch.clear();
+    BuildInsetLabel(panel.frame, inset, batch);
+    Draw(batch);
   }
 
   void Render(const std::vector<Panel>& panels, Image& out) override {
