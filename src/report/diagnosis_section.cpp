@@ -149,11 +149,13 @@ void AppendDiagnosisSection(const ReportInput& input, std::string& md) {
   md +=
       "The workflow (`sideswipe diagnose`, src/diagnose/) calibrates the planar base model, "
       "measures the gap (time series: mean NRMSE over the channels in 0-1.5 s; scalars: mean "
-      "|model - measured| / uncertainty), fits each of the five effects of "
-      "docs/measured-data.md together with the stiffness, and names the one whose evidence "
-      "justifies it (dBIC below the threshold with the estimated noise and the effective "
+      "|model - measured| / uncertainty), fits each of the six library effects "
+      "(docs/diagnosis.md) together with the stiffness, and names those whose evidence "
+      "justifies them (dBIC below the threshold with the estimated noise and the effective "
       "sample count of the 40 Hz-filtered data, a better held-out score, and at least 5 % less "
-      "gap), or `none`.\n\n";
+      "gap), or `none`. It then judges whether the model fits the data (chi2 per effective "
+      "sample and the runs above 3 sigma: `explained` or `unexplained`) and, when it does not, "
+      "looks for the missing force among generic terms (docs/diagnosis.md).\n\n";
   if (d.left_out) {
     md += "No diagnosis case ran: `reproduce --quick` leaves them out.\n\n";
     return;
