@@ -9,12 +9,12 @@
 // missing OpenGL module leaves a report that says so.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -265,19 +265,34 @@ TEST_F(CaseCommandsTest, ReportIsSelfContainedAndResultsHoldTheInterval) {
     }
   };
   collect(j);
-  const std::regex data_value("<data value=\"([^\"]+)\">");
+  // Plain string scans, not <regex>: GCC 12's regex headers trip -Wmaybe-uninitialized under
+  // the ASan preset's -Werror.
+  const std::string data_open = "<data value=\"";
   int shown = 0;
-  for (std::sregex_iterator it(html.begin(), html.end(), data_value), end; it != end; ++it) {
-    const double value = std::stod((*it)[1].str());
-    EXPECT_TRUE(numbers.contains(value)) << "shown but not in results.json: " << (*it)[1].str();
+  for (std::size_t at = html.find(data_open); at != std::string::npos;
+       at = html.find(data_open, at + 1)) {
+    const std::size_t begin = at + data_open.size();
+    const std::string text = html.substr(begin, html.find('"', begin) - begin);
+    const double value = std::stod(text);
+    EXPECT_TRUE(numbers.contains(value)) << "shown but not in results.json: " << text;
     ++shown;
   }
   // The answer, the evidence table, the percentile table, the braking table, the median case
   // and the models' table hold at least this many.
   EXPECT_GE(shown, 40);
-  // A table cell that is a bare number is one the reader cannot trace: none may be.
-  const std::regex bare_cell("<td>-?[0-9][0-9.]*</td>");
-  EXPECT_FALSE(std::regex_search(html, bare_cell));
+  // A table cell that is a bare number (-?[0-9][0-9.]*) is one the reader cannot trace: none
+  // may be.
+  for (std::size_t at = html.find("<td>"); at != std::string::npos;
+       at = html.find("<td>", at + 1)) {
+    const std::size_t begin = at + 4;
+    const std::size_t end = html.find("</td>", begin);
+    if (end == std::string::npos) break;
+    std::string cell = html.substr(begin, end - begin);
+    if (!cell.empty() && cell.front() == '-') cell.erase(0, 1);
+    const bool bare = !cell.empty() && std::isdigit(static_cast<unsigned char>(cell.front())) &&
+                      cell.find_first_not_of("0123456789.") == std::string::npos;
+    EXPECT_FALSE(bare) << "a bare number in a table cell: <td>" << html.substr(begin, end - begin);
+  }
 }
 
 }  // namespace
