@@ -191,6 +191,7 @@ SmacContact::SmacContact(const core::Scenario& sc, const ContactPairGeometry& g)
   for (Body& b : body_) {
     EdgeNormals(b.polygon_m, b.normal, b.offset_m);
     b.rays = MakeOutlineRays(b.polygon_m, count);
+    b.ray_index = EdgeRayIndex(b.polygon_m, b.normal, b.offset_m, count);
     b.max_m.assign(b.rays.size(), 0.0);
     b.perm_m.assign(b.rays.size(), 0.0);
   }
@@ -213,17 +214,32 @@ SmacContact::EdgesInFrame SmacContact::TransformEdges(const Body& o, double cth,
   return e;
 }
 
-RayCrushLaw SmacContact::Body::LawAt(double x, double y, int& nearest) const {
-  const int n = static_cast<int>(rays.size());
-  double f = std::atan2(y, x) / (2.0 * std::numbers::pi) * n;
-  if (f < 0.0) f += n;
-  int j = static_cast<int>(std::floor(f));
-  const double w = f - j;
-  j %= n;
-  const int j1 = (j + 1) % n;
-  nearest = w < 0.5 ? j : j1;
-  return {kv_N_per_m2, (1.0 - w) * max_m[j] + w * max_m[j1],
-          (1.0 - w) * perm_m[j] + w * perm_m[j1]};
+SmacContact::RelativePose SmacContact::PoseOf(const PlanarBodyState& bullet,
+                                              const PlanarBodyState& target,
+                                              const HeadingTrig& trig) const {
+  const bool target_sweeps = sweep_ == 1;
+  const PlanarBodyState& sa = target_sweeps ? target : bullet;
+  const PlanarBodyState& so = target_sweeps ? bullet : target;
+  const double ca = target_sweeps ? trig.cos_target : trig.cos_bullet;
+  const double sa_ = target_sweeps ? trig.sin_target : trig.sin_bullet;
+  const double co = target_sweeps ? trig.cos_bullet : trig.cos_target;
+  const double so_ = target_sweeps ? trig.sin_bullet : trig.sin_target;
+  // The other CG c and rotation R(theta), theta = psi_o - psi_a, in a's frame.
+  const double dx = so.x_m - sa.x_m, dy = so.y_m - sa.y_m;
+  return {ca * dx + sa_ * dy, -sa_ * dx + ca * dy, co * ca + so_ * sa_, so_ * ca - co * sa_};
+}
+
+double SmacContact::CandidateDrift_m(const RelativePose& p) const {
+  if (!candidates_valid_) return std::numeric_limits<double>::infinity();
+  const RelativePose& q = candidate_pose_;
+  // Rotation since: sin and cos of theta - theta_q; |angle| <= (pi/3)|sin| while |sin| <= 1/2
+  // and cos > 0 (asin(x)/x grows to pi/3 at x = 1/2).
+  const double sin_d = p.sth * q.cth - p.cth * q.sth, cos_d = p.cth * q.cth + p.sth * q.sth;
+  if (!(cos_d > 0.0 && std::abs(sin_d) <= 0.5)) return std::numeric_limits<double>::infinity();
+  const double dx = p.cx_m - q.cx_m, dy = p.cy_m - q.cy_m;
+  return std::sqrt(dx * dx + dy * dy) +
+         std::numbers::pi / 3.0 * std::abs(sin_d) *
+             (max_ray_m_ + std::sqrt(p.cx_m * p.cx_m + p.cy_m * p.cy_m));
 }
 
 SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBodyState& target,
@@ -236,14 +252,8 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
   const Body& o = body_[1 - sweep_];
   const PlanarBodyState& sa = target_sweeps ? target : bullet;
   const PlanarBodyState& so = target_sweeps ? bullet : target;
-  const double ca = target_sweeps ? trig.cos_target : trig.cos_bullet;
-  const double sa_ = target_sweeps ? trig.sin_target : trig.sin_bullet;
-  const double co = target_sweeps ? trig.cos_bullet : trig.cos_target;
-  const double so_ = target_sweeps ? trig.sin_bullet : trig.sin_target;
-  // The other CG c and rotation R(theta), theta = psi_o - psi_a, in a's frame.
-  const double dx = so.x_m - sa.x_m, dy = so.y_m - sa.y_m;
-  const double cx = ca * dx + sa_ * dy, cy = -sa_ * dx + ca * dy;
-  const double cth = co * ca + so_ * sa_, sth = so_ * ca - co * sa_;
+  const RelativePose pose = PoseOf(bullet, target, trig);
+  const double cx = pose.cx_m, cy = pose.cy_m, cth = pose.cth, sth = pose.sth;
   // The other's edges in a's frame: normal N = R n, offset N.(c + R v) = n.v + N.c.
   const EdgesInFrame e = TransformEdges(o, cth, sth, cx, cy);
   const std::size_t edges = e.count;
@@ -258,12 +268,7 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
   double activation = -std::numeric_limits<double>::infinity();
   // Candidate rays suffice while the other outline has moved (translation plus rotation at the
   // longest ray) by less than the candidate margin minus the near margin since they were found.
-  const double theta = std::atan2(sth, cth);
-  const double drift_m =
-      std::hypot(cx - candidate_pose_[0], cy - candidate_pose_[1]) +
-      std::abs(std::remainder(theta - candidate_pose_[2], 2.0 * std::numbers::pi)) *
-          (max_ray_m_ + std::hypot(cx, cy));
-  const bool use_candidates = candidates_valid_ && drift_m < kCandidateMargin_m - kNearOutline_m;
+  const bool use_candidates = CandidateDrift_m(pose) < kCandidateMargin_m - kNearOutline_m;
   const std::size_t count = use_candidates ? candidates_.size() : a.rays.size();
 
   for (std::size_t c = 0; c < count; ++c) {
@@ -278,7 +283,7 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
     double lin = -std::numeric_limits<double>::infinity();
     double lout = std::numeric_limits<double>::infinity();
     bool meets = true;
-    std::size_t entry_edge = 0;
+    std::size_t entry_edge = 0, exit_edge = 0;
     for (std::size_t k = 0; k < edges; ++k) {
       const double nu = nx[k] * ray.ux + ny[k] * ray.uy;
       if (std::abs(nu) < kParallel) {
@@ -287,7 +292,10 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
       }
       const double t = off[k] / nu;
       if (nu > 0.0) {
-        lout = std::min(lout, t);
+        if (t < lout) {
+          lout = t;
+          exit_edge = k;
+        }
       } else if (t > lin) {
         lin = t;
         entry_edge = k;
@@ -295,13 +303,33 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
     }
     if (!meets || !(lin < lout)) continue;
     const double s = std::min(ray.length_m, lout) - std::max(0.0, lin);
-    // The other's outline point on this line: where the line enters it.
-    const double lb = lin > 0.0 ? lin : lout;
-    const double ex = lb * ray.ux - cx, ey = lb * ray.uy - cy;
-    int other_ray = 0;
-    const RayCrushLaw law_o = o.LawAt(cth * ex + sth * ey, -sth * ex + cth * ey, other_ray);
     const RayCrushLaw law_a = a.Law(static_cast<int>(i));
     out.has_measure = true;
+    // A ray whose own permanent crush takes up its overlap carries nothing, whatever the other's
+    // memory, and its activation term (at most s - c_a) cannot raise the largest one found.
+    if (s <= law_a.permanent_crush_m && s - law_a.permanent_crush_m <= activation) continue;
+    // The other's outline point on this line: where the line enters it (leaves it, when the line
+    // starts inside). Its rays come from that edge (outline_ray_index.h): the tangent coordinate
+    // t_k.(P - c), t_k = (-N_y, N_x). Where they and their neighbours remember no crush, the
+    // interpolated law is the fresh one at any weight; else (and for a weight too near 1/2 to pick
+    // the nearest ray) the weight is the angle's own, atan2, as the model defines it.
+    const bool at_entry = lin > 0.0;
+    const double lb = at_entry ? lin : lout;
+    const std::size_t edge = at_entry ? entry_edge : exit_edge;
+    const double ex = lb * ray.ux - cx, ey = lb * ray.uy - cy;
+    RayPosition at;
+    RayBracket bracket;
+    int other_ray = 0;
+    if (o.ray_index.Bracket(edge, -ny[edge] * ex + nx[edge] * ey, bracket) &&
+        bracket.nearest >= 0 && o.FreshAround(bracket.ray, bracket.next)) {
+      at = {bracket.ray, bracket.next, 0.0};  // fresh: any weight gives the same law
+      other_ray = bracket.nearest;
+    } else {
+      at = RayPositionByAngle(cth * ex + sth * ey, -sth * ex + cth * ey,
+                              static_cast<int>(o.rays.size()));
+      other_ray = at.weight < 0.5 ? at.ray : at.next;
+    }
+    const RayCrushLaw law_o = o.LawAt(at);
     activation = std::max(activation, s - law_a.permanent_crush_m - law_o.permanent_crush_m);
     const RaySplit split = SolveRay(law_a, law_o, s);
     if (!(split.pressure_N_per_m > 0.0)) continue;
@@ -374,33 +402,26 @@ SmacForces SmacContact::Evaluate(const PlanarBodyState& bullet, const PlanarBody
 
 void SmacContact::Commit(const PlanarBodyState& bullet, const PlanarBodyState& target) {
   std::vector<SmacRayLoad>& loads = commit_loads_;
-  Evaluate(bullet, target, HeadingTrig::Of(bullet.psi_rad, target.psi_rad), &loads);
-  // Refresh the candidate rays at this pose (the frame algebra of Evaluate).
-  const bool target_sweeps = sweep_ == 1;
-  const Body& a = body_[sweep_];
-  const Body& o = body_[1 - sweep_];
-  const PlanarBodyState& sa = target_sweeps ? target : bullet;
-  const PlanarBodyState& so = target_sweeps ? bullet : target;
-  const double ca = std::cos(sa.psi_rad), sna = std::sin(sa.psi_rad);
-  const double dx = so.x_m - sa.x_m, dy = so.y_m - sa.y_m;
-  const double cx = ca * dx + sna * dy, cy = -sna * dx + ca * dy;
-  const double theta = so.psi_rad - sa.psi_rad;
-  const double cth = std::cos(theta), sth = std::sin(theta);
-  const EdgesInFrame e = TransformEdges(o, cth, sth, cx, cy);
-  const std::size_t edges = e.count;
-  const auto& nx = e.nx;
-  const auto& ny = e.ny;
-  const auto& off = e.off;
-  candidates_.clear();
-  for (std::size_t i = 0; i < a.rays.size(); ++i) {
-    bool near = true;
-    for (std::size_t k = 0; k < edges && near; ++k) {
-      near = nx[k] * a.rays[i].qx_m + ny[k] * a.rays[i].qy_m - off[k] <= kCandidateMargin_m;
+  const HeadingTrig trig = HeadingTrig::Of(bullet.psi_rad, target.psi_rad);
+  Evaluate(bullet, target, trig, &loads);
+  // Find the candidate rays again once the pose has drifted by kCandidateRefresh_m: until then
+  // the set found last still holds every ray within kCandidateMargin_m - kCandidateRefresh_m.
+  const RelativePose pose = PoseOf(bullet, target, trig);
+  if (!(CandidateDrift_m(pose) < kCandidateRefresh_m)) {
+    const Body& a = body_[sweep_];
+    const EdgesInFrame e =
+        TransformEdges(body_[1 - sweep_], pose.cth, pose.sth, pose.cx_m, pose.cy_m);
+    candidates_.clear();
+    for (std::size_t i = 0; i < a.rays.size(); ++i) {
+      bool near = true;
+      for (std::size_t k = 0; k < e.count && near; ++k) {
+        near = e.nx[k] * a.rays[i].qx_m + e.ny[k] * a.rays[i].qy_m - e.off[k] <= kCandidateMargin_m;
+      }
+      if (near) candidates_.push_back(static_cast<int>(i));
     }
-    if (near) candidates_.push_back(static_cast<int>(i));
+    candidate_pose_ = pose;
+    candidates_valid_ = true;
   }
-  candidate_pose_ = {cx, cy, std::atan2(sth, cth)};
-  candidates_valid_ = true;
   for (const SmacRayLoad& load : loads) {
     for (int v = 0; v < 2; ++v) {
       Body& b = body_[v];

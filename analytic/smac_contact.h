@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "analytic/contact_geometry.h"
+#include "analytic/outline_ray_index.h"
 #include "analytic/tire_axle.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
@@ -163,6 +164,8 @@ class SmacContact {
 
   /// Margin of the candidate rays [m].
   static constexpr double kCandidateMargin_m = 0.25;
+  /// Commit finds the candidate rays again once the pose has drifted this far [m].
+  static constexpr double kCandidateRefresh_m = 0.05;
   /// Bullet outline points this close to the striking corner form its profile [m].
   static constexpr double kCornerProfileRadius_m = 0.6;
 
@@ -174,10 +177,22 @@ class SmacContact {
     std::vector<std::array<double, 2>> normal;     ///< Outward normal of edge k (k -> k+1).
     std::vector<double> offset_m;                  ///< n_k . v_k [m].
     std::vector<OutlineRay> rays;
+    EdgeRayIndex ray_index;             ///< Finds a point's rays from its edge.
     std::vector<double> max_m, perm_m;  ///< delta_max, c per ray [m].
     RayCrushLaw Law(int i) const { return {kv_N_per_m2, max_m[i], perm_m[i]}; }
-    /// Law at body-frame point (x, y), interpolated in angle; `nearest` gets the nearest ray.
-    RayCrushLaw LawAt(double x_m, double y_m, int& nearest) const;
+    /// True when rays `ray`, `next` = ray + 1 and their outer neighbours remember no crush (then
+    /// the law at any weight between them, or between one of them and its neighbour, is the
+    /// fresh one).
+    bool FreshAround(int ray, int next) const {
+      const int n = static_cast<int>(max_m.size());
+      return max_m[ray] == 0.0 && max_m[next] == 0.0 && max_m[ray == 0 ? n - 1 : ray - 1] == 0.0 &&
+             max_m[next + 1 == n ? 0 : next + 1] == 0.0;
+    }
+    /// Law at `p`, interpolated in angle between its two rays.
+    RayCrushLaw LawAt(const RayPosition& p) const {
+      return {kv_N_per_m2, (1.0 - p.weight) * max_m[p.ray] + p.weight * max_m[p.next],
+              (1.0 - p.weight) * perm_m[p.ray] + p.weight * perm_m[p.next]};
+    }
   };
 
   /// The edges of `o` seen from another body's frame, in which o's CG is at (cx, cy) and o is
@@ -189,17 +204,30 @@ class SmacContact {
   static EdgesInFrame TransformEdges(const Body& o, double cos_theta, double sin_theta, double cx_m,
                                      double cy_m);
 
+  /// The other vehicle's CG (cx, cy) and rotation (cos, sin of theta = psi_o - psi_a) in the
+  /// sweeping vehicle's frame.
+  struct RelativePose {
+    double cx_m = 0.0, cy_m = 0.0;
+    double cth = 1.0, sth = 0.0;
+  };
+  RelativePose PoseOf(const PlanarBodyState& bullet, const PlanarBodyState& target,
+                      const HeadingTrig& trig) const;
+  /// An upper bound of how far the other outline has moved against the sweeping rays since the
+  /// candidates were found (translation plus rotation at the longest ray) [m]; infinite when
+  /// there are none.
+  double CandidateDrift_m(const RelativePose& pose) const;
+
   core::SmacParams params_;
   RestitutionLaw restitution_;
   double struck_sigma_ = 1.0;         ///< +1 left side struck, -1 right.
   std::array<double, 2> corner_m_{};  ///< Bullet striking corner, bullet frame [m].
   std::array<Body, 2> body_;          ///< [0] bullet, [1] target.
   int sweep_ = 1;                     ///< Vehicle whose rays sample the interface.
-  /// Sweeping rays within kCandidateMargin_m of the other outline at the last Commit, and the
-  /// relative pose (c_x, c_y, theta) they were found at; Evaluate sweeps only these while the pose
-  /// has drifted less than the margin allows, all rays otherwise.
+  /// Sweeping rays within kCandidateMargin_m of the other outline at the pose they were found at
+  /// (a Commit); Evaluate sweeps only these while the pose has drifted less than the margin
+  /// allows, all rays otherwise. Either way the same rays load, in the same order.
   std::vector<int> candidates_;
-  std::array<double, 3> candidate_pose_{};
+  RelativePose candidate_pose_;
   bool candidates_valid_ = false;
   double max_ray_m_ = 0.0;                 ///< Longest sweeping ray [m].
   std::vector<SmacRayLoad> commit_loads_;  ///< Scratch of Commit (no allocation per step).
