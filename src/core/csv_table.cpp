@@ -1,10 +1,10 @@
 // Cell formatters of the CSV writer (see csv_table.h).
 #include "core/csv_table.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
+#include "core/general_number.h"
 #include "core/text_format.h"
 
 namespace sideswipe::core {
@@ -22,14 +22,13 @@ int GeneralPrecision(const char* format) {
 }  // namespace
 
 std::string CsvNumber(double value, const char* format) {
-  // "%.<N>g" through std::to_chars, which the standard defines to give printf's characters for
-  // that precision, at a fraction of vsnprintf's cost (a time history has 300,000 cells).
+  // "%.<N>g" through AppendGeneralNumber (printf's characters for that precision, at a fraction
+  // of vsnprintf's cost: a time history has 300,000 cells).
   const int precision = GeneralPrecision(format);
   if (precision < 0) return Format(format, value);
-  char text[64];
-  const std::to_chars_result r =
-      std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
-  return std::string(text, r.ptr);
+  std::string text;
+  AppendGeneralNumber(text, value, precision);
+  return text;
 }
 
 void AppendCsvNumber(std::string& out, double value, int precision) {
@@ -43,10 +42,7 @@ void AppendCsvNumber(std::string& out, double value, int precision) {
     out += value == 1.0 ? '1' : '2';
     return;
   }
-  char text[64];
-  const std::to_chars_result r =
-      std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
-  out.append(text, r.ptr);
+  AppendGeneralNumber(out, value, precision);
 }
 
 std::string CsvNumber(const std::optional<double>& value, const char* format) {
