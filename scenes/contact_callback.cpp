@@ -50,9 +50,9 @@ void VehicleContact::PreTick(double dt) {
   reading_.normal_force_N = reading_.tangent_force_N = reading_.slip_mps = 0.0;
   if (mode_ == Mode::kEnded) return;
 
-  // The manifold at the current poses (the step's own narrowphase would describe them only after
-  // this callback), without points cached from earlier steps: a cached point keeps the target's
-  // material point of its time, which lags behind a sliding corner.
+  // The manifold at the current poses (the world's own collision pass comes after this callback
+  // and skips this pair, physics_world.h), without points cached from earlier steps: a cached
+  // point keeps the target's material point of its time, which lags behind a sliding corner.
   btRigidBody& tb = target_.body();
   btRigidBody& bb = bullet_.body();
   btDispatcher& dispatcher = *world_.world().getDispatcher();
@@ -63,7 +63,7 @@ void VehicleContact::PreTick(double dt) {
       manifold->clearManifold();
     }
   }
-  world_.world().performDiscreteCollisionDetection();
+  world_.dispatcher().ProcessPair(world_.world());
   btVector3 p_sum(0, 0, 0), c_sum(0, 0, 0), n_sum(0, 0, 0);
   double depth_sum = 0.0;
   int count = 0;

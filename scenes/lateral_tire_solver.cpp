@@ -18,6 +18,22 @@ constexpr double kImpulseTolerance_N_s = 1e-9;
 
 }  // namespace
 
+void CoulombGripVehicle::updateVehicle(btScalar time_step_s) {
+  btRigidBody& chassis = *getRigidBody();
+  const int n = getNumWheels();
+  for (int i = 0; i < n; ++i) rayCast(getWheelInfo(i));
+  updateSuspension(time_step_s);
+  for (int i = 0; i < n; ++i) {
+    const btWheelInfo& wheel = getWheelInfo(i);
+    // The spring-damper force, capped for its impulse only (the friction limit reads it uncapped).
+    const double force_N = std::min(wheel.m_wheelsSuspensionForce, wheel.m_maxSuspensionForce);
+    const btVector3 impulse_N_s = wheel.m_raycastInfo.m_contactNormalWS * force_N * time_step_s;
+    chassis.applyImpulse(impulse_N_s,
+                         wheel.m_raycastInfo.m_contactPointWS - chassis.getCenterOfMassPosition());
+  }
+  updateFriction(time_step_s);
+}
+
 void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
   btRigidBody& chassis = *getRigidBody();
   const int n = std::min(getNumWheels(), kMaxWheels);

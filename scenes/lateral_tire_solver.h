@@ -38,6 +38,10 @@ namespace sideswipe::scenes {
 class CoulombGripVehicle : public btRaycastVehicle {
  public:
   using btRaycastVehicle::btRaycastVehicle;
+  /// One step `time_step_s` [s] of the wheels: btRaycastVehicle's ray casts, suspension forces
+  /// and their impulses, then updateFriction; without the base class's wheel transforms and wheel
+  /// spin, which only place the wheels for drawing (nothing here reads them).
+  void updateVehicle(btScalar time_step_s) override;
   /// Applies the tire impulses (lateral, and rolling resistance) of one step `time_step_s` [s].
   void updateFriction(btScalar time_step_s) override;
   /// Rolling-resistance coefficient c_rr [-], >= 0 (0: free rolling).

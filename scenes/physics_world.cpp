@@ -12,8 +12,26 @@ constexpr double kGroundFriction = 0.8;
 
 bool PairResponseDispatcher::needsResponse(const btCollisionObject* body0,
                                            const btCollisionObject* body1) {
-  if ((body0 == a_ && body1 == b_) || (body0 == b_ && body1 == a_)) return false;
+  if (IsPair(body0, body1)) return false;
   return btCollisionDispatcher::needsResponse(body0, body1);
+}
+
+bool PairResponseDispatcher::needsCollision(const btCollisionObject* body0,
+                                            const btCollisionObject* body1) {
+  if (IsPair(body0, body1) && !processing_pair_) return false;
+  return btCollisionDispatcher::needsCollision(body0, body1);
+}
+
+void PairResponseDispatcher::ProcessPair(btCollisionWorld& world) {
+  if (!a_ || !b_ || !a_->getBroadphaseHandle() || !b_->getBroadphaseHandle()) return;
+  // findPair only reads the proxies (it takes them non-const).
+  btBroadphasePair* pair =
+      world.getPairCache()->findPair(const_cast<btBroadphaseProxy*>(a_->getBroadphaseHandle()),
+                                     const_cast<btBroadphaseProxy*>(b_->getBroadphaseHandle()));
+  if (!pair) return;
+  processing_pair_ = true;
+  getNearCallback()(*pair, *this, world.getDispatchInfo());
+  processing_pair_ = false;
 }
 
 PhysicsWorld::PhysicsWorld(double time_step_s, double gravity_mps2)

@@ -14,7 +14,10 @@
 
 namespace sideswipe::scenes {
 
-/// Collision dispatcher that reports contacts of one pair but gives them no rigid response.
+/// Collision dispatcher that reports contacts of one pair but gives them no rigid response. The
+/// pair's narrowphase runs only when its owner asks (ProcessPair, from a pre-tick hook at the
+/// step's start poses): the world's own collision pass, after the velocities are predicted,
+/// would build a manifold that nothing reads and the next step's hook throws away.
 class PairResponseDispatcher : public btCollisionDispatcher {
  public:
   explicit PairResponseDispatcher(btCollisionConfiguration* config)
@@ -25,10 +28,21 @@ class PairResponseDispatcher : public btCollisionDispatcher {
     b_ = b;
   }
   bool needsResponse(const btCollisionObject* body0, const btCollisionObject* body1) override;
+  /// False for the no-response pair outside ProcessPair.
+  bool needsCollision(const btCollisionObject* body0, const btCollisionObject* body1) override;
+  /// Runs the narrowphase of the no-response pair in `world` at the bodies' current transforms,
+  /// on the pair its broadphase holds (found from the boxes of the last collision pass, grown by
+  /// the contact threshold and spanning the predicted motion, so it holds whenever the bodies
+  /// can touch); nothing when it holds none.
+  void ProcessPair(btCollisionWorld& world);
 
  private:
+  bool IsPair(const btCollisionObject* body0, const btCollisionObject* body1) const {
+    return (body0 == a_ && body1 == b_) || (body0 == b_ && body1 == a_);
+  }
   const btCollisionObject* a_ = nullptr;
   const btCollisionObject* b_ = nullptr;
+  bool processing_pair_ = false;
 };
 
 class PhysicsWorld {

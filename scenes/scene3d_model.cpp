@@ -15,10 +15,10 @@ namespace {
 /// residual jitter far below it).
 constexpr double kRestSpeed_mps = 1e-3;
 
-bool Finite(const RigVehicleState& s) {
-  return std::isfinite(s.planar.x_m) && std::isfinite(s.planar.y_m) &&
-         std::isfinite(s.planar.u_mps) && std::isfinite(s.planar.v_mps) &&
-         std::isfinite(s.planar.r_radps) && std::isfinite(s.heave_m);
+/// Planar speed |(u, v)| of `vehicle` [m/s].
+double PlanarSpeed_mps(const SceneVehicle& vehicle) {
+  const RigVehicleState s = vehicle.State();
+  return std::hypot(s.planar.u_mps, s.planar.v_mps);
 }
 
 }  // namespace
@@ -32,8 +32,7 @@ void SimulateScene3dInto(const core::Scenario& scenario, core::Trajectory& out) 
   const double sample_dt = 1.0 / sp.output_hz;
   while (true) {
     scene.world().Step();
-    const RigVehicleState b = scene.bullet().State(), t = scene.target().State();
-    if (!Finite(b) || !Finite(t)) {
+    if (!scene.bullet().StateFinite() || !scene.target().StateFinite()) {
       std::ostringstream msg;
       msg << "scene3d model: the state became non-finite near t = " << scene.world().time_s()
           << " s";
@@ -48,8 +47,8 @@ void SimulateScene3dInto(const core::Scenario& scenario, core::Trajectory& out) 
       break;
     }
     if (!active && contact.reached_common_velocity() &&
-        std::hypot(b.planar.u_mps, b.planar.v_mps) < kRestSpeed_mps &&
-        std::hypot(t.planar.u_mps, t.planar.v_mps) < kRestSpeed_mps) {
+        PlanarSpeed_mps(scene.bullet()) < kRestSpeed_mps &&
+        PlanarSpeed_mps(scene.target()) < kRestSpeed_mps) {
       end_reason = "both vehicles at rest";
       break;
     }

@@ -13,8 +13,7 @@ namespace {
 const char* kVehicleName[2] = {"bullet", "target"};
 const char* kAxleName[2] = {"front", "rear"};
 
-void Fill(const SceneVehicle& vehicle, core::VehicleSample& s) {
-  const RigVehicleState state = vehicle.State();
+void Fill(const RigVehicleState& state, core::VehicleSample& s) {
   s.x_m = state.planar.x_m;
   s.y_m = state.planar.y_m;
   s.psi_rad = state.planar.psi_rad;
@@ -59,8 +58,9 @@ SceneRecorder::SceneRecorder(Scene3d& scene, double sample_hz, core::Trajectory&
 void SceneRecorder::Sample(double t) {
   core::Sample& s = out_.samples.emplace_back();
   s.t_s = t;
-  Fill(scene_.bullet(), s.bullet);
-  Fill(scene_.target(), s.target);
+  const RigVehicleState b = scene_.bullet().State(), tg = scene_.target().State();
+  Fill(b, s.bullet);
+  Fill(tg, s.target);
   const ContactReading& c = scene_.contact().reading();
   s.contact.state = c.state;
   s.contact.overlap_m = c.overlap_m;
@@ -68,7 +68,6 @@ void SceneRecorder::Sample(double t) {
   s.contact.tangent_force_N = c.tangent_force_N;
   s.contact.position_m = c.position_m;
   s.contact.height_m = c.height_m;
-  const RigVehicleState b = scene_.bullet().State(), tg = scene_.target().State();
   // Trace drop (docs/body-roll.md): the struck side's rise at the contact minus the striking
   // corner's, from heave, roll and pitch.
   const analytic::ContactPairGeometry& g = scene_.setup().geometry;

@@ -149,6 +149,16 @@ RigVehicleState SceneVehicle::State() const {
   return s;
 }
 
+bool SceneVehicle::StateFinite() const {
+  const btTransform& tf = body_->getCenterOfMassTransform();
+  const btVector3 forward = tf.getBasis().getColumn(0);
+  const btVector3& o = tf.getOrigin();
+  const btVector3& v = body_->getLinearVelocity();
+  return std::isfinite(o.x()) && std::isfinite(o.y()) && std::isfinite(o.z()) &&
+         std::isfinite(forward.x()) && std::isfinite(forward.z()) && std::isfinite(v.x()) &&
+         std::isfinite(v.z()) && std::isfinite(body_->getAngularVelocity().y());
+}
+
 double SceneVehicle::TotalWheelLoad_N() const {
   double sum = 0.0;
   for (int i = 0; i < vehicle_->getNumWheels(); ++i) {

@@ -90,6 +90,9 @@ class SceneVehicle {
 
   /// Current state in the rig's frames.
   RigVehicleState State() const;
+  /// True while the rigid body's pose and velocities are finite numbers (what State() is made
+  /// of), without State()'s angles.
+  bool StateFinite() const;
   /// Sum of the wheels' suspension forces [N].
   double TotalWheelLoad_N() const;
   /// Static load of wheel `index` (0, 1 front left/right; 2, 3 rear left/right) [N].
