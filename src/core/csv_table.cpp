@@ -31,18 +31,23 @@ std::string CsvNumber(double value, const char* format) {
   return text;
 }
 
-void AppendCsvNumber(std::string& out, double value, int precision) {
+char* WriteCsvNumber(char* out, double value, int precision) {
   // Whole numbers of a few digits (zeros, flags, states: most cells of a time history) print
   // as their digits under "%g" at any precision of at least 2.
   if (value == 0.0 && !std::signbit(value)) {
-    out += '0';
-    return;
+    *out = '0';
+    return out + 1;
   }
   if (precision >= 2 && (value == 1.0 || value == 2.0)) {
-    out += value == 1.0 ? '1' : '2';
-    return;
+    *out = value == 1.0 ? '1' : '2';
+    return out + 1;
   }
-  AppendGeneralNumber(out, value, precision);
+  return WriteGeneralNumber(out, value, precision);
+}
+
+void AppendCsvNumber(std::string& out, double value, int precision) {
+  char text[kCsvNumberMaxChars];
+  out.append(text, WriteCsvNumber(text, value, precision));
 }
 
 std::string CsvNumber(const std::optional<double>& value, const char* format) {

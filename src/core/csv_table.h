@@ -69,6 +69,10 @@ std::string CsvNumber(double value, const char* format = "%.6g");
 /// Appends `value` as "%.<precision>g" prints it (precision 1 to 17) to `out`, without a
 /// temporary string: the cell writer of large tables (the time history's 250,000 cells).
 void AppendCsvNumber(std::string& out, double value, int precision);
+/// Most characters WriteCsvNumber writes.
+inline constexpr int kCsvNumberMaxChars = 32;
+/// The same characters written at `out` (room for kCsvNumberMaxChars); returns their end.
+char* WriteCsvNumber(char* out, double value, int precision);
 /// As above, or an empty cell when `value` is missing.
 std::string CsvNumber(const std::optional<double>& value, const char* format = "%.6g");
 /// "true" or "false".

@@ -36,15 +36,18 @@ double Scaled(double a, int m) {
 
 }  // namespace
 
-bool AppendGeneralNumberFast(std::string& out, double value, int precision) {
-  if (precision < 1 || precision > kMaxFastPrecision) return false;
+char* WriteGeneralNumberFast(char* out, double value, int precision) {
+  if (precision < 1 || precision > kMaxFastPrecision) return nullptr;
   const double a = std::fabs(value);
-  if (!(a >= kSmallest && a <= kLargest)) return false;  // zero, tiny, huge, not finite
-  // k = floor(log10 a) is floor(e2 log10 2) or one more, for a in [2^e2, 2^(e2+1)).
+  if (!(a >= kSmallest && a <= kLargest)) return nullptr;  // zero, tiny, huge, not finite
+  // k = floor(log10 a) is floor(e2 log10 2) or one more, for a in [2^e2, 2^(e2+1)); with
+  // 78913 / 2^18 for log10 2 (7.9e-7 low) the first k is that or one off: one low, the first
+  // scale reaches 10^P and k grows by one; one high, the scale stays below 10^(P-1) and the
+  // value goes to std::to_chars.
   std::uint64_t bits = 0;
   std::memcpy(&bits, &a, sizeof bits);
   const int e2 = static_cast<int>(bits >> 52) - 1023;
-  int k = static_cast<int>(std::floor(e2 * kLog10Of2));
+  int k = (e2 * 78913) >> 18;
   const double lo = kPow10[precision - 1], hi = kPow10[precision];
   double scaled = Scaled(a, precision - 1 - k);
   if (scaled >= hi) {
@@ -53,26 +56,36 @@ bool AppendGeneralNumberFast(std::string& out, double value, int precision) {
   }
   const double margin = scaled * kMargin;
   // Too near the ends of the digit range (the exponent would be uncertain) or out of range.
-  if (!(scaled >= lo + margin && scaled <= hi - margin)) return false;
-  const double whole = std::floor(scaled);
-  const double fraction = scaled - whole;
-  if (std::fabs(fraction - 0.5) < margin) return false;  // too near a half: the rounding is open
+  if (!(scaled >= lo + margin && scaled <= hi - margin)) return nullptr;
+  const auto whole = static_cast<std::int64_t>(scaled);  // floor: 0 < scaled < 2^53
+  const double fraction = scaled - static_cast<double>(whole);
+  if (std::fabs(fraction - 0.5) < margin) return nullptr;  // too near a half: rounding is open
   std::uint64_t n = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
   int x = k;  // the decimal exponent after rounding to `precision` digits
   if (n == static_cast<std::uint64_t>(hi)) {
     n = static_cast<std::uint64_t>(lo);
     ++x;
   }
-  char digits[kMaxFastPrecision];
-  for (int i = precision - 1; i >= 0; --i) {
-    digits[i] = static_cast<char>('0' + n % 10);
-    n /= 10;
+  // The digits: all kMaxFastPrecision of n, zero-padded, as two independent chains (the low seven
+  // and the high six); the value's own are the last `precision` of them.
+  char all_digits[kMaxFastPrecision];
+  {
+    auto low = static_cast<std::uint32_t>(n % 10000000);
+    auto high = static_cast<std::uint32_t>(n / 10000000);
+    for (int i = kMaxFastPrecision - 1; i >= kMaxFastPrecision - 7; --i) {
+      all_digits[i] = static_cast<char>('0' + low % 10);
+      low /= 10;
+    }
+    for (int i = kMaxFastPrecision - 8; i >= 0; --i) {
+      all_digits[i] = static_cast<char>('0' + high % 10);
+      high /= 10;
+    }
   }
+  const char* digits = all_digits + (kMaxFastPrecision - precision);
   int significant = precision;  // without trailing zeros
   while (significant > 1 && digits[significant - 1] == '0') --significant;
 
-  char text[48];
-  char* p = text;
+  char* p = out;
   if (value < 0.0) *p++ = '-';
   if (x >= -4 && x < precision) {
     // Fixed: precision - 1 - x decimals, trailing zeros and a bare point removed.
@@ -105,16 +118,27 @@ bool AppendGeneralNumberFast(std::string& out, double value, int precision) {
     *p++ = static_cast<char>('0' + ax / 10);
     *p++ = static_cast<char>('0' + ax % 10);
   }
-  out.append(text, p);
+  return p;
+}
+
+char* WriteGeneralNumber(char* out, double value, int precision) {
+  if (char* end = WriteGeneralNumberFast(out, value, precision)) return end;
+  return std::to_chars(out, out + kGeneralNumberMaxChars, value, std::chars_format::general,
+                       precision)
+      .ptr;
+}
+
+bool AppendGeneralNumberFast(std::string& out, double value, int precision) {
+  char text[kGeneralNumberMaxChars];
+  char* end = WriteGeneralNumberFast(text, value, precision);
+  if (!end) return false;
+  out.append(text, static_cast<std::size_t>(end - text));
   return true;
 }
 
 void AppendGeneralNumber(std::string& out, double value, int precision) {
-  if (AppendGeneralNumberFast(out, value, precision)) return;
-  char text[64];
-  const std::to_chars_result r =
-      std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
-  out.append(text, r.ptr);
+  char text[kGeneralNumberMaxChars];
+  out.append(text, WriteGeneralNumber(text, value, precision));
 }
 
 }  // namespace sideswipe::core

@@ -16,11 +16,19 @@
 
 namespace sideswipe::core {
 
-/// Appends `value` as printf "%.<precision>g" prints it (precision 1 to 17) to `out`.
+/// Most characters a "%.<precision>g" of precision 1 to 17 can take ("-1.2345678901234567e-308").
+inline constexpr int kGeneralNumberMaxChars = 32;
+
+/// Writes `value` as printf "%.<precision>g" prints it (precision 1 to 17) at `out`, which has
+/// room for kGeneralNumberMaxChars characters; returns the end of what it wrote (no terminator).
+char* WriteGeneralNumber(char* out, double value, int precision);
+/// The same, appended to `out`.
 void AppendGeneralNumber(std::string& out, double value, int precision);
 
-/// The fast path alone: appends and returns true when it decides the characters, else leaves
-/// `out` unchanged and returns false (then std::to_chars must print the value). For tests.
+/// The fast path alone: writes and returns the end when it decides the characters, else nullptr
+/// (then std::to_chars must print the value).
+char* WriteGeneralNumberFast(char* out, double value, int precision);
+/// The fast path alone, appending: true when it decided the characters. For tests.
 bool AppendGeneralNumberFast(std::string& out, double value, int precision);
 
 }  // namespace sideswipe::core

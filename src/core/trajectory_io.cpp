@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
@@ -23,8 +24,6 @@ using units::kKph_mps;
 constexpr int kCellDigits = 10;
 /// Size at which the time history's text goes to the file [bytes].
 constexpr std::size_t kBlockBytes = 64 * 1024;
-/// Longest cell of ten significant digits with its separator ("-1.234567891e-300,") [bytes].
-constexpr std::size_t kLongestCellBytes = 20;
 
 /// A time-history cell: ten significant digits.
 std::string Cell(double value) {
@@ -250,24 +249,25 @@ void WriteTimeseriesCsv(const std::filesystem::path& path, const Trajectory& tra
         << "# axle *_slip_bool: 1 slipping, 0 gripping; contact_state_enum: 0 open, 1 sliding, "
            "2 stuck; contact forces on the target (fn into its side, ft along its +x)\n"
         << table.HeaderLine();
-    // The cells straight into one reused buffer (AppendCsvNumber, the characters of Cell()),
+    // The cells straight into one reused buffer (WriteCsvNumber, the characters of Cell()),
     // handed to the stream in blocks: the time history is the largest table the rig writes, and
     // a block that stays in the cache costs no fresh pages.
     const std::vector<TimeseriesColumn>& columns = TimeseriesColumns();
-    std::string block;
-    block.reserve(kBlockBytes + columns.size() * kLongestCellBytes);
+    std::vector<char> block(kBlockBytes + columns.size() * (kCsvNumberMaxChars + 1) + 1);
+    char* const begin = block.data();
+    char* p = begin;
     for (const Sample& s : trajectory.samples) {
       for (std::size_t i = 0; i < columns.size(); ++i) {
-        if (i) block += ',';
-        AppendCsvNumber(block, columns[i].value(s), kCellDigits);
+        if (i) *p++ = ',';
+        p = WriteCsvNumber(p, columns[i].value(s), kCellDigits);
       }
-      block += '\n';
-      if (block.size() >= kBlockBytes) {
-        out.write(block.data(), static_cast<std::streamsize>(block.size()));
-        block.clear();
+      *p++ = '\n';
+      if (static_cast<std::size_t>(p - begin) >= kBlockBytes) {
+        out.write(begin, p - begin);
+        p = begin;
       }
     }
-    out.write(block.data(), static_cast<std::streamsize>(block.size()));
+    out.write(begin, p - begin);
   });
 }
 
