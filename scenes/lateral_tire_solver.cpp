@@ -16,6 +16,53 @@ constexpr int kMaxSweeps = 30;
 /// A sweep whose largest impulse change is below this ends the solve [N s].
 constexpr double kImpulseTolerance_N_s = 1e-9;
 
+/// The tire constraints' velocities during the sweeps (the Delassus form of the same
+/// projected Gauss-Seidel): constraint c is a direction d_c at a point r_c from the CG; an impulse
+/// x along it changes the velocity along d_k at r_k by K_kc x, with
+///   K_kc = d_k . (dv_c + dw_c x r_k),  dv_c = d_c / m,  dw_c = I^-1 (r_c x d_c)
+/// (btRigidBody's linear and angular factors included). The chassis gets the accumulated impulses
+/// once, after the sweeps. The same iteration as applying each change to the rigid body and
+/// reading its point velocities back, at a tenth of the arithmetic; the numbers agree to
+/// rounding.
+class ConstraintVelocities {
+ public:
+  static constexpr int kMax = 2 * kMaxWheels;
+  /// Adds constraint `c` (direction `dir`, point `at` from the CG) of `body`.
+  void Add(int c, const btRigidBody& body, const btVector3& dir, const btVector3& at) {
+    dir_[c] = dir;
+    at_[c] = at;
+    const btVector3 lf = body.getLinearFactor();
+    dv_[c] = dir * lf * body.getInvMass();
+    dw_[c] = body.getInvInertiaTensorWorld() * at.cross(dir * lf) * body.getAngularFactor();
+    velocity_[c] = body.getVelocityInLocalPoint(at).dot(dir);
+    active_[count_++] = c;
+  }
+  /// Fills K once every constraint is added.
+  void Finish() {
+    for (int i = 0; i < count_; ++i) {
+      const int k = active_[i];
+      for (int j = 0; j < count_; ++j) {
+        const int c = active_[j];
+        k_[k][c] = dir_[k].dot(dv_[c] + dw_[c].cross(at_[k]));
+      }
+    }
+  }
+  /// Velocity along constraint `c` [m/s].
+  double Velocity(int c) const { return velocity_[c]; }
+  /// An impulse change `x` [N s] along constraint `c`.
+  void Apply(int c, double x) {
+    for (int i = 0; i < count_; ++i) velocity_[active_[i]] += k_[active_[i]][c] * x;
+  }
+
+ private:
+  // Only the entries of added constraints are ever read (no zeroing: a step solves it twice).
+  std::array<btVector3, kMax> dir_, at_, dv_, dw_;
+  std::array<double, kMax> velocity_;
+  std::array<std::array<double, kMax>, kMax> k_;
+  std::array<int, kMax> active_;
+  int count_ = 0;
+};
+
 }  // namespace
 
 void CoulombGripVehicle::updateVehicle(btScalar time_step_s) {
@@ -99,14 +146,21 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
       if (drive_N_s[i] > 0.0) chassis.applyImpulse(forward[i] * drive_N_s[i], ground_pos[i]);
     }
   }
+  // Constraint 2i: wheel i's lateral direction at its roll centre; 2i + 1: its forward direction
+  // at the ground.
+  ConstraintVelocities constraints;
+  for (int i = 0; i < n; ++i) {
+    if (!on_ground[i]) continue;
+    constraints.Add(2 * i, chassis, axle[i], rel_pos[i]);
+    if (rolling) constraints.Add(2 * i + 1, chassis, forward[i], ground_pos[i]);
+  }
+  constraints.Finish();
   // One wheel direction's Coulomb step: the impulse that would stop the contact point's velocity
-  // along `dir`, accumulated and clamped to the limit; returns the change applied [N s].
-  auto solve = [&](const btVector3& dir, const btVector3& at, double mass, double limit,
-                   double& accumulated) {
-    const double velocity_mps = chassis.getVelocityInLocalPoint(at).dot(dir);
-    const double clamped = std::clamp(accumulated - velocity_mps * mass, -limit, limit);
+  // along constraint `c`, accumulated and clamped to the limit; returns the change applied [N s].
+  auto solve = [&](int c, double mass, double limit, double& accumulated) {
+    const double clamped = std::clamp(accumulated - constraints.Velocity(c) * mass, -limit, limit);
     const double change = clamped - accumulated;
-    if (change != 0.0) chassis.applyImpulse(dir * change, at);
+    if (change != 0.0) constraints.Apply(c, change);
     accumulated = clamped;
     return std::abs(change);
   };
@@ -120,12 +174,11 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
         limit_N_s[i] =
             std::sqrt(std::max(circle_N_s[i] * circle_N_s[i] - used_N_s * used_N_s, 0.0));
       }
-      largest_change = std::max(
-          largest_change, solve(axle[i], rel_pos[i], mass_kg[i], limit_N_s[i], accumulated_N_s[i]));
+      largest_change =
+          std::max(largest_change, solve(2 * i, mass_kg[i], limit_N_s[i], accumulated_N_s[i]));
       if (rolling) {
-        largest_change =
-            std::max(largest_change, solve(forward[i], ground_pos[i], forward_mass_kg[i],
-                                           forward_limit_N_s[i], forward_N_s[i]));
+        largest_change = std::max(largest_change, solve(2 * i + 1, forward_mass_kg[i],
+                                                        forward_limit_N_s[i], forward_N_s[i]));
       }
       if (locked[i]) {
         // A locked wheel: both impulses together inside the circle, against the sliding velocity.
@@ -134,8 +187,8 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
           const double scale = circle_N_s[i] / total_N_s;
           const double lateral_change = accumulated_N_s[i] * (scale - 1.0);
           const double forward_change = forward_N_s[i] * (scale - 1.0);
-          chassis.applyImpulse(axle[i] * lateral_change, rel_pos[i]);
-          chassis.applyImpulse(forward[i] * forward_change, ground_pos[i]);
+          constraints.Apply(2 * i, lateral_change);
+          constraints.Apply(2 * i + 1, forward_change);
           accumulated_N_s[i] += lateral_change;
           forward_N_s[i] += forward_change;
           largest_change =
@@ -144,6 +197,11 @@ void CoulombGripVehicle::updateFriction(btScalar time_step_s) {
       }
     }
     if (largest_change < kImpulseTolerance_N_s) break;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!on_ground[i]) continue;
+    chassis.applyImpulse(axle[i] * accumulated_N_s[i], rel_pos[i]);
+    if (rolling) chassis.applyImpulse(forward[i] * forward_N_s[i], ground_pos[i]);
   }
   for (int i = 0; i < n; ++i) {
     if (!on_ground[i]) continue;
