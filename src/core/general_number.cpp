@@ -20,8 +20,8 @@ constexpr int kMaxFastPrecision = 13;
 constexpr double kMargin = 1e-15;
 /// The fast path's range of |value| (the scale stays within two exact powers of ten).
 constexpr double kSmallest = 1e-30, kLargest = 1e30;
-/// log10(2).
-constexpr double kLog10Of2 = 0.30102999566398120;
+/// Block size of the digit copies [bytes].
+constexpr int kCopy = 16;
 
 /// |value| * 10^m with at most two roundings, or 0 outside the range.
 double Scaled(double a, int m) {
@@ -68,7 +68,8 @@ char* WriteGeneralNumberFast(char* out, double value, int precision) {
   }
   // The digits: all kMaxFastPrecision of n, zero-padded, as two independent chains (the low seven
   // and the high six); the value's own are the last `precision` of them.
-  char all_digits[kMaxFastPrecision];
+  // (The array is longer than the digits: the copies below move fixed blocks of kCopy bytes.)
+  char all_digits[kMaxFastPrecision + kCopy + 4] = {};
   {
     auto low = static_cast<std::uint32_t>(n % 10000000);
     auto high = static_cast<std::uint32_t>(n / 10000000);
@@ -85,28 +86,34 @@ char* WriteGeneralNumberFast(char* out, double value, int precision) {
   int significant = precision;  // without trailing zeros
   while (significant > 1 && digits[significant - 1] == '0') --significant;
 
+  // Runs of digits are copied as fixed blocks of kCopy bytes (no loop, no length-dependent
+  // branch), then the pointer moves on by the run's length: what lies beyond is overwritten next
+  // or left past the end, within the kGeneralNumberMaxChars the caller provides.
   char* p = out;
   if (value < 0.0) *p++ = '-';
   if (x >= -4 && x < precision) {
     // Fixed: precision - 1 - x decimals, trailing zeros and a bare point removed.
     if (x >= 0) {
-      for (int i = 0; i <= x; ++i) *p++ = digits[i];
+      std::memcpy(p, digits, kCopy);
+      p += x + 1;
       if (significant > x + 1) {
         *p++ = '.';
-        for (int i = x + 1; i < significant; ++i) *p++ = digits[i];
+        std::memcpy(p, digits + x + 1, kCopy);
+        p += significant - x - 1;
       }
     } else {
-      *p++ = '0';
-      *p++ = '.';
-      for (int i = 0; i < -x - 1; ++i) *p++ = '0';
-      for (int i = 0; i < significant; ++i) *p++ = digits[i];
+      std::memcpy(p, "0.000000", 8);
+      p += 1 - x;  // "0." and -x - 1 zeros
+      std::memcpy(p, digits, kCopy);
+      p += significant;
     }
   } else {
     // Exponential: d.ddd e+XX, at least two exponent digits.
     *p++ = digits[0];
     if (significant > 1) {
       *p++ = '.';
-      for (int i = 1; i < significant; ++i) *p++ = digits[i];
+      std::memcpy(p, digits + 1, kCopy);
+      p += significant - 1;
     }
     *p++ = 'e';
     *p++ = x < 0 ? '-' : '+';

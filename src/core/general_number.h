@@ -20,7 +20,8 @@ namespace sideswipe::core {
 inline constexpr int kGeneralNumberMaxChars = 32;
 
 /// Writes `value` as printf "%.<precision>g" prints it (precision 1 to 17) at `out`, which has
-/// room for kGeneralNumberMaxChars characters; returns the end of what it wrote (no terminator).
+/// room for kGeneralNumberMaxChars characters (all of which it may use as scratch); returns the
+/// end of the characters (no terminator).
 char* WriteGeneralNumber(char* out, double value, int precision);
 /// The same, appended to `out`.
 void AppendGeneralNumber(std::string& out, double value, int precision);
