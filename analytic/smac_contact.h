@@ -34,6 +34,8 @@
 // updated after every accepted integration step (Commit), the force is continuous in the state.
 // The other vehicle's crush is remembered on its own rays: looked up by linear interpolation in
 // its body-frame angle at the point where the sweeping ray enters it, stored on its nearest ray.
+// Its two rays come from the edge the point lies on (analytic/outline_ray_index.h, no atan2);
+// the weight, where a remembered crush needs it, from atan2 of the point.
 #pragma once
 
 #include <array>
