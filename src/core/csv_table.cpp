@@ -26,6 +26,7 @@ std::string CsvNumber(double value, const char* format) {
   // that precision, at a fraction of vsnprintf's cost (a time history has 300,000 cells).
   const int precision = GeneralPrecision(format);
   if (precision < 0) return Format(format, value);
+  if (value == 0.0) return "0";  // -0 too: no negative zero (core/text_format.h)
   char text[64];
   const std::to_chars_result r =
       std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision);
@@ -34,8 +35,9 @@ std::string CsvNumber(double value, const char* format) {
 
 void AppendCsvNumber(std::string& out, double value, int precision) {
   // Whole numbers of a few digits (zeros, flags, states: most cells of a time history) print
-  // as their digits under "%g" at any precision of at least 2.
-  if (value == 0.0 && !std::signbit(value)) {
+  // as their digits under "%g" at any precision of at least 2; -0 prints as 0, as core::Format
+  // prints it.
+  if (value == 0.0) {
     out += '0';
     return;
   }

@@ -3,13 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/gnuplot_plot.h"
+#include "core/text_format.h"
 #include "core/units.h"
 
 namespace sideswipe::report {
 namespace {
+
+using core::Format;
 
 using core::GnuplotPlot;
 using core::GnuplotQuote;
@@ -29,15 +31,9 @@ using studies::SpeedSolution;
 using core::units::kDeg_rad;
 using core::units::kKph_mps;
 
-std::string Text(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 /// A change as gnuplot data: percent, or NaN (skipped) when missing.
 std::string Percent(const std::optional<double>& change) {
-  return change ? Text("%.6g", 100.0 * *change) : std::string("NaN");
+  return change ? Format("%.6g", 100.0 * *change) : std::string("NaN");
 }
 
 /// `text` with the characters that gnuplot's enhanced text mode interprets (_ ^ @ & ~ { })
@@ -74,12 +70,12 @@ std::optional<std::string> PlotSpeedAngleFamilies(const std::filesystem::path& d
     data += "# " + family.scene_id + "\n";
     for (const SpeedSolution& s : family.points) {
       if (s.solved) {
-        data += Text("%.6g ", s.approach_angle_rad / kDeg_rad) +
-                Text("%.6g\n", s.approach_speed_mps / kKph_mps);
+        data += Format("%.6g ", s.approach_angle_rad / kDeg_rad) +
+                Format("%.6g\n", s.approach_speed_mps / kKph_mps);
       }
     }
-    marks += Text("%.6g ", family.scene_angle_rad / kDeg_rad) +
-             Text("%.6g ", family.scene_speed_mps / kKph_mps) + family.scene_id + "\n";
+    marks += Format("%.6g ", family.scene_angle_rad / kDeg_rad) +
+             Format("%.6g ", family.scene_speed_mps / kKph_mps) + family.scene_id + "\n";
   }
   plot.data_files = {{name + ".dat", data}, {name + "_tests.dat", marks}};
   plot.script =
@@ -91,7 +87,7 @@ std::optional<std::string> PlotSpeedAngleFamilies(const std::filesystem::path& d
   for (std::size_t f = 0; f < families.size(); ++f) {
     const SpeedAngleFamily& family = families[f];
     const std::string k_text =
-        Text("%.0f lbf/in", family.k_N_per_m / core::units::kLbfPerIn_N_per_m);
+        Format("%.0f lbf/in", family.k_N_per_m / core::units::kLbfPerIn_N_per_m);
     command += GnuplotQuote(name + ".dat") + " index " + std::to_string(f) +
                " using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 title " +
                GnuplotQuote(family.scene_id + " (k " + k_text + ")") + ", ";
@@ -138,9 +134,9 @@ std::optional<std::string> PlotTornado(const std::filesystem::path& dir, const s
   s += "bar(c) = column(c)\nlo(c) = (column(c) < 0 ? column(c) : 0)\n"
        "hi(c) = (column(c) > 0 ? column(c) : 0)\n";
   s += "set tmargin 4\nset multiplot layout 2,2 title " +
-       GnuplotQuote(
-           "Sensitivity of " + study.scene_id +
-           Text(" (tuned k %.0f lbf/in)", study.tuned_k_N_per_m / core::units::kLbfPerIn_N_per_m)) +
+       GnuplotQuote("Sensitivity of " + study.scene_id +
+                    Format(" (tuned k %.0f lbf/in)",
+                           study.tuned_k_N_per_m / core::units::kLbfPerIn_N_per_m)) +
        "\n";
   const char* colours[4] = {"#9ecae1", "#08519c", "#fdae6b", "#a63603"};
   const char* labels[4] = {"direct, low end", "direct, high end", "re-tuned, low end",
@@ -167,8 +163,8 @@ std::optional<std::string> PlotTornado(const std::filesystem::path& dir, const s
       const int c = 2 + 4 * o + series;
       const std::string col = std::to_string(c);
       s += GnuplotQuote(name + ".dat") + " using (bar(" + col + ")/2):1:(lo(" + col + ")):(hi(" +
-           col + ")):($1" + Text("%+.2f", offsets[series][0]) + "):($1" +
-           Text("%+.2f", offsets[series][1]) + ") with boxxyerror lc rgb '" + colours[series] +
+           col + ")):($1" + Format("%+.2f", offsets[series][0]) + "):($1" +
+           Format("%+.2f", offsets[series][1]) + ") with boxxyerror lc rgb '" + colours[series] +
            "' title " + GnuplotQuote(labels[series]) + (series < 3 ? ", " : "\n");
     }
   }
@@ -203,25 +199,25 @@ std::optional<std::string> PlotSpeedHistogram(const std::filesystem::path& dir,
       counts[static_cast<std::size_t>(bin)] += weights[i];
     }
     for (int b = 0; b < kHistogramBins; ++b) {
-      data += Text("%.6g ", lo + (b + 0.5) * width) +
-              Text("%.6g", counts[static_cast<std::size_t>(b)]) + "\n";
+      data += Format("%.6g ", lo + (b + 0.5) * width) +
+              Format("%.6g", counts[static_cast<std::size_t>(b)]) + "\n";
     }
   }
   plot.data_files = {{name + ".dat", data}};
   std::string s = "set title " + GnuplotQuote(title) + "\n";
   s += std::string("set xlabel 'closing speed [km/h]'\nset ylabel '") +
        (weighted ? "posterior share" : "samples") + "'\nset grid\n";
-  s += "set style fill solid 0.6 border lc rgb '#08519c'\nset boxwidth " + Text("%.6g", width) +
+  s += "set style fill solid 0.6 border lc rgb '#08519c'\nset boxwidth " + Format("%.6g", width) +
        "\n";
   const double marks[3] = {p.p5, p.p50, p.p95};
   const char* labels[3] = {"5 %", "50 %", "95 %"};
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(marks[i])) continue;
     const double x = marks[i] / kKph_mps;
-    s += "set arrow from " + Text("%.6g", x) + ", graph 0 to " + Text("%.6g", x) +
+    s += "set arrow from " + Format("%.6g", x) + ", graph 0 to " + Format("%.6g", x) +
          ", graph 1 nohead lw 2 dt 2 lc rgb '#a63603'\n";
-    s += "set label " + GnuplotQuote(std::string(labels[i]) + Text(" %.2f", x)) + " at " +
-         Text("%.6g", x) + ", graph 0.95 offset 0.5,0 font ',9'\n";
+    s += "set label " + GnuplotQuote(std::string(labels[i]) + Format(" %.2f", x)) + " at " +
+         Format("%.6g", x) + ", graph 0.95 offset 0.5,0 font ',9'\n";
   }
   s += "plot " + GnuplotQuote(name + ".dat") + " using 1:2 with boxes lc rgb '#6baed6' title " +
        (weighted ? "'weighted samples'" : "'solved samples'") + "\n";
@@ -256,7 +252,7 @@ std::optional<std::string> PlotPosteriorHistogram(const std::filesystem::path& d
   }
   return PlotSpeedHistogram(dir, name,
                             "Posterior of the closing speed of " + result.scene_id +
-                                Text(" (effective sample size %.0f)", result.effective_samples),
+                                Format(" (effective sample size %.0f)", result.effective_samples),
                             speeds_kph, weights, true, result.closing_speed_mps);
 }
 

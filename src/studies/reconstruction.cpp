@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <random>
 
 #include "core/csv_table.h"
 #include "core/errors.h"
+#include "core/text_format.h"
 #include "core/trajectory.h"
 #include "core/trajectory_summary.h"
 #include "models/model_run.h"
@@ -20,14 +20,10 @@
 namespace sideswipe::studies {
 namespace {
 
+using core::Format;
+
 using core::units::kG_mps2;
 using core::units::kKph_mps;
-
-std::string Text(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
 
 ReconstructSample RunSample(const core::Scenario& scenario, const ReconstructResult& result,
                             const InputSampler& sampler, std::uint64_t index,
@@ -185,23 +181,23 @@ std::string ReconstructMarkdown(const ReconstructResult& r) {
     ranges += std::string(i ? ", " : "") + DisplayOf(r.inputs[i].path).name + " " +
               RangeText(r.inputs[i], r.scene_values[i]);
   }
-  std::string md = "Evidence: damage length " + Text("%.2f m", r.damage_length_m) + " on " +
+  std::string md = "Evidence: damage length " + Format("%.2f m", r.damage_length_m) + " on " +
                    r.scene_id + " (model " + models::ModelName(o.solve.model) + ", matching its " +
                    MeasureName(MeasureOf(o.solve.model)) + "). " + std::to_string(o.samples) +
                    " samples, seed " + std::to_string(o.seed) + "; inputs uniform: " + ranges +
                    ". Solved " + std::to_string(r.solved) + " of " + std::to_string(o.samples) +
-                   " (speed range " + Text("%.1f", o.solve.speed_min_mps / kKph_mps) + "-" +
-                   Text("%.1f km/h", o.solve.speed_max_mps / kKph_mps) + ").\n\n";
+                   " (speed range " + Format("%.1f", o.solve.speed_min_mps / kKph_mps) + "-" +
+                   Format("%.1f km/h", o.solve.speed_max_mps / kKph_mps) + ").\n\n";
   md += "| quantity | 5 % | 50 % | 95 % |\n|---|---|---|---|\n";
-  md += Text("| closing speed km/h | %.2f", r.closing_speed_mps.p5 / kKph_mps) +
-        Text(" | %.2f", r.closing_speed_mps.p50 / kKph_mps) +
-        Text(" | %.2f |\n", r.closing_speed_mps.p95 / kKph_mps);
-  md += Text("| target delta-V km/h | %.2f", r.target_delta_v_mps.p5 / kKph_mps) +
-        Text(" | %.2f", r.target_delta_v_mps.p50 / kKph_mps) +
-        Text(" | %.2f |\n", r.target_delta_v_mps.p95 / kKph_mps);
-  md += Text("| target peak a_x g | %.3f", r.peak_target_ax_mps2.p5 / kG_mps2) +
-        Text(" | %.3f", r.peak_target_ax_mps2.p50 / kG_mps2) +
-        Text(" | %.3f |\n\n", r.peak_target_ax_mps2.p95 / kG_mps2);
+  md += Format("| closing speed km/h | %.2f", r.closing_speed_mps.p5 / kKph_mps) +
+        Format(" | %.2f", r.closing_speed_mps.p50 / kKph_mps) +
+        Format(" | %.2f |\n", r.closing_speed_mps.p95 / kKph_mps);
+  md += Format("| target delta-V km/h | %.2f", r.target_delta_v_mps.p5 / kKph_mps) +
+        Format(" | %.2f", r.target_delta_v_mps.p50 / kKph_mps) +
+        Format(" | %.2f |\n", r.target_delta_v_mps.p95 / kKph_mps);
+  md += Format("| target peak a_x g | %.3f", r.peak_target_ax_mps2.p5 / kG_mps2) +
+        Format(" | %.3f", r.peak_target_ax_mps2.p50 / kG_mps2) +
+        Format(" | %.3f |\n\n", r.peak_target_ax_mps2.p95 / kG_mps2);
   return md;
 }
 

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
 #include "core/csv_table.h"
 #include "core/errors.h"
+#include "core/text_format.h"
 #include "core/trajectory.h"
 #include "core/units.h"
 #include "studies/stiffness_tuning.h"
@@ -17,15 +17,11 @@
 namespace sideswipe::studies {
 namespace {
 
+using core::Format;
+
 using core::units::kG_mps2;
 using core::units::kKph_mps;
 using core::units::kLbfPerIn_N_per_m;
-
-std::string Text(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
 
 SensitivityOutputs OutputsOf(const core::Summary& s) {
   return {s.target.peak_ax_mps2, s.target.delta_v_mps, s.contact.sliding_distance_m,
@@ -163,8 +159,8 @@ std::string Cell(const SensitivityStudy& study, const std::optional<SensitivityO
                  int index) {
   if (!o) return "-";
   const std::optional<double> change = RelativeChange(study, o, index);
-  return Text("%.3f", Display(OutputValue(*o, index), index)) +
-         (change ? Text(" (%+.1f %%)", 100.0 * *change) : std::string());
+  return Format("%.3f", Display(OutputValue(*o, index), index)) +
+         (change ? Format(" (%+.1f %%)", 100.0 * *change) : std::string());
 }
 
 }  // namespace
@@ -172,10 +168,10 @@ std::string Cell(const SensitivityStudy& study, const std::optional<SensitivityO
 std::string SensitivityMarkdown(const SensitivityStudy& study) {
   std::string md =
       "Baseline " + study.scene_id +
-      Text(" at its tuned k = %.1f lbf/in: ", study.tuned_k_N_per_m / kLbfPerIn_N_per_m);
+      Format(" at its tuned k = %.1f lbf/in: ", study.tuned_k_N_per_m / kLbfPerIn_N_per_m);
   for (int i = 0; i < 4; ++i) {
     md += std::string(i ? ", " : "") + kSensitivityOutputNames[i] + " " +
-          Text("%.3f ", Display(OutputValue(study.baseline, i), i)) + kDisplayUnits[i];
+          Format("%.3f ", Display(OutputValue(study.baseline, i), i)) + kDisplayUnits[i];
   }
   md += ".\n\n| input | range | end | value | column | k lbf/in |";
   for (int i = 0; i < 4; ++i) {
@@ -191,7 +187,7 @@ std::string SensitivityMarkdown(const SensitivityStudy& study) {
         const double k_N_per_m = retuned ? c.retuned_k_N_per_m.value_or(0.0) : c.direct_k_N_per_m;
         md += "| " + input.name + " | " + input.range_text + " | " + (high ? "high" : "low") +
               " | " + c.value_text + " | " + (retuned ? "re-tuned" : "direct") + " | " +
-              (o ? Text("%.1f", k_N_per_m / kLbfPerIn_N_per_m) : std::string("-")) + " |";
+              (o ? Format("%.1f", k_N_per_m / kLbfPerIn_N_per_m) : std::string("-")) + " |";
         for (int i = 0; i < 4; ++i) md += " " + Cell(study, o, i) + " |";
         if (!o) md += " (" + c.note + ")";
         md += "\n";

@@ -1,10 +1,10 @@
 // Uncertain inputs of the studies (see uncertain_inputs.h).
 #include "studies/uncertain_inputs.h"
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/text_format.h"
 #include "core/uncertainty_section.h"
 #include "core/units.h"
 #include "studies/study_run.h"
@@ -79,11 +79,7 @@ void SetInput(core::Scenario& scenario, const std::string& path, double value) {
   *Field(scenario, path) = value;
 }
 
-std::string InputDisplay::Text(double si) const {
-  char text[64];
-  std::snprintf(text, sizeof text, format, si / unit_si);
-  return text;
-}
+std::string InputDisplay::Text(double si) const { return core::Format(format, si / unit_si); }
 
 InputDisplay DisplayOf(const std::string& path) {
   using core::units::kDeg_rad;
@@ -104,16 +100,13 @@ InputDisplay DisplayOf(const std::string& path) {
 std::string RangeText(const StudyInput& input, double value) {
   const InputDisplay d = DisplayOf(input.path);
   const core::UncertainRange& r = input.range;
-  char text[64];
   switch (r.form) {
     case core::UncertainRange::Form::kInterval:
       return d.Text(r.lo) + " - " + d.Text(r.hi);
     case core::UncertainRange::Form::kPlusMinus:
-      std::snprintf(text, sizeof text, " +/- %g", r.hi / d.unit_si);
-      return d.Text(value) + text;
+      return d.Text(value) + core::Format(" +/- %g", r.hi / d.unit_si);
     case core::UncertainRange::Form::kFraction:
-      std::snprintf(text, sizeof text, " +/- %g %%", 100.0 * (r.hi - 1.0));
-      return d.Text(value) + text;
+      return d.Text(value) + core::Format(" +/- %g %%", 100.0 * (r.hi - 1.0));
   }
   return "";
 }

@@ -4,10 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/text_format.h"
 
 namespace sideswipe::core {
 namespace {
@@ -38,19 +39,18 @@ TEST(CsvTable, HeaderAndCellsComeFromTheSameColumns) {
   EXPECT_EQ(CsvBool(true), "true");
 }
 
-// The time history's cell writer gives printf's characters for "%.10g" and "%.6g", its shortcuts
-// for whole numbers included (a CSV diff against the old writer would show any difference).
-TEST(CsvTable, AppendedNumbersArePrintfCharacters) {
+// The time history's cell writer gives core::Format's characters (printf's, but no negative zero)
+// for "%.10g" and "%.6g", its shortcuts for whole numbers included (a CSV diff against the old
+// writer would show any difference but -0).
+TEST(CsvTable, AppendedNumbersAreFormatCharacters) {
   const std::vector<double> values = {
       0.0,         -0.0,   1.0,    2.0,   -1.0,      3.0,         0.5,  1e-300,       1e300,
       123456789.0, 1.0e10, 2.5e-5, -9.81, 1.0 / 3.0, 299792458.0, 1e-7, 12345678901.0};
   for (const int precision : {6, 10}) {
     for (const double v : values) {
-      char expected[64];
-      std::snprintf(expected, sizeof expected, "%.*g", precision, v);
       std::string cell = "x,";
       AppendCsvNumber(cell, v, precision);
-      EXPECT_EQ(cell, std::string("x,") + expected) << v << " at precision " << precision;
+      EXPECT_EQ(cell, "x," + Format("%.*g", precision, v)) << v << " at precision " << precision;
     }
   }
 }
