@@ -87,7 +87,8 @@ int RunSweep(const SweepCommandOptions& options) {
     const bool own = std::abs(s.approach_angle_rad - family.scene_angle_rad) < 1e-9;
     if (s.solved) {
       const std::string bracket =
-          s.bracketed()
+          s.on_step() ? Format("   (a step: %.3f -> %.3f m)", s.step_below_m, s.step_above_m)
+          : s.bracketed()
               ? Format("   %.2f - %.2f", s.speed_lo_mps / kKph_mps, s.speed_hi_mps / kKph_mps)
               : std::string(smac ? "   (1 mm root)" : "");
       std::cout << Format("  %9.2f   %13.2f   %12.2f   %9.4f%s%s\n",

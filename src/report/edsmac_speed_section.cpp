@@ -17,10 +17,14 @@ using core::units::kG_mps2;
 using core::units::kKph_mps;
 using core::units::kLbfPerIn_N_per_m;
 
-/// "8.07 (8.07 - 8.31)" for a bracket, "8.07" for a root, the note when unsolved.
+/// "8.07 (8.07 - 8.31)" for a bracket, "8.07" for a root, "6.60 (step 0.464 -> 0.558 m)" where
+/// one step of the crushed extent jumps over the damage, the note when unsolved.
 std::string SpeedCell(const studies::SpeedSolution& s) {
   if (!s.solved) return "none: " + s.note;
   std::string cell = Format("%.2f", s.approach_speed_mps / kKph_mps);
+  if (s.on_step()) {
+    return cell + Format(" (step %.3f -> ", s.step_below_m) + Format("%.3f m)", s.step_above_m);
+  }
   if (s.bracketed()) {
     cell +=
         Format(" (%.2f - ", s.speed_lo_mps / kKph_mps) + Format("%.2f)", s.speed_hi_mps / kKph_mps);
@@ -57,6 +61,12 @@ std::string EdsmacSpeedCsv(const studies::EdsmacSpeedStudy& study) {
       {"smac_speed_hi_kph",
        smac([](const Row& r) { return CsvNumber(r.smac.speed_hi_mps / kKph_mps); })},
       {"smac_bracketed", smac([](const Row& r) { return core::CsvBool(r.smac.bracketed()); })},
+      {"smac_step_below_m", smac([](const Row& r) {
+         return r.smac.on_step() ? CsvNumber(r.smac.step_below_m) : std::string();
+       })},
+      {"smac_step_above_m", smac([](const Row& r) {
+         return r.smac.on_step() ? CsvNumber(r.smac.step_above_m) : std::string();
+       })},
       {"smac_over_test",
        smac([](const Row& r) { return CsvNumber(r.smac.approach_speed_mps / r.test_speed_mps); })},
       {"damage_length_m", ok([](const Row& r) { return CsvNumber(r.measured_damage_m); })},
@@ -87,7 +97,9 @@ void AppendEdsmacSpeedSection(const ReportInput& input, std::string& markdown) {
       "reproduces the sliding distance (within 1 mm). The crushed extent moves by one ray's "
       "width (2 deg rays) at a time, so where no 1 mm root exists the smac speed is the bracket "
       "of speeds giving the measured length within half a ray's width (in brackets; the value "
-      "shown lies inside it). Peak a_x: the target's filtered peak at the smac speed.\n\n",
+      "shown lies inside it); where one step of the extent jumps over the measured length, the "
+      "speed of that step, interpolated within it (the extent below and above it in brackets). "
+      "Peak a_x: the target's filtered peak at the smac speed.\n\n",
       study.angle_rad / kDeg_rad);
   markdown +=
       "| test | damage m | test km/h | spring km/h | smac km/h | smac / test | smac peak a_x g | "

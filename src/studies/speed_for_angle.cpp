@@ -2,11 +2,11 @@
 #include "studies/speed_for_angle.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "core/csv_table.h"
 #include "core/errors.h"
+#include "core/text_format.h"
 #include "studies/damage_match.h"
 #include "studies/model_tuning.h"
 #include "studies/root_finding.h"
@@ -27,17 +27,9 @@ constexpr double kAngleCountSlack = 1e-9;
 /// Largest angle count a range may produce (a typo such as step 0.0001 stops here).
 constexpr std::size_t kMaxAngles = 10000;
 
-std::string Metres(double x_m) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f m", x_m);
-  return text;
-}
+std::string Metres(double x_m) { return core::Format("%.3f m", x_m); }
 
-std::string Kph(double v_mps) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f km/h", v_mps / kKph_mps);
-  return text;
-}
+std::string Kph(double v_mps) { return core::Format("%.1f km/h", v_mps / kKph_mps); }
 
 /// The smac speed solve: the crushed extent is a staircase in speed (staircase_root.h).
 SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double target_m,
@@ -71,8 +63,6 @@ SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double targe
   s.sliding_distance_m = r.measure_m;
   s.evaluations = r.evaluations + 1;
   s.solved = r.solved();
-  trial.impact.approach_speed_mps = r.x;
-  s.closing_speed_mps = ClosingSpeed_mps(trial);
   switch (r.status) {
     case StaircaseResult::Status::kRoot:
     case StaircaseResult::Status::kWindow:
@@ -85,12 +75,20 @@ SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double targe
       s.note = "needs less than " + Kph(options.speed_min_mps);
       break;
     case StaircaseResult::Status::kJumpsOver:
-      s.note = StaircaseStatusName(r.status) + ": at " + Kph(r.x) + " it steps from " +
-               Metres(r.below_m) + " to " + Metres(r.above_m);
+      // No speed gives the measured length within half a ray's width, but the step that jumps
+      // over it is located to the speed resolution: the damage passes the measured length there.
+      s.solved = true;
+      s.approach_speed_mps = InterpolateWithinStep(r, target_m);
+      s.step_below_m = r.below_m;
+      s.step_above_m = r.above_m;
+      s.note = "the crushed extent steps from " + Metres(r.below_m) + " to " + Metres(r.above_m) +
+               " at " + Kph(s.approach_speed_mps) + " (speed interpolated within the step)";
       break;
     default:
       s.note = StaircaseStatusName(r.status);
   }
+  trial.impact.approach_speed_mps = s.approach_speed_mps;
+  s.closing_speed_mps = ClosingSpeed_mps(trial);
   return s;
 }
 

@@ -43,7 +43,13 @@ struct SpeedSolution {
   /// smac without a 1 mm root: the speeds [m/s] that give the measured damage length within half
   /// a ray's width (approach_speed_mps is their middle); both equal the speed otherwise.
   double speed_lo_mps = 0.0, speed_hi_mps = 0.0;
-  bool bracketed() const { return speed_hi_mps > speed_lo_mps; }
+  /// smac where one step of the crushed extent jumps over the measured length (no speed gives it
+  /// within half a ray's width): the extent just below and just above the step [m]; the speed is
+  /// then interpolated within the step (speed_lo_mps - speed_hi_mps, the runs either side of it),
+  /// where the damage, which grows continuously, passes the measured length. Both 0 otherwise.
+  double step_below_m = 0.0, step_above_m = 0.0;
+  bool bracketed() const { return speed_hi_mps > speed_lo_mps && !on_step(); }
+  bool on_step() const { return step_below_m != step_above_m; }
 };
 
 /// The approach speed of `scenario` (its own angle and speed as first guess, unless

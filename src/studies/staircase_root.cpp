@@ -141,4 +141,12 @@ StaircaseResult SolveStaircase(const StaircaseProblem& p) {
   return out;
 }
 
+double InterpolateWithinStep(const StaircaseResult& result, double target_m) {
+  if (result.status != StaircaseResult::Status::kJumpsOver) return result.x;
+  const double rise_m = result.above_m - result.below_m;
+  if (!(std::abs(rise_m) > 0.0)) return result.x;
+  const double share = std::clamp((target_m - result.below_m) / rise_m, 0.0, 1.0);
+  return result.x_lo + share * (result.x_hi - result.x_lo);
+}
+
 }  // namespace sideswipe::studies

@@ -60,4 +60,9 @@ std::string StaircaseStatusName(StaircaseResult::Status status);
 /// Solves `problem`; throws std::invalid_argument when it is malformed.
 StaircaseResult SolveStaircase(const StaircaseProblem& problem);
 
+/// For a kJumpsOver result: the x within the step [x_lo, x_hi] at which the straight line from
+/// (x_lo, below_m) to (x_hi, above_m) meets `target_m` (the physical damage grows continuously
+/// across a step that the runs resolve only to x_resolution); result.x for any other status.
+double InterpolateWithinStep(const StaircaseResult& result, double target_m);
+
 }  // namespace sideswipe::studies

@@ -2,7 +2,8 @@
 // a 1 mm-free target gives the window of x whose value is within half a step, its edges at the
 // steps to the resolution; a target a step lands on within 1 mm is a root; a non-monotone glitch
 // next to the step (two patterns alternating) is left out of the window; a step larger than the
-// window is reported as jumping over it; a target beyond the range names the range end.
+// window is reported as jumping over it, located to the resolution, and the target is met within
+// it by interpolation; a target beyond the range names the range end.
 #include "studies/staircase_root.h"
 
 #include <gtest/gtest.h>
@@ -85,6 +86,20 @@ TEST(Staircase, AStepLargerThanTheWindowJumpsOverIt) {
   EXPECT_FALSE(r.solved());
   EXPECT_NEAR(r.below_m, 0.27, 1e-12);
   EXPECT_NEAR(r.above_m, 0.36, 1e-12);
+  // The step at x = 12 is located to the resolution, and the target, halfway up it, is met
+  // halfway across it.
+  EXPECT_NEAR(r.x_lo, 12.0, 2 * kResolution);
+  EXPECT_NEAR(r.x_hi, 12.0, 2 * kResolution);
+  const double x = InterpolateWithinStep(r, p.target_m);
+  EXPECT_NEAR(x, 0.5 * (r.x_lo + r.x_hi), 1e-12);
+  EXPECT_DOUBLE_EQ(InterpolateWithinStep(r, 0.27), r.x_lo);
+  EXPECT_DOUBLE_EQ(InterpolateWithinStep(r, 0.40), r.x_hi);  // clamped to the step
+}
+
+TEST(Staircase, InterpolationWithinAStepLeavesOtherResultsAlone) {
+  const StaircaseResult r = SolveStaircase(Floors(0.31));
+  ASSERT_EQ(r.status, StaircaseResult::Status::kWindow);
+  EXPECT_EQ(InterpolateWithinStep(r, 0.31), r.x);
 }
 
 TEST(Staircase, TargetBeyondTheRangeNamesTheEnd) {
