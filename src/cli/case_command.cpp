@@ -186,7 +186,7 @@ int RunCase(const CaseCommandOptions& options) {
       std::cout << Format(
           "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% posterior interval, "
           "effective sample size %.0f of %d), struck car delta-V %.1f-%.1f km/h, peak a_x "
-          "%.2f-%.2f g\n",
+          "%.3f-%.3f g\n",
           scenario.id.c_str(), r.closing_speed_mps.p5 / kKph_mps,
           r.closing_speed_mps.p95 / kKph_mps, r.closing_speed_mps.p50 / kKph_mps,
           r.effective_samples, r.options.samples, r.target_delta_v_mps.p5 / kKph_mps,

@@ -1,6 +1,7 @@
 // The case report's HTML page (see case_report.h).
 #include "report/case_report.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -63,8 +64,14 @@ std::string Num(double si, double scale, const char* format) {
   if (!std::isfinite(si)) return "&ndash;";
   return Format("<data value=\"%.17g\">", si) + Format(format, si / scale) + "</data>";
 }
+/// The same with `decimals` decimals.
+std::string NumFixed(double si, double scale, int decimals) {
+  if (!std::isfinite(si)) return "&ndash;";
+  return Format("<data value=\"%.17g\">", si) + Format("%.*f", decimals, si / scale) + "</data>";
+}
 std::string Kph(double mps) { return Num(mps, kKph_mps, "%.1f"); }
-std::string Gees(double mps2) { return Num(mps2, kG_mps2, "%.2f"); }
+/// Accelerations to 1 mg: a filtered peak of a few mg (a light sideswipe) still shows its value.
+std::string Gees(double mps2) { return Num(mps2, kG_mps2, "%.3f"); }
 
 std::string Interval(const Percentiles& p, double scale, const char* format) {
   if (std::isnan(p.p50)) return "&ndash;";
@@ -73,7 +80,21 @@ std::string Interval(const Percentiles& p, double scale, const char* format) {
 }
 
 /// An evidence check's numbers are in its display unit; results.json holds them so.
-std::string Shown(double value, const char* format) { return Num(value, 1.0, format); }
+std::string Shown(double value, int decimals) { return NumFixed(value, 1.0, decimals); }
+
+/// Decimals of an evidence item's measured value and uncertainty: as many as its uncertainty
+/// supports (core::DecimalsForSpread), else three significant figures of the value.
+int EvidenceDecimals(const studies::EvidenceCheck& e) {
+  return e.spread > 0.0 ? core::DecimalsForSpread(e.spread)
+                        : core::DecimalsForSignificant(e.measured, 3);
+}
+
+/// Decimals of the posterior's interval of an item: the measured value's, or more where the
+/// interval's own largest end needs them for two significant figures.
+int IntervalDecimals(const studies::EvidenceCheck& e, const Percentiles& p) {
+  const double largest = std::max({std::abs(p.p5), std::abs(p.p50), std::abs(p.p95)});
+  return std::max(EvidenceDecimals(e), core::DecimalsForSignificant(largest, 2));
+}
 
 /// The time histories of the median case: contact forces and the target's accelerations.
 std::optional<std::string> PlotTimeHistories(const std::filesystem::path& dir,
@@ -222,7 +243,7 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
          Num(r.effective_samples, 1.0, "%.0f") + " of " + std::to_string(samples) +
          " samples. The struck car's delta-V " + Interval(r.target_delta_v_mps, kKph_mps, "%.1f") +
          " km/h; its peak longitudinal acceleration " +
-         Interval(r.peak_target_ax_mps2, kG_mps2, "%.2f") + " g.</p>\n";
+         Interval(r.peak_target_ax_mps2, kG_mps2, "%.3f") + " g.</p>\n";
     if (c.favoured >= 0) {
       h += "<p>Braking: " + HtmlEscape(c.braking_note) +
            "; the interval above is under that hypothesis (see <a href=\"#braking\">Braking</a>)."
@@ -237,14 +258,18 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   Head(h, {"item", "measured", "uncertainty", "how it enters",
            "posterior 5 % &ndash; 95 % (median)", "verdict"});
   for (const studies::EvidenceCheck& e : c.evidence_checks) {
-    const std::string model = e.model ? Shown(e.model->p5, "%.2f") + " &ndash; " +
-                                            Shown(e.model->p95, "%.2f") + " (" +
-                                            Shown(e.model->p50, "%.2f") + ")"
-                                      : "&ndash;";
-    const std::string spread = e.spread > 0.0
-                                   ? HtmlEscape(e.spread_kind) + " " + Shown(e.spread, "%.3g")
-                                   : HtmlEscape(e.spread_kind);
-    Row(h, {HtmlEscape(e.name), Shown(e.measured, "%.2f") + " " + HtmlEscape(e.unit), spread,
+    const int decimals = EvidenceDecimals(e);
+    std::string model = "&ndash;";
+    if (e.model) {
+      const int d = IntervalDecimals(e, *e.model);
+      model = Shown(e.model->p5, d) + " &ndash; " + Shown(e.model->p95, d) + " (" +
+              Shown(e.model->p50, d) + ")";
+    }
+    const std::string spread =
+        e.spread > 0.0
+            ? HtmlEscape(e.spread_kind) + " " + Shown(e.spread, decimals) + " " + HtmlEscape(e.unit)
+            : HtmlEscape(e.spread_kind);
+    Row(h, {HtmlEscape(e.name), Shown(e.measured, decimals) + " " + HtmlEscape(e.unit), spread,
             HtmlEscape(e.use), model, HtmlEscape(e.verdict)});
   }
   h += "</tbody></table>\n<p>The damage length is what each sample's speed is solved to "
@@ -353,7 +378,11 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   for (const studies::ModelAnswer& a : c.models) {
     if (a.ran) {
       std::string note;
-      if (a.speed.bracketed()) {
+      if (a.speed.on_step()) {
+        note = "damage length steps from " + NumFixed(a.speed.step_below_m, 1.0, 3) + " to " +
+               NumFixed(a.speed.step_above_m, 1.0, 3) +
+               " m at this speed: interpolated within the step";
+      } else if (a.speed.bracketed()) {
         note = "damage length is a staircase in speed: " + Kph(a.speed.speed_lo_mps) + " &ndash; " +
                Kph(a.speed.speed_hi_mps) + " km/h give it";
       }

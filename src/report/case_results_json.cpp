@@ -167,6 +167,11 @@ std::string CaseResultsJson(const CaseReportInput& input) {
       item["closing_speed_mps"] = a.speed.closing_speed_mps;
       item["speed_lo_mps"] = a.speed.speed_lo_mps;
       item["speed_hi_mps"] = a.speed.speed_hi_mps;
+      // Where one step of the crushed extent jumps over the damage: the extent either side [m].
+      if (a.speed.on_step()) {
+        item["step_below_m"] = a.speed.step_below_m;
+        item["step_above_m"] = a.speed.step_above_m;
+      }
       item["summary"] = SummaryJson(a.summary);
     }
     answers.push_back(item);

@@ -104,7 +104,7 @@ ItemDisplay DisplayOf(EvidenceKind kind) {
     case EvidenceKind::kPatchWidth:
       return {"contact-patch width", "m", 1.0};
     case EvidenceKind::kCrushDepth:
-      return {"crush depth", "cm", 0.01};
+      return {"crush depth", "mm", 0.001};  // a crush depth is read to the millimetre
     case EvidenceKind::kTargetDeltaV:
       return {"struck car delta-V", "km/h", kKph_mps};
     case EvidenceKind::kBulletDeltaV:
@@ -169,12 +169,13 @@ EvidenceCheck ItemCheck(EvidenceKind kind, const core::EvidenceItem& item) {
 /// The crush model's crush depth against the measured one: within 2 sd (or the half range).
 std::string CrushVerdict(const EvidenceCheck& c, const ModelAnswer& smac) {
   if (!smac.ran) return "the crush model gave no answer: " + smac.note;
-  const double model_cm = smac.summary.contact.max_crush_m / 0.01;
+  const double model_mm =
+      smac.summary.contact.max_crush_m / DisplayOf(EvidenceKind::kCrushDepth).scale;
   const double band = c.spread_kind == "sd" ? 2.0 * c.spread : c.spread;
-  const std::string where = std::abs(model_cm - c.measured) <= band ? "inside"
-                            : model_cm < c.measured                 ? "below"
+  const std::string where = std::abs(model_mm - c.measured) <= band ? "inside"
+                            : model_mm < c.measured                 ? "below"
                                                                     : "above";
-  return core::Format("crush model %.2f cm at its speed: %s", model_cm, where.c_str()) +
+  return core::Format("crush model %.1f mm at its speed: %s", model_mm, where.c_str()) +
          (c.spread_kind == "sd" ? " (2 sd)" : "");
 }
 

@@ -5,8 +5,8 @@
 // naming the file, the key, the value and what was expected, before any run; damage no speed can
 // give is an answer (exit 0, the message on the console, in report.html and in results.json), not
 // a crash; a bad option writes nothing; a case's report embeds every image as a data: URI, every
-// number it shows is in results.json, and results.json holds the interval the console prints; a
-// missing OpenGL module leaves a report that says so.
+// number it shows is in results.json and none shows as a negative zero, and results.json holds the
+// interval the console prints; a missing OpenGL module leaves a report that says so.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -275,6 +275,13 @@ TEST_F(CaseCommandsTest, ReportIsSelfContainedAndResultsHoldTheInterval) {
     const std::string text = html.substr(begin, html.find('"', begin) - begin);
     const double value = std::stod(text);
     EXPECT_TRUE(numbers.contains(value)) << "shown but not in results.json: " << text;
+    // The figure as shown is never a negative zero ("-0.00"): a minus needs a digit 1-9.
+    const std::size_t shown_begin = html.find('>', begin) + 1;
+    const std::string figure = html.substr(shown_begin, html.find("</data>", begin) - shown_begin);
+    if (!figure.empty() && figure.front() == '-') {
+      EXPECT_NE(figure.find_first_of("123456789"), std::string::npos)
+          << "a negative zero shown for " << text;
+    }
     ++shown;
   }
   // The answer, the evidence table, the percentile table, the braking table, the median case
