@@ -6,6 +6,9 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/progress_bar.h"
 #include "cli/render_command.h"
@@ -49,47 +52,61 @@ std::vector<core::Scenario> LoadTests(const ReproduceOptions& options) {
   return scenarios;
 }
 
-/// Draws the report's animation from the results' runs (report/animation_section.h); nullopt when
-/// its test did not run. A render failure becomes the outcome's message.
-std::optional<report::RenderedAnimation> RenderAnimation(const studies::ReproductionResults& r,
-                                                         const fs::path& out) {
-  const report::AnimationSettings& a = report::kAnimation;
-  const SceneRun* spring = r.Run(a.test_id);
-  if (!spring) return std::nullopt;
-  const studies::CrushRun* crush = r.Crush(a.test_id);
+/// What one render of the report's animation gave: its frames and poster time, or why not.
+struct RenderOutcome {
+  int frames = 0;
+  double poster_t_s = 0.0;  ///< [s]
+  std::string error;        ///< "" when it rendered.
+};
+
+/// Renders `runs` in `view` at the given rate, size and end time into `file` (its folder made
+/// first), without a progress line; a failure becomes the outcome's message.
+RenderOutcome RenderInto(std::vector<const SceneRun*> runs, const std::string& view, double fps,
+                         int width_px, int height_px, double end_s, const fs::path& file) {
   RenderJob job;
-  job.runs = {spring};
-  if (crush && crush->run) job.runs.push_back(&*crush->run);
-  job.fps = a.fps;
-  job.width_px = a.width_px;
-  job.height_px = a.height_px;
-  job.end_s = a.end_s;
-  job.out = out / a.file;
+  job.runs = std::move(runs);
+  job.view = view;
+  job.fps = fps;
+  job.width_px = width_px;
+  job.height_px = height_px;
+  job.end_s = end_s;
+  job.out = file;
   job.progress = false;
-  report::RenderedAnimation outcome;
-  outcome.with_crush = job.runs.size() > 1;
+  RenderOutcome outcome;
   try {
-    std::filesystem::create_directories(out);
+    fs::create_directories(file.parent_path());
     const RenderResult rendered = RenderRuns(job);
     outcome.frames = rendered.frames;
     outcome.poster_t_s = rendered.poster_t_s;
   } catch (const std::exception& e) {
     outcome.error = e.what();
   }
-  RenderJob presentation;
-  presentation.runs = {spring};
-  presentation.view = "presentation";
-  presentation.fps = a.presentation_fps;
-  presentation.width_px = a.presentation_width_px;
-  presentation.height_px = a.presentation_height_px;
-  presentation.end_s = a.presentation_end_s;
-  presentation.out = out / a.presentation_file;
-  presentation.progress = false;
-  try {
-    outcome.presentation_frames = RenderRuns(presentation).frames;
-  } catch (const std::exception& e) {
-    outcome.presentation_error = e.what();
-  }
+  return outcome;
+}
+
+/// Draws the report's animation from the results' runs (report/animation_section.h): the overhead
+/// view of the spring model's run (and the crush model's beside it), and the presentation view of
+/// the spring model's; nullopt when its test did not run.
+std::optional<report::RenderedAnimation> RenderAnimation(const studies::ReproductionResults& r,
+                                                         const fs::path& out) {
+  const report::AnimationSettings& a = report::kAnimation;
+  const SceneRun* spring = r.Run(a.test_id);
+  if (!spring) return std::nullopt;
+  const studies::CrushRun* crush = r.Crush(a.test_id);
+  std::vector<const SceneRun*> overhead = {spring};
+  if (crush && crush->run) overhead.push_back(&*crush->run);
+  report::RenderedAnimation outcome;
+  outcome.with_crush = overhead.size() > 1;
+  const RenderOutcome drawn = RenderInto(std::move(overhead), RenderJob{}.view, a.fps, a.width_px,
+                                         a.height_px, a.end_s, out / a.file);
+  outcome.frames = drawn.frames;
+  outcome.poster_t_s = drawn.poster_t_s;
+  outcome.error = drawn.error;
+  const RenderOutcome presented =
+      RenderInto({spring}, "presentation", a.presentation_fps, a.presentation_width_px,
+                 a.presentation_height_px, a.presentation_end_s, out / a.presentation_file);
+  outcome.presentation_frames = presented.frames;
+  outcome.presentation_error = presented.error;
   return outcome;
 }
 
