@@ -1,4 +1,5 @@
-// Shared fixture of the end-to-end CLI tests: a scratch folder per test, and a runner of the built
+// Shared fixture of the end-to-end CLI tests: a scratch folder per test and process
+// (tests/scratch_folder.h), and a runner of the built
 // `sideswipe` binary that captures its exit code, stdout and stderr.
 #pragma once
 
@@ -10,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/scratch_folder.h"
+
 namespace sideswipe::testing {
 
 inline const std::filesystem::path kSourceDir = SIDESWIPE_SOURCE_DIR;
@@ -17,14 +20,7 @@ inline const std::string kBinary = SIDESWIPE_BINARY;
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           (std::string("sideswipe_cli_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = FreshScratchFolder("cli"); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   /// Runs the binary with `args` (shell words); returns the exit code, stdout in `out_`, stderr
@@ -38,10 +34,7 @@ class CliTest : public ::testing::Test {
     err_ = Read(dir_ / "stderr.txt");
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  static std::string Read(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
+  static std::string Read(const std::filesystem::path& path) { return ReadText(path); }
   /// A shipped test scene, quoted for the shell.
   static std::string ShippedScene(const std::string& id) {
     return "'" + (kSourceDir / ("data/tests/" + id + ".toml")).string() + "'";

@@ -10,41 +10,24 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
 namespace {
 
 namespace fs = std::filesystem;
 
-class AtomicFolderTest : public ::testing::Test {
+class AtomicFolderTest : public testing::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sideswipe_atomic_folder_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  static std::string Read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  AtomicFolderTest() : ScratchFolderTest("atomic_folder") {}
+  static std::string Read(const fs::path& p) { return testing::ReadText(p); }
   static void Write(const fs::path& p, const std::string& text) {
     fs::create_directories(p.parent_path());
     std::ofstream(p) << text;
   }
-  /// Names in dir_ (the destination and any staging folders beside it).
-  std::size_t EntryCount() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
-  }
-  fs::path dir_;
 };
 
 TEST_F(AtomicFolderTest, FirstCommitRenamesTheStagingFolderIntoPlace) {

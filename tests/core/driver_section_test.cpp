@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
 namespace {
@@ -27,11 +28,7 @@ const fs::path kSource = SIDESWIPE_SOURCE_DIR;
 class DriverSectionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_driver_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = sideswipe::testing::FreshScratchFolder("driver");
     const fs::path data = kSource / "data";
     std::ifstream in(data / "tests/O3.toml");
     scene_.assign(std::istreambuf_iterator<char>(in), {});

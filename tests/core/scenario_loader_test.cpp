@@ -15,6 +15,7 @@
 #include "core/errors.h"
 #include "core/scene_schema.h"
 #include "core/units.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
 namespace {
@@ -133,11 +134,7 @@ damage_length_cm = 69
 class ScenarioLoaderFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_loader_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = sideswipe::testing::FreshScratchFolder("loader");
     Write("car.toml", kVehicle);
   }
   void TearDown() override { fs::remove_all(dir_); }

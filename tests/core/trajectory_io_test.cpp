@@ -1,7 +1,7 @@
 // Verifies the writers: the timeseries header uses `<quantity>_<unit>` names and contains every
-// recognised column of docs/measured-data.md (so a timeseries file is a valid measured-data file), rows
-// convert units (g, deg/s, km/h); the summary JSON has the documented keys and the provenance with
-// the resolved scene in SI.
+// recognised column of docs/measured-data.md (so a timeseries file is a valid measured-data file),
+// rows convert units (g, deg/s, km/h); the summary JSON has the documented keys and the provenance
+// with the resolved scene in SI.
 #include "core/trajectory_io.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/units.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
 namespace {
@@ -38,9 +39,7 @@ TEST(TrajectoryIoTest, TimeseriesHasMeasuredDataColumns) {
 }
 
 TEST(TrajectoryIoTest, WritesConvertedRows) {
-  const fs::path dir = fs::temp_directory_path() / "sideswipe_trajectory_io";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = sideswipe::testing::FreshScratchFolder("trajectory_io");
   Trajectory t;
   t.model = "spring";
   Sample s;

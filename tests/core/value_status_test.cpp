@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/scratch_folder.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -14,7 +16,7 @@ using sideswipe::core::ReadValueStatuses;
 using sideswipe::core::StatusClass;
 
 TEST(ValueStatus, ReadsStatusAndNotePerKey) {
-  const fs::path path = fs::temp_directory_path() / "sideswipe_value_status_test.toml";
+  const fs::path path = sideswipe::testing::ScratchPath("value_status").string() + ".toml";
   std::ofstream(path) << "# header comment\n"
                          "name = \"car #1\"   # spec: maker's sheet\n"
                          "mass_kg = 1250.0  # Estimate rule m\n"

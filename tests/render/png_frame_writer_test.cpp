@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "render/png_io.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::render {
 namespace {
@@ -24,9 +25,7 @@ Image Pattern(int seed) {
 }
 
 TEST(PngFrameWriterTest, FramesWrittenOnTwoThreadsReadBackPixelForPixel) {
-  const fs::path dir = fs::temp_directory_path() / "sideswipe_png_frame_writer_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = sideswipe::testing::FreshScratchFolder("png_frame_writer");
   {
     PngFrameWriter writer(2, 1);
     for (int k = 0; k < 6; ++k) writer.Write(dir / ("f" + std::to_string(k) + ".png"), Pattern(k));

@@ -19,6 +19,7 @@
 #include "render/snapshot_builder.h"
 #include "tests/render/digitize_check.h"
 #include "tests/render/synthetic_motion.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::render {
 namespace {
@@ -54,9 +55,7 @@ int RunSideswipe(const std::string& args) {
 }
 
 TEST(RenderSlowTest, RenderAndDigitizeCommandsWorkEndToEnd) {
-  const fs::path dir = fs::temp_directory_path() / "sideswipe_render_cli_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = sideswipe::testing::FreshScratchFolder("render_cli");
   const std::string scene = std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/O3.toml";
   const std::string quiet = " > " + (dir / "log.txt").string() + " 2>&1";
   ASSERT_EQ(RunSideswipe("simulate " + scene + " --out " + (dir / "run").string() + quiet), 0);

@@ -8,18 +8,16 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
+
+#include "tests/scratch_folder.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kSource = SIDESWIPE_SOURCE_DIR;
 
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using sideswipe::testing::ReadText;
 
 int Shell(const std::string& command) {
   const int status = std::system(command.c_str());
@@ -27,20 +25,18 @@ int Shell(const std::string& command) {
 }
 
 TEST(CaseReportBrowser, EveryImageAndTheVideoLoadWithoutConsoleErrors) {
-  const fs::path dir = fs::temp_directory_path() / "sideswipe_case_report_browser";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = sideswipe::testing::FreshScratchFolder("case_report_browser");
   const std::string run = "'" + std::string(SIDESWIPE_BINARY) + "' case '" +
                           (kSource / "data/cases/light_civic_into_rav4.toml").string() +
                           "' --samples 40 --size 640x360 --out '" + (dir / "case").string() +
                           "' >'" + (dir / "case.log").string() + "' 2>&1";
-  ASSERT_EQ(Shell(run), 0) << Read(dir / "case.log");
+  ASSERT_EQ(Shell(run), 0) << ReadText(dir / "case.log");
   const std::string check =
       "/usr/bin/python3 '" + (kSource / "tests/report/check_report_in_browser.py").string() +
       "' '" + (dir / "case/report.html").string() + "' '" + (dir / "screenshot.png").string() +
       "' >'" + (dir / "browser.log").string() + "' 2>&1";
   const int code = Shell(check);
-  const std::string log = Read(dir / "browser.log");
+  const std::string log = ReadText(dir / "browser.log");
   ASSERT_EQ(code, 0) << log;
   EXPECT_NE(log.find("video ok"), std::string::npos) << log;
   EXPECT_EQ(log.find("FAILED"), std::string::npos) << log;

@@ -15,6 +15,7 @@
 #include "report/benchmark_section.h"
 #include "report/calibration_section.h"
 #include "report/staged_tests_section.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::report {
 namespace {
@@ -190,9 +191,7 @@ TEST(Report, CalibrationRowFromAHandBuiltResult) {
 }
 
 TEST(BenchmarkResults, ReadsTheProgramNameAndMediansFromGoogleBenchmarkJson) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "sideswipe_report_test_bench";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = sideswipe::testing::FreshScratchFolder("report_bench");
   {
     std::ofstream out(dir / "renamed.json");
     out << R"({"context": {"executable": "build/release/bench_scene3d_bench", "num_cpus": 2,

@@ -22,6 +22,7 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "tests/scratch_folder.h"
 #include "tests/shipped_scenes.h"
 
 namespace sideswipe::core {
@@ -43,9 +44,7 @@ class UncertaintyScene : public ::testing::Test {
     for (std::size_t at = text.find("\"../"); at != std::string::npos; at = text.find("\"../")) {
       text.replace(at, 4, "\"" + data);
     }
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("sideswipe_uncertainty_" + std::string(info->name()));
-    fs::create_directories(dir_);
+    dir_ = testing::FreshScratchFolder("uncertainty");
     path_ = (dir_ / "scene.toml").string();
     std::ofstream(path_) << text;
     return path_;
