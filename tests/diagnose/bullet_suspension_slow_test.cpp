@@ -1,11 +1,10 @@
 // Proof of the discrepancy workflow on data from the 3-D scene in suspension mode (issue 7): the
-// bodies roll on their suspensions, which the planar base model lacks, and the lumped lateral
-// compliance of body on wheels is what the sprung_mass_compliance effect adds to the plane
-// (docs/measured-data.md "The effects"). The scene3d run of O4 is made measured-like (noise,
-// offsets, the 40 Hz filter, pre-contact samples) and diagnosed against the planar base model. The
-// test requires the known outcome: sprung_mass_compliance is the effect named, its fitted
-// body-on-wheels frequency lies in the 1-3 Hz of a car's lateral body mode (the scene's own ride
-// frequency is 1.5 Hz), and it takes a fifth or more off the gap (0.150 -> 0.114 in
+// bodies roll on their suspensions, which the planar base model lacks, and the planar body_roll
+// effect (docs/body-roll.md) adds that roll to the plane. The scene3d run of O4 is made
+// measured-like (noise, offsets, the 40 Hz filter, pre-contact samples) and diagnosed against the
+// planar base model. The test requires the known outcome: body_roll is the effect named, its
+// fitted roll frequency fr_hz lies in the 1-3 Hz of a car's body modes (the scene's own ride
+// frequency is 1.5 Hz), and it takes a fifth or more off the gap (0.150 -> 0.097 in
 // results/REPORT.md).
 #include <gtest/gtest.h>
 
@@ -19,13 +18,13 @@
 namespace sideswipe::diagnose {
 namespace {
 
-/// Lateral body-on-wheels frequencies of passenger cars [Hz] (docs/measured-data.md: typ. 1-3).
+/// Body frequencies on the wheels of passenger cars [Hz] (docs/measured-data.md: typ. 1-3).
 constexpr double kBodyModeLow_hz = 1.0;
 constexpr double kBodyModeHigh_hz = 3.0;
-/// Share of the gap that the named effect must remove at least [-] (the report shows 24 %).
+/// Share of the gap that the named effect must remove at least [-] (the report shows 35 %).
 constexpr double kGapShare = 0.20;
 
-TEST(BulletSuspension, DiagnosedAgainstPlanarBaseNamesSprungMassCompliance) {
+TEST(BulletSuspension, DiagnosedAgainstPlanarBaseNamesBodyRollAtACarsBodyFrequency) {
   MeasuredCase measured;
   measured.scenario = core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) + "/data/tests/O4.toml",
                                          {"scene3d.mode=\"suspension\""});
@@ -38,7 +37,6 @@ TEST(BulletSuspension, DiagnosedAgainstPlanarBaseNamesSprungMassCompliance) {
   const DiagnosisResult r = Diagnose(measured);
   std::cout << "scene3d suspension O4: effect " << r.effect << ", gap " << r.gap_before << " -> "
             << r.gap_after << ", " << r.seconds << " s\n";
-  // With body_roll in the library (docs/body-roll.md) the diagnosis names the roll itself.
   ASSERT_EQ(r.effect, "body_roll");
   double fr_hz = 0.0;
   for (const auto& [name, value] : r.parameters) {
