@@ -4,8 +4,8 @@
 // measured-like (noise, offsets, the 40 Hz filter, pre-contact samples) and diagnosed against the
 // planar base model. The test requires the known outcome: body_roll is the effect named, its
 // fitted roll frequency fr_hz lies in the 1-3 Hz of a car's body modes (the scene's own ride
-// frequency is 1.5 Hz), and it takes a fifth or more off the gap (0.150 -> 0.097 in
-// results/REPORT.md).
+// frequency is 1.5 Hz), and it takes a fifth or more off the gap (this test's run: 0.136 ->
+// 0.098; results/REPORT.md's: 0.150 -> 0.097).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -21,7 +21,7 @@ namespace {
 /// Body frequencies on the wheels of passenger cars [Hz] (docs/measured-data.md: typ. 1-3).
 constexpr double kBodyModeLow_hz = 1.0;
 constexpr double kBodyModeHigh_hz = 3.0;
-/// Share of the gap that the named effect must remove at least [-] (the report shows 35 %).
+/// Share of the gap that the named effect must remove at least [-] (this test's run: 28 %).
 constexpr double kGapShare = 0.20;
 
 TEST(BulletSuspension, DiagnosedAgainstPlanarBaseNamesBodyRollAtACarsBodyFrequency) {
