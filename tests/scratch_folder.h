@@ -50,6 +50,7 @@ class ScratchFolderTest : public ::testing::Test {
   explicit ScratchFolderTest(std::string prefix) : prefix_(std::move(prefix)) {}
   void SetUp() override { dir_ = FreshScratchFolder(prefix_); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
+  static std::string Read(const std::filesystem::path& path) { return ReadText(path); }
   /// Names in dir_.
   std::size_t EntryCount() const {
     return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir_),

@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 class AtomicFileTest : public testing::ScratchFolderTest {
  protected:
   AtomicFileTest() : ScratchFolderTest("atomic") {}
-  static std::string Read(const fs::path& p) { return testing::ReadText(p); }
   std::size_t FileCount() const { return EntryCount(); }
 };
 

@@ -23,7 +23,6 @@ namespace fs = std::filesystem;
 class AtomicFolderTest : public testing::ScratchFolderTest {
  protected:
   AtomicFolderTest() : ScratchFolderTest("atomic_folder") {}
-  static std::string Read(const fs::path& p) { return testing::ReadText(p); }
   static void Write(const fs::path& p, const std::string& text) {
     fs::create_directories(p.parent_path());
     std::ofstream(p) << text;

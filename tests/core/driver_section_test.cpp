@@ -13,6 +13,7 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "tests/core/expect_load_error.h"
 #include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
@@ -48,15 +49,7 @@ class DriverSectionTest : public ::testing::Test {
   }
   void ExpectError(const std::string& path, const std::vector<std::string>& parts,
                    const std::vector<std::string>& overrides = {}) {
-    try {
-      LoadScenario(path, overrides);
-      ADD_FAILURE() << "expected an InputError containing " << parts.front();
-    } catch (const InputError& e) {
-      for (const std::string& part : parts) {
-        EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
-            << "message: " << e.what() << "\nmissing: " << part;
-      }
-    }
+    sideswipe::testing::ExpectLoadError(path, parts, overrides);
   }
   fs::path dir_;
   std::string scene_;

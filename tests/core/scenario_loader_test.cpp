@@ -15,6 +15,7 @@
 #include "core/errors.h"
 #include "core/scene_schema.h"
 #include "core/units.h"
+#include "tests/core/expect_load_error.h"
 #include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
@@ -164,16 +165,7 @@ class ScenarioLoaderFileTest : public ::testing::Test {
   /// Loads and expects an InputError whose message contains every one of `parts`.
   void ExpectError(const std::string& path, const std::vector<std::string>& parts,
                    const std::vector<std::string>& overrides = {}) {
-    try {
-      LoadScenario(path, overrides);
-      ADD_FAILURE() << "expected an InputError containing " << parts.front();
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      for (const std::string& part : parts) {
-        EXPECT_NE(message.find(part), std::string::npos)
-            << "message: " << message << "\nmissing: " << part;
-      }
-    }
+    sideswipe::testing::ExpectLoadError(path, parts, overrides);
   }
   std::string ScenePath() const { return (dir_ / "scene.toml").string(); }
   std::string CarPath() const { return (dir_ / "car.toml").string(); }
