@@ -13,6 +13,8 @@
 #include "core/errors.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
+#include "tests/core/expect_load_error.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
 namespace {
@@ -27,11 +29,7 @@ const fs::path kSource = SIDESWIPE_SOURCE_DIR;
 class DriverSectionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_driver_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = sideswipe::testing::FreshScratchFolder("driver");
     const fs::path data = kSource / "data";
     std::ifstream in(data / "tests/O3.toml");
     scene_.assign(std::istreambuf_iterator<char>(in), {});
@@ -51,15 +49,7 @@ class DriverSectionTest : public ::testing::Test {
   }
   void ExpectError(const std::string& path, const std::vector<std::string>& parts,
                    const std::vector<std::string>& overrides = {}) {
-    try {
-      LoadScenario(path, overrides);
-      ADD_FAILURE() << "expected an InputError containing " << parts.front();
-    } catch (const InputError& e) {
-      for (const std::string& part : parts) {
-        EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
-            << "message: " << e.what() << "\nmissing: " << part;
-      }
-    }
+    sideswipe::testing::ExpectLoadError(path, parts, overrides);
   }
   fs::path dir_;
   std::string scene_;

@@ -15,6 +15,8 @@
 #include "core/errors.h"
 #include "core/scene_schema.h"
 #include "core/units.h"
+#include "tests/core/expect_load_error.h"
+#include "tests/scratch_folder.h"
 
 namespace sideswipe::core {
 namespace {
@@ -133,11 +135,7 @@ damage_length_cm = 69
 class ScenarioLoaderFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("sideswipe_loader_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = sideswipe::testing::FreshScratchFolder("loader");
     Write("car.toml", kVehicle);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -167,16 +165,7 @@ class ScenarioLoaderFileTest : public ::testing::Test {
   /// Loads and expects an InputError whose message contains every one of `parts`.
   void ExpectError(const std::string& path, const std::vector<std::string>& parts,
                    const std::vector<std::string>& overrides = {}) {
-    try {
-      LoadScenario(path, overrides);
-      ADD_FAILURE() << "expected an InputError containing " << parts.front();
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      for (const std::string& part : parts) {
-        EXPECT_NE(message.find(part), std::string::npos)
-            << "message: " << message << "\nmissing: " << part;
-      }
-    }
+    sideswipe::testing::ExpectLoadError(path, parts, overrides);
   }
   std::string ScenePath() const { return (dir_ / "scene.toml").string(); }
   std::string CarPath() const { return (dir_ / "car.toml").string(); }
