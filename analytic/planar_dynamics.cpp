@@ -31,6 +31,25 @@ void RefuseContactLawEffects(const core::Scenario& scenario) {
                          "0 (off) with the crush contact, whose force law is its own");
 }
 
+/// The response at tangential force `tangent_N` of a vehicle whose response is affine in it, from
+/// its responses at 0 and 1 N: each force and acceleration moves along the line through them;
+/// what the tangential force does not move (loads, limits, the driver-input events) is r0's.
+VehicleResponse AffineResponse(const VehicleResponse& r0, const VehicleResponse& r1,
+                               double tangent_N) {
+  auto at = [tangent_N](double y0, double y1) { return y0 + tangent_N * (y1 - y0); };
+  VehicleResponse r = r0;
+  r.ax_mps2 = at(r0.ax_mps2, r1.ax_mps2);
+  r.ay_mps2 = at(r0.ay_mps2, r1.ay_mps2);
+  r.v_dot_mps2 = at(r0.v_dot_mps2, r1.v_dot_mps2);
+  r.r_dot_radps2 = at(r0.r_dot_radps2, r1.r_dot_radps2);
+  r.front_force_N = at(r0.front_force_N, r1.front_force_N);
+  r.rear_force_N = at(r0.rear_force_N, r1.rear_force_N);
+  r.u_dot_mps2 = at(r0.u_dot_mps2, r1.u_dot_mps2);
+  r.e_ddot_mps2 = at(r0.e_ddot_mps2, r1.e_ddot_mps2);
+  r.rolling_force_N = at(r0.rolling_force_N, r1.rolling_force_N);
+  return r;
+}
+
 }  // namespace
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
@@ -345,6 +364,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     e.raw_normal_N = contact_law_.Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps, mode.unloading);
   }
   if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
+  bool affine_stick = false;  // e.vehicle already holds the response at the stick force
   if (active)
     e.normal_N =
         std::max(e.normal_N + extra_.NormalExtra_N(bullet, target, e.kin, e.normal_N), 0.0);
@@ -361,6 +381,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       std::array<VehicleResponse, 2> r0, r1;
       Respond(state, mode, t_s, frames, e.kin, e.normal_N, 0.0, r0);
       Respond(state, mode, t_s, frames, e.kin, e.normal_N, 1.0, r1);
+      // Without driver inputs and extra terms it is affine exactly, so the response at the stick
+      // force is the same combination of these two (no third solve).
+      affine_stick = !DriverOn(0) && !DriverOn(1) && !extra_.any();
       auto rate = [&](const std::array<VehicleResponse, 2>& r) {
         return TangentialSlipRate(geometry_, e.kin, bullet, target,
                                   {r[0].ax_mps2, r[0].ay_mps2, r[0].r_dot_radps2},
@@ -369,6 +392,9 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       const double rate0 = rate(r0);
       const double slope = rate(r1) - rate0;
       e.tangent_N = slope != 0.0 ? -rate0 / slope : 0.0;
+      if (affine_stick) {
+        for (int v = 0; v < 2; ++v) e.vehicle[v] = AffineResponse(r0[v], r1[v], e.tangent_N);
+      }
       if (DriverOn(0) || DriverOn(1)) {
         // A held car's friction circle makes the response slightly non-affine: secant steps.
         double t_prev = 1.0, g_prev = rate(r1);
@@ -391,7 +417,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
   if (active && mode.contact != ContactMode::kStuck) {  // generic terms, truth friction law
     e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N);
   }
-  Respond(state, mode, t_s, frames, e.kin, e.normal_N, e.tangent_N, e.vehicle);
+  if (!affine_stick) Respond(state, mode, t_s, frames, e.kin, e.normal_N, e.tangent_N, e.vehicle);
   e.contact_position_m = e.kin.p_x_m;
   e.contact_overlap_m = e.kin.overlap_m;
   FinishVehicles(state, mode, t_s, trig, e);

@@ -3,8 +3,10 @@
 // root is located on the dense output (Illinois regula falsi, illinois.h), the step is cut there,
 // the mode switches (and is made consistent: a gripping axle that would need more than its limit
 // slips, a stuck contact that would need more than mu_slide*F_n slides) and integration restarts.
-// The recorded time history is sampled from the dense output at the output rate. Crush model: after
-// every accepted step (and at every located event) the crush memory is committed
+// The recorded time history is sampled from the dense output at the output rate
+// (PlanarOptions::recording: stored, only reduced for the summary as the run goes, or not sampled
+// at all). Crush model: after every accepted step (and at every located event) the crush memory is
+// committed
 // (PlanarDynamics::CommitStep) and the step is limited to the collision step while in contact
 // (EDSMAC's DTCOLL); the crush profiles are copied into the trajectory at the end. Effects
 // (planar_dynamics.h): each vehicle's rolling mode switches on the kBulletRoll/kTargetRoll events
@@ -15,6 +17,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -38,14 +41,22 @@ constexpr double kRestSpeed_mps = 1e-6;         // "at rest" for the end conditi
 const char* kVehicleName[2] = {"bullet", "target"};
 const char* kAxleName[2] = {"front", "rear"};
 
-/// Wraps the dynamics as f(t, y) for the integrator, in a fixed mode.
+/// Wraps the dynamics as f(t, y) for the integrator, in a fixed mode. The latest evaluation is
+/// built in place (Evaluation converts to it inside emplace, so the copy elision of C++17 applies):
+/// copying its 750 bytes at every stage was a measurable share of a run.
 struct ModeRhs {
+  struct Evaluation {
+    const PlanarDynamics* dynamics;
+    const PlanarMode* mode;
+    double t;
+    const PlanarState& y;
+    operator PlanarEvaluation() const { return dynamics->Evaluate(y, *mode, t); }
+  };
   const PlanarDynamics* dynamics;
   const PlanarMode* mode;
-  PlanarEvaluation last;
+  std::optional<PlanarEvaluation> last;
   PlanarState operator()(double t, const PlanarState& y) {
-    last = dynamics->Evaluate(y, *mode, t);
-    return last.derivative;
+    return last.emplace(Evaluation{dynamics, mode, t, y}).derivative;
   }
 };
 
@@ -78,6 +89,7 @@ class PlanarRun {
         traj_(out) {
     y_.setZero();
     traj_.samples.clear();
+    traj_.reduction.Clear();
     traj_.events.clear();
     traj_.key = core::KeyInstants{};
     for (int v = 0; v < 2; ++v) {
@@ -108,8 +120,12 @@ class PlanarRun {
     traj_.sample_hz = sc_.solver.output_hz;
     traj_.has_forces = options_.record_forces;
     traj_.has_pulse = true;
-    traj_.samples.reserve(static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) +
-                          2);
+    const auto expected_samples =
+        static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) + 2;
+    if (options_.recording == core::Recording::kSamples) traj_.samples.reserve(expected_samples);
+    if (options_.recording == core::Recording::kSummary) {
+      traj_.reduction.Reset(sc_.solver.output_hz, expected_samples);
+    }
     traj_.key.min_position_m = traj_.key.max_position_m = kin.p_x_m;
   }
 
@@ -152,7 +168,7 @@ class PlanarRun {
       }
       ++traj_.key.steps;
       CheckFinite(t + h, step.y1);
-      const PlanarEvaluation e1 = rhs.last;  // stage 7 is evaluated at (t + h, y1)
+      const PlanarEvaluation e1 = *rhs.last;  // stage 7 is evaluated at (t + h, y1)
       int first = -1;
       double t_event = t + h;
       for (int i = 0; i < kEventCount; ++i) {
@@ -208,6 +224,13 @@ class PlanarRun {
       }
       if (!IsActive(mode_.contact) && AtRest()) {
         traj_.key.end_reason = "both vehicles at rest";
+        break;
+      }
+      if (options_.recording == core::Recording::kKeyInstants &&
+          mode_.contact == ContactMode::kEnded) {
+        // The corner has passed the end of the side: the contact cannot close again, so no key
+        // instant can change, and a run that keeps nothing else is done.
+        traj_.key.end_reason = "contact ended for good (only the key instants were kept)";
         break;
       }
     }
@@ -509,6 +532,7 @@ class PlanarRun {
 
   /// Records the samples whose times fall in (step start, t_until].
   void EmitSamples(const Integrator::Step& step, double t_until) {
+    if (options_.recording == core::Recording::kKeyInstants) return;
     const double dt = 1.0 / sc_.solver.output_hz;
     while (true) {
       const double ts = next_sample_ * dt;
@@ -528,7 +552,11 @@ class PlanarRun {
 
   /// Records one sample from the state and its derivative; forces come from `e` when given.
   void Record(double t, const PlanarState& y, const PlanarState& dydt, const PlanarEvaluation* e) {
-    core::Sample& s = traj_.samples.emplace_back();
+    if (options_.recording == core::Recording::kKeyInstants) return;
+    // Without stored samples each one is built here (every run sets the same fields of it) and
+    // reduced for the summary.
+    const bool keep = options_.recording == core::Recording::kSamples;
+    core::Sample& s = keep ? traj_.samples.emplace_back() : sample_;
     s.t_s = t;
     for (int v = 0; v < 2; ++v) {
       core::VehicleSample& vs = v == 0 ? s.bullet : s.target;
@@ -587,6 +615,7 @@ class PlanarRun {
       s.contact.height_m = h.height_m;
       s.contact.trace_drop_m = h.TraceDrop_m();
     }
+    if (!keep) traj_.reduction.Add(s);
   }
 
   const core::Scenario& sc_;
@@ -596,6 +625,7 @@ class PlanarRun {
   PlanarMode mode_;
   core::PlanarVector v0_[2];  // starting inertial velocities [m/s]
   core::Trajectory& traj_;
+  core::Sample sample_;  // the sample being reduced (Recording::kSummary)
   long next_sample_ = 0;
   double t_ = 0.0;              // time of y_
   bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass

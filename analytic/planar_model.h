@@ -24,6 +24,10 @@ struct PlanarOptions {
   /// also fills the trajectory's crush profiles and steps at most [smac] collision_step while the
   /// vehicles touch).
   ContactModel contact_model = ContactModel::kSpring;
+  /// What the run keeps of its time history: every sample, only their reduction for the summary
+  /// (core::Trajectory::reduction), or only the key instants (no sampling at all; such a run also
+  /// ends as soon as the corner has passed the end of the side, after which none can change).
+  core::Recording recording = core::Recording::kSamples;
 };
 
 /// Runs the planar model on `scenario` from first contact to the end condition of docs/model.md and

@@ -55,18 +55,19 @@ void BM_PlanarO3WithRollTo3s(benchmark::State& state) { RunPlanarO3To3s(state, t
 BENCHMARK(BM_PlanarO3To3s)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanarO3WithRollTo3s)->Unit(benchmark::kMicrosecond);
 
-/// The same run with its summary (filtered peaks, delta-V): what `tune` and the Monte Carlo pay
-/// per evaluation (issue 15 target: at most 100 us).
+/// The same run with its summary (filtered peaks, delta-V) as the studies that summarise a run
+/// make it (the Monte Carlo, sensitivity, posterior): no samples stored, only their reduction
+/// (core::Recording::kSummary). Issue 15 target: at most 100 us.
 void BM_PlanarO3To3sWithSummary(benchmark::State& state) {
   const core::Scenario scenario = LoadO3To3s();
-  const models::RunOptions options{.record_forces = false};
+  const models::RunOptions options{.record_forces = false, .recording = core::Recording::kSummary};
   core::Trajectory trajectory;
   for (auto _ : state) {
     models::Run(scenario, models::ModelKind::kSpring, trajectory, options);
     const core::Summary summary = core::Summarize(trajectory, scenario);
     benchmark::DoNotOptimize(summary.target.peak_ax_mps2);
   }
-  state.counters["samples"] = static_cast<double>(trajectory.samples.size());
+  state.counters["samples"] = static_cast<double>(trajectory.reduction.size());
 }
 BENCHMARK(BM_PlanarO3To3sWithSummary)->Unit(benchmark::kMicrosecond);
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/sample_reduction.h"
+
 namespace sideswipe::core {
 
 /// Lateral slip state of one axle (paper Table 1).
@@ -96,6 +98,19 @@ struct CrushPoint {
   double max_crush_m = 0.0;  ///< Deepest crush along the ray during the contact [m].
 };
 
+/// What a run keeps of its time history.
+enum class Recording {
+  kSamples,  ///< Every sample in Trajectory::samples (time-history files, renders, channels).
+  /// No samples: only their reduction for the summary (Trajectory::reduction, updated as the run
+  /// goes; Summarize gives the same values as from the samples). For studies that read the summary.
+  kSummary,
+  /// Neither: the key instants and events only (Summarize refuses it). For studies that read only
+  /// the key instants, such as the sliding distance. The planar run also stops once the contact
+  /// has ended for good (the corner past the end of the side): its end time and reason then
+  /// differ from the full run's, its key instants do not.
+  kKeyInstants,
+};
+
 struct Trajectory {
   std::string model;          ///< "spring", "smac", "scene3d" (models::ModelName).
   double sample_hz = 1000.0;  ///< Sampling rate of `samples` [Hz].
@@ -104,7 +119,9 @@ struct Trajectory {
   /// False for a model with no contact pulse (the impulse model): the summary's pulse quantities
   /// (peak accelerations, duration, sliding distance, time to common velocity) are null.
   bool has_pulse = true;
-  std::vector<Sample> samples;  ///< Uniform in time from t = 0.
+  std::vector<Sample> samples;  ///< Uniform in time from t = 0 (empty unless Recording::kSamples).
+  /// The samples' reduction for the summary (Recording::kSummary; empty otherwise).
+  SampleReduction reduction;
   std::vector<Event> events;
   KeyInstants key;
   /// Crush profiles at the end of the run (crush model only; empty for the others): the target's

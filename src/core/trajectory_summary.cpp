@@ -6,24 +6,26 @@
 // (+ for a strike on its left side, - on its right); the bullet is pushed the other way in its own
 // frame, so its push sign is the opposite. The largest of the other sign is reported beside it.
 // delta-V: |V(t) - V(0)| of the inertial CG velocity V = R(psi) (u, v).
+// Everything read per sample comes from a core::SampleReduction: the trajectory's own (a run that
+// kept no samples, Recording::kSummary) or one built here from the stored samples.
 #include "core/trajectory_summary.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/butterworth_filter.h"
 #include "core/errors.h"
+#include "core/sample_reduction.h"
 
 namespace sideswipe::core {
 namespace {
 
-/// Zero acceleration prepended before t = 0 for the filter [s].
-constexpr double kPreContactPad_s = 0.1;
 /// Patch width used for the damage length when the scene gives none [m] (mid of 0.10-0.20 m).
 constexpr double kDefaultPatchWidth_m = 0.15;
+constexpr std::size_t kLanes = SampleReduction::kLanes;
 
 /// Signed value of largest magnitude seen so far: `x` replaces `peak` when larger in magnitude.
 void KeepSignedPeak(double x, double& peak) {
@@ -35,94 +37,59 @@ void KeepPeakWithSign(double x, double sign, double& peak) {
   if (x * sign > peak * sign) peak = x;
 }
 
-/// Lanes of the filtered accelerations: bullet a_x, a_y, target a_x, a_y.
-constexpr std::size_t kFilterLanes = 4;
-
-/// The filtered a_x and a_y of the bullet and the target, interleaved (sample i of lane j at
-/// (pad + i) * 4 + j, lanes as kFilterLanes), filtered together (FiltFiltInterleaved: the same
-/// values as one signal at a time). Returns the pad in samples.
-std::size_t FilteredAccelerations(const Trajectory& trajectory, double cutoff_hz,
-                                  std::vector<double>& filtered) {
-  const std::vector<Sample>& samples = trajectory.samples;
-  const auto pad = static_cast<std::size_t>(std::lround(kPreContactPad_s * trajectory.sample_hz));
-  filtered.assign((pad + samples.size()) * kFilterLanes, 0.0);
-  double* row = filtered.data() + pad * kFilterLanes;
-  for (const Sample& s : samples) {
-    row[0] = s.bullet.ax_mps2;
-    row[1] = s.bullet.ay_mps2;
-    row[2] = s.target.ax_mps2;
-    row[3] = s.target.ay_mps2;
-    row += kFilterLanes;
-  }
-  FiltFiltInterleaved(DesignButterworthLowPass(cutoff_hz, trajectory.sample_hz), kFilterLanes,
-                      filtered);
-  return pad;
+/// The reduction's accelerations filtered (FiltFiltInterleaved: the same values as one signal at
+/// a time), in `filtered`, same layout (lanes as SampleReduction::kLanes).
+void FilterAccelerations(const SampleReduction& r, double cutoff_hz,
+                         std::vector<double>& filtered) {
+  filtered = r.accelerations();
+  FiltFiltInterleaved(DesignButterworthLowPass(cutoff_hz, r.sample_hz()), kLanes, filtered);
 }
 
-/// Inertial CG velocity (X, Y) of a vehicle sample [m/s].
-std::array<double, 2> InertialVelocity(const VehicleSample& s) {
-  const double c = std::cos(s.psi_rad);
-  const double sn = std::sin(s.psi_rad);
-  return {c * s.u_mps - sn * s.v_mps, sn * s.u_mps + c * s.v_mps};
-}
-
-/// The summary of the vehicle `Sample::*vehicle`, in one pass over the samples; its filtered
-/// a_x and a_y are lanes `lane` and `lane + 1` of `filtered` (FilteredAccelerations).
-VehicleSummary SummarizeVehicle(const Trajectory& trajectory, VehicleSample Sample::*vehicle,
+/// The summary of one vehicle from its reduction; its filtered a_x and a_y are lanes `lane` and
+/// `lane + 1` of `filtered` (FilterAccelerations).
+VehicleSummary SummarizeVehicle(const SampleReduction& reduction, const VehicleReduction& r,
                                 double push_sign, const std::vector<double>& filtered,
-                                std::size_t pad, std::size_t lane, bool reached_common_velocity,
+                                std::size_t lane, bool reached_common_velocity,
                                 double delta_v_common_mps) {
-  const std::vector<Sample>& samples = trajectory.samples;
-  const std::array<double, 2> v0 = InertialVelocity(samples.front().*vehicle);
   VehicleSummary summary;
-  const double* row = filtered.data() + pad * kFilterLanes + lane;
-  for (const Sample& sample : samples) {
-    const VehicleSample& s = sample.*vehicle;
-    KeepSignedPeak(s.ax_mps2, summary.peak_ax_raw_mps2);
-    KeepPeakWithSign(s.ay_mps2, push_sign, summary.peak_ay_raw_mps2);
+  summary.peak_ax_raw_mps2 = r.peak_ax_raw_mps2;
+  summary.peak_ay_raw_mps2 = push_sign > 0.0 ? r.max_ay_raw_mps2 : r.min_ay_raw_mps2;
+  summary.peak_yaw_rate_radps = r.peak_yaw_rate_radps;
+  summary.peak_roll_rad = r.peak_roll_rad;
+  const double* row = filtered.data() + reduction.pad() * kLanes + lane;
+  for (std::size_t i = 0; i < reduction.size(); ++i, row += kLanes) {
     KeepSignedPeak(row[0], summary.peak_ax_mps2);
     KeepPeakWithSign(row[1], push_sign, summary.peak_ay_mps2);
     KeepPeakWithSign(row[1], -push_sign, summary.peak_ay_opposite_mps2);
-    KeepSignedPeak(s.r_radps, summary.peak_yaw_rate_radps);
-    KeepSignedPeak(s.roll_rad, summary.peak_roll_rad);
-    row += kFilterLanes;
-    const std::array<double, 2> v = InertialVelocity(s);
-    const double dx = v[0] - v0[0], dy = v[1] - v0[1];
-    const double dv = std::sqrt(dx * dx + dy * dy);
-    summary.delta_v_peak_mps = std::max(summary.delta_v_peak_mps, dv);
-    summary.delta_v_end_mps = dv;
   }
+  summary.delta_v_peak_mps = r.delta_v_peak_mps;
+  summary.delta_v_end_mps = r.delta_v_end_mps;
   summary.delta_v_mps = reached_common_velocity ? delta_v_common_mps : summary.delta_v_end_mps;
-  const VehicleSample& last = samples.back().*vehicle;
-  summary.final_x_m = last.x_m;
-  summary.final_y_m = last.y_m;
-  summary.final_psi_rad = last.psi_rad;
-  summary.final_speed_mps = std::hypot(last.u_mps, last.v_mps);
+  summary.final_x_m = r.last_x_m;
+  summary.final_y_m = r.last_y_m;
+  summary.final_psi_rad = r.last_psi_rad;
+  summary.final_speed_mps = std::hypot(r.last_u_mps, r.last_v_mps);
   return summary;
 }
 
-}  // namespace
-
-Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
-  if (trajectory.samples.empty()) {
-    throw ModelError("Summarize: the " + trajectory.model + " trajectory has no samples");
-  }
-  if (!(trajectory.sample_hz > 2.0 * scenario.solver.filter_hz)) {
-    throw ModelError("Summarize: sample rate " + std::to_string(trajectory.sample_hz) +
+Summary SummarizeReduction(const SampleReduction& reduction, const Trajectory& trajectory,
+                           const Scenario& scenario) {
+  if (!(reduction.sample_hz() > 2.0 * scenario.solver.filter_hz)) {
+    throw ModelError("Summarize: sample rate " + std::to_string(reduction.sample_hz()) +
                      " Hz is not above twice the filter cut-off " +
                      std::to_string(scenario.solver.filter_hz) + " Hz");
   }
   const KeyInstants& key = trajectory.key;
   const double target_push = scenario.impact.struck_side == StruckSide::kLeft ? 1.0 : -1.0;
-  std::vector<double> filtered;
-  const std::size_t pad = FilteredAccelerations(trajectory, scenario.solver.filter_hz, filtered);
+  thread_local std::vector<double> filtered;  // reused: a Monte Carlo summarises every sample
+  FilterAccelerations(reduction, scenario.solver.filter_hz, filtered);
   Summary summary;
-  summary.target = SummarizeVehicle(trajectory, &Sample::target, target_push, filtered, pad, 2,
+  summary.target = SummarizeVehicle(reduction, reduction.target(), target_push, filtered, 2,
                                     key.reached_common_velocity, key.target_delta_v_common_mps);
-  summary.bullet = SummarizeVehicle(trajectory, &Sample::bullet, -target_push, filtered, pad, 0,
+  summary.bullet = SummarizeVehicle(reduction, reduction.bullet(), -target_push, filtered, 0,
                                     key.reached_common_velocity, key.bullet_delta_v_common_mps);
 
-  const double last_t_s = trajectory.samples.back().t_s;
+  const double last_t_s = reduction.last_t_s();
   ContactSummary& c = summary.contact;
   c.reached_common_velocity = key.reached_common_velocity;
   c.time_to_common_velocity_s = key.reached_common_velocity ? key.common_velocity_t_s : last_t_s;
@@ -145,15 +112,26 @@ Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   }
   c.peak_normal_force_N = key.peak_normal_force_N;
   c.peak_overlap_m = key.peak_overlap_m;
-  for (const Sample& s : trajectory.samples) {
-    c.max_crush_m = std::max(c.max_crush_m, s.contact.max_crush_m);
-    if (s.contact.state != ContactState::kOpen) {
-      c.trace_drop_m = std::max(c.trace_drop_m, s.contact.trace_drop_m);
-    }
-  }
+  c.max_crush_m = reduction.max_crush_m();
+  c.trace_drop_m = reduction.trace_drop_m();
   summary.end_time_s = last_t_s;
   summary.end_reason = key.end_reason;
   return summary;
+}
+
+}  // namespace
+
+Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
+  if (trajectory.samples.empty()) {
+    if (trajectory.reduction.empty()) {
+      throw ModelError("Summarize: the " + trajectory.model + " trajectory has no samples");
+    }
+    return SummarizeReduction(trajectory.reduction, trajectory, scenario);
+  }
+  thread_local SampleReduction reduction;  // reused: its buffer is a run's accelerations
+  reduction.Reset(trajectory.sample_hz, trajectory.samples.size());
+  for (const Sample& s : trajectory.samples) reduction.Add(s);
+  return SummarizeReduction(reduction, trajectory, scenario);
 }
 
 }  // namespace sideswipe::core

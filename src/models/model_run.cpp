@@ -194,6 +194,7 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
     case ModelKind::kSmac: {
       analytic::PlanarOptions planar;
       planar.record_forces = options.record_forces;
+      planar.recording = options.recording;
       planar.contact_model = kind == ModelKind::kSmac ? analytic::ContactModel::kSmac
                                                       : analytic::ContactModel::kSpring;
       analytic::SimulatePlanarInto(scenario, planar, out);
@@ -205,6 +206,9 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
     case ModelKind::kImpulse: {
       analytic::PlanarOptions planar;
       planar.record_forces = options.record_forces;
+      // Its first sample is replaced by the pre-impact state after the run, so the summary needs
+      // the stored samples whatever was asked.
+      planar.recording = core::Recording::kSamples;
       analytic::SimulateImpulseInto(scenario, planar, out);
       break;
     }

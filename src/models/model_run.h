@@ -17,6 +17,10 @@ struct RunOptions {
   /// diagnosis channels). Studies that read only the summary turn it off: the planar models are
   /// then several times faster. The 3-D scene always records them.
   bool record_forces = true;
+  /// What the planar models keep of the time history (core::Recording): every sample, only their
+  /// reduction for the summary, or only the key instants. The 3-D scene and the impulse model
+  /// always keep samples.
+  core::Recording recording = core::Recording::kSamples;
 };
 
 /// Throws core::InputError when `kind` cannot apply something `scenario` asks for (an effect of

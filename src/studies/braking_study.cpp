@@ -18,7 +18,7 @@ std::vector<BrakingCase> StudyBrakingCases() {
 
 std::vector<BrakingRow> BrakingRows(const core::Scenario& scenario, int& runs) {
   const double measured_m = MeasuredDamage_m(scenario, models::ModelKind::kSpring);
-  const models::RunOptions options{.record_forces = false};
+  const models::RunOptions options{.record_forces = false, .recording = core::Recording::kSummary};
   core::Trajectory trajectory;
   std::vector<BrakingRow> rows;
   for (const BrakingCase& c : StudyBrakingCases()) {

@@ -34,9 +34,12 @@ double MeasuredDamage_m(const core::Scenario& scenario, models::ModelKind model)
 }
 
 double SimulateDamage_m(const core::Scenario& scenario, models::ModelKind model,
-                        core::Trajectory& scratch) {
-  models::Run(scenario, model, scratch, models::RunOptions{.record_forces = false});
-  if (MeasureOf(model) == DamageMeasure::kSlidingDistance) {
+                        core::Trajectory& scratch, core::Recording recording) {
+  const bool extent = MeasureOf(model) == DamageMeasure::kCrushedExtent;
+  if (extent && recording == core::Recording::kKeyInstants) recording = core::Recording::kSummary;
+  models::Run(scenario, model, scratch,
+              models::RunOptions{.record_forces = false, .recording = recording});
+  if (!extent) {
     return scratch.key.max_position_m - scratch.key.min_position_m;
   }
   // The summary's damage length is the crushed extent for the crush model

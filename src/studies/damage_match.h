@@ -34,8 +34,12 @@ std::string MeasureName(DamageMeasure measure);
 double MeasuredDamage_m(const core::Scenario& scenario, models::ModelKind model);
 
 /// One run of `scenario` with `model` (kinematics only) into `scratch`; returns its measure [m].
+/// `recording`: what `scratch` keeps (core::Recording); the key instants are all the sliding
+/// distance needs, kSummary lets the caller summarise the run next. The crush model keeps at least
+/// the summary's reduction (its measure is the summary's damage length).
 double SimulateDamage_m(const core::Scenario& scenario, models::ModelKind model,
-                        core::Trajectory& scratch);
+                        core::Trajectory& scratch,
+                        core::Recording recording = core::Recording::kKeyInstants);
 
 /// Half the outline width that one ray of the crush model stands for at the ends of the crushed
 /// extent of the run in `scratch` [m] (a smac run); half the width of the ray nearest the initial

@@ -29,7 +29,8 @@ EdsmacSpeedRow Row(const core::Scenario& scene, const EdsmacSpeedOptions& option
   row.smac = SolveSpeedForSlidingDistance(at_angle, row.measured_damage_m, smac, scratch);
   core::Scenario at_speed = at_angle;
   at_speed.impact.approach_speed_mps = row.smac.approach_speed_mps;
-  models::Run(at_speed, smac.model, scratch, models::RunOptions{.record_forces = false});
+  models::Run(at_speed, smac.model, scratch,
+              models::RunOptions{.record_forces = false, .recording = core::Recording::kSummary});
   row.smac_half_ray_width_m = HalfRayWidth_m(scratch, at_speed);
   row.smac_peak_ax_mps2 = core::Summarize(scratch, at_speed).target.peak_ax_mps2;
 

@@ -148,7 +148,8 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
     const double down_m = SimulateDamage_m(trial, o.solve.model, scratch);
     s.ddamage_dv_s = (up_m - down_m) / (v + h - trial.impact.approach_speed_mps);
     trial.impact.approach_speed_mps = v;
-    s.damage_m = SimulateDamage_m(trial, o.solve.model, scratch) + patch_m;
+    s.damage_m =
+        SimulateDamage_m(trial, o.solve.model, scratch, core::Recording::kSummary) + patch_m;
     s.run.evaluations += 3;
     if (!(s.ddamage_dv_s > 0.0)) return s;
     s.run.approach_speed_mps = v;
@@ -159,7 +160,8 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
   } else {
     const double v = r.prior_mps[0] + (r.prior_mps[1] - r.prior_mps[0]) * Uniform01(rng);
     trial.impact.approach_speed_mps = v;
-    s.damage_m = SimulateDamage_m(trial, o.solve.model, scratch) + patch_m;
+    s.damage_m =
+        SimulateDamage_m(trial, o.solve.model, scratch, core::Recording::kSummary) + patch_m;
     s.run.evaluations = 1;
     s.run.approach_speed_mps = v;
     s.run.closing_speed_mps = ClosingSpeed_mps(trial);

@@ -50,7 +50,8 @@ ReconstructSample RunSample(const core::Scenario& scenario, const ReconstructRes
   // The solver's last run is not always the chosen speed (a bracket's middle, a step): run it.
   trial.impact.approach_speed_mps = solution.approach_speed_mps;
   if (o.solve.model == models::ModelKind::kSmac) {
-    models::Run(trial, o.solve.model, scratch, models::RunOptions{.record_forces = false});
+    models::Run(trial, o.solve.model, scratch,
+                models::RunOptions{.record_forces = false, .recording = core::Recording::kSummary});
     ++s.evaluations;
   }
   const core::Summary summary = core::Summarize(scratch, trial);
@@ -120,6 +121,8 @@ ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructO
   // solve); the bracket's edges would triple the runs without moving the percentiles by more
   // than the step.
   result.options.solve.find_bracket = false;
+  // Each sample summarises its solved run: the runs keep the summary's reduction, not samples.
+  result.options.solve.recording = core::Recording::kSummary;
   result.inputs = StudyInputs(scenario, options.ranges, options.solve.model, "reconstruct");
   for (const StudyInput& input : result.inputs) {
     result.scene_values.push_back(InputValue(scenario, input.path));

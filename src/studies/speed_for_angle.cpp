@@ -45,12 +45,12 @@ SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double targe
                                     std::optional<double> speed_guess_mps) {
   core::Scenario trial = scenario;
   trial.impact.approach_speed_mps = speed_guess_mps.value_or(scenario.impact.approach_speed_mps);
-  SimulateDamage_m(trial, options.model, scratch);
+  SimulateDamage_m(trial, options.model, scratch, options.recording);
   StaircaseProblem p;
   p.half_window_m = HalfRayWidth_m(scratch, trial);
   p.measure_m = [&](double v_mps) {
     trial.impact.approach_speed_mps = v_mps;
-    return SimulateDamage_m(trial, options.model, scratch);
+    return SimulateDamage_m(trial, options.model, scratch, options.recording);
   };
   p.target_m = target_m;
   p.increasing = true;
@@ -107,7 +107,7 @@ SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, doubl
   MonotoneRootProblem problem;
   problem.f = [&](double v_mps) {
     trial.impact.approach_speed_mps = v_mps;
-    return SimulateDamage_m(trial, options.model, scratch) - target_sliding_m;
+    return SimulateDamage_m(trial, options.model, scratch, options.recording) - target_sliding_m;
   };
   problem.increasing = true;
   problem.x_min = options.speed_min_mps;

@@ -29,6 +29,10 @@ struct SpeedSolveOptions {
   models::ModelKind model = models::ModelKind::kSpring;
   /// smac: locate both edges of the bracket (two more solves); off: the step nearest the target.
   bool find_bracket = true;
+  /// What each run keeps (core::Recording): the key instants are all the solve reads; kSummary
+  /// when the caller summarises the solved run (a converged spring solve's last run is at the
+  /// solved speed).
+  core::Recording recording = core::Recording::kKeyInstants;
 };
 
 /// One solved (or unsolvable) approach speed.

@@ -14,20 +14,22 @@
 namespace sideswipe::studies {
 
 double SimulateSlidingDistance_m(const core::Scenario& scenario, core::Trajectory& scratch) {
-  models::Run(scenario, models::ModelKind::kSpring, scratch,
-              models::RunOptions{.record_forces = false});
+  models::Run(
+      scenario, models::ModelKind::kSpring, scratch,
+      models::RunOptions{.record_forces = false, .recording = core::Recording::kKeyInstants});
   return scratch.key.max_position_m - scratch.key.min_position_m;
 }
 
 core::Summary SimulateSummary(const core::Scenario& scenario, core::Trajectory& scratch) {
   models::Run(scenario, models::ModelKind::kSpring, scratch,
-              models::RunOptions{.record_forces = false});
+              models::RunOptions{.record_forces = false, .recording = core::Recording::kSummary});
   return core::Summarize(scratch, scenario);
 }
 
 core::Summary SimulateSummary(const core::Scenario& scenario, models::ModelKind model,
                               core::Trajectory& scratch) {
-  models::Run(scenario, model, scratch, models::RunOptions{.record_forces = false});
+  models::Run(scenario, model, scratch,
+              models::RunOptions{.record_forces = false, .recording = core::Recording::kSummary});
   return core::Summarize(scratch, scenario);
 }
 
