@@ -40,8 +40,12 @@ std::vector<double> ModelScalars(const core::Scenario& scenario,
   s.solver.end_time_s = std::min(s.solver.end_time_s, 3.0);
   bool forces = false;
   for (const ScalarQuantity& q : quantities) forces = forces || q.unit == "lbf";
-  // The sliding distance needs the contact position: forces recorded.
-  models::Run(s, kind, scratch);
+  // The sliding distance needs the contact position: forces recorded. Only the peak bumper
+  // forces read the samples; the other quantities come from the summary, which a run that keeps
+  // only the samples' reduction gives bit for bit (core::Recording::kSummary).
+  models::RunOptions options;
+  options.recording = forces ? core::Recording::kSamples : core::Recording::kSummary;
+  models::Run(s, kind, scratch, options);
   const core::Summary sum = core::Summarize(scratch, s);
   studies::PeakFrameForces f;
   if (forces) f = studies::PeakBumperForces(scratch, s);
