@@ -78,6 +78,22 @@ double FeatureValue(int feature, const TermInputs& in, int vehicle) {
       return c * std::tanh(in.overlap_rate_mps / kSignSpeedScale_mps);
     case 29:
       return fn * 0.5 * (1.0 - std::tanh(in.overlap_rate_mps / kSignSpeedScale_mps));
+    // Roll features (core/generic_terms.cpp): of the vehicle the term acts on, and the contact
+    // height's change.
+    case 30:
+      return in.roll.roll_rad[static_cast<std::size_t>(vehicle)];
+    case 31:
+      return in.roll.roll_rate_radps[static_cast<std::size_t>(vehicle)];
+    case 32:
+      return fn * in.roll.roll_rad[static_cast<std::size_t>(vehicle)];
+    case 33:
+      return c * in.roll.height_change_m;
+    case 34:
+      return fn * in.roll.height_change_m;
+    case 35:
+      return ft * in.roll.height_change_m;
+    case 36:
+      return fn * in.roll.roll_rad[1];
     default:
       return 0.0;
   }
@@ -113,6 +129,8 @@ ExtraForces::ExtraForces(const core::Scenario& scenario, const ContactPairGeomet
   for (const core::GenericTerm& t : terms_) {
     if (t.place == core::TermPlace::kContactFriction) {
       friction_terms_ = true;
+    } else if (core::IsRollPlace(t.place)) {
+      roll_terms_ = true;
     } else if (!core::IsLawPlace(t.place)) {
       (core::PlaceBody(t.place) == "contact" ? contact_terms_ : body_terms_) = true;
     }
@@ -128,8 +146,9 @@ ExtraForces::ExtraForces(const core::Scenario& scenario, const ContactPairGeomet
 
 TermInputs ExtraForces::Inputs(const PlanarBodyState& bullet, const PlanarBodyState& target,
                                const ContactKinematics& kin, bool in_contact, double normal_N,
-                               double tangent_N) const {
+                               double tangent_N, const RollInputs& roll) const {
   TermInputs in;
+  in.roll = roll;
   in.body = {bullet, target};
   in.at_start = start_;
   in.in_contact = in_contact;
@@ -143,9 +162,10 @@ TermInputs ExtraForces::Inputs(const PlanarBodyState& bullet, const PlanarBodySt
 }
 
 double ExtraForces::NormalExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                                  const ContactKinematics& kin, double normal_N) const {
+                                  const ContactKinematics& kin, double normal_N,
+                                  const RollInputs& roll) const {
   if (!contact_terms_) return 0.0;
-  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, 0.0);
+  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, 0.0, roll);
   double sum = 0.0;
   for (const core::GenericTerm& t : terms_) {
     if (t.place == core::TermPlace::kContactNormal) {
@@ -156,10 +176,10 @@ double ExtraForces::NormalExtra_N(const PlanarBodyState& bullet, const PlanarBod
 }
 
 double ExtraForces::FrictionScale(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                                  const ContactKinematics& kin, double normal_N,
-                                  double tangent_N) const {
+                                  const ContactKinematics& kin, double normal_N, double tangent_N,
+                                  const RollInputs& roll) const {
   if (!friction_terms_) return 1.0;
-  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N);
+  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N, roll);
   double scale = 1.0;
   for (const core::GenericTerm& t : terms_) {
     if (t.place == core::TermPlace::kContactFriction) {
@@ -170,13 +190,13 @@ double ExtraForces::FrictionScale(const PlanarBodyState& bullet, const PlanarBod
 }
 
 double ExtraForces::TangentExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                                   const ContactKinematics& kin, double normal_N,
-                                   double tangent_N) const {
+                                   const ContactKinematics& kin, double normal_N, double tangent_N,
+                                   const RollInputs& roll) const {
   if (!any_) return 0.0;
   double sum = tangent_N * friction_slope_s_per_m_ * std::abs(kin.tangential_slip_mps);
-  sum += tangent_N * (FrictionScale(bullet, target, kin, normal_N, tangent_N) - 1.0);
+  sum += tangent_N * (FrictionScale(bullet, target, kin, normal_N, tangent_N, roll) - 1.0);
   if (!contact_terms_) return sum;
-  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N);
+  const TermInputs in = Inputs(bullet, target, kin, true, normal_N, tangent_N, roll);
   for (const core::GenericTerm& t : terms_) {
     if (t.place == core::TermPlace::kContactTangential) {
       sum += t.coefficient * FeatureValue(t.feature, in, 1);
@@ -185,8 +205,25 @@ double ExtraForces::TangentExtra_N(const PlanarBodyState& bullet, const PlanarBo
   return sum;
 }
 
+double ExtraForces::RollMoment_Nm(int vehicle, const PlanarBodyState& bullet,
+                                  const PlanarBodyState& target, const BodyWrench& on_target,
+                                  const RollInputs& roll) const {
+  if (!roll_terms_) return 0.0;
+  const double normal_N = geometry_.sigma * on_target.fy_N;
+  const ContactKinematics kin = ComputeContactKinematics(geometry_, bullet, target);
+  const TermInputs in = Inputs(bullet, target, kin, normal_N > 0.0, normal_N, on_target.fx_N, roll);
+  const core::TermPlace place =
+      vehicle == 0 ? core::TermPlace::kBulletRoll : core::TermPlace::kTargetRoll;
+  double sum = 0.0;
+  for (const core::GenericTerm& t : terms_) {
+    if (t.place == place) sum += t.coefficient * FeatureValue(t.feature, in, vehicle);
+  }
+  return sum;
+}
+
 void ExtraForces::AddBodyWrenches(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                                  BodyWrench& on_bullet, BodyWrench& on_target) const {
+                                  BodyWrench& on_bullet, BodyWrench& on_target,
+                                  const RollInputs& roll) const {
   if (!any_) return;
   // The contact forces from the target's wrench (the target frame is the contact frame).
   const double normal_N = geometry_.sigma * on_target.fy_N;
@@ -202,10 +239,10 @@ void ExtraForces::AddBodyWrenches(const PlanarBodyState& bullet, const PlanarBod
   if (!body_terms_) return;
   const bool in_contact = normal_N > 0.0;
   const ContactKinematics kin = ComputeContactKinematics(geometry_, bullet, target);
-  const TermInputs in = Inputs(bullet, target, kin, in_contact, normal_N, tangent_N);
+  const TermInputs in = Inputs(bullet, target, kin, in_contact, normal_N, tangent_N, roll);
   for (const core::GenericTerm& t : terms_) {
     const int p = static_cast<int>(t.place);
-    if (p >= 6) continue;  // contact and law places
+    if (p >= 6) continue;  // contact, law and roll places
     const int v = p / 3;
     const double value = t.coefficient * FeatureValue(t.feature, in, v);
     switch (p % 3) {

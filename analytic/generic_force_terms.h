@@ -37,30 +37,44 @@ class ExtraForces {
   /// The tire friction the Table 1 solve should use for vehicle 0 (bullet) or 1 (target): 0 when
   /// a tire law replaces its grip (tire-law terms, or the cornering-tire truth).
   static double AxleMu(const core::Scenario& scenario, int vehicle);
+  // `roll`: the bodies' roll and the contact height's change (a model with body roll), which the
+  // roll features read; zero without it.
+
   /// The factor on the sliding friction coefficient, 1 + the friction terms [-].
   double FrictionScale(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                       const ContactKinematics& kin, double normal_N, double tangent_N) const;
+                       const ContactKinematics& kin, double normal_N, double tangent_N,
+                       const RollInputs& roll = {}) const;
 
   /// Extra normal force on the target for the contact in `kin` with the law's normal force (the
   /// terms see no tangential force yet) [N].
   double NormalExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                       const ContactKinematics& kin, double normal_N) const;
+                       const ContactKinematics& kin, double normal_N,
+                       const RollInputs& roll = {}) const;
   /// Extra tangential force on the target while sliding (stuck: the stick solve sets it) [N].
   double TangentExtra_N(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                        const ContactKinematics& kin, double normal_N, double tangent_N) const;
+                        const ContactKinematics& kin, double normal_N, double tangent_N,
+                        const RollInputs& roll = {}) const;
+  /// The roll-moment terms of vehicle 0 (bullet) or 1 (target) (core::IsRollPlace; they act in
+  /// the roll equation of a model with body roll), with the contact forces read off `on_target`
+  /// as AddBodyWrenches does [N m].
+  double RollMoment_Nm(int vehicle, const PlanarBodyState& bullet, const PlanarBodyState& target,
+                       const BodyWrench& on_target, const RollInputs& roll) const;
+  /// True when some term acts at a roll place.
+  bool roll_terms() const { return roll_terms_; }
   /// Adds the extra wrench of each vehicle (its body frame) to the contact wrenches.
   void AddBodyWrenches(const PlanarBodyState& bullet, const PlanarBodyState& target,
-                       BodyWrench& on_bullet, BodyWrench& on_target) const;
+                       BodyWrench& on_bullet, BodyWrench& on_target,
+                       const RollInputs& roll = {}) const;
 
  private:
   TermInputs Inputs(const PlanarBodyState& bullet, const PlanarBodyState& target,
                     const ContactKinematics& kin, bool in_contact, double normal_N,
-                    double tangent_N) const;
+                    double tangent_N, const RollInputs& roll) const;
 
   bool any_ = false;
   ContactPairGeometry geometry_;
   std::vector<core::GenericTerm> terms_;
-  bool body_terms_ = false, contact_terms_ = false, friction_terms_ = false;
+  bool body_terms_ = false, contact_terms_ = false, friction_terms_ = false, roll_terms_ = false;
   std::array<TireLaw, 2> tires_{};  ///< Tire laws of bullet and target (off: no terms).
   std::array<PlanarBodyState, 2> start_{};
   double start_position_m_ = 0.0;

@@ -68,6 +68,31 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
                                        effects_.sprung_damping_ratio);
     }
   }
+  if (extra_.roll_terms() && !effects_.BodyRollOn()) {
+    for (const core::GenericTerm& t : effects_.terms) {
+      if (!core::IsRollPlace(t.place)) continue;
+      throw core::InputError(scenario.source_file + ": effects." + core::PlaceKey(t.place),
+                             "\"" + core::FormatTerms(effects_.terms, t.place) + "\"",
+                             "effects.body_roll = true (a roll moment needs the body's roll)");
+    }
+  }
+  if (effects_.BodyRollOn()) {
+    unrolled_height_m_ = ContactHeightOf(roll_[0], roll_[1], geometry_.corner_y_m,
+                                         -geometry_.sigma * geometry_.half_width_m, 0.0, 0.0)
+                             .height_m;
+  }
+}
+
+RollInputs PlanarDynamics::RollTermInputs(const PlanarState& state,
+                                          const ContactFrames& frames) const {
+  RollInputs in;
+  if (!effects_.BodyRollOn()) return in;
+  for (int v = 0; v < 2; ++v) {
+    in.roll_rad[static_cast<std::size_t>(v)] = state[kRigidStateSize + 2 * v];
+    in.roll_rate_radps[static_cast<std::size_t>(v)] = state[kRigidStateSize + 2 * v + 1];
+  }
+  in.height_change_m = frames.height.height_m - unrolled_height_m_;
+  return in;
 }
 
 AxleLoads PlanarDynamics::AxleLoadsAt(int vehicle, const PlanarState& /*state*/,
@@ -142,12 +167,19 @@ void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMod
                                        const BodyWrench& on_target,
                                        std::array<VehicleResponse, 2>& out) const {
   BodyWrench bullet_total = on_bullet, target_total = on_target;  // + generic terms, truths
-  extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total);
-  // Body roll: the contact's body-y force acts at the contact height (body_roll.h).
-  out[0] = SolveVehicle(0, state, mode, t_s, bullet_total, frames.offset_m[0],
-                        on_bullet.fy_N * frames.roll_arm_m[0]);
-  out[1] = SolveVehicle(1, state, mode, t_s, target_total, frames.offset_m[1],
-                        on_target.fy_N * frames.roll_arm_m[1]);
+  const RollInputs roll = RollTermInputs(state, frames);
+  extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total, roll);
+  // Body roll: the contact's body-y force acts at the contact height (body_roll.h), and the
+  // generic terms' roll moments join it.
+  double roll_Nm[2] = {on_bullet.fy_N * frames.roll_arm_m[0],
+                       on_target.fy_N * frames.roll_arm_m[1]};
+  if (extra_.roll_terms()) {
+    for (int v = 0; v < 2; ++v) {
+      roll_Nm[v] += extra_.RollMoment_Nm(v, Body(state, 0), Body(state, 1), on_target, roll);
+    }
+  }
+  out[0] = SolveVehicle(0, state, mode, t_s, bullet_total, frames.offset_m[0], roll_Nm[0]);
+  out[1] = SolveVehicle(1, state, mode, t_s, target_total, frames.offset_m[1], roll_Nm[1]);
 }
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
@@ -345,9 +377,10 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
     e.raw_normal_N = contact_law_.Force_N(e.kin.overlap_m, e.kin.overlap_rate_mps, mode.unloading);
   }
   if (active) e.normal_N = std::max(e.raw_normal_N, 0.0);
+  const RollInputs roll = RollTermInputs(state, frames);
   if (active)
     e.normal_N =
-        std::max(e.normal_N + extra_.NormalExtra_N(bullet, target, e.kin, e.normal_N), 0.0);
+        std::max(e.normal_N + extra_.NormalExtra_N(bullet, target, e.kin, e.normal_N, roll), 0.0);
 
   switch (mode.contact) {
     case ContactMode::kSlidePositive:
@@ -389,7 +422,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       break;
   }
   if (active && mode.contact != ContactMode::kStuck) {  // generic terms, truth friction law
-    e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N);
+    e.tangent_N += extra_.TangentExtra_N(bullet, target, e.kin, e.normal_N, e.tangent_N, roll);
   }
   Respond(state, mode, t_s, frames, e.kin, e.normal_N, e.tangent_N, e.vehicle);
   e.contact_position_m = e.kin.p_x_m;
@@ -405,7 +438,7 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
       break;
     case ContactMode::kStuck:  // the friction-law terms scale the limit (generic_force_terms.h)
       e.event[kFriction] = friction_.StickMargin_N(
-          e.normal_N * extra_.FrictionScale(bullet, target, e.kin, e.normal_N, e.tangent_N),
+          e.normal_N * extra_.FrictionScale(bullet, target, e.kin, e.normal_N, e.tangent_N, roll),
           e.tangent_N);
       break;
     default:

@@ -228,6 +228,8 @@ class PlanarDynamics {
   void FinishVehicles(const PlanarState& state, const PlanarMode& mode, double t_s,
                       const HeadingTrig& trig, PlanarEvaluation& e) const;
   PlanarEvaluation EvaluateSmac(const PlanarState& state, const PlanarMode& mode, double t_s) const;
+  /// What the generic terms' roll features read at `state` (zero without body roll).
+  RollInputs RollTermInputs(const PlanarState& state, const ContactFrames& frames) const;
 
   std::array<AxleModel, 2> axle_model_;
   ContactPairGeometry geometry_;
@@ -238,6 +240,7 @@ class PlanarDynamics {
   std::array<double, 2> rolling_limit_N_{0.0, 0.0};
   std::array<SprungMassModel, 2> sprung_{};
   std::array<BodyRollModel, 2> roll_{};
+  double unrolled_height_m_ = 0.0;  ///< Body roll: the contact height of the unrolled bodies [m].
   ExtraForces extra_;  ///< Generic terms and the truth effects (generic_force_terms.h).
   std::array<core::DriverInputs, 2> driver_;
 };

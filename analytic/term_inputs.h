@@ -13,6 +13,13 @@ inline constexpr double kSignRateScale_radps = 0.05;   ///< tanh scale of sgn_r.
 inline constexpr double kBrakeSmoothing_mps = 0.01;    ///< u_eps of the braked target.
 inline constexpr double kCorneringMinSpeed_mps = 1.0;  ///< Speed floor of the slip angle.
 
+/// The roll state the roll features read (a model with body roll; zero otherwise).
+struct RollInputs {
+  std::array<double, 2> roll_rad{0.0, 0.0};         ///< bullet, target: right side down + [rad]
+  std::array<double, 2> roll_rate_radps{0.0, 0.0};  ///< bullet, target [rad/s]
+  double height_change_m = 0.0;  ///< Contact height less its value on unrolled bodies [m].
+};
+
 /// What the features of core::TermFeatures() are computed from.
 struct TermInputs {
   std::array<PlanarBodyState, 2> body;      ///< bullet, target
@@ -26,6 +33,7 @@ struct TermInputs {
   double axle_vy_mps = 0.0;     ///< Axle lateral velocity [m/s].
   double axle_speed_mps = 1.0;  ///< max(|u|, kCorneringMinSpeed_mps) [m/s].
   double axle_load_N = 0.0;     ///< Static axle load [N].
+  RollInputs roll;              ///< The roll features' inputs.
 };
 
 /// Feature `feature` of core::TermFeatures() for a term on `vehicle` (0 bullet, 1 target; its own

@@ -18,18 +18,25 @@ std::string_view PlaceBody(TermPlace place) {
   const int p = static_cast<int>(place);
   if (place == TermPlace::kBulletTires) return "bullet";
   if (place == TermPlace::kTargetTires) return "target";
+  if (place == TermPlace::kBulletRoll) return "bullet";
+  if (place == TermPlace::kTargetRoll) return "target";
   return p < 3 ? "bullet" : p < 6 ? "target" : "contact";
 }
 
 std::string_view PlaceDirection(TermPlace place) {
   static constexpr std::array<std::string_view, kTermPlaceCount> kNames{
-      "x", "y", "yaw", "x", "y", "yaw", "normal", "tangential", "friction", "tires", "tires"};
+      "x",          "y",        "yaw",   "x",     "y",    "yaw", "normal",
+      "tangential", "friction", "tires", "tires", "roll", "roll"};
   return kNames[static_cast<int>(place)];
 }
 
 bool IsLawPlace(TermPlace place) {
   return place == TermPlace::kContactFriction || place == TermPlace::kBulletTires ||
          place == TermPlace::kTargetTires;
+}
+
+bool IsRollPlace(TermPlace place) {
+  return place == TermPlace::kBulletRoll || place == TermPlace::kTargetRoll;
 }
 
 TermPlace TirePlace(int vehicle) {
@@ -42,7 +49,7 @@ std::string PlaceKey(TermPlace place) {
 
 std::string_view PlaceUnit(TermPlace place) {
   if (place == TermPlace::kContactFriction) return "-";
-  return PlaceDirection(place) == "yaw" ? "N m" : "N";
+  return PlaceDirection(place) == "yaw" || IsRollPlace(place) ? "N m" : "N";
 }
 
 const std::vector<TermFeature>& TermFeatures() {
@@ -86,6 +93,19 @@ const std::vector<TermFeature>& TermFeatures() {
       {"truth_u_abs_u", "m2/s2", kV, "the vehicle's forward speed times its magnitude"},
       {"truth_sgn_dd", "-", kC, "the sign of the overlap rate (loading +, unloading -)"},
       {"truth_fn_unloading", "N", kC, "the normal force while the overlap shrinks"},
+      // The roll of a body on its suspension and the contact height it moves (a model with body
+      // roll, docs/body-roll.md; zero without it, so the screening skips them): what a physicist
+      // tries next for a rolling body. fn*phi is the share of the normal force that a face tilted
+      // by the roll turns out of the road plane (F_n sin(phi)).
+      {"phi", "rad", kV, "the vehicle's roll angle (right side down positive)"},
+      {"phi_rate", "rad/s", kV, "the vehicle's roll rate"},
+      {"fn*phi", "N rad", kV, "the normal force times the vehicle's roll angle"},
+      {"dh", "m", kC, "the contact height's change by the bodies' roll"},
+      {"fn*dh", "N m", kC, "the normal force times the contact height's change"},
+      {"ft*dh", "N m", kC, "the tangential force times the contact height's change"},
+      {"fn*phi_t", "N rad", kC,
+       "the normal force times the target's roll angle (the share a door tilted by the roll turns "
+       "out of the road plane)"},
   };
   return kFeatures;
 }

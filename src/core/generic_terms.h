@@ -33,8 +33,10 @@ enum class TermPlace : int {
   kContactFriction,  ///< The sliding friction coefficient times (1 + terms) [-].
   kBulletTires,      ///< The bullet's tire lateral law, per axle [N].
   kTargetTires,      ///< The target's tire lateral law, per axle [N].
+  kBulletRoll,       ///< A roll moment on the bullet's body (a model with body roll) [N m].
+  kTargetRoll,       ///< A roll moment on the target's body (a model with body roll) [N m].
 };
-inline constexpr int kTermPlaceCount = 11;
+inline constexpr int kTermPlaceCount = 13;
 
 /// What a feature is a function of.
 enum class TermDomain {
@@ -45,7 +47,7 @@ enum class TermDomain {
 
 /// "bullet", "target" or "contact".
 std::string_view PlaceBody(TermPlace place);
-/// "x", "y", "yaw", "normal", "tangential", "friction" or "tires".
+/// "x", "y", "yaw", "normal", "tangential", "friction", "tires" or "roll".
 std::string_view PlaceDirection(TermPlace place);
 /// The [effects] key, e.g. "term_target_x".
 std::string PlaceKey(TermPlace place);
@@ -55,6 +57,8 @@ std::string_view PlaceUnit(TermPlace place);
 bool IsLawPlace(TermPlace place);
 /// The tire-law place of vehicle 0 (bullet) or 1 (target).
 TermPlace TirePlace(int vehicle);
+/// True for the roll-moment places (they act only in a model with body roll).
+bool IsRollPlace(TermPlace place);
 
 /// One feature of the library.
 struct TermFeature {

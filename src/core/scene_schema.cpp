@@ -217,6 +217,10 @@ const KeySpec kSchema[] = {
    .doc = "bullet tire lateral law per axle (replaces grip), capped at mu*load"},
   {.section = "effects", .base = "term_target_tires", .type = VT::kString,
    .doc = "target tire lateral law per axle (replaces grip), capped at mu*load"},
+  {.section = "effects", .base = "term_bullet_roll", .type = VT::kString,
+   .doc = "bullet roll moment terms (with body_roll)"},
+  {.section = "effects", .base = "term_target_roll", .type = VT::kString,
+   .doc = "target roll moment terms (with body_roll)"},
   // Effects outside the diagnosis library (synth truths; analytic/generic_force_terms.h).
   {.section = "effects", .base = "braked_target_mu", .range = Range::kClosed, .lo = 0.0, .hi = 1.5,
    .doc = "braked target: -mu_b*W*sign(u) on the target, 0 = off"},

@@ -64,6 +64,13 @@ std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory
       in.overlap_rate_mps = (s[b].contact.overlap_m - s[a].contact.overlap_m) / dt;
       in.slip_mps = (s[b].contact.position_m - s[a].contact.position_m) / dt;
     }
+    // Roll features (zero unless the run has roll): the first sample's bodies are unrolled.
+    in.roll.roll_rad = {s[i].bullet.roll_rad, s[i].target.roll_rad};
+    if (dt > 0.0) {
+      in.roll.roll_rate_radps = {(s[b].bullet.roll_rad - s[a].bullet.roll_rad) / dt,
+                                 (s[b].target.roll_rad - s[a].target.roll_rad) / dt};
+    }
+    in.roll.height_change_m = s[i].contact.height_m - s.front().contact.height_m;
     out.push_back(in);
   }
   return out;
@@ -271,9 +278,10 @@ std::string InterpretTerms(const Discovered& d, const core::Scenario& scene) {
                 : "an extra tangential (friction-like) force between the vehicles";
   } else {
     const std::string body = "the " + d.acts_on;
-    where = d.direction == "x"   ? "a longitudinal force on " + body
-            : d.direction == "y" ? "a lateral force on " + body
-                                 : "a yaw moment on " + body;
+    where = d.direction == "x"      ? "a longitudinal force on " + body
+            : d.direction == "y"    ? "a lateral force on " + body
+            : d.direction == "roll" ? "a roll moment on " + body + "'s body"
+                                    : "a yaw moment on " + body;
   }
   const double weight_N =
       (d.acts_on == "bullet" ? scene.bullet.mass_kg : scene.target.mass_kg) * core::units::kG_mps2;
@@ -305,8 +313,8 @@ std::string InterpretTerms(const Discovered& d, const core::Scenario& scene) {
           << Sig(t.coefficient) << " " << t.unit << ")";
     }
   }
-  out << "; about " << Sig(d.peak_force) << " " << (d.direction == "yaw" ? "N m" : "N")
-      << " at its largest";
+  out << "; about " << Sig(d.peak_force) << " "
+      << (d.direction == "yaw" || d.direction == "roll" ? "N m" : "N") << " at its largest";
   return out.str();
 }
 

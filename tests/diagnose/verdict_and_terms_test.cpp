@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "analytic/body_roll.h"
 #include "core/butterworth_filter.h"
 #include "core/errors.h"
 #include "core/generic_terms.h"
@@ -14,6 +15,7 @@
 #include "core/trajectory_summary.h"
 #include "core/units.h"
 #include "diagnose/adequacy.h"
+#include "diagnose/discovery.h"
 #include "diagnose/gap.h"
 #include "diagnose/synthetic_data.h"
 #include "models/model_run.h"
@@ -201,6 +203,62 @@ TEST(GenericTerms, AFrictionLawLowersTheSlidingForce) {
   for (const core::Sample& s : b.samples)
     peak_b = std::max(peak_b, std::abs(s.contact.tangent_force_N));
   EXPECT_LT(peak_b, 0.8 * peak_a);  // the normal force changes too: not exactly one half
+}
+
+TEST(GenericTerms, RollMomentTermIsAStifferRollSpring) {
+  // A roll moment -dK*phi on the target's body (term_target_roll) is a roll spring dK stiffer:
+  // the same run as a ride frequency sqrt(1 + dK/K) times higher with the damping ratio lowered
+  // by that factor (the roll damping C = 2 zeta omega m (b t_f^2 + a t_r^2) / (4 L) unchanged;
+  // analytic/body_roll.h).
+  const core::Scenario base = LoadTest("O4", {"effects.body_roll=true"});
+  const analytic::BodyRollModel m =
+      analytic::BodyRollModel::Of(base.target, base.suspension.ride[1], base.suspension, "target");
+  constexpr double kStiffer = 0.2;  // dK / K
+  const double factor = std::sqrt(1.0 + kStiffer);
+  const core::Scenario term =
+      LoadTest("O4", {"effects.body_roll=true",
+                      "effects.term_target_roll=\"" +
+                          std::to_string(-kStiffer * m.stiffness_Nm_per_rad) + "*phi\""});
+  const core::Scenario spring =
+      LoadTest("O4", {"effects.body_roll=true",
+                      "suspension.target_ride_frequency_hz=" +
+                          std::to_string(base.suspension.ride[1].frequency_hz * factor),
+                      "suspension.target_damping_ratio=" +
+                          std::to_string(base.suspension.ride[1].damping_ratio / factor)});
+  const core::Trajectory a = models::Run(term, models::ModelKind::kSpring);
+  const core::Trajectory b = models::Run(spring, models::ModelKind::kSpring);
+  const core::Trajectory flat = models::Run(base, models::ModelKind::kSpring);
+  double peak_a = 0.0, peak_b = 0.0, peak_base = 0.0;
+  for (const core::Sample& s : a.samples) peak_a = std::max(peak_a, std::abs(s.target.roll_rad));
+  for (const core::Sample& s : b.samples) peak_b = std::max(peak_b, std::abs(s.target.roll_rad));
+  for (const core::Sample& s : flat.samples)
+    peak_base = std::max(peak_base, std::abs(s.target.roll_rad));
+  // The two runs differ by the 6-digit text of the keys and the adaptive steps: 1e-4 relative.
+  constexpr double kSameRoll = 1e-4;
+  EXPECT_NEAR(peak_a, peak_b, kSameRoll * peak_b);
+  EXPECT_LT(peak_a, peak_base);  // a stiffer spring rolls less
+}
+
+TEST(GenericTerms, RollPlacesNeedBodyRollAndRollFeaturesAreZeroWithout) {
+  // A roll moment on a body that cannot roll is refused, naming the key.
+  const core::Scenario flat = LoadTest("O4", {"effects.term_target_roll=\"-1000*phi\""});
+  EXPECT_THROW(models::Run(flat, models::ModelKind::kSpring), core::InputError);
+  EXPECT_EQ(core::PlaceUnit(core::TermPlace::kBulletRoll), "N m");
+  EXPECT_EQ(core::PlaceDirection(core::TermPlace::kTargetRoll), "roll");
+  // Without body roll the roll features are zero along a run (so the screening skips them);
+  // with it the target rolls and the contact height moves.
+  const int phi = core::FindTermFeature("phi"), dh = core::FindTermFeature("dh");
+  ASSERT_GE(phi, 0);
+  ASSERT_GE(dh, 0);
+  const core::Trajectory plane = models::Run(LoadTest("O4"), models::ModelKind::kSpring);
+  const core::Trajectory rolled =
+      models::Run(LoadTest("O4", {"effects.body_roll=true"}), models::ModelKind::kSpring);
+  const auto along_plane = InputsAlong(plane), along_rolled = InputsAlong(rolled);
+  EXPECT_EQ(MaxAbsFeature(along_plane, phi, core::TermPlace::kTargetY), 0.0);
+  EXPECT_EQ(MaxAbsFeature(along_plane, dh, core::TermPlace::kContactNormal), 0.0);
+  constexpr double kSomeRoll_rad = 0.01;  // O4 rolls the target by about 3 deg
+  EXPECT_GT(MaxAbsFeature(along_rolled, phi, core::TermPlace::kTargetY), kSomeRoll_rad);
+  EXPECT_GT(MaxAbsFeature(along_rolled, dh, core::TermPlace::kContactNormal), 0.0);
 }
 
 TEST(TruthEffects, BrakedTargetHoldsTheTargetBack) {
