@@ -155,20 +155,29 @@ INSTANTIATE_TEST_SUITE_P(Unseen, OutsideLibrary,
                            return info.param.name;
                          });
 
+/// The 3-D scene in suspension mode as the truth: its bodies roll, heave and pitch on their
+/// suspensions, so it acts on both vehicles' lateral, yaw and roll motion and on the contact.
+TruthCase Scene3dSuspensionTruth() {
+  return {"scene3d_suspension",
+          "",
+          {},
+          {"scene3d.mode=\"suspension\""},
+          models::ModelKind::kScene3d,
+          {"target y", "target yaw", "target roll", "bullet y", "bullet yaw", "bullet roll",
+           "contact"}};
+}
+
 // The 3-D scene in suspension mode as the truth (docs/diagnosis.md "Known limits"): its bodies
 // roll, heave and pitch on their suspensions. The library's body_roll is the effect that acts where
-// the truth acts, and it leaves the data unexplained (measured 2026-12-15: chi2 per sample 2.9);
-// the remainder (heave and pitch, docs/body-roll.md) is no law of the planar state: the terms that
-// fit O4 (forces on the bullet growing with the overlap rate or its speed) predict M6 worse, so
-// the carry-over rejects them. What must hold is what is true: unexplained after the library and
-// at the end, no library effect that acts elsewhere, and no discovered term that acts elsewhere.
+// the truth acts, and it leaves the data unexplained (measured 2026-12-21: chi2 per sample 2.94).
+// With M6 as the carry-over case nothing is discovered, also with the roll features and roll-moment
+// places (docs/diagnosis.md "Known limits"): the four terms that fit O4 (on the bullet; the best
+// linear ones grow with its speed or its roll rate) do not predict M6, another bumper pair, with
+// their coefficients fixed, so the carry-over rejects them (the test below carries over within
+// the pair). What must hold is what is true: unexplained after the library and at the end, no
+// library effect that acts elsewhere, and no discovered term that acts elsewhere.
 TEST(OutsideLibrary, Scene3dSuspensionStaysUnexplainedWithoutAWrongEffect) {
-  const TruthCase c{"scene3d_suspension",
-                    "",
-                    {},
-                    {"scene3d.mode=\"suspension\""},
-                    models::ModelKind::kScene3d,
-                    {"target y", "target yaw", "bullet y", "bullet yaw", "contact"}};
+  const TruthCase c = Scene3dSuspensionTruth();
   const DiagnosisResult r = Diagnose(MakeCase(c, "O4", 101), {}, {MakeCase(c, "M6", 102)});
   std::cout << c.name << ": library " << r.library_verdict << " (";
   for (const std::string& e : r.library_effects) std::cout << e << " ";
@@ -183,6 +192,39 @@ TEST(OutsideLibrary, Scene3dSuspensionStaysUnexplainedWithoutAWrongEffect) {
   for (const Discovered& d : r.discovered) {
     EXPECT_TRUE(ActsWhereTruthActs(d, c.places)) << d.acts_on << " " << d.direction;
   }
+}
+
+// The same 3-D truth with the carry-over case of the same bumper pair at another speed (O6: the
+// original corner on the target's left side at 9.5 km/h). What the library's body_roll leaves is
+// mostly the bullet's front axle sliding from common velocity on (0.8 s) at a limit the 3-D bodies
+// change (the door, tilted by the target's roll, pushes the striking corner up; the bullet pitches)
+// and the roll that the tilted share of the normal force takes off the target. Their size follows
+// the striking corner's place on the bullet (its lever to the front axle and to the roll axis),
+// which M6's modified corner (0.20 m forward and outboard, the other side) changes, so terms with
+// fixed coefficients can carry over within the pair only, as the series fits what belongs to a
+// bumper pair once per pair (docs/diagnosis.md "Known limits"). Measured 2026-12-21: chi2 per
+// sample 2.94 -> 1.49, a lateral force on the bullet and a roll moment on it.
+TEST(OutsideLibrary, Scene3dSuspensionCarriesOverWithinTheBumperPair) {
+  const TruthCase c = Scene3dSuspensionTruth();
+  const DiagnosisResult r = Diagnose(MakeCase(c, "O4", 101), {}, {MakeCase(c, "O6", 102)});
+  std::cout << c.name << " (carry-over O6): library " << r.library_verdict << ", chi2/sample "
+            << r.chi2_per_sample_library << " -> " << r.chi2_per_sample << ", gap " << r.gap_before
+            << " -> " << r.gap_library << " -> " << r.gap_after << "; " << r.discovery.carry_over
+            << "\n";
+  for (const Discovered& d : r.discovered) {
+    std::cout << "  " << d.acts_on << " " << d.direction << ":";
+    for (const DiscoveredTerm& t : d.terms) std::cout << " " << t.coefficient << "*" << t.name;
+    std::cout << " -- " << d.interpretation << "\n";
+  }
+  EXPECT_EQ(r.library_verdict, "unexplained");
+  ASSERT_FALSE(r.discovered.empty()) << r.discovery.reason;
+  for (const Discovered& d : r.discovered) {
+    EXPECT_TRUE(ActsWhereTruthActs(d, c.places)) << d.acts_on << " " << d.direction;
+  }
+  const double null_mean = r.adequacy.chi2_null_mean;
+  EXPECT_LE(r.chi2_per_sample - null_mean,
+            kRequiredExcessShrink * (r.chi2_per_sample_library - null_mean));
+  EXPECT_LT(r.gap_after, r.gap_library);
 }
 
 TEST(OutsideLibrary, NoiseOnlyStaysExplainedWithNothingDiscovered) {
