@@ -421,6 +421,8 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       const auto place = static_cast<TermPlace>(p);
       const bool tires = place == TermPlace::kBulletTires || place == TermPlace::kTargetTires;
       const bool has_law = HasTerms(model, place);
+      // A roll moment needs a body that rolls (the model refuses it otherwise).
+      if (core::IsRollPlace(place) && !model.effects.BodyRollOn()) continue;
       for (std::size_t f = 0; f < features.size(); ++f) {
         const int fi = static_cast<int>(f);
         if (!core::FeatureAllowed(place, fi) || taken(place, fi)) continue;
