@@ -2,18 +2,18 @@
 // output folder is built beside DIR and swapped in whole.
 #include "cli/case_command.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "cli/output_request.h"
 #include "cli/progress_bar.h"
 #include "cli/render_command.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
 #include "models/model_run.h"
@@ -21,6 +21,7 @@
 #include "render/run_media.h"
 #include "report/case_report.h"
 #include "studies/case_study.h"
+#include "studies/input_draws.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -101,23 +102,6 @@ report::CaseAnimation Animate(const studies::SceneRun& run, const CaseCommandOpt
   return a;
 }
 
-/// Replaces `dir` by `staged` (both in the same parent folder).
-void SwapIn(const fs::path& staged, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
-  const bool had = fs::exists(dir, ec);
-  if (had) {
-    fs::rename(dir, old, ec);
-    if (ec) throw core::InputError(dir.string() + ": cannot be replaced (" + ec.message() + ")");
-  }
-  fs::rename(staged, dir, ec);
-  if (ec) {
-    if (had) fs::rename(old, dir);
-    throw core::InputError(dir.string() + ": cannot be written (" + ec.message() + ")");
-  }
-  if (had) fs::remove_all(old, ec);
-}
-
 }  // namespace
 
 int RunCase(const CaseCommandOptions& options) {
@@ -126,9 +110,7 @@ int RunCase(const CaseCommandOptions& options) {
   if (!(options.fps > 0.0) || options.fps > 240.0) {
     throw core::InputError("--fps", Format("%g", options.fps), "a frame rate in (0, 240]");
   }
-  if (options.samples < 1) {
-    throw core::InputError("--samples", std::to_string(options.samples), "at least 1");
-  }
+  studies::RequireSampleCount(options.samples);
   if (options.threads < 1) {
     throw core::InputError("--threads", std::to_string(options.threads), "at least 1");
   }
@@ -136,17 +118,12 @@ int RunCase(const CaseCommandOptions& options) {
   studies::EvidenceOf(scenario);  // a case without a damage length is bad input, before any run
   const fs::path dir =
       options.out_dir.empty() ? fs::path("out") / scenario.id / "case" : fs::path(options.out_dir);
-  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  core::OutputFolder folder(dir, OutputRequestFor("case", options.force, ScenarioInputs(scenario)));
+  const fs::path& staged = folder.staging();
   std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec) throw core::InputError(parent.string() + ": cannot create folder (" + ec.message() + ")");
-  const fs::path staged =
-      parent / ("." + dir.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staged, ec);
   fs::create_directories(staged / "plots", ec);
   if (ec) throw core::InputError(staged.string() + ": cannot create folder (" + ec.message() + ")");
-
-  try {
+  {
     ProgressBar bar("case " + scenario.id + ": reconstruction");
     studies::CaseOptions co;
     co.samples = options.samples;
@@ -172,12 +149,14 @@ int RunCase(const CaseCommandOptions& options) {
     } else if (!study.median) {
       input.animation.error = "no median case to animate: " + study.no_solution;
     } else {
+      std::cerr << "case rendering the animation\n";
       input.animation = Animate(*study.median, options, width_px, height_px, staged);
     }
+    std::cerr << "case writing the report\n";
     const report::CaseReportFiles files = report::BuildCaseReport(input, staged / "plots");
     core::WriteFileAtomically(staged / "report.html", files.html);
     core::WriteFileAtomically(staged / "results.json", files.json);
-    SwapIn(staged, dir);
+    folder.Commit();
 
     if (!study.no_solution.empty()) {
       std::cout << "case " << scenario.id << ": " << study.no_solution << "\n";
@@ -207,9 +186,6 @@ int RunCase(const CaseCommandOptions& options) {
     }
     std::cout << "wrote " << (dir / "report.html").string() << ", "
               << (dir / "results.json").string() << "\n";
-  } catch (...) {
-    fs::remove_all(staged, ec);
-    throw;
   }
   return 0;
 }

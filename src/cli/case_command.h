@@ -19,6 +19,7 @@ struct CaseCommandOptions {
   std::string case_file;
   std::vector<std::string> sets;  ///< "section.key=value" overrides.
   std::string out_dir;            ///< Default: out/<id>/case.
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
   int samples = 400;
   std::uint64_t seed = 1;
   int threads = 2;
@@ -30,6 +31,7 @@ struct CaseCommandOptions {
 struct CaseNewOptions {
   std::string bullet, target;  ///< Vehicle files.
   std::string out;             ///< Case file to write.
+  bool force = false;          ///< --force: replace what sideswipe did not write (docs/outputs.md).
   std::string id = "case";
   std::string data_dir = "data";  ///< Holds uncertainty/defaults.toml and smac/.
 };

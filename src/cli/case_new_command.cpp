@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "cli/case_command.h"
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_file.h"
 #include "core/scenario_loader.h"
 
 namespace sideswipe::cli {
@@ -97,10 +99,14 @@ std::string CaseTemplateText(const CaseNewOptions& o) {
 
 int RunCaseNew(const CaseNewOptions& options) {
   if (options.out.empty()) throw core::InputError("--out", "nothing", "the case file to write");
+  core::OutputFile file(
+      options.out, OutputRequestFor("case new", options.force, {options.bullet, options.target}));
   const std::string text = CaseTemplateText(options);
-  core::WriteFileAtomically(options.out, text);
-  // The template loads as it is: a failure here is a bug in the template.
-  core::LoadScenario(options.out);
+  file.Write(text);
+  // The template loads as it is (checked before it is put in place): a failure here is a bug in
+  // the template.
+  core::LoadScenario(file.partial().string());
+  file.Commit();
   std::cout << "wrote " << options.out << "\n";
   return 0;
 }

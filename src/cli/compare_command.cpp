@@ -10,9 +10,11 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/output_request.h"
 #include "core/atomic_file.h"
 #include "core/butterworth_filter.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
 #include "models/model_run.h"
@@ -86,7 +88,8 @@ std::vector<models::ModelKind> ParseModels(const std::vector<std::string>& given
 }
 
 /// Writes the plot data and script into `dir` and runs gnuplot; returns a note for the user.
-std::string WritePlots(const fs::path& dir, const std::vector<SceneRun>& runs) {
+std::string WritePlots(const fs::path& dir, const fs::path& shown_dir,
+                       const std::vector<SceneRun>& runs) {
   const core::Scenario& sc = runs.front().scenario;
   std::string ax_plot, damage_plot;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -168,10 +171,10 @@ std::string WritePlots(const fs::path& dir, const std::vector<SceneRun>& runs) {
   const std::string command = "cd '" + dir.string() + "' && gnuplot compare.gp 2>/dev/null";
   if (std::system(command.c_str()) != 0) {
     return "gnuplot failed or is missing: plots not drawn (script: " +
-           (dir / "compare.gp").string() + ")\n";
+           (shown_dir / "compare.gp").string() + ")\n";
   }
-  return "wrote " + (dir / "compare_ax.png").string() + ", " +
-         (dir / "compare_damage.png").string() + "\n";
+  return "wrote " + (shown_dir / "compare_ax.png").string() + ", " +
+         (shown_dir / "compare_damage.png").string() + "\n";
 }
 
 /// One overlaid time history: its file stem, title, y label and value of a sample.
@@ -209,7 +212,8 @@ std::vector<Overlay> Overlays() {
 
 /// Overlay plots of the time histories of Overlays() (gnuplot, pngcairo): one data file per
 /// model and quantity, one script; returns a note for the user.
-std::string WriteTimeHistoryPlots(const fs::path& dir, const std::vector<SceneRun>& runs) {
+std::string WriteTimeHistoryPlots(const fs::path& dir, const fs::path& shown_dir,
+                                  const std::vector<SceneRun>& runs) {
   const core::Scenario& sc = runs.front().scenario;
   bool any_3d = false;
   for (const SceneRun& run : runs) any_3d = any_3d || run.trajectory.model == "scene3d";
@@ -243,7 +247,7 @@ std::string WriteTimeHistoryPlots(const fs::path& dir, const std::vector<SceneRu
   if (std::system(command.c_str()) != 0) {
     return "gnuplot failed or is missing: time-history plots not drawn\n";
   }
-  return "wrote " + written + " in " + dir.string() + "\n";
+  return "wrote " + written + " in " + shown_dir.string() + "\n";
 }
 
 }  // namespace
@@ -296,16 +300,20 @@ int RunCompare(const CompareOptions& options) {
   const std::vector<models::ModelKind> kinds = ParseModels(options.models);
   const fs::path dir = options.out_dir.empty() ? fs::path("out") / scenario.id / "compare"
                                                : fs::path(options.out_dir);
+  core::OutputFolder folder(dir,
+                            OutputRequestFor("compare", options.force, ScenarioInputs(scenario)));
+  const fs::path& stage = folder.staging();
   std::vector<SceneRun> runs;
   for (models::ModelKind kind : kinds) runs.push_back(RunScene(scenario, kind));
-  for (const SceneRun& run : runs) WriteRunOutputs(dir / run.trajectory.model, run);
+  for (const SceneRun& run : runs) WriteRunOutputs(stage / run.trajectory.model, run);
   const std::string table = CompareTable(runs) + "\n" + CompareDifferenceTable(runs);
-  core::WriteFileAtomically(dir / "compare.txt", scenario.id + " (" + Version() + ")\n" + table);
+  core::WriteFileAtomically(stage / "compare.txt", scenario.id + " (" + Version() + ")\n" + table);
+  const std::string plots = WritePlots(stage, dir, runs) + WriteTimeHistoryPlots(stage, dir, runs);
+  folder.Commit();
   std::cout << scenario.id << ": " << scenario.title << "\n" << table;
   std::cout << "wrote " << (dir / "compare.txt").string() << " and each model's outputs in "
             << dir.string() << "/<model>/\n";
-  std::cout << WritePlots(dir, runs);
-  std::cout << WriteTimeHistoryPlots(dir, runs);
+  std::cout << plots;
   return 0;
 }
 

@@ -21,6 +21,7 @@ struct CompareOptions {
   std::vector<std::string> models{"spring", "smac"};  ///< Models, in column order.
   std::vector<std::string> sets;                      ///< "section.key=value" overrides.
   std::string out_dir;  ///< Output folder; empty: out/<scene id>/compare.
+  bool force = false;   ///< --force: replace what sideswipe did not write (docs/outputs.md).
 };
 
 /// The side-by-side table of `runs` (same scene), with the scene's measured values.

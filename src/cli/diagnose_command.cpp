@@ -1,10 +1,14 @@
 // The diagnose subcommand (see diagnose_command.h).
 #include "cli/diagnose_command.h"
 
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "diagnose/diagnosis.h"
 #include "diagnose/diagnosis_report.h"
 #include "models/model_kind.h"
@@ -27,6 +31,13 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
   o.parallel = !options.serial;
   o.model = models::ParseModelKind(options.model, "--model");
   o.discover = !options.no_discovery;
+  const auto started = std::chrono::steady_clock::now();
+  o.progress = [&](const std::string& stage, int model_runs) {
+    const double elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::cerr << Format("diagnose %s: %s (%d model runs, %.1f s)\n", measured.scenario.id.c_str(),
+                        stage.c_str(), model_runs, elapsed_s);
+  };
   std::vector<diagnose::MeasuredCase> second;
   for (const std::string& pair : options.carry_over) {
     const std::size_t colon = pair.rfind(':');
@@ -37,8 +48,20 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
     second.push_back(
         diagnose::LoadMeasuredCase(pair.substr(0, colon), pair.substr(colon + 1), options.sets));
   }
+  std::vector<std::filesystem::path> inputs = ScenarioInputs(measured.scenario);
+  inputs.push_back(options.measured);
+  for (const std::string& pair : options.carry_over) {
+    const std::size_t colon = pair.rfind(':');
+    inputs.push_back(pair.substr(0, colon));
+    inputs.push_back(pair.substr(colon + 1));
+  }
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("out") / measured.scenario.id / "diagnose"
+                              : std::filesystem::path(options.out_dir);
+  core::OutputFolder folder(dir, OutputRequestFor("diagnose", options.force, inputs));
   const diagnose::DiagnosisResult r = diagnose::Diagnose(measured, o, second);
-  const std::string problems = diagnose::WriteDiagnosis(r, options.out_dir);
+  const std::string problems = diagnose::WriteDiagnosis(r, folder.staging().string());
+  folder.Commit();
   if (!problems.empty()) std::cerr << "sideswipe: warning: " << problems;
   std::cout << Format(
       "%s: effect %s, gap %.4f -> %.4f (library) -> %.4f (final) (%s, model %s; "
@@ -62,8 +85,9 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
   if (r.discovery.tried) std::cout << "  carry-over: " << r.discovery.carry_over << "\n";
   std::cout << "  final model: " << diagnose::VerdictText(r.adequacy) << "\n";
   for (const std::string& w : r.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
+  const std::string shown = dir.string();
   std::cout << Format("  wrote %s/diagnosis.json, %s/REPORT.md and %s/final_scene.toml\n",
-                      options.out_dir.c_str(), options.out_dir.c_str(), options.out_dir.c_str());
+                      shown.c_str(), shown.c_str(), shown.c_str());
   return 0;
 }
 

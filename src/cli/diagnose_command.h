@@ -13,13 +13,14 @@
 namespace sideswipe::cli {
 
 struct DiagnoseCommandOptions {
-  std::string scene;                  ///< Scene TOML file.
-  std::string measured;               ///< Measured CSV ("" : scalars of the scene only).
-  std::vector<std::string> sets;      ///< --set overrides.
-  std::string out_dir = "diagnosis";  ///< Output folder.
-  int max_rounds = 3;                 ///< Effects added at most.
-  bool serial = false;                ///< Fit the candidates one after another.
-  std::string model = "spring";       ///< Base model: spring, smac or scene3d.
+  std::string scene;              ///< Scene TOML file.
+  std::string measured;           ///< Measured CSV ("" : scalars of the scene only).
+  std::vector<std::string> sets;  ///< --set overrides.
+  std::string out_dir;  ///< Output folder; empty: out/<scene id>/diagnose (series: out/series).
+  bool force = false;   ///< --force: replace what sideswipe did not write (docs/outputs.md).
+  int max_rounds = 3;   ///< Effects added at most.
+  bool serial = false;  ///< Fit the candidates one after another.
+  std::string model = "spring";  ///< Base model: spring, smac or scene3d.
   /// Second cases with the same hidden effect, SCENE:CSV, for the carry-over of discovered terms.
   std::vector<std::string> carry_over;
   bool no_discovery = false;  ///< Library only.

@@ -5,9 +5,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/paper_reference.h"
 #include "diagnose/series.h"
 #include "diagnose/series_report.h"
@@ -212,19 +214,26 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
   o.terms = series.terms;
   o.max_rounds = single.max_rounds;
   o.parallel = !single.serial;
+  std::vector<fs::path> inputs;
+  for (const diagnose::MeasuredCase& c : cases) {
+    for (const fs::path& p : ScenarioInputs(c.scenario)) inputs.push_back(p);
+  }
+  for (const std::string& m : series.measured) {
+    if (m != "-") inputs.push_back(m);
+  }
+  const fs::path dir =
+      single.out_dir.empty() ? fs::path("out") / "series" : fs::path(single.out_dir);
+  core::OutputFolder folder(dir, OutputRequestFor("diagnose --series", single.force, inputs));
   const diagnose::SeriesResult r = diagnose::DiagnoseSeries(cases, o);
 
   // The paper's own figures, when the scenes sit in a data folder that has them.
   const fs::path reference =
       fs::path(series.scenes.front()).parent_path() / ".." / "reference" / "paper_results.toml";
   const std::optional<core::PaperReference> paper = core::LoadPaperReference(reference.string());
-  const fs::path dir = single.out_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw core::InputError("--out", single.out_dir, "a folder that can be created");
-  core::WriteFileAtomically(dir / "series.json", SeriesJson(r).dump(2) + "\n");
-  core::WriteFileAtomically(dir / "REPORT.md",
+  core::WriteFileAtomically(folder.staging() / "series.json", SeriesJson(r).dump(2) + "\n");
+  core::WriteFileAtomically(folder.staging() / "REPORT.md",
                             diagnose::SeriesMarkdown(r, "#", paper ? &*paper : nullptr));
+  folder.Commit();
 
   std::string terms;
   for (const std::string& t : r.terms) terms += (terms.empty() ? "" : ", ") + t;
@@ -240,8 +249,8 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
         e.quantity.c_str(), 100 * e.paper_abs, 100 * e.fitted_abs, 100 * e.predicted_abs,
         e.goal ? Format(" (goal %.0f %%)", 100 * *e.goal).c_str() : "");
   }
-  std::cout << Format("  wrote %s/series.json and %s/REPORT.md\n", single.out_dir.c_str(),
-                      single.out_dir.c_str());
+  std::cout << Format("  wrote %s/series.json and %s/REPORT.md\n", dir.string().c_str(),
+                      dir.string().c_str());
   return 0;
 }
 

@@ -14,10 +14,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/units.h"
 #include "render/digitize_kinematics.h"
 #include "render/marker_finder.h"
@@ -146,8 +148,13 @@ int RunDigitize(const DigitizeCommandOptions& options) {
   const std::vector<fs::path> files = FrameFiles(options.frames_dir);
   core::Trajectory truth;
   if (!options.compare.empty()) truth = ReadTimeseries(options.compare);
-  const fs::path out =
-      options.out_dir.empty() ? fs::path(options.frames_dir) : fs::path(options.out_dir);
+  // The default folder is inside the frames' folder, never the frames' folder itself (it holds
+  // the inputs).
+  const fs::path out = options.out_dir.empty() ? fs::path(options.frames_dir) / "digitized"
+                                               : fs::path(options.out_dir);
+  std::vector<fs::path> inputs = files;
+  inputs.push_back(options.compare);
+  core::OutputFolder folder(out, OutputRequestFor("digitize", options.force, inputs));
 
   // Frames are independent: read and search them on every core.
   const render::MarkerFinderOptions finder;
@@ -180,10 +187,7 @@ int RunDigitize(const DigitizeCommandOptions& options) {
   if (failure) std::rethrow_exception(failure);
 
   const render::DigitizedRun run = render::DigitizeMarkers(markers, digitize);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw core::InputError(out.string() + ": cannot create folder (" + ec.message() + ")");
-  core::WriteFileAtomically(out / "digitized.csv", DigitizedCsv(run));
+  core::WriteFileAtomically(folder.staging() / "digitized.csv", DigitizedCsv(run));
   auto found = [](const render::DigitizedTrack& t) {
     return static_cast<int>(std::count(t.found.begin(), t.found.end(), true));
   };
@@ -200,8 +204,9 @@ int RunDigitize(const DigitizeCommandOptions& options) {
                      e->position_rms_px, 1000.0 * e->position_rms_m, e->max_position_px,
                      e->heading_rms_deg, e->forward_speed_rms_kph);
     }
-    core::WriteFileAtomically(out / "digitize_errors.txt", text);
+    core::WriteFileAtomically(folder.staging() / "digitize_errors.txt", text);
   }
+  folder.Commit();
   std::cout << text << "wrote " << (out / "digitized.csv").string() << "\n";
   return 0;
 }

@@ -17,6 +17,7 @@ struct DigitizeCommandOptions {
   double window_ms = 40.0;       ///< Half width of the differencing fit [ms].
   std::string compare;           ///< timeseries.csv to compare with; empty: none.
   std::string out_dir;           ///< Output folder; empty: frames_dir.
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
 };
 
 /// Runs the subcommand; returns the exit code. Throws InputError.

@@ -27,6 +27,9 @@ namespace {
 
 constexpr int kExitInputError = 2;
 constexpr int kExitModelError = 3;
+constexpr const char* kForceHelp =
+    "Replace an output that holds files sideswipe did not write (moved aside until the new one "
+    "is complete; docs/outputs.md)";
 
 }  // namespace
 
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
                    "contact.stiffness_lbf_per_in=120")
       ->allow_extra_args(false);
   simulate_cmd->add_option("--out", simulate.out_dir, "Output folder (default: out/<scene id>)");
+  simulate_cmd->add_flag("--force", simulate.force, kForceHelp);
 
   cli::ReproduceOptions reproduce;
   cli::CompareOptions compare;
@@ -61,10 +65,12 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--set", compare.sets,
                           "Override a scene value, section.key=value (repeatable)");
   compare_cmd->add_option("--out", compare.out_dir, "Output folder (default: out/<id>/compare)");
+  compare_cmd->add_flag("--force", compare.force, kForceHelp);
 
   CLI::App* reproduce_cmd =
       app.add_subcommand("reproduce", "Run the paper's staged tests and write the report");
   reproduce_cmd->add_option("--out", reproduce.out_dir, "Output folder")->capture_default_str();
+  reproduce_cmd->add_flag("--force", reproduce.force, kForceHelp);
   reproduce_cmd->add_option("--benchmarks", reproduce.benchmarks,
                             "Google Benchmark JSON file, or folder of them, to tabulate "
                             "(scripts/run writes results/bench/)");
@@ -124,6 +130,7 @@ int main(int argc, char** argv) {
       ->add_option("--set", diagnose.sets, "Override a scene value, section.key=value (repeatable)")
       ->allow_extra_args(false);
   diagnose_cmd->add_option("--out", diagnose.out_dir, "Output folder")->capture_default_str();
+  diagnose_cmd->add_flag("--force", diagnose.force, kForceHelp);
   diagnose_cmd->add_option("--max-rounds", diagnose.max_rounds, "Effects added at most")
       ->capture_default_str();
   diagnose_cmd->add_flag("--serial", diagnose.serial, "Fit the candidates on one thread");
@@ -156,6 +163,7 @@ int main(int argc, char** argv) {
       ->add_option("--set", synth.sets, "Override a scene value, section.key=value (repeatable)")
       ->allow_extra_args(false);
   synth_cmd->add_option("--out", synth.out, "Output CSV file")->required();
+  synth_cmd->add_flag("--force", synth.force, kForceHelp);
   synth_cmd->add_option("--model", synth.model, "Model that makes the data: spring, smac, scene3d")
       ->capture_default_str();
 
@@ -175,6 +183,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--speed-max-kph", sweep.speed_max_kph, "Fastest speed searched [km/h]")
       ->capture_default_str();
   sweep_cmd->add_option("--out", sweep.out_dir, "Output folder (default: out/<id>/sweep)");
+  sweep_cmd->add_flag("--force", sweep.force, kForceHelp);
 
   cli::SensitivityCommandOptions sensitivity;
   CLI::App* sensitivity_cmd = app.add_subcommand(
@@ -186,6 +195,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   sensitivity_cmd->add_option("--out", sensitivity.out_dir,
                               "Output folder (default: out/<id>/sensitivity)");
+  sensitivity_cmd->add_flag("--force", sensitivity.force, kForceHelp);
 
   cli::ReconstructCommandOptions reconstruct;
   CLI::App* reconstruct_cmd = app.add_subcommand(
@@ -217,6 +227,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   reconstruct_cmd->add_option("--out", reconstruct.out_dir,
                               "Output folder (default: out/<id>/reconstruct)");
+  reconstruct_cmd->add_flag("--force", reconstruct.force, kForceHelp);
   reconstruct_cmd
       ->add_option("--method", reconstruct.method,
                    "auto, root-solve, prior-sampling (posterior, docs/reconstruction.md) "
@@ -257,6 +268,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", render.out,
                          "FILE.mp4, FILE.gif or DIR/ for PNG frames (default: "
                          "out/<id>/<id>_<model>.mp4); a poster PNG is written beside it");
+  render_cmd->add_flag("--force", render.force, kForceHelp);
   render_cmd->add_option("--set", render.sets, "Override a scene value, section.key=value");
 
   cli::DigitizeCommandOptions digitize;
@@ -270,12 +282,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   digitize_cmd->add_option("--compare", digitize.compare, "timeseries.csv of the simulated run");
   digitize_cmd->add_option("--out", digitize.out_dir, "Output folder (default: the frames folder)");
+  digitize_cmd->add_flag("--force", digitize.force, kForceHelp);
 
   cli::CaseCommandOptions case_options;
   CLI::App* case_cmd = app.add_subcommand(
       "case", "A real case from its evidence to one self-contained HTML report (docs/case.md)");
   case_cmd->add_option("case_file", case_options.case_file, "Case TOML file");
   case_cmd->add_option("--out", case_options.out_dir, "Output folder (default: out/<id>/case)");
+  case_cmd->add_flag("--force", case_options.force, kForceHelp);
   case_cmd->add_option("--samples", case_options.samples, "Reconstruction samples")
       ->capture_default_str();
   case_cmd->add_option("--seed", case_options.seed, "Seed (reproducible results)")
@@ -293,6 +307,7 @@ int main(int argc, char** argv) {
   case_new_cmd->add_option("--bullet", case_new.bullet, "Striking vehicle's file")->required();
   case_new_cmd->add_option("--target", case_new.target, "Struck vehicle's file")->required();
   case_new_cmd->add_option("--out", case_new.out, "Case file to write")->required();
+  case_new_cmd->add_flag("--force", case_new.force, kForceHelp);
   case_new_cmd->add_option("--id", case_new.id, "Case id")->capture_default_str();
   case_new_cmd->add_option("--data", case_new.data_dir, "Data folder (uncertainty/, smac/)")
       ->capture_default_str();
@@ -322,7 +337,21 @@ int main(int argc, char** argv) {
   vehicle_new_cmd->add_option("--rules", vehicle_new.rules, "Estimation rules file")
       ->capture_default_str();
   vehicle_new_cmd->add_option("--out", vehicle_new.out, "Vehicle file to write")->required();
+  vehicle_new_cmd->add_flag("--force", vehicle_new.force, kForceHelp);
 
+  if (argc > 1 && argv[1][0] != '-') {  // CLI11 alone would not name the unknown word
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "sideswipe: error: unknown command \"" << argv[1] << "\"; expected one of "
+                << names << " (sideswipe --help)\n";
+      return kExitInputError;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,11 +10,13 @@
 #include <optional>
 #include <stdexcept>
 
+#include "cli/output_request.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_run.h"
 #include "cli/study_provenance.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "core/uncertainty_section.h"
 #include "core/units.h"
@@ -95,14 +97,17 @@ constexpr double kDefaultMinEss = 30.0;
 constexpr double kMaxDefaultEssShare = 0.5;
 
 /// Writes the outputs both methods share and prints the summary.
-void WriteOutputs(const std::filesystem::path& dir, const core::Scenario& scenario,
+void WriteOutputs(core::OutputFolder& folder, const core::Scenario& scenario,
                   const std::string& markdown, const std::string& csv,
                   std::vector<std::pair<std::string, std::string>> provenance,
                   const std::optional<std::string>& plot_error, int evaluations) {
-  core::WriteFileAtomically(dir / "reconstruction.md",
+  const std::filesystem::path& stage = folder.staging();
+  core::WriteFileAtomically(stage / "reconstruction.md",
                             "# Reconstruction of " + scenario.id + "\n\n" + markdown);
-  core::WriteFileAtomically(dir / "samples.csv", csv);
-  WriteStudyProvenance(dir, "reconstruct", scenario, provenance);
+  core::WriteFileAtomically(stage / "samples.csv", csv);
+  WriteStudyProvenance(stage, "reconstruct", scenario, provenance);
+  folder.Commit();
+  const std::filesystem::path& dir = folder.destination();
   std::cout << markdown;
   std::cout << Format("(test's own closing speed %.2f km/h; %d simulations)\n",
                       scenario.impact.approach_speed_mps / core::units::kKph_mps, evaluations);
@@ -166,6 +171,8 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
   const std::filesystem::path dir = options.out_dir.empty()
                                         ? std::filesystem::path("out") / scenario.id / "reconstruct"
                                         : std::filesystem::path(options.out_dir);
+  core::OutputFolder folder(
+      dir, OutputRequestFor("reconstruct", options.force, ScenarioInputs(scenario)));
 
   ProgressBar bar("reconstruct " + scenario.id);
   const auto progress = [&bar](int done, int total) { bar.Update(done, total); };
@@ -174,30 +181,24 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
       {"samples", std::to_string(o.samples)},
       {"seed", std::to_string(o.seed)},
       {"threads", std::to_string(o.threads)}};
-  auto make_dir = [&dir]() {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
-  };
   if (pushforward) {
     o.progress = progress;
     const studies::ReconstructResult r = studies::Reconstruct(scenario, o);
     bar.Finish();
-    make_dir();
     provenance.push_back({"method", JsonString("pushforward")});
     for (const studies::StudyInput& input : r.inputs) {
       provenance.push_back({"range " + input.path,
                             JsonString(input.range.written + " (" + input.range.origin + ")")});
     }
-    const auto plot_error = report::PlotReconstructionHistogram(dir, "closing_speed_histogram", r);
-    WriteOutputs(dir, scenario, studies::ReconstructMarkdown(r), studies::ReconstructSamplesCsv(r),
-                 provenance, plot_error, r.evaluations);
+    const auto plot_error =
+        report::PlotReconstructionHistogram(folder.staging(), "closing_speed_histogram", r);
+    WriteOutputs(folder, scenario, studies::ReconstructMarkdown(r),
+                 studies::ReconstructSamplesCsv(r), provenance, plot_error, r.evaluations);
     return 0;
   }
   po.progress = progress;
   const studies::PosteriorResult r = studies::ReconstructPosterior(scenario, po);
   bar.Finish();
-  make_dir();
   provenance.push_back({"method", JsonString(studies::PosteriorMethodName(r.options.method))});
   provenance.push_back({"min_effective_samples", Format("%g", po.min_effective_samples)});
   provenance.push_back({"effective_samples", Format("%.6g", r.effective_samples)});
@@ -215,8 +216,9 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
     provenance.push_back(
         {"range " + input.path, JsonString(input.range.written + " (" + input.range.origin + ")")});
   }
-  const auto plot_error = report::PlotPosteriorHistogram(dir, "closing_speed_histogram", r);
-  WriteOutputs(dir, scenario, studies::PosteriorMarkdown(r), studies::PosteriorSamplesCsv(r),
+  const auto plot_error =
+      report::PlotPosteriorHistogram(folder.staging(), "closing_speed_histogram", r);
+  WriteOutputs(folder, scenario, studies::PosteriorMarkdown(r), studies::PosteriorSamplesCsv(r),
                provenance, plot_error, r.evaluations);
   return 0;
 }

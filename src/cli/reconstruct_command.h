@@ -39,6 +39,7 @@ struct ReconstructCommandOptions {
   std::uint64_t seed = 1;            ///< Seed (bit-identical results for any thread count).
   int threads = 2;                   ///< Worker threads.
   std::string out_dir;               ///< Output folder ("" = out/<id>/reconstruct).
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
   /// auto | root-solve | prior-sampling: the posterior (studies/posterior.h); pushforward: the
   /// unweighted solutions of studies/reconstruction.h.
   std::string method = "auto";

@@ -10,8 +10,11 @@
 #include <memory>
 #include <optional>
 
+#include "cli/output_request.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_file.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "models/model_run.h"
 #include "render/camera.h"
@@ -262,10 +265,26 @@ int RunRender(const RenderOptions& options) {
     throw core::InputError("--scale-mm-per-px", Format("%g", options.scale_mm_per_px),
                            "a positive scale (or 0 to fit)");
   }
-  const fs::path out = options.out.empty() ? fs::path("out") / scenario.id /
-                                                 (scenario.id + "_" + options.model + ".mp4")
-                                           : fs::path(options.out);
+  // The default is a folder of its own (out/<id>/render_<model>/), replaced by the next render;
+  // a file named with --out is never replaced without --force (core/output_file.h).
+  const fs::path file_name = scenario.id + "_" + options.model + ".mp4";
+  const fs::path out = options.out.empty()
+                           ? fs::path("out") / scenario.id / ("render_" + options.model) / file_name
+                           : fs::path(options.out);
   CheckOutput(out, still);
+  const core::OutputRequest request =
+      OutputRequestFor("render", options.force, ScenarioInputs(scenario));
+  std::optional<core::OutputFolder> folder;
+  std::optional<core::OutputFile> file, poster;
+  fs::path job_out;
+  if (options.out.empty() || (!still && IsFolderOutput(out))) {
+    folder.emplace(options.out.empty() ? out.parent_path() : out, request);
+    job_out = options.out.empty() ? folder->staging() / file_name : folder->staging();
+  } else {
+    file.emplace(out, request);
+    if (!still) poster.emplace(fs::path(out).replace_extension(".png"), request);
+    job_out = file->partial();
+  }
 
   std::vector<SceneRun> runs;
   runs.push_back(RunScene(scenario, model));
@@ -280,8 +299,27 @@ int RunRender(const RenderOptions& options) {
   job.end_s = options.end_s;
   job.still_s = options.still_s;
   job.samples = options.samples;
-  job.out = out;
-  const RenderResult result = RenderRuns(job);
+  job.out = job_out;
+  RenderResult result = RenderRuns(job);
+  if (folder) {
+    folder->Commit();
+    const auto moved = [&folder](const fs::path& p) {
+      const fs::path rel = p.lexically_relative(folder->staging());
+      return rel == "." ? folder->destination() : folder->destination() / rel;
+    };
+    result.video = moved(result.video);
+    result.poster = moved(result.poster);
+  } else {
+    if (poster) {
+      std::error_code ec;
+      fs::rename(result.poster, poster->partial(), ec);
+      if (ec) throw core::InputError(poster->destination().string() + ": " + ec.message());
+      poster->Commit();
+    }
+    file->Commit();
+    result.video = file->destination();
+    result.poster = poster ? poster->destination() : file->destination();
+  }
   if (still) {
     std::cout << "wrote " << result.poster.string()
               << Format(" (t = %.3f s, %dx%d)\n", result.poster_t_s, width_px, height_px);

@@ -30,8 +30,9 @@ struct RenderOptions {
   double scale_mm_per_px = 0.0;    ///< Overhead scale [mm/px]; 0: fit the event to the frame.
   double end_s = 0.0;              ///< Last rendered time [s]; 0: the whole run.
   double still_s = -1.0;           ///< >= 0: only the frame at this time [s], to --out FILE.png.
-  int samples = 4;  ///< Antialiasing samples per pixel: 1, 2 or 4 (docs/rendering.md "Speed").
-  std::string out;  ///< FILE.mp4, FILE.gif or DIR/; empty: out/<id>/<id>_<model>.mp4.
+  int samples = 4;     ///< Antialiasing samples per pixel: 1, 2 or 4 (docs/rendering.md "Speed").
+  std::string out;     ///< FILE.mp4, FILE.gif or DIR/; empty: out/<id>/<id>_<model>.mp4.
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
 };
 
 /// What to draw, for callers that already have runs (the reproduce report).

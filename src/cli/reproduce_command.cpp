@@ -10,11 +10,12 @@
 #include <utility>
 #include <vector>
 
+#include "cli/output_request.h"
 #include "cli/progress_bar.h"
 #include "cli/render_command.h"
 #include "cli/scene_run.h"
-#include "core/atomic_folder.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "diagnose/reproduction.h"
 #include "report/animation_section.h"
@@ -110,28 +111,36 @@ std::optional<report::RenderedAnimation> RenderAnimation(const studies::Reproduc
   return outcome;
 }
 
-/// The benchmark results `reproduce` reads are kept in the new folder when they lie inside the
-/// output folder (scripts/run writes them to results/bench before the report): copied to the same
-/// place in the staging folder, so the swap keeps them.
-void KeepBenchmarkFiles(const std::string& benchmarks, const core::AtomicFolder& folder) {
-  if (benchmarks.empty()) return;
-  const fs::path from = fs::absolute(benchmarks).lexically_normal();
-  const fs::path inside = from.lexically_relative(folder.destination());
-  if (inside.empty() || inside == "." || *inside.begin() == "..") return;
-  std::error_code ec;
-  fs::create_directories((folder.staging() / inside).parent_path(), ec);
-  fs::copy(from, folder.staging() / inside, fs::copy_options::recursive, ec);
-  if (ec) {
-    throw core::InputError(
-        "--benchmarks " + benchmarks, "\"" + benchmarks + "\"",
-        "a folder that can be copied into the new report (" + ec.message() + ")");
+/// The benchmark folder's place inside the output folder, when it lies there (scripts/run writes
+/// results/bench before the report): kept in the new folder as it is.
+std::vector<fs::path> KeptBenchmarks(const std::string& benchmarks, const fs::path& out) {
+  if (benchmarks.empty()) return {};
+  const fs::path inside =
+      core::NormalOutputPath(benchmarks).lexically_relative(core::NormalOutputPath(out));
+  if (inside.empty() || inside == "." || *inside.begin() == "..") return {};
+  return {inside};
+}
+
+/// Every file the tests were read from.
+std::vector<fs::path> TestInputs(const std::vector<core::Scenario>& scenarios) {
+  std::vector<fs::path> inputs;
+  for (const core::Scenario& s : scenarios) {
+    for (const fs::path& p : ScenarioInputs(s)) inputs.push_back(p);
   }
+  return inputs;
 }
 
 }  // namespace
 
 int RunReproduce(const ReproduceOptions& options) {
   const std::vector<core::Scenario> scenarios = LoadTests(options);
+  // The report folder is written whole into a staging folder and swapped in at the end
+  // (core/output_folder.h): killed at any moment, `out` is the old report or the new one. Its
+  // checks come before the three minutes of work.
+  const fs::path out(options.out_dir);
+  core::OutputFolder folder(out,
+                            OutputRequestFor("reproduce", options.force, TestInputs(scenarios)),
+                            KeptBenchmarks(options.benchmarks, out));
   report::ReportInput input;
   if (!options.benchmarks.empty()) {
     input.benchmarks = report::LoadBenchmarkResults(options.benchmarks);
@@ -167,11 +176,6 @@ int RunReproduce(const ReproduceOptions& options) {
     std::cerr << "  " << f.id << " failed: " << f.message << "\n";
   }
 
-  // The report folder is written whole into a staging folder and swapped in at the end
-  // (core/atomic_folder.h): killed at any moment, `out` is the old report or the new one.
-  const fs::path out(options.out_dir);
-  core::AtomicFolder folder(out);
-  KeepBenchmarkFiles(options.benchmarks, folder);
   std::cerr << "rendering the animation\n";
   input.animation = RenderAnimation(results.studies, folder.staging());
   input.results = &results;

@@ -13,9 +13,10 @@ namespace sideswipe::cli {
 
 struct ReproduceOptions {
   std::string out_dir = "results";  ///< Output folder.
-  std::string data_dir = "data";    ///< Data folder holding tests/ and vehicles/.
-  std::vector<std::string> sets;    ///< Overrides applied to every test.
-  std::string benchmarks;           ///< Google Benchmark JSON file or folder of them ("": none).
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
+  std::string data_dir = "data";  ///< Data folder holding tests/ and vehicles/.
+  std::vector<std::string> sets;  ///< Overrides applied to every test.
+  std::string benchmarks;         ///< Google Benchmark JSON file or folder of them ("": none).
   /// For quick checks (CI): the same runs and report without the diagnosis cases, the series
   /// diagnosis, the calibration and the EDSMAC-speed study, and with 200 reconstruction samples
   /// instead of 2000 (seconds of computation instead of minutes). Never for results: the report

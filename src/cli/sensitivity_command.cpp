@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "cli/study_provenance.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "models/model_kind.h"
 #include "models/model_run.h"
@@ -27,17 +29,18 @@ int RunSensitivity(const SensitivityCommandOptions& options) {
   const std::filesystem::path dir = options.out_dir.empty()
                                         ? std::filesystem::path("out") / scenario.id / "sensitivity"
                                         : std::filesystem::path(options.out_dir);
+  core::OutputFolder folder(
+      dir, OutputRequestFor("sensitivity", options.force, ScenarioInputs(scenario)));
   const studies::SensitivityStudy study = studies::RunSensitivity(scenario, model);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  const std::filesystem::path& stage = folder.staging();
   const std::string markdown = studies::SensitivityMarkdown(study);
-  core::WriteFileAtomically(dir / "sensitivity.md",
+  core::WriteFileAtomically(stage / "sensitivity.md",
                             "# Sensitivity of " + scenario.id + "\n\n" + markdown);
-  core::WriteFileAtomically(dir / "sensitivity.csv", studies::SensitivityCsv(study));
-  WriteStudyProvenance(dir, "sensitivity", scenario,
+  core::WriteFileAtomically(stage / "sensitivity.csv", studies::SensitivityCsv(study));
+  WriteStudyProvenance(stage, "sensitivity", scenario,
                        {{"model", JsonString(models::ModelName(model))}});
-  const auto plot_error = report::PlotTornado(dir, "tornado", study);
+  const auto plot_error = report::PlotTornado(stage, "tornado", study);
+  folder.Commit();
   std::cout << markdown;
   std::cout << study.evaluations << " simulations; wrote " << (dir / "sensitivity.md").string()
             << ", " << (dir / "sensitivity.csv").string();

@@ -15,6 +15,7 @@ struct SensitivityCommandOptions {
   std::vector<std::string> sets;  ///< --set overrides.
   std::string model = "spring";   ///< --model: spring or scene3d (smac has no k to re-tune).
   std::string out_dir;            ///< Output folder ("" = out/<id>/sensitivity).
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
 };
 
 /// Runs the subcommand; returns 0.

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "models/model_run.h"
 
@@ -17,8 +19,11 @@ int RunSimulate(const SimulateOptions& options) {
   const std::filesystem::path dir = options.out_dir.empty()
                                         ? std::filesystem::path("out") / scenario.id
                                         : std::filesystem::path(options.out_dir);
+  core::OutputFolder folder(dir,
+                            OutputRequestFor("simulate", options.force, ScenarioInputs(scenario)));
   const SceneRun run = RunScene(scenario, model);
-  WriteRunOutputs(dir, run);
+  WriteRunOutputs(folder.staging(), run);
+  folder.Commit();
   std::cout << HumanSummary(run);
   std::cout << "wrote " << (dir / "timeseries.csv").string() << ", "
             << (dir / "summary.json").string() << "\n";

@@ -12,7 +12,8 @@ struct SimulateOptions {
   std::string scene;              ///< Scene TOML file.
   std::vector<std::string> sets;  ///< "section.key=value" overrides.
   std::string out_dir;            ///< Output folder; empty: out/<scene id>.
-  std::string model = "spring";   ///< Model to run.
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
+  std::string model = "spring";  ///< Model to run.
 };
 
 /// Runs the subcommand; returns the exit code. Throws InputError / ModelError.

@@ -1,5 +1,6 @@
-// Provenance of a study's outputs (docs/architecture.md: every output records the version, the resolved
-// scene and the seed): `<dir>/provenance.json`, written atomically beside the study's tables.
+// Provenance of a study's outputs (docs/architecture.md: every output records the version, the
+// resolved scene and the seed): `<dir>/provenance.json`, written atomically beside the study's
+// tables.
 #pragma once
 
 #include <filesystem>

@@ -6,11 +6,13 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/output_request.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_run.h"
 #include "cli/study_provenance.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_folder.h"
 #include "core/scenario_loader.h"
 #include "core/units.h"
 #include "models/model_kind.h"
@@ -43,6 +45,8 @@ int RunSweep(const SweepCommandOptions& options) {
   const std::filesystem::path dir = options.out_dir.empty()
                                         ? std::filesystem::path("out") / scenario.id / "sweep"
                                         : std::filesystem::path(options.out_dir);
+  core::OutputFolder folder(dir,
+                            OutputRequestFor("sweep", options.force, ScenarioInputs(scenario)));
 
   std::optional<ProgressBar> bar;
   if (model == models::ModelKind::kScene3d) {
@@ -52,19 +56,18 @@ int RunSweep(const SweepCommandOptions& options) {
   const studies::SpeedAngleFamily family = studies::SweepSpeedForAngle(scenario, sweep);
   if (bar) bar->Finish();
   const bool smac = model == models::ModelKind::kSmac;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
-  core::WriteFileAtomically(dir / "speed_angle.csv", studies::SpeedAngleCsv(family));
+  const std::filesystem::path& stage = folder.staging();
+  core::WriteFileAtomically(stage / "speed_angle.csv", studies::SpeedAngleCsv(family));
   WriteStudyProvenance(
-      dir, "sweep", scenario,
+      stage, "sweep", scenario,
       {{"model", JsonString(models::ModelName(model))},
        {"angles_deg", JsonString(options.angles)},
        {"tune_first", options.tune ? "true" : "false"},
        {"k_lbf_per_in", Format("%.6g", family.k_N_per_m / core::units::kLbfPerIn_N_per_m)},
        {"kv_scale", Format("%.6g", family.kv_scale)},
        {"target_sliding_m", Format("%.6g", family.target_sliding_m)}});
-  const auto plot_error = report::PlotSpeedAngleFamilies(dir, "speed_angle", {family});
+  const auto plot_error = report::PlotSpeedAngleFamilies(stage, "speed_angle", {family});
+  folder.Commit();
 
   if (smac) {
     std::cout << Format(

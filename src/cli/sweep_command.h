@@ -19,6 +19,7 @@ struct SweepCommandOptions {
   double speed_min_kph = 0.5;     ///< Slowest speed searched [km/h].
   double speed_max_kph = 60.0;    ///< Fastest speed searched [km/h].
   std::string out_dir;            ///< Output folder ("" = out/<id>/sweep).
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
 };
 
 /// Runs the subcommand; returns 0. Angles without a speed in range are no-solution rows.

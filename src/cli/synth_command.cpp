@@ -3,9 +3,11 @@
 
 #include <iostream>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/output_file.h"
 #include "core/scenario_loader.h"
 #include "diagnose/synthetic_data.h"
 #include "models/model_kind.h"
@@ -37,7 +39,10 @@ int RunSynth(const SynthCommandOptions& options) {
   if (!(o.noise_scale >= 0.0)) {
     throw core::InputError("--noise-scale", std::to_string(o.noise_scale), "a value >= 0");
   }
-  core::WriteFileAtomically(options.out, diagnose::MakeSyntheticCsv(scenario, o));
+  core::OutputFile file(options.out,
+                        OutputRequestFor("synth", options.force, ScenarioInputs(scenario)));
+  file.Write(diagnose::MakeSyntheticCsv(scenario, o));
+  file.Commit();
   std::cout << Format("%s: wrote %s (effect %s, seed %llu)\n", scenario.id.c_str(),
                       options.out.c_str(), options.effect.c_str(),
                       static_cast<unsigned long long>(options.seed));

@@ -20,7 +20,8 @@ struct SynthCommandOptions {
   bool no_offset = false;           ///< Leave the offsets out.
   std::vector<std::string> sets;    ///< --set overrides.
   std::string out;                  ///< Output CSV.
-  std::string model = "spring";     ///< Model that makes the data: spring, smac, scene3d.
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
+  std::string model = "spring";  ///< Model that makes the data: spring, smac, scene3d.
 };
 
 /// Runs the subcommand; returns 0. Throws InputError for a bad effect or parameter.

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <iostream>
 
+#include "cli/output_request.h"
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/estimation_rules.h"
+#include "core/output_file.h"
 #include "core/scenario_loader.h"
 
 namespace sideswipe::cli {
@@ -149,10 +151,14 @@ std::string VehicleFileText(const VehicleNewOptions& o) {
 
 int RunVehicleNew(const VehicleNewOptions& options) {
   if (options.out.empty()) throw core::InputError("--out", "nothing", "the vehicle file to write");
+  core::OutputFile file(options.out,
+                        OutputRequestFor("vehicle new", options.force, {options.rules}));
   const std::string text = VehicleFileText(options);
-  core::WriteFileAtomically(options.out, text);
-  // The file must load as every vehicle file does; a failure here is a bug in the rules.
-  const core::VehicleParams loaded = core::LoadVehicle(options.out);
+  file.Write(text);
+  // The file must load as every vehicle file does (checked before it is put in place); a failure
+  // here is a bug in the rules.
+  const core::VehicleParams loaded = core::LoadVehicle(file.partial().string());
+  file.Commit();
   std::cout << "wrote " << options.out << " (" << loaded.name
             << Format(": yaw inertia %.0f kg m^2, CG %.3f m behind the front axle)\n",
                       loaded.yaw_inertia_kgm2, loaded.cg_to_front_axle_m);

@@ -18,6 +18,7 @@ struct VehicleNewOptions {
       wheel_radius_m;
   std::string rules = "data/vehicles/estimation_rules.toml";
   std::string out;
+  bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
 };
 
 /// The vehicle file's text (throws InputError naming the flag for a value out of range).

@@ -22,6 +22,9 @@ std::filesystem::path TemporaryPathFor(const std::filesystem::path& path) {
   return path.parent_path() / name;
 }
 
+/// Why the last write failed: the system's reason (no space left, read-only file system, ...).
+std::string Reason() { return errno != 0 ? std::strerror(errno) : "unknown reason"; }
+
 }  // namespace
 
 void WriteFileAtomically(const std::filesystem::path& path,
@@ -36,11 +39,12 @@ void WriteFileAtomically(const std::filesystem::path& path,
     if (!out) {
       throw InputError(path.string() + ": cannot write (" + std::strerror(errno) + ")");
     }
+    errno = 0;
     write(out);
     out.flush();
-    if (!out) throw InputError(path.string() + ": write failed");
+    if (!out) throw InputError(path.string() + ": write failed (" + Reason() + ")");
     out.close();
-    if (out.fail()) throw InputError(path.string() + ": write failed on close");
+    if (out.fail()) throw InputError(path.string() + ": write failed on close (" + Reason() + ")");
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) throw InputError(path.string() + ": cannot rename into place (" + ec.message() + ")");

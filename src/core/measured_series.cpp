@@ -122,6 +122,12 @@ MeasuredSeries ParseMeasuredCsv(const std::string& text, const std::string& sour
       }
       continue;
     }
+    if (out.t_s.size() >= kMaxMeasuredRows) {
+      throw InputError(At(source, line_number, "row"),
+                       "more than " + std::to_string(kMaxMeasuredRows) + " rows",
+                       "at most " + std::to_string(kMaxMeasuredRows) +
+                           " samples (100 s at 10 kHz; resample longer records first)");
+    }
     if (fields.size() != header.size()) {
       throw InputError(At(source, line_number, "row"), std::to_string(fields.size()) + " fields",
                        std::to_string(header.size()) + " fields, one per header column");

@@ -30,6 +30,10 @@ enum class MeasuredChannel {
 
 inline constexpr int kMeasuredChannelCount = static_cast<int>(MeasuredChannel::kChannelCount);
 
+/// Most rows a measured CSV may hold (docs/input-bounds.md): 100 s at 10 kHz, far more than a
+/// sideswipe's record; the diagnosis's work grows with it.
+inline constexpr std::size_t kMaxMeasuredRows = 1000000;
+
 /// Column name of a channel, e.g. "target_ax_g".
 const char* ChannelColumn(MeasuredChannel channel);
 /// Factor from the column's unit to SI.

@@ -46,6 +46,10 @@ inline constexpr double kMaxClosingSpeed_mps = 60.0 / 3.6;
 /// Largest number of recorded samples, end_time_s * output_hz [-]: 200,000 samples are about
 /// 70 MB of trajectory (docs/input-bounds.md).
 inline constexpr double kMaxOutputSamples = 200000.0;
+/// Most steps a 3-D run may take, end_time_s / scene3d.time_step_s (docs/input-bounds.md): its
+/// work bounded as the planar run's samples are, with room for a run to rest at road speed (600 s,
+/// the longest end time, at the default 0.5 ms step is 1.2e6 steps).
+inline constexpr double kMaxScene3dSteps = 2.0e6;
 
 /// Normal force-deflection law of the lumped lateral contact stiffness (paper eq. 1, eq. 9).
 struct ForceLawSpec {

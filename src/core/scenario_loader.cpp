@@ -701,6 +701,15 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   q.stick_damping_ratio = scene3d.Number("stick_damping_ratio", q.stick_damping_ratio);
   // That the step divides the output interval is the 3-D scene's own requirement: checked when
   // that model runs (models::RequireCanRun), so a planar run may sample at any rate.
+  if (!(s.solver.end_time_s / q.time_step_s <= kMaxScene3dSteps)) {
+    const Resolved* step = scene3d.Find("time_step");
+    throw InputError(step ? step->where : path + ": scene3d.time_step_s",
+                     step ? step->repr : FormatNumber(q.time_step_s),
+                     "at most " + FormatNumber(kMaxScene3dSteps) +
+                         " steps of the 3-D scene, solver.end_time_s / scene3d.time_step_s (here " +
+                         FormatNumber(s.solver.end_time_s) + " s / " + FormatNumber(q.time_step_s) +
+                         " s = " + FormatNumber(s.solver.end_time_s / q.time_step_s) + ")");
+  }
 
   const ResolvedSection suspension =  // [suspension]: core/suspension_section.h
       ResolveSection(sections.at("suspension"), "suspension", path, "suspension");

@@ -254,7 +254,11 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
   r.effective_samples = ev.n_eff;
   r.gap_scene = ev.gap(scene);
 
+  const auto stage = [&](const std::string& name) {
+    if (options.progress) options.progress(name, runs.load());
+  };
   // Base calibration.
+  stage("calibrating the base model");
   const std::vector<FitParam> base_params{
       StiffnessParam(r.k_scene_N_per_m, 5.0, r.k_scene_N_per_m)};
   core::Scenario base = scene;
@@ -293,6 +297,8 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
       }
     }
     if (open.empty()) break;
+    stage("library round " + std::to_string(round) + ": " + std::to_string(open.size()) +
+          " effects fitted");
     auto evaluate = [&, round](const std::string& effect) {
       Candidate c;
       c.round = round;
@@ -403,6 +409,7 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
                           },
                           scene2});
       }
+      stage("discovery of missing terms");
       DiscoveryOptions dopt = options.discovery;
       dopt.parallel = options.parallel;
       dopt.bic_threshold = kSeriesBicThreshold;

@@ -23,6 +23,7 @@
 //     DiagnoseOptions::model (effects and terms that model refuses are not tried).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,6 +52,8 @@ struct DiagnoseOptions {
   bool discover = true;          ///< Look for missing terms when the library leaves it unexplained.
   models::ModelKind model = models::ModelKind::kSpring;  ///< The base model.
   DiscoveryOptions discovery;
+  /// Called as each stage starts (stage name, model runs so far); may be empty.
+  std::function<void(const std::string& stage, int model_runs)> progress;
 };
 
 using NamedValues = std::vector<std::pair<std::string, double>>;

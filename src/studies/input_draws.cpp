@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "core/errors.h"
 
@@ -14,6 +15,13 @@ namespace {
 constexpr double kSingularPivot = 1e-12;
 
 }  // namespace
+
+void RequireSampleCount(long long samples) {
+  if (samples < 1 || samples > kMaxStudySamples) {
+    throw core::InputError("--samples", std::to_string(samples),
+                           "1 to " + std::to_string(kMaxStudySamples) + " samples");
+  }
+}
 
 std::uint64_t SplitMix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;

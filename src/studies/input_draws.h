@@ -16,6 +16,13 @@
 
 namespace sideswipe::studies {
 
+/// Most samples one study draws (docs/input-bounds.md): a million spring runs take about ten
+/// minutes on two cores; a larger study goes to Dask (examples/monte_carlo_dask.py).
+inline constexpr int kMaxStudySamples = 1000000;
+
+/// Throws InputError naming --samples unless 1 <= `samples` <= kMaxStudySamples.
+void RequireSampleCount(long long samples);
+
 /// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
 std::uint64_t SplitMix64(std::uint64_t x);
 

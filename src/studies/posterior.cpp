@@ -250,7 +250,7 @@ PosteriorMethod ParsePosteriorMethod(const std::string& text, const std::string&
 }
 
 void PosteriorOptions::Validate() const {
-  if (samples < 1) throw core::InputError("--samples", std::to_string(samples), "at least 1");
+  RequireSampleCount(samples);
   if (threads < 1) throw core::InputError("--threads", std::to_string(threads), "at least 1");
   if (!(min_effective_samples >= 1.0) || !(min_effective_samples <= samples)) {
     throw core::InputError("--min-ess", core::Format("%g", min_effective_samples),

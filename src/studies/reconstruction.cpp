@@ -86,7 +86,7 @@ ReconstructSample SampleInputs(const core::Scenario& trial) {
 }
 
 void ReconstructOptions::Validate() const {
-  if (samples < 1) throw core::InputError("--samples", std::to_string(samples), "at least 1");
+  RequireSampleCount(samples);
   if (threads < 1) throw core::InputError("--threads", std::to_string(threads), "at least 1");
 }
 

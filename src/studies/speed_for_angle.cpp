@@ -1,6 +1,7 @@
 // Speed-for-angle family (see speed_for_angle.h).
 #include "studies/speed_for_angle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -95,9 +96,19 @@ SpeedSolution SolveSpeedOnStaircase(const core::Scenario& scenario, double targe
 }  // namespace
 
 SpeedSolution SolveSpeedForSlidingDistance(const core::Scenario& scenario, double target_sliding_m,
-                                           const SpeedSolveOptions& options,
+                                           const SpeedSolveOptions& given,
                                            core::Trajectory& scratch,
                                            std::optional<double> speed_guess_mps) {
+  // A speed prior may start at 0 km/h (docs/reconstruction.md); an approach at zero speed is no
+  // collision, so the search starts at the slowest speed that still makes one.
+  SpeedSolveOptions options = given;
+  options.speed_min_mps = std::max(options.speed_min_mps, kSlowestSearchedSpeed_mps);
+  if (!(options.speed_max_mps > options.speed_min_mps)) {
+    SpeedSolution none;
+    none.approach_angle_rad = scenario.impact.approach_angle_rad;
+    none.note = "needs less than " + Kph(options.speed_min_mps);
+    return none;
+  }
   if (options.model == models::ModelKind::kSmac) {
     return SolveSpeedOnStaircase(scenario, target_sliding_m, options, scratch, speed_guess_mps);
   }
@@ -156,7 +167,8 @@ std::vector<double> AngleRange::Angles_rad() const {
 
 AngleRange ParseAngleRange(const std::string& text, const std::string& flag) {
   const std::string expected =
-      "first:last[:step] in degrees with 0 < first <= last < 180 and step > 0, e.g. 5:30:1";
+      "first:last[:step] in degrees with 0 < first <= last < 180, step > 0 and at most " +
+      std::to_string(kMaxAngles) + " angles, e.g. 5:30:1";
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {

@@ -18,6 +18,9 @@
 
 namespace sideswipe::studies {
 
+/// The slowest approach speed a solve searches, whatever its lower bound [m/s].
+inline constexpr double kSlowestSearchedSpeed_mps = 0.1 * core::units::kKph_mps;
+
 /// Settings of the speed solve at one angle.
 struct SpeedSolveOptions {
   double speed_min_mps = 0.5 * core::units::kKph_mps;   ///< Slowest speed searched [m/s].

@@ -224,8 +224,10 @@ TEST_F(CaseCommandsTest, BadOptionWritesNothing) {
 
 TEST_F(CaseCommandsTest, ReportIsSelfContainedAndResultsHoldTheInterval) {
   const fs::path out = dir_ / "out";
+  // An earlier output of the tool: a marked folder holding a file the new report does not write.
   fs::create_directories(out);
   std::ofstream(out / "stale.txt") << "from an earlier run";
+  std::ofstream(out / ".sideswipe-output") << "command case\nversion 0\nfile stale.txt\n";
   // Without the OpenGL module the report still writes and says why there is no animation.
   const std::string env = "SIDESWIPE_GL_MODULE=/nonexistent/libsideswipe_gl.so ";
   const std::string command = "'" + sideswipe::testing::kBinary + "' case " + LightCase() +

@@ -1,6 +1,7 @@
-// `reproduce --out DIR` swaps its folder in whole (core/atomic_folder.h): killed with SIGKILL at
-// random moments, DIR is the old folder untouched or the complete new one, never a mix, and a
-// first run killed leaves no DIR at all. The runs are real reproduce runs with `--quick`
+// `reproduce --out DIR` and `case --out DIR` swap their folder in whole (core/output_folder.h):
+// killed with SIGKILL at random moments, DIR is the old folder untouched or the complete new one,
+// never a mix, a first run killed leaves no DIR at all, and the next run removes what the killed
+// ones left (staging folders, locks). The runs are real reproduce runs with `--quick`
 // (docs/architecture.md: the same steps and report writer, the slowest studies left out), six of
 // them, hence slow.
 #include <gtest/gtest.h>
@@ -40,9 +41,14 @@ class ReproduceAtomicTest : public sideswipe::testing::CliTest {
   /// Starts `reproduce` into `out` with the extra `args`; stderr goes to `log`.
   pid_t Start(const fs::path& out, const std::vector<std::string>& args, const fs::path& log) {
     std::vector<std::string> words = {
-        sideswipe::testing::kBinary,    "reproduce", "--quick",   "--data",
-        (kSourceDir / "data").string(), "--out",     out.string()};
+        "reproduce", "--quick", "--data", (kSourceDir / "data").string(), "--out", out.string()};
     words.insert(words.end(), args.begin(), args.end());
+    return StartCommand(words, log);
+  }
+
+  /// Starts the binary with `words`; stdout to /dev/null, stderr to `log`.
+  static pid_t StartCommand(std::vector<std::string> words, const fs::path& log) {
+    words.insert(words.begin(), sideswipe::testing::kBinary);
     const pid_t pid = fork();
     if (pid == 0) {
       std::freopen("/dev/null", "w", stdout);
@@ -126,6 +132,49 @@ TEST_F(ReproduceAtomicTest, KilledAtAnyMomentTheFolderIsTheOldOneOrTheWholeNewOn
     }
     EXPECT_NE(now.at("O3/summary.json").find("5e-08"), std::string::npos)
         << "kill " << kill << ": the summary is not the new run's";
+  }
+  // The next run finds the folder its own and removes what the killed runs left beside it.
+  pid = Start(out, {}, log);
+  int status_after = 0;
+  waitpid(pid, &status_after, 0);
+  ASSERT_TRUE(WIFEXITED(status_after) && WEXITSTATUS(status_after) == 0) << Read(log);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().rfind(".sideswipe-", 0), std::string::npos)
+        << e.path() << " left behind";
+  }
+}
+
+TEST_F(ReproduceAtomicTest, CaseKilledAtEachStageKeepsTheOldReport) {
+  const fs::path out = dir_ / "case";
+  const fs::path log = dir_ / "case.log";
+  const std::vector<std::string> run = {
+      "case",      (kSourceDir / "data/cases/light_civic_into_rav4.toml").string(),
+      "--samples", "60",
+      "--size",    "320x180",
+      "--out",     out.string()};
+  pid_t pid = StartCommand(run, log);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Read(log);
+  const std::map<std::string, std::string> old_folder = Snapshot(out);
+  // Killed in the reconstruction, in the model answers, while rendering and while writing.
+  for (const std::string stage : {"reconstruction", "case sensitivity", "case model answers",
+                                  "case rendering the animation", "case writing the report"}) {
+    std::vector<std::string> again = run;
+    again.insert(again.end(), {"--seed", "7"});
+    pid = StartCommand(again, log);
+    if (!WaitFor(pid, log, stage)) continue;  // ended before the stage was seen
+    KillAfter(pid, std::chrono::milliseconds(30));
+    const std::map<std::string, std::string> now = Snapshot(out);
+    if (now == old_folder) continue;
+    ASSERT_EQ(now.size(), old_folder.size()) << stage << ": a partial folder";
+  }
+  pid = StartCommand(run, log);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Read(log);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().rfind(".sideswipe-", 0), std::string::npos)
+        << e.path() << " left behind";
   }
 }
 

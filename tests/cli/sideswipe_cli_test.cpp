@@ -317,7 +317,7 @@ TEST_F(SideswipeCliTest, DigitizeFindsBothCarsInEveryRenderedFrame) {
             0)
       << err_;
   EXPECT_NE(out_.find("bullet markers in 7, target in 7"), std::string::npos) << out_;
-  EXPECT_EQ(CsvRows(Read(frames / "digitized.csv")).size(), 7u);
+  EXPECT_EQ(CsvRows(Read(frames / "digitized" / "digitized.csv")).size(), 7u);
 }
 
 TEST_F(SideswipeCliTest, DigitizeFindsBothCarsInFramesRenderedWithoutAntialiasing) {

@@ -10,6 +10,7 @@ import concurrent.futures
 import csv
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 import threading
@@ -70,6 +71,12 @@ class SummaryTest(unittest.TestCase):
 
 
 class BadInputTest(unittest.TestCase):
+    def scratch_out(self):
+        """A folder that does not exist yet (a run that fails writes nothing there)."""
+        folder = tempfile.mkdtemp(prefix="sideswipe_module_test_")
+        self.addCleanup(shutil.rmtree, folder, True)
+        return os.path.join(folder, "out")
+
     def assert_same_message(self, error_type, cli_args, call, cli_prefix):
         code, err = run_cli(*cli_args)
         self.assertEqual(code, 2 if error_type is ValueError else 3, err)
@@ -94,7 +101,8 @@ class BadInputTest(unittest.TestCase):
     def test_step_limit_raises_runtime_error_with_cli_message(self):
         scene = sideswipe.load_scene(O3, set={"solver.max_steps": 10})
         self.assert_same_message(
-            RuntimeError, ["simulate", O3, "--set", "solver.max_steps=10", "--out", os.devnull],
+            RuntimeError,
+            ["simulate", O3, "--set", "solver.max_steps=10", "--out", self.scratch_out()],
             lambda: sideswipe.simulate(scene), "sideswipe: model error: ")
 
     def test_unknown_model_and_value_type_raise_value_error(self):

@@ -76,8 +76,8 @@ TEST(RenderSlowTest, RenderAndDigitizeCommandsWorkEndToEnd) {
                          std::to_string(scale_mm_per_px) + " --compare " +
                          (dir / "run/timeseries.csv").string() + quiet),
             0);
-  EXPECT_TRUE(fs::exists(dir / "frames/digitized.csv"));
-  EXPECT_TRUE(fs::exists(dir / "frames/digitize_errors.txt"));
+  EXPECT_TRUE(fs::exists(dir / "frames/digitized/digitized.csv"));
+  EXPECT_TRUE(fs::exists(dir / "frames/digitized/digitize_errors.txt"));
 
   ASSERT_EQ(
       RunSideswipe("render " + scene + " --size 320x180 --fps 10 --end-s 0.5 --view both --out " +
@@ -85,10 +85,14 @@ TEST(RenderSlowTest, RenderAndDigitizeCommandsWorkEndToEnd) {
       0);
   EXPECT_GT(fs::file_size(dir / "o3.mp4"), 1000u);
   EXPECT_TRUE(fs::exists(dir / "o3.png"));
-  ASSERT_EQ(RunSideswipe("render " + scene +
-                         " --size 320x180 --fps 10 --end-s 0.5 --compare spring --out " +
-                         (dir / "o3.gif").string() + quiet),
-            0);
+  // The GIF's poster would be o3.png, which the MP4's render wrote: never replaced without
+  // --force (docs/outputs.md), and nothing written when refused.
+  const std::string gif = "render " + scene +
+                          " --size 320x180 --fps 10 --end-s 0.5 --compare spring --out " +
+                          (dir / "o3.gif").string();
+  EXPECT_EQ(RunSideswipe(gif + quiet), 2);
+  EXPECT_FALSE(fs::exists(dir / "o3.gif"));
+  ASSERT_EQ(RunSideswipe(gif + " --force" + quiet), 0);
   EXPECT_GT(fs::file_size(dir / "o3.gif"), 1000u);
 
   constexpr int kExitInputError = 2;
