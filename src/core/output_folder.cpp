@@ -90,6 +90,39 @@ bool IsKept(const fs::path& rel, const std::vector<fs::path>& keep) {
   return false;
 }
 
+bool IsFolder(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_directory(fs::symlink_status(path, ec));
+}
+
+/// A folder that holds only other commands' outputs (marked sub-folders, at any depth) and
+/// scratch entries: `results/cases/` holding `case`'s folders. Empty is not enough: that may be
+/// a user's.
+bool HoldsOnlyOutputs(const fs::path& folder) {
+  const std::vector<fs::path> names = SortedEntries(folder);
+  bool any = false;
+  for (const fs::path& name : names) {
+    if (IsOutputScratchName(name.string())) continue;
+    const fs::path p = folder / name;
+    if (!IsFolder(p) || (!HasMarker(p) && !HoldsOnlyOutputs(p))) return false;
+    any = true;
+  }
+  return any;
+}
+
+/// The marked sub-folders under `root / rel_dir` (relative to `root`), at any depth.
+void CollectSubOutputs(const fs::path& root, const fs::path& rel_dir, std::vector<fs::path>& out) {
+  for (const fs::path& name : SortedEntries(root / rel_dir)) {
+    const fs::path rel = rel_dir / name;
+    if (IsOutputScratchName(name.string()) || !IsFolder(root / rel)) continue;
+    if (HasMarker(root / rel)) {
+      out.push_back(rel);
+    } else {
+      CollectSubOutputs(root, rel, out);
+    }
+  }
+}
+
 /// The entries under `root / rel_dir` the tool does not own, depth first; `listed` is the
 /// marker's list, nullptr for a folder without one (then nothing but scratch, kept paths and
 /// marked sub-folders is the tool's).
@@ -99,10 +132,11 @@ fs::path FirstUnlisted(const fs::path& root, const fs::path& rel_dir,
     const fs::path rel = rel_dir / name;
     if ((rel_dir.empty() && name == kOutputMarker) || IsOutputScratchName(name.string())) continue;
     if (IsKept(rel, keep)) continue;
-    std::error_code ec;
-    const bool folder = fs::is_directory(fs::symlink_status(root / rel, ec));
+    const bool folder = IsFolder(root / rel);
     if (folder && HasMarker(root / rel)) continue;  // another command's output
-    if (!listed || !listed->count(rel.generic_string())) return rel;
+    const bool is_listed = listed && listed->count(rel.generic_string());
+    if (!is_listed && folder && HoldsOnlyOutputs(root / rel)) continue;
+    if (!is_listed) return rel;
     if (folder) {
       const fs::path below = FirstUnlisted(root, rel, listed, keep);
       if (!below.empty()) return below;
@@ -117,8 +151,7 @@ void ListOutputs(const fs::path& root, const fs::path& rel_dir, const std::vecto
   for (const fs::path& name : SortedEntries(root / rel_dir)) {
     const fs::path rel = rel_dir / name;
     if ((rel_dir.empty() && name == kOutputMarker) || IsKept(rel, keep)) continue;
-    std::error_code ec;
-    const bool folder = fs::is_directory(fs::symlink_status(root / rel, ec));
+    const bool folder = IsFolder(root / rel);
     if (folder && HasMarker(root / rel)) continue;
     text += (folder ? "dir " : "file ") + rel.generic_string() + "\n";
     if (folder) ListOutputs(root, rel, keep, text);
@@ -189,11 +222,12 @@ void OutputFolder::CarryOver(std::vector<fs::path>& moved) {
                        ec.message() + ")");
     }
   }
-  for (const fs::path& name : SortedEntries(destination_)) {
-    const fs::path from = destination_ / name;
-    if (!fs::is_directory(fs::symlink_status(from, ec)) || !HasMarker(from)) continue;
-    if (fs::exists(staging_ / name, ec) || IsKept(name, keep_)) continue;
-    if (rename(from.c_str(), (staging_ / name).c_str()) == 0) moved.push_back(name);
+  std::vector<fs::path> outputs;
+  if (fs::exists(destination_, ec)) CollectSubOutputs(destination_, {}, outputs);
+  for (const fs::path& rel : outputs) {
+    if (fs::exists(staging_ / rel, ec) || IsKept(rel, keep_)) continue;  // the new output's own
+    fs::create_directories((staging_ / rel).parent_path(), ec);
+    if (rename((destination_ / rel).c_str(), (staging_ / rel).c_str()) == 0) moved.push_back(rel);
   }
 }
 

@@ -92,4 +92,25 @@ TEST_F(HardeningProbesTest, StepLimitIsAModelFailure) {
   EXPECT_FALSE(fs::exists(Out() / "summary.json"));
 }
 
+// Before: accepted, and a 3-D run of 6e11 steps ran for weeks without a word.
+TEST_F(HardeningProbesTest, Scene3dStepCountIsBoundedBeforeTheRun) {
+  EXPECT_EQ(SimulateO3("scene3d.time_step_s=1e-9", "scene3d"), 2);
+  ExpectMessage("scene3d.time_step_s");
+  ExpectMessage("steps of the 3-D scene");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
+// Study sizes have stated upper bounds, in the message.
+TEST_F(HardeningProbesTest, SampleAndAngleCountsAreBounded) {
+  EXPECT_EQ(Run("reconstruct " + ShippedScene("O4") + " --samples 2000000 --out '" +
+                Out().string() + "'"),
+            2);
+  ExpectMessage("--samples: got 2000000, expected 1 to 1000000 samples");
+  EXPECT_EQ(
+      Run("sweep " + ShippedScene("O3") + " --angles 1:179:0.001 --out '" + Out().string() + "'"),
+      2);
+  ExpectMessage("at most 10000 angles");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
 }  // namespace

@@ -144,6 +144,20 @@ TEST_F(ReproduceAtomicTest, KilledAtAnyMomentTheFolderIsTheOldOneOrTheWholeNewOn
   }
 }
 
+TEST_F(ReproduceAtomicTest, CommittedResultsAreReplacedWithoutForce) {
+  // scripts/run runs `reproduce --out results --benchmarks results/bench` on the committed
+  // results/ (with its marker, or an earlier version's folder): it must be the tool's own.
+  const fs::path out = dir_ / "results";
+  fs::copy(kSourceDir / "results", out, fs::copy_options::recursive);
+  const fs::path log = dir_ / "reproduce.log";
+  const pid_t pid = Start(out, {"--benchmarks", (out / "bench").string()}, log);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Read(log);
+  EXPECT_TRUE(fs::exists(out / ".sideswipe-output"));
+  EXPECT_TRUE(fs::exists(out / "bench")) << "the benchmark folder is kept";
+}
+
 TEST_F(ReproduceAtomicTest, CaseKilledAtEachStageKeepsTheOldReport) {
   const fs::path out = dir_ / "case";
   const fs::path log = dir_ / "case.log";

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/errors.h"
 
@@ -54,6 +55,23 @@ TEST(MeasuredSeries, RejectsMalformedInputNamingLineColumnAndValue) {
   ExpectError("t_s,t_s\n0,0\n", "each column once");
   ExpectError("# only comments\n", "no header line");
   ExpectError("t_s,target_ax_g\n0,0.1\n", "at least two samples");
+}
+
+// A record of more rows than kMaxMeasuredRows is refused at the first row past the bound, with
+// the bound in the message (the diagnosis's work grows with the rows).
+TEST(MeasuredSeries, RowCountIsBounded) {
+  std::string csv = "t_s,target_ax_g\n";
+  csv.reserve(csv.size() + (kMaxMeasuredRows + 2) * 12);
+  for (std::size_t i = 0; i <= kMaxMeasuredRows; ++i) {
+    csv += std::to_string(i) + ",0.1\n";
+  }
+  try {
+    ParseMeasuredCsv(csv, "big.csv");
+    FAIL() << "a record of " << kMaxMeasuredRows + 1 << " rows was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 1000000 samples"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("big.csv"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

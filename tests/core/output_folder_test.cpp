@@ -1,10 +1,11 @@
 // Verifies the output folder rule (core/output_folder.h, docs/outputs.md): a first commit renames
 // the staging folder into place with its marker; a second replaces the tool's own folder whole;
 // a folder holding a file the tool did not write is refused before any work, and kept whole; with
-// --force it is replaced; another command's marked sub-folder and the kept paths are carried
-// over; a folder of an earlier version is the tool's once; an uncommitted folder changes nothing
-// and leaves no folder it created; a killed process's staging folder and lock are cleaned up; a
-// second claim of a held folder is refused; a destination name of 255 bytes works.
+// --force it is replaced; other commands' marked sub-folders (at any depth, also inside a folder
+// holding only such outputs) and the kept paths are carried over; a folder of an earlier version is
+// the tool's once; an uncommitted folder changes nothing and leaves no folder it created; a killed
+// process's staging folder and lock are cleaned up; a second claim of a held folder is refused; a
+// destination name of 255 bytes works.
 #include "core/output_folder.h"
 
 #include <gtest/gtest.h>
@@ -113,6 +114,24 @@ TEST_F(OutputFolderTest, AnotherCommandsMarkedSubFolderIsCarriedOver) {
   WriteAll(out, {{"summary.json", "second"}});
   EXPECT_EQ(Read(out / "summary.json"), "second");
   EXPECT_EQ(Read(out / "case" / "report.html"), "case report");
+}
+
+TEST_F(OutputFolderTest, FolderOfOtherOutputsAtAnyDepthIsCarriedOver) {
+  // scripts/run: reproduce writes results/, then case writes results/cases/<name>/ (making
+  // results/cases/, which no marker lists); the next reproduce keeps both cases.
+  const fs::path out = dir_ / "results";
+  WriteAll(out, {{"REPORT.md", "first"}, {"O3/summary.json", "first"}});
+  WriteAll(out / "cases" / "light", {{"report.html", "light case"}});
+  WriteAll(out / "O3" / "case", {{"report.html", "O3 case"}});
+  for (const char* run : {"second", "third"}) {
+    WriteAll(out, {{"REPORT.md", run}, {"O3/summary.json", run}});
+    EXPECT_EQ(Read(out / "REPORT.md"), run);
+    EXPECT_EQ(Read(out / "cases" / "light" / "report.html"), "light case") << run;
+    EXPECT_EQ(Read(out / "O3" / "case" / "report.html"), "O3 case") << run;
+  }
+  // An empty folder nobody listed may be a user's: not the tool's.
+  fs::create_directories(out / "empty");
+  EXPECT_EQ(FirstForeignEntry(out), fs::path("empty"));
 }
 
 TEST_F(OutputFolderTest, KeptPathPassesTheCheckAndIsCopiedIntoTheNewFolder) {
