@@ -7,7 +7,9 @@
 #include "cli/scene_run.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/quoted_string.h"
 #include "core/scenario_loader.h"
+#include "core/scene_id.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -18,15 +20,24 @@ namespace fs = std::filesystem;
 std::string RelativeTo(const std::string& file, const fs::path& out, const std::string& flag) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) {
-    throw core::InputError(flag, "\"" + file + "\"", "an existing file");
+    throw core::InputError(flag, core::QuotedString(file), "an existing file");
   }
   const fs::path base = fs::absolute(out).parent_path();
-  return fs::relative(fs::absolute(file), base).generic_string();
+  const std::string relative = fs::relative(fs::absolute(file), base).generic_string();
+  if (!core::IsValidUtf8(relative)) {
+    throw core::InputError(flag, core::QuotedString(file),
+                           "a path in UTF-8 (TOML holds UTF-8 only)");
+  }
+  return relative;
 }
 
 }  // namespace
 
 std::string CaseTemplateText(const CaseNewOptions& o) {
+  core::RequireSceneId("--id", o.id);  // the case's id names its output folder out/<id>
+  if (!core::IsValidUtf8(o.out)) {
+    throw core::InputError("--out", core::QuotedString(o.out), "a file name in UTF-8");
+  }
   const fs::path out(o.out);
   const std::string bullet = RelativeTo(o.bullet, out, "--bullet");
   const std::string target = RelativeTo(o.target, out, "--target");
@@ -37,15 +48,18 @@ std::string CaseTemplateText(const CaseNewOptions& o) {
   const core::VehicleParams b = core::LoadVehicle(o.bullet);
   const core::VehicleParams t = core::LoadVehicle(o.target);
   std::string s;
+  // Every string goes in as an escaped TOML basic string, every free text in a comment with its
+  // control characters escaped: no name or path can add keys or break the file.
   s += "# Case file written by `sideswipe case new` (docs/case.md). Fill in what the case gives\n"
        "# and mark each value's status after it: measured (on the vehicles or the scene),\n"
        "# estimate (by a stated rule, name it) or assumed. Run it with\n"
        "#   sideswipe case " +
-       o.out + " --out out/" + o.id + "\n";
-  s += "id = \"" + o.id + "\"\n";
-  s += "title = \"" + b.name + " sideswipes " + t.name + "\"  # assumed: describe the case\n\n";
-  s += "[bullet]   # the striking vehicle\nvehicle = \"" + bullet + "\"\n\n";
-  s += "[target]   # the struck vehicle\nvehicle = \"" + target + "\"\n\n";
+       core::CommentText(o.out) + " --out out/" + o.id + "\n";
+  s += "id = " + core::QuotedString(o.id) + "\n";
+  s += "title = " + core::QuotedString(b.name + " sideswipes " + t.name) +
+       "  # assumed: describe the case\n\n";
+  s += "[bullet]   # the striking vehicle\nvehicle = " + core::QuotedString(bullet) + "\n\n";
+  s += "[target]   # the struck vehicle\nvehicle = " + core::QuotedString(target) + "\n\n";
   s +=
       "[impact]\n"
       "struck_side = \"left\"        # assumed: side of the struck car that carries the damage\n"
@@ -80,15 +94,15 @@ std::string CaseTemplateText(const CaseNewOptions& o) {
        "(longitudinal tire force)\n\n";
   s += "[smac]                      # the crush model's inputs (its answer beside the spring "
        "model's)\n"
-       "defaults = \"" +
-       smac +
-       "\"\n"
+       "defaults = " +
+       core::QuotedString(smac) +
+       "\n"
        "bullet_kv_lbf_per_in2 = 95.0  # estimate: generic frontal crush stiffness\n"
        "target_kv_lbf_per_in2 = 95.0  # estimate: generic side crush stiffness\n\n";
   s += "[uncertainty]               # the ranges the reconstruction draws from\n"
-       "defaults = \"" +
-       uncertainty +
-       "\"\n"
+       "defaults = " +
+       core::QuotedString(uncertainty) +
+       "\n"
        "# \"impact.approach_angle_deg\" = [10.0, 20.0]\n"
        "# \"tires.mu\" = { plus_minus = 0.1 }\n"
        "# \"measured.patch_width_m\" = [0.10, 0.20]\n";

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/estimation_rules.h"
+#include "core/quoted_string.h"
 #include "core/scenario_loader.h"
 
 namespace sideswipe::cli {
@@ -19,14 +20,11 @@ void RequireInside(double value, double lo, double hi, const char* flag, const c
   }
 }
 
-/// TOML basic string literal.
-std::string Quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+/// Free text of flag `flag` that goes into the file: TOML holds UTF-8 only.
+void RequireUtf8(const std::string& text, const char* flag) {
+  if (!core::IsValidUtf8(text)) {
+    throw core::InputError(flag, core::QuotedString(text), "text in UTF-8");
   }
-  return out + "\"";
 }
 
 class VehicleText {
@@ -39,7 +37,7 @@ class VehicleText {
     Line(key, Format(format, value), "estimate: " + r.rule + detail);
   }
   void Line(const char* key, const std::string& value, const std::string& comment) {
-    text_ += Format("%-22s = %-10s # %s\n", key, value.c_str(), comment.c_str());
+    text_ += Format("%-22s = %-10s # %s\n", key, value.c_str(), core::CommentText(comment).c_str());
   }
   std::string text_;
 };
@@ -53,14 +51,17 @@ std::string VehicleFileText(const VehicleNewOptions& o) {
   RequireInside(o.wheelbase_m, 0.5, o.length_m, "--wheelbase-m",
                 "a wheelbase shorter than the length [m]");
   const core::EstimationRules rules = core::LoadEstimationRules(o.rules);
-  const std::string from = " (" + o.rules + ")";
+  RequireUtf8(o.name, "--name");
+  RequireUtf8(o.source, "--source");
   VehicleText v;
-  v.text_ = "# " + o.name + ": written by `sideswipe vehicle new` (docs/case.md).\n" +
-            "# Status of each value: spec = given (" + o.source + ");\n" +
-            "# estimate = by the rule named, with the constants of " + o.rules +
+  // Free text in comments has its control characters escaped, so no flag can end a comment line.
+  v.text_ = "# " + core::CommentText(o.name) +
+            ": written by `sideswipe vehicle new` (docs/case.md).\n" +
+            "# Status of each value: spec = given (" + core::CommentText(o.source) + ");\n" +
+            "# estimate = by the rule named, with the constants of " + core::CommentText(o.rules) +
             " and their sources.\n# Replace an estimate by a measured value when you have one, "
             "and change its status.\n";
-  v.text_ += "name = " + Quoted(o.name) + "\n";
+  v.text_ += "name = " + core::QuotedString(o.name) + "\n";
   const double m = o.mass_kg, L = o.length_m, W = o.width_m, WB = o.wheelbase_m;
   v.Given("mass_kg", m, "%.1f", o.source);
   v.Given("length_m", L, "%.3f", o.source);

@@ -18,6 +18,8 @@
 #include "core/driver_section.h"
 #include "core/errors.h"
 #include "core/evidence_section.h"
+#include "core/quoted_string.h"
+#include "core/scene_id.h"
 #include "core/scene_schema.h"
 #include "core/suspension_section.h"
 #include "core/toml_file.h"
@@ -99,7 +101,7 @@ Value ToValue(const toml::node& node) {
   } else if (const auto* s = node.as_string()) {
     value.type = Value::Type::kString;
     value.text = s->get();
-    value.repr = "\"" + value.text + "\"";
+    value.repr = QuotedString(value.text);
   } else if (const auto* b = node.as_boolean()) {
     value.type = Value::Type::kBool;
     value.boolean = b->get();
@@ -186,7 +188,7 @@ Value ParseOverrideValue(const std::string& text) {
   Value value;
   value.type = Value::Type::kString;
   value.text = text;
-  value.repr = "\"" + text + "\"";
+  value.repr = QuotedString(text);
   return value;
 }
 
@@ -594,7 +596,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   Scenario s;
   s.source_file = path;
   const ResolvedSection top = ResolveSection(sections.at(""), "", path, "");
-  s.id = top.Require("id").text;
+  const Resolved& id = top.Require("id");
+  RequireSceneId(id.where, id.text);  // the id names the output folder: a name, not a path
+  s.id = id.text;
   s.title = top.Text("title", "");
 
   s.bullet = LoadVehicleOf(sections.at("bullet"), path);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/quoted_string.h"
 #include "core/text_format.h"
 #include "diagnose/effect_fit.h"
 #include "diagnose/effect_library.h"
@@ -491,12 +492,12 @@ std::string FinalSceneToml(const DiagnosisResult& r) {
   const core::Scenario& m = r.final_model;
   std::ifstream in(m.source_file);
   if (!in) throw core::InputError(m.source_file, "unreadable", "the case's scene file");
-  const std::filesystem::path dir = std::filesystem::absolute(m.source_file).parent_path();
   std::ostringstream out;
   out.precision(10);
   out << "# The final model of `sideswipe diagnose` (" << r.case_id << ", model " << r.model_kind
-      << "): the scene " << m.source_file << "\n# with the fitted stiffness and the named effects "
-      << "and discovered terms under [effects]. Verdict: " << r.verdict << ".\n";
+      << "): the scene " << core::CommentText(m.source_file)
+      << "\n# with the fitted stiffness and the named effects "
+      << "and discovered terms under [effects]. Verdict: " << core::CommentText(r.verdict) << ".\n";
   std::string section, line;
   while (std::getline(in, line)) {
     const std::size_t a = line.find_first_not_of(" \t");
@@ -514,13 +515,14 @@ std::string FinalSceneToml(const DiagnosisResult& r) {
     if (section == "effects") continue;
     if (section == "contact" && trimmed.rfind("stiffness_", 0) == 0) continue;
     if ((section == "bullet" || section == "target") && trimmed.rfind("vehicle", 0) == 0) {
-      const std::size_t q0 = trimmed.find('"'), q1 = trimmed.rfind('"');
-      if (q0 != std::string::npos && q1 > q0) {
-        const std::filesystem::path v = trimmed.substr(q0 + 1, q1 - q0 - 1);
-        out << "vehicle = \"" << (v.is_absolute() ? v : (dir / v).lexically_normal()).string()
-            << "\"\n";
-        continue;
-      }
+      // The vehicle file the loader resolved, absolute, as an escaped TOML string.
+      const core::VehicleParams& car = section == "bullet" ? m.bullet : m.target;
+      const std::filesystem::path v = car.source_file;
+      out << "vehicle = "
+          << core::QuotedString(
+                 (v.is_absolute() ? v : std::filesystem::absolute(v)).lexically_normal().string())
+          << "\n";
+      continue;
     }
     out << line << "\n";
   }
@@ -558,7 +560,7 @@ std::string FinalSceneToml(const DiagnosisResult& r) {
             << core::CoefficientUnit(place, t.feature) << "]";
       }
     }
-    out << "\n" << core::PlaceKey(place) << " = \"" << text << "\"\n";
+    out << "\n" << core::PlaceKey(place) << " = " << core::QuotedString(text) << "\n";
   }
   return out.str();
 }
