@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/section_keys.h"
 #include "core/toml_file.h"
 #include "core/units.h"
 
@@ -14,63 +15,91 @@ namespace sideswipe::core {
 namespace {
 
 using units::QuantityKind;
+using QK = QuantityKind;
 
-struct ItemSpec {
-  EvidenceKind kind;
-  std::string_view base;
-  QuantityKind quantity;
+constexpr double kMaxSpeed_mps = 250.0 * units::kKph_mps;         // each car's speed bound
+constexpr double kMaxAcceleration_mps2 = 100.0 * units::kG_mps2;  // as measured.peak_ax
+constexpr double kMaxRest_m = 1e4;  // a rest position within 10 km of the impact
+
+// One row per EvidenceKind, in its order, and the speed prior last. Bounds [SI] as the [measured]
+// keys of the same quantity (scene_schema.cpp); the rest positions are signed.
+// clang-format off
+const KeySpec kKeys[kEvidenceKinds + 1] = {
+  {.section = "evidence", .base = "damage_length", .kind = QK::kLength,
+   .range = Range::kLowerOpen, .lo = 0.0, .hi = 20.0},
+  {.section = "evidence", .base = "patch_width", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = 0.0, .hi = 2.6},
+  {.section = "evidence", .base = "crush_depth", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = 0.0, .hi = 2.6},
+  {.section = "evidence", .base = "target_delta_v", .kind = QK::kSpeed, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxSpeed_mps},
+  {.section = "evidence", .base = "bullet_delta_v", .kind = QK::kSpeed, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxSpeed_mps},
+  {.section = "evidence", .base = "target_peak_ax", .kind = QK::kAcceleration,
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxAcceleration_mps2},
+  {.section = "evidence", .base = "target_peak_ay", .kind = QK::kAcceleration,
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxAcceleration_mps2},
+  {.section = "evidence", .base = "bullet_peak_ax", .kind = QK::kAcceleration,
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxAcceleration_mps2},
+  {.section = "evidence", .base = "bullet_peak_ay", .kind = QK::kAcceleration,
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxAcceleration_mps2},
+  {.section = "evidence", .base = "target_rest_x", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = -kMaxRest_m, .hi = kMaxRest_m},
+  {.section = "evidence", .base = "target_rest_y", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = -kMaxRest_m, .hi = kMaxRest_m},
+  {.section = "evidence", .base = "bullet_rest_x", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = -kMaxRest_m, .hi = kMaxRest_m},
+  {.section = "evidence", .base = "bullet_rest_y", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = -kMaxRest_m, .hi = kMaxRest_m},
+  {.section = "evidence", .base = "approach_speed_prior", .kind = QK::kSpeed,
+   .type = ValueType::kNumberArray, .range = Range::kClosed, .lo = 0.0, .hi = kMaxSpeed_mps,
+   .array_size = 2, .doc = "[lo, hi], the prior on the bullet's approach speed"},
 };
+// clang-format on
+constexpr std::size_t kPrior = kEvidenceKinds;  // index of the prior's row
 
-constexpr std::array<ItemSpec, kEvidenceKinds> kItems{{
-    {EvidenceKind::kDamageLength, "damage_length", QuantityKind::kLength},
-    {EvidenceKind::kPatchWidth, "patch_width", QuantityKind::kLength},
-    {EvidenceKind::kCrushDepth, "crush_depth", QuantityKind::kLength},
-    {EvidenceKind::kTargetDeltaV, "target_delta_v", QuantityKind::kSpeed},
-    {EvidenceKind::kBulletDeltaV, "bullet_delta_v", QuantityKind::kSpeed},
-    {EvidenceKind::kTargetPeakAx, "target_peak_ax", QuantityKind::kAcceleration},
-    {EvidenceKind::kTargetPeakAy, "target_peak_ay", QuantityKind::kAcceleration},
-    {EvidenceKind::kBulletPeakAx, "bullet_peak_ax", QuantityKind::kAcceleration},
-    {EvidenceKind::kBulletPeakAy, "bullet_peak_ay", QuantityKind::kAcceleration},
-    {EvidenceKind::kTargetRestX, "target_rest_x", QuantityKind::kLength},
-    {EvidenceKind::kTargetRestY, "target_rest_y", QuantityKind::kLength},
-    {EvidenceKind::kBulletRestX, "bullet_rest_x", QuantityKind::kLength},
-    {EvidenceKind::kBulletRestY, "bullet_rest_y", QuantityKind::kLength},
-}};
-constexpr std::string_view kPrior = "approach_speed_prior";
+std::string Number(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
 
 std::string KeyList() {
   std::string list;
-  for (const ItemSpec& item : kItems) list += std::string(item.base) + ", ";
-  return list + std::string(kPrior) + " (each with a unit suffix, e.g. damage_length_m)";
+  for (const KeySpec& key : kKeys) list += (list.empty() ? "" : ", ") + std::string(key.base);
+  return list + " (each with a unit suffix, e.g. damage_length_m)";
 }
 
-/// The base and unit factor of `key`: the longest base that `key` starts with and a known unit of
-/// its kind after "_".
+/// The row and unit of `key`: the longest base that `key` starts with and a known unit of its
+/// kind after "_".
 struct Match {
-  const ItemSpec* item = nullptr;  ///< nullptr: the prior.
+  std::size_t row = 0;  ///< Index into kKeys (kPrior: the prior).
+  std::string suffix;
   double factor = 1.0;
 };
 
 Match Resolve(const std::string& key, const std::string& at) {
-  auto split = [&](std::string_view base, QuantityKind kind) -> std::optional<double> {
+  std::optional<Match> found;
+  for (std::size_t i = 0; i < std::size(kKeys); ++i) {
+    const std::string_view base = kKeys[i].base;
     if (key.size() <= base.size() + 1 || key.compare(0, base.size(), base) != 0 ||
         key[base.size()] != '_') {
-      return std::nullopt;
+      continue;
     }
-    const std::string suffix = key.substr(base.size() + 1);
-    const std::optional<double> factor = units::ToSiFactor(kind, suffix);
-    if (!factor) {
-      throw InputError(
-          at, "unit '" + suffix + "'",
-          "a " + std::string(units::KindName(kind)) + " unit (" + units::UnitList(kind) + ")");
-    }
-    return factor;
-  };
-  if (const auto factor = split(kPrior, QuantityKind::kSpeed)) return {nullptr, *factor};
-  for (const ItemSpec& item : kItems) {
-    if (const auto factor = split(item.base, item.quantity)) return {&item, *factor};
+    if (found && kKeys[found->row].base.size() >= base.size()) continue;
+    found = Match{i, key.substr(base.size() + 1), 1.0};
   }
-  throw InputError(at, "an unknown evidence item", "one of " + KeyList());
+  if (!found) throw InputError(at, "an unknown evidence item", "one of " + KeyList());
+  const QuantityKind kind = kKeys[found->row].kind;
+  const std::optional<double> factor = units::ToSiFactor(kind, found->suffix);
+  if (!factor) {
+    throw InputError(
+        at, "unit '" + found->suffix + "'",
+        "a " + std::string(units::KindName(kind)) + " unit (" + units::UnitList(kind) + ")");
+  }
+  found->factor = *factor;
+  return *found;
 }
 
 std::string Written(const toml::node& node) {
@@ -79,8 +108,12 @@ std::string Written(const toml::node& node) {
   return text.str();
 }
 
-EvidenceItem ReadItem(const toml::node& node, const ItemSpec& spec, double factor,
+/// The largest sd or half range of an item of `row` [SI]: the width of the value's range.
+double MaxSpread(const KeySpec& row) { return row.hi - row.lo; }
+
+EvidenceItem ReadItem(const toml::node& node, EvidenceKind kind, const Match& match,
                       const std::string& at, const std::string& key, const std::string& path) {
+  const KeySpec& row = kKeys[static_cast<std::size_t>(kind)];
   const std::string written = Written(node);
   const std::string expected =
       "a number (exact; damage length only) or { value = x, sd = s } or { value = x, "
@@ -89,12 +122,13 @@ EvidenceItem ReadItem(const toml::node& node, const ItemSpec& spec, double facto
   item.origin = path;
   item.written = key + " = " + written;
   if (const std::optional<double> exact = node.value<double>()) {
-    if (spec.kind != EvidenceKind::kDamageLength) {
+    if (kind != EvidenceKind::kDamageLength) {
       throw InputError(at, written,
                        "{ value = x, sd = s } or { value = x, half_range = h }: only the damage "
                        "length may be exact");
     }
-    item.value = *exact * factor;
+    if (!std::isfinite(*exact)) throw InputError(at, written, expected);
+    item.value = *exact * match.factor;
     item.form = EvidenceSpread::kExact;
   } else if (const toml::table* table = node.as_table()) {
     const std::optional<double> value = (*table)["value"].value<double>();
@@ -107,21 +141,22 @@ EvidenceItem ReadItem(const toml::node& node, const ItemSpec& spec, double facto
     if (!std::isfinite(*value) || !std::isfinite(spread) || !(spread > 0.0)) {
       throw InputError(at, written, expected);
     }
-    item.value = *value * factor;
-    item.spread = spread * factor;
+    item.value = *value * match.factor;
+    item.spread = spread * match.factor;
     item.form = sd ? EvidenceSpread::kStandardDeviation : EvidenceSpread::kHalfRange;
+    // Checked in SI, after the conversion: a spread no wider than the value's whole range.
+    if (!(item.spread <= MaxSpread(row))) {
+      const double max = units::FromSi(MaxSpread(row), row.kind, match.suffix);
+      throw InputError(at, written,
+                       std::string(sd ? "an sd" : "a half_range") + " in (0, " + Number(max) +
+                           "] " + match.suffix + " (the width of the item's range)");
+    }
   } else {
     throw InputError(at, written, expected);
   }
-  if (!std::isfinite(item.value)) throw InputError(at, written, expected);
-  const bool signed_item =
-      spec.kind == EvidenceKind::kTargetRestX || spec.kind == EvidenceKind::kTargetRestY ||
-      spec.kind == EvidenceKind::kBulletRestX || spec.kind == EvidenceKind::kBulletRestY;
-  if (!signed_item && !(item.value >= 0.0)) {
-    throw InputError(at, written, "a value >= 0 (lengths, speed changes and peaks are magnitudes)");
-  }
-  if (spec.kind == EvidenceKind::kDamageLength && !(item.value > 0.0)) {
-    throw InputError(at, written, "a damage length > 0");
+  // Checked in SI, after the conversion (lengths, speed changes and peaks are magnitudes).
+  if (!InSpecRange(row, item.value)) {
+    throw InputError(at, written, "a value that is " + ExpectedRange(row, match.suffix));
   }
   return item;
 }
@@ -129,8 +164,10 @@ EvidenceItem ReadItem(const toml::node& node, const ItemSpec& spec, double facto
 }  // namespace
 
 std::string_view EvidenceName(EvidenceKind kind) {
-  return kItems[static_cast<std::size_t>(kind)].base;
+  return kKeys[static_cast<std::size_t>(kind)].base;
 }
+
+std::span<const KeySpec> EvidenceKeys() { return kKeys; }
 
 EvidenceParams LoadEvidence(const std::string& scene_path) {
   EvidenceParams evidence;
@@ -145,26 +182,31 @@ EvidenceParams LoadEvidence(const std::string& scene_path) {
     const std::string key(key_node.str());
     const std::string at = scene_path + ": evidence." + key;
     const Match match = Resolve(key, at);
-    if (match.item == nullptr) {
+    if (match.row == kPrior) {
       const toml::array* array = value.as_array();
       const std::optional<double> lo =
           array && array->size() == 2 ? (*array)[0].value<double>() : std::nullopt;
       const std::optional<double> hi =
           array && array->size() == 2 ? (*array)[1].value<double>() : std::nullopt;
-      if (!lo || !hi || !(*lo >= 0.0) || !(*hi > *lo) || !std::isfinite(*hi)) {
-        throw InputError(at, Written(value), "[lo, hi] with 0 <= lo < hi in the key's unit");
+      const KeySpec& row = kKeys[kPrior];
+      const double lo_si = lo ? *lo * match.factor : -1.0;  // -1: no number, out of range
+      const double hi_si = hi ? *hi * match.factor : -1.0;
+      if (!(lo_si < hi_si) || !InSpecRange(row, lo_si) || !InSpecRange(row, hi_si)) {
+        std::string each = ExpectedRange(row, match.suffix);  // "a speed in [...] kph"
+        each = each.substr(each.find(' ') + 1);
+        throw InputError(at, Written(value), "[lo, hi] with lo < hi, each " + each);
       }
-      evidence.approach_speed_prior_mps =
-          std::array<double, 2>{*lo * match.factor, *hi * match.factor};
+      evidence.approach_speed_prior_mps = std::array<double, 2>{lo_si, hi_si};
       evidence.prior_written = key + " = " + Written(value);
       continue;
     }
-    std::optional<EvidenceItem>& slot = evidence[match.item->kind];
+    const auto kind = static_cast<EvidenceKind>(match.row);
+    std::optional<EvidenceItem>& slot = evidence[kind];
     if (slot) {
       throw InputError(at, Written(value),
                        "one key per item (" + slot->written + " is given already)");
     }
-    slot = ReadItem(value, *match.item, match.factor, at, key, scene_path);
+    slot = ReadItem(value, kind, match, at, key, scene_path);
   }
   return evidence;
 }

@@ -11,7 +11,9 @@
 //   (no noise) approach_speed_prior_kph = [0.5, 60.0]                 the prior on the bullet's
 //   speed
 // Only the damage length may be exact (the root solve's limit); every other item needs sd > 0 or
-// half_range > 0. This header holds the structs (no other core header needed) and the loader.
+// half_range > 0. Every value is checked in SI against its row of EvidenceKeys() (section_keys.h,
+// docs/input-bounds.md), every sd and half range against the width of that range. This header
+// holds the structs (no other core header needed) and the loader.
 #pragma once
 
 #include <array>

@@ -3,6 +3,7 @@
 #include "core/scene_schema.h"
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <sstream>
 
@@ -14,11 +15,37 @@ using QK = QuantityKind;
 using VT = ValueType;
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kKph = units::kKph_mps;
+
+// Bounds per quantity kind [SI] (docs/input-bounds.md): a key takes its kind's bounds unless its
+// row narrows them for what the key means. They catch absurd values (a typo's 1e308, an overflow in
+// the unit conversion, a unit mistaken by orders of magnitude), not the validity of a model.
+constexpr double kMaxSpeed_mps = 250.0 * kKph;  // a road vehicle's top speed
+constexpr double kMaxTime_s = 600.0;            // the longest run (solver.end_time_s)
+constexpr double kMinStep_s = 1e-7;             // no contact or tire needs a finer step
+constexpr double kMaxStep_s = 1.0;              // fixed steps of the 3-D scene and the crush model
+constexpr double kMinStiffness_N_per_m = 1e2;   // 0.57 lbf/in: softer than any car body
+constexpr double kMaxStiffness_N_per_m = 1e7;   // 57,000 lbf/in: a rigid barrier
+constexpr double kMinKv_N_per_m2 = 1e2;         // crush stiffness Kv: softer than any structure
+constexpr double kMaxQuadratic_N_per_m2 = 1e9;  // 1e7 N (kMaxForce_N) at 0.1 m of crush
+constexpr double kMaxDamping_N_s_per_m = 1e6;   // critical damping of 1e7 N/m on 40 t: 1.3e6
+constexpr double kMinInertia_kgm2 = 1.0;        // far below a quadricycle's roll inertia
+constexpr double kMaxInertia_kgm2 = 1e7;        // a 40 t, 20 m truck's yaw inertia is 1.3e6
+constexpr double kMaxForce_N = 1e7;             // 40 t decelerating at 25 g
+constexpr double kMaxAcceleration_mps2 = 100.0 * units::kG_mps2;  // a severe crash pulse
+constexpr double kMinFrequency_hz = 0.01;  // a 100 s period: no spring of a car
+constexpr double kMaxFrequency_hz = 1e4;   // beyond any vehicle structure or sensor
+constexpr double kMinTolerance = 1e-15;    // the round-off of a double
+constexpr double kMaxTolerance = 1e-2;     // a 1 % error: coarser resolves no contact
+constexpr double kMaxLength_m = 20.0;      // the longest vehicle (vehicle length_m)
+constexpr double kMaxWidth_m = 2.6;        // the widest vehicle (vehicle width_m)
+constexpr double kMaxRest_m = 1e4;         // a run-out of 600 s at walking pace and more
 
 // clang-format off
 const KeySpec kSchema[] = {
   // Top level.
-  {.section = "", .base = "id", .type = VT::kString, .required = true, .doc = "short test name"},
+  {.section = "", .base = "id", .type = VT::kString, .required = true,
+   .doc = "short test name: letters, digits, - _ . (core/scene_id.h)"},
   {.section = "", .base = "title", .type = VT::kString, .doc = "free text"},
 
   // Vehicle files, and per-test overrides in [bullet] / [target].
@@ -26,44 +53,47 @@ const KeySpec kSchema[] = {
   {.section = "vehicle", .base = "mass", .kind = QK::kMass, .required = true,
    .range = Range::kClosed, .lo = 100.0, .hi = 40000.0},
   {.section = "vehicle", .base = "yaw_inertia", .kind = QK::kInertia, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = kMinInertia_kgm2, .hi = kMaxInertia_kgm2},
   {.section = "vehicle", .base = "length", .kind = QK::kLength, .required = true,
-   .range = Range::kClosed, .lo = 1.5, .hi = 20.0},
+   .range = Range::kClosed, .lo = 1.5, .hi = kMaxLength_m},
   {.section = "vehicle", .base = "width", .kind = QK::kLength, .required = true,
-   .range = Range::kClosed, .lo = 1.0, .hi = 2.6},
+   .range = Range::kClosed, .lo = 1.0, .hi = kMaxWidth_m},
   {.section = "vehicle", .base = "height", .kind = QK::kLength, .required = true,
    .range = Range::kClosed, .lo = 0.8, .hi = 4.5},
   {.section = "vehicle", .base = "wheelbase", .kind = QK::kLength, .required = true,
    .range = Range::kClosed, .lo = 0.8, .hi = 12.0},
   {.section = "vehicle", .base = "cg_to_front_axle", .kind = QK::kLength, .required = true,
-   .range = Range::kPositive, .group = "cg_position"},
+   .range = Range::kLowerOpen, .lo = 0.0, .hi = 12.0, .group = "cg_position",
+   .doc = "inside the longest wheelbase (and this vehicle's, checked by the loader)"},
   {.section = "vehicle", .base = "front_weight_fraction", .required = true, .range = Range::kOpen,
    .lo = 0.0, .hi = 1.0, .group = "cg_position", .doc = "a = wheelbase * (1 - fraction)"},
   {.section = "vehicle", .base = "front_overhang", .kind = QK::kLength, .required = true,
-   .range = Range::kNonNegative},
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxLength_m},
   {.section = "vehicle", .base = "track_front", .kind = QK::kLength, .required = true,
-   .range = Range::kClosed, .lo = 0.8, .hi = 2.6},
+   .range = Range::kClosed, .lo = 0.8, .hi = kMaxWidth_m},
   {.section = "vehicle", .base = "track_rear", .kind = QK::kLength, .required = true,
-   .range = Range::kClosed, .lo = 0.8, .hi = 2.6},
+   .range = Range::kClosed, .lo = 0.8, .hi = kMaxWidth_m},
   {.section = "vehicle", .base = "cg_height", .kind = QK::kLength, .required = true,
    .range = Range::kClosed, .lo = 0.1, .hi = 2.5},
   {.section = "vehicle", .base = "roll_inertia", .kind = QK::kInertia, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = kMinInertia_kgm2, .hi = kMaxInertia_kgm2},
   {.section = "vehicle", .base = "pitch_inertia", .kind = QK::kInertia, .required = true,
-   .range = Range::kPositive},
+   .range = Range::kClosed, .lo = kMinInertia_kgm2, .hi = kMaxInertia_kgm2},
   // Vehicle keys of the 3-D scene only (optional; defaults in vehicle.h).
-  {.section = "vehicle", .base = "body_height", .kind = QK::kLength, .range = Range::kPositive,
-   .doc = "height of the 3-D chassis box"},
+  {.section = "vehicle", .base = "body_height", .kind = QK::kLength, .range = Range::kLowerOpen,
+   .lo = 0.0, .hi = 4.5, .doc = "height of the 3-D chassis box"},
   {.section = "vehicle", .base = "ground_clearance", .kind = QK::kLength,
-   .range = Range::kNonNegative, .doc = "bottom of the 3-D chassis box above ground"},
-  {.section = "vehicle", .base = "wheel_radius", .kind = QK::kLength, .range = Range::kPositive,
-   .doc = "loaded tire radius of the 3-D wheels"},
+   .range = Range::kClosed, .lo = 0.0, .hi = 2.0,
+   .doc = "bottom of the 3-D chassis box above ground"},
+  {.section = "vehicle", .base = "wheel_radius", .kind = QK::kLength, .range = Range::kLowerOpen,
+   .lo = 0.0, .hi = 1.5, .doc = "loaded tire radius of the 3-D wheels"},
 
   // [bullet] and [target].
   {.section = "bullet", .base = "vehicle", .type = VT::kString, .required = true,
    .doc = "vehicle file, relative to the scene file"},
   {.section = "bullet", .base = "corner_offset", .kind = QK::kLength, .type = VT::kNumberArray,
-   .array_size = 2, .doc = "striking-corner offset (outward, outboard)"},
+   .range = Range::kClosed, .lo = -kMaxWidth_m, .hi = kMaxWidth_m, .array_size = 2,
+   .doc = "striking-corner offset (outward, outboard)"},
   {.section = "target", .base = "vehicle", .type = VT::kString, .required = true,
    .doc = "vehicle file, relative to the scene file"},
 
@@ -72,80 +102,106 @@ const KeySpec kSchema[] = {
    .choices = "left|right"},
   {.section = "impact", .base = "bullet_corner", .type = VT::kString, .choices = "front|rear"},
   {.section = "impact", .base = "contact_point_x", .kind = QK::kLength, .required = true,
+   .range = Range::kClosed, .lo = -0.5 * kMaxLength_m, .hi = 0.5 * kMaxLength_m,
    .doc = "target-frame x of the initial contact point (CG = 0, forward +)"},
   {.section = "impact", .base = "approach_angle", .kind = QK::kAngle, .required = true,
    .range = Range::kOpen, .lo = 0.0, .hi = kPi},
   // Each car's speed within a road vehicle's (250 km/h); the closing speed between them is
   // bounded by the loader (docs/input-bounds.md).
   {.section = "impact", .base = "approach_speed", .kind = QK::kSpeed, .required = true,
-   .range = Range::kOpen, .lo = 0.0, .hi = 250.0 * units::kKph_mps},
+   .range = Range::kOpen, .lo = 0.0, .hi = kMaxSpeed_mps},
   {.section = "impact", .base = "target_speed", .kind = QK::kSpeed, .range = Range::kClosed,
-   .lo = -250.0 * units::kKph_mps, .hi = 250.0 * units::kKph_mps},
+   .lo = -kMaxSpeed_mps, .hi = kMaxSpeed_mps},
 
   // [contact].
   {.section = "contact", .base = "law", .type = VT::kString,
    .choices = "linear|quadratic|spring_dashpot|tabulated"},
-  {.section = "contact", .base = "stiffness", .kind = QK::kStiffness, .range = Range::kPositive},
+  {.section = "contact", .base = "stiffness", .kind = QK::kStiffness, .range = Range::kClosed,
+   .lo = kMinStiffness_N_per_m, .hi = kMaxStiffness_N_per_m},
   {.section = "contact", .base = "quadratic", .kind = QK::kQuadraticStiffness,
-   .range = Range::kNonNegative},
-  {.section = "contact", .base = "damping", .kind = QK::kDamping, .range = Range::kNonNegative},
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxQuadratic_N_per_m2},
+  {.section = "contact", .base = "damping", .kind = QK::kDamping, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxDamping_N_s_per_m},
   {.section = "contact", .base = "table_deflection", .kind = QK::kLength,
-   .type = VT::kNumberArray, .range = Range::kNonNegative},
+   .type = VT::kNumberArray, .range = Range::kClosed, .lo = 0.0, .hi = kMaxWidth_m,
+   .doc = "no crush deeper than the widest vehicle"},
   {.section = "contact", .base = "table_force", .kind = QK::kForce, .type = VT::kNumberArray,
-   .range = Range::kNonNegative},
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxForce_N},
   {.section = "contact", .base = "mu_slide", .range = Range::kClosed, .lo = 0.0, .hi = 2.0},
 
   // [tires].
   {.section = "tires", .base = "mu", .range = Range::kClosed, .lo = 0.0, .hi = 2.0},
 
   // [measured]: every value optional.
-  {.section = "measured", .base = "damage_length", .kind = QK::kLength,
-   .range = Range::kNonNegative},
-  {.section = "measured", .base = "patch_width", .kind = QK::kLength,
-   .range = Range::kNonNegative},
-  {.section = "measured", .base = "duration", .kind = QK::kTime, .range = Range::kPositive},
-  {.section = "measured", .base = "peak_ax", .kind = QK::kAcceleration},
-  {.section = "measured", .base = "peak_ay", .kind = QK::kAcceleration},
-  {.section = "measured", .base = "delta_v", .kind = QK::kSpeed, .range = Range::kNonNegative},
-  {.section = "measured", .base = "bullet_fx", .kind = QK::kForce},
-  {.section = "measured", .base = "bullet_fy", .kind = QK::kForce},
-  {.section = "measured", .base = "target_fx", .kind = QK::kForce},
-  {.section = "measured", .base = "target_fy", .kind = QK::kForce},
-  {.section = "measured", .base = "crush_depth", .kind = QK::kLength,
-   .range = Range::kNonNegative},
+  {.section = "measured", .base = "damage_length", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxLength_m, .doc = "no longer than the longest vehicle"},
+  {.section = "measured", .base = "patch_width", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxWidth_m, .doc = "no wider than the widest vehicle"},
+  {.section = "measured", .base = "duration", .kind = QK::kTime, .range = Range::kLowerOpen,
+   .lo = 0.0, .hi = kMaxTime_s},
+  {.section = "measured", .base = "peak_ax", .kind = QK::kAcceleration, .range = Range::kClosed,
+   .lo = -kMaxAcceleration_mps2, .hi = kMaxAcceleration_mps2},
+  {.section = "measured", .base = "peak_ay", .kind = QK::kAcceleration, .range = Range::kClosed,
+   .lo = -kMaxAcceleration_mps2, .hi = kMaxAcceleration_mps2},
+  {.section = "measured", .base = "delta_v", .kind = QK::kSpeed, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxSpeed_mps},
+  {.section = "measured", .base = "bullet_fx", .kind = QK::kForce, .range = Range::kClosed,
+   .lo = -kMaxForce_N, .hi = kMaxForce_N},
+  {.section = "measured", .base = "bullet_fy", .kind = QK::kForce, .range = Range::kClosed,
+   .lo = -kMaxForce_N, .hi = kMaxForce_N},
+  {.section = "measured", .base = "target_fx", .kind = QK::kForce, .range = Range::kClosed,
+   .lo = -kMaxForce_N, .hi = kMaxForce_N},
+  {.section = "measured", .base = "target_fy", .kind = QK::kForce, .range = Range::kClosed,
+   .lo = -kMaxForce_N, .hi = kMaxForce_N},
+  {.section = "measured", .base = "crush_depth", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxWidth_m, .doc = "no deeper than the widest vehicle"},
 
   // [solver].
   {.section = "solver", .base = "end_time", .kind = QK::kTime, .range = Range::kOpen, .lo = 0.0,
-   .hi = 600.0, .doc = "a sideswipe and its run-out on the tires end within minutes"},
-  {.section = "solver", .base = "rel_tolerance", .range = Range::kPositive},
-  {.section = "solver", .base = "abs_tolerance", .range = Range::kPositive},
-  {.section = "solver", .base = "max_step", .kind = QK::kTime, .range = Range::kPositive},
-  {.section = "solver", .base = "output", .kind = QK::kFrequency, .range = Range::kPositive},
-  {.section = "solver", .base = "filter", .kind = QK::kFrequency, .range = Range::kPositive},
-  {.section = "solver", .base = "separation_hold", .kind = QK::kTime,
-   .range = Range::kNonNegative},
-  {.section = "solver", .base = "max_steps", .type = VT::kInteger, .range = Range::kPositive},
+   .hi = kMaxTime_s, .doc = "a sideswipe and its run-out on the tires end within minutes"},
+  {.section = "solver", .base = "rel_tolerance", .range = Range::kClosed, .lo = kMinTolerance,
+   .hi = kMaxTolerance},
+  {.section = "solver", .base = "abs_tolerance", .range = Range::kClosed, .lo = kMinTolerance,
+   .hi = kMaxTolerance},
+  {.section = "solver", .base = "max_step", .kind = QK::kTime, .range = Range::kClosed,
+   .lo = kMinStep_s, .hi = kMaxTime_s},
+  // The output rate's real bound is the sample count (end_time_s * output_hz, checked by the
+  // loader); this one only keeps the product finite.
+  {.section = "solver", .base = "output", .kind = QK::kFrequency, .range = Range::kClosed,
+   .lo = 1.0, .hi = 1e7, .doc = "recording rate; end_time_s * output_hz samples at most 200,000"},
+  {.section = "solver", .base = "filter", .kind = QK::kFrequency, .range = Range::kClosed,
+   .lo = kMinFrequency_hz, .hi = kMaxFrequency_hz, .doc = "below half the output rate"},
+  {.section = "solver", .base = "separation_hold", .kind = QK::kTime, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxTime_s},
+  {.section = "solver", .base = "max_steps", .type = VT::kInteger, .range = Range::kClosed,
+   .lo = 1.0, .hi = 1e9},
 
   // [scene3d]: the Bullet 3-D scene (scenes/).
   {.section = "scene3d", .base = "mode", .type = VT::kString, .choices = "rigid|suspension"},
   {.section = "scene3d", .base = "rigid_frequency", .kind = QK::kFrequency,
-   .range = Range::kPositive, .doc = "heave natural frequency, rigid mode"},
+   .range = Range::kClosed, .lo = kMinFrequency_hz, .hi = kMaxFrequency_hz,
+   .doc = "heave natural frequency, rigid mode"},
   {.section = "scene3d", .base = "rigid_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0},
-  {.section = "scene3d", .base = "time_step", .kind = QK::kTime, .range = Range::kPositive},
+  {.section = "scene3d", .base = "time_step", .kind = QK::kTime, .range = Range::kClosed,
+   .lo = kMinStep_s, .hi = kMaxStep_s},
   {.section = "scene3d", .base = "stick_frequency", .kind = QK::kFrequency,
-   .range = Range::kPositive, .doc = "regularised stick: tangential spring frequency"},
+   .range = Range::kClosed, .lo = kMinFrequency_hz, .hi = kMaxFrequency_hz,
+   .doc = "regularised stick: tangential spring frequency"},
   {.section = "scene3d", .base = "stick_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0},
 
   // [suspension]: shared by the 3-D scene's suspension mode and the planar body roll
   // (core/suspension_section.h); the bullet_/target_ keys replace the shared ones for one vehicle.
   {.section = "suspension", .base = "ride_frequency", .kind = QK::kFrequency,
-   .range = Range::kPositive, .doc = "heave natural frequency of both vehicles"},
+   .range = Range::kClosed, .lo = kMinFrequency_hz, .hi = kMaxFrequency_hz,
+   .doc = "heave natural frequency of both vehicles"},
   {.section = "suspension", .base = "bullet_ride_frequency", .kind = QK::kFrequency,
-   .range = Range::kPositive, .doc = "heave natural frequency of the bullet"},
+   .range = Range::kClosed, .lo = kMinFrequency_hz, .hi = kMaxFrequency_hz,
+   .doc = "heave natural frequency of the bullet"},
   {.section = "suspension", .base = "target_ride_frequency", .kind = QK::kFrequency,
-   .range = Range::kPositive, .doc = "heave natural frequency of the target"},
+   .range = Range::kClosed, .lo = kMinFrequency_hz, .hi = kMaxFrequency_hz,
+   .doc = "heave natural frequency of the target"},
   {.section = "suspension", .base = "damping_ratio", .range = Range::kClosed, .lo = 0.0, .hi = 2.0,
    .doc = "suspension damping ratio of both vehicles"},
   {.section = "suspension", .base = "bullet_damping_ratio", .range = Range::kClosed, .lo = 0.0,
@@ -166,19 +222,25 @@ const KeySpec kSchema[] = {
   {.section = "smac", .base = "ray_spacing", .kind = QK::kAngle, .range = Range::kClosed,
    .lo = kPi / 180.0, .hi = 5.0 * kPi / 180.0, .doc = "angle between outline rays (EDSMAC 1-5 deg)"},
   {.section = "smac", .base = "bullet_kv", .kind = QK::kQuadraticStiffness,
-   .range = Range::kPositive, .doc = "bullet crush stiffness, force per width per crush"},
+   .range = Range::kClosed, .lo = kMinKv_N_per_m2, .hi = kMaxQuadratic_N_per_m2,
+   .doc = "bullet crush stiffness, force per width per crush"},
   {.section = "smac", .base = "target_kv", .kind = QK::kQuadraticStiffness,
-   .range = Range::kPositive, .doc = "target crush stiffness, force per width per crush"},
+   .range = Range::kClosed, .lo = kMinKv_N_per_m2, .hi = kMaxQuadratic_N_per_m2,
+   .doc = "target crush stiffness, force per width per crush"},
   {.section = "smac", .base = "mu", .range = Range::kClosed, .lo = 0.05, .hi = 2.0,
    .doc = "inter-vehicle friction AMU"},
-  {.section = "smac", .base = "zetav", .kind = QK::kSpeed, .range = Range::kPositive,
+  {.section = "smac", .base = "zetav", .kind = QK::kSpeed, .range = Range::kLowerOpen,
+   .lo = 0.0, .hi = kMaxSpeed_mps,
    .doc = "sliding speed below which friction ramps in"},
   {.section = "smac", .base = "restitution_c0", .range = Range::kClosed, .lo = 0.0, .hi = 1.0},
-  {.section = "smac", .base = "restitution_c1_per_in", .range = Range::kNonNegative,
+  {.section = "smac", .base = "restitution_c1_per_in", .range = Range::kClosed, .lo = 0.0,
+   .hi = 1.0,
    .doc = "C1 of e(d) = C0 - C1*d + C2*d^2, d in inches"},
-  {.section = "smac", .base = "restitution_c2_per_in2", .range = Range::kNonNegative,
+  {.section = "smac", .base = "restitution_c2_per_in2", .range = Range::kClosed, .lo = 0.0,
+   .hi = 1.0,
    .doc = "C2 of e(d), d in inches"},
-  {.section = "smac", .base = "collision_step", .kind = QK::kTime, .range = Range::kPositive,
+  {.section = "smac", .base = "collision_step", .kind = QK::kTime, .range = Range::kClosed,
+   .lo = kMinStep_s, .hi = kMaxStep_s,
    .doc = "largest step while in contact (DTCOLL)"},
   {.section = "smac", .base = "interface_rays", .type = VT::kString, .choices = "target|bullet",
    .doc = "vehicle whose rays sample the interface (SMAC's V1)"},
@@ -187,13 +249,16 @@ const KeySpec kSchema[] = {
   {.section = "effects", .base = "rolling_resistance_c_rr", .range = Range::kClosed, .lo = 0.0,
    .hi = 0.2, .doc = "rolling_resistance: -c_rr*W*sign(u), 0 = off"},
   {.section = "effects", .base = "contact_damping", .kind = QK::kDamping,
-   .range = Range::kNonNegative, .doc = "contact_damping: c of k*d + c*dd/dt, 0 = off"},
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxDamping_N_s_per_m,
+   .doc = "contact_damping: c of k*d + c*dd/dt, 0 = off"},
   {.section = "effects", .base = "progressive_stiffness", .kind = QK::kQuadraticStiffness,
-   .range = Range::kNonNegative, .doc = "progressive_stiffness: k2 of k1*d + k2*d^2, 0 = off"},
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxQuadratic_N_per_m2,
+   .doc = "progressive_stiffness: k2 of k1*d + k2*d^2, 0 = off"},
   {.section = "effects", .base = "ku_over_k", .range = Range::kClosed, .lo = 0.0, .hi = 100.0,
    .doc = "contact_hysteresis: unloading slope / loading slope, > 1 (0 = off)"},
   {.section = "effects", .base = "sprung_frequency", .kind = QK::kFrequency,
-   .range = Range::kNonNegative, .doc = "sprung_mass_compliance: body-on-wheels frequency, 0 = off"},
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxFrequency_hz,
+   .doc = "sprung_mass_compliance: body-on-wheels frequency, 0 = off"},
   {.section = "effects", .base = "sprung_damping_ratio", .range = Range::kClosed, .lo = 0.0,
    .hi = 2.0, .doc = "sprung_mass_compliance: damping ratio"},
   {.section = "effects", .base = "body_roll", .type = VT::kBool,
@@ -236,13 +301,16 @@ const KeySpec kSchema[] = {
    .lo = 0.0, .hi = 2.0 * units::kG_mps2, .doc = "braking demand as a deceleration (brake_g)"},
   {.section = "driver", .base = "brake_front_share", .range = Range::kClosed, .lo = 0.0, .hi = 1.0,
    .doc = "share of the braking force on the front axle (default from the axle loads)"},
-  {.section = "driver", .base = "drive_force", .kind = QK::kForce, .range = Range::kNonNegative,
+  {.section = "driver", .base = "drive_force", .kind = QK::kForce, .range = Range::kClosed,
+   .lo = 0.0, .hi = kMaxForce_N,
    .doc = "drive force at the driven axle"},
   {.section = "driver", .base = "driven_axle", .type = VT::kString, .choices = "front|rear",
    .doc = "axle the drive force acts at"},
-  {.section = "driver", .base = "start", .kind = QK::kTime, .range = Range::kNonNegative,
+  {.section = "driver", .base = "start", .kind = QK::kTime, .range = Range::kClosed, .lo = 0.0,
+   .hi = kMaxTime_s,
    .doc = "the inputs act from this time after first contact (default 0)"},
-  {.section = "driver", .base = "end", .kind = QK::kTime, .range = Range::kPositive,
+  {.section = "driver", .base = "end", .kind = QK::kTime, .range = Range::kLowerOpen, .lo = 0.0,
+   .hi = kMaxTime_s,
    .doc = "the inputs act until this time (default: the whole run)"},
   {.section = "driver", .base = "brakes_locked", .type = VT::kBool,
    .doc = "all wheels locked: each axle slides at mu times its load"},
@@ -280,20 +348,24 @@ std::string FormatBound(double value) {
 std::span<const KeySpec> SceneSchema() { return kSchema; }
 
 bool InSpecRange(const KeySpec& spec, double si) {
+  if (!std::isfinite(si)) return false;
   switch (spec.range) {
-    case Range::kAny:
-      return true;
-    case Range::kPositive:
-      return si > 0.0;
-    case Range::kNonNegative:
-      return si >= 0.0;
-    case Range::kOpen:
-      return si > spec.lo && si < spec.hi;
     case Range::kClosed:
       return si >= spec.lo && si <= spec.hi;
+    case Range::kOpen:
+      return si > spec.lo && si < spec.hi;
+    case Range::kLowerOpen:
+      return si > spec.lo && si <= spec.hi;
+    case Range::kUpperOpen:
+      return si >= spec.lo && si < spec.hi;
   }
   return false;
 }
+
+bool IsNumeric(const KeySpec& spec) {
+  return spec.type == VT::kNumber || spec.type == VT::kInteger || spec.type == VT::kNumberArray;
+}
+
 std::span<const std::string_view> SceneSections() { return kSections; }
 std::span<const std::string_view> ReservedSections() { return kReserved; }
 
@@ -330,19 +402,10 @@ std::string ExpectedRange(const KeySpec& spec, std::string_view suffix) {
   auto bound = [&](double si) {
     return FormatBound(suffix.empty() ? si : units::FromSi(si, spec.kind, suffix));
   };
-  switch (spec.range) {
-    case Range::kAny:
-      return "a finite " + kind;
-    case Range::kPositive:
-      return "a positive " + kind;
-    case Range::kNonNegative:
-      return "a non-negative " + kind;
-    case Range::kOpen:
-      return article + kind + " in (" + bound(spec.lo) + ", " + bound(spec.hi) + ")" + unit;
-    case Range::kClosed:
-      return article + kind + " in [" + bound(spec.lo) + ", " + bound(spec.hi) + "]" + unit;
-  }
-  return "a valid " + kind;
+  const bool lower_open = spec.range == Range::kOpen || spec.range == Range::kLowerOpen;
+  const bool upper_open = spec.range == Range::kOpen || spec.range == Range::kUpperOpen;
+  return article + kind + " in " + (lower_open ? "(" : "[") + bound(spec.lo) + ", " +
+         bound(spec.hi) + (upper_open ? ")" : "]") + unit;
 }
 
 std::string KeyList(std::string_view section) {

@@ -17,13 +17,13 @@ namespace sideswipe::core {
 /// The TOML value a key takes.
 enum class ValueType { kNumber, kInteger, kString, kBool, kNumberArray };
 
-/// Valid range of a number, checked in SI.
+/// Valid range of a number, checked in SI after the unit conversion (docs/input-bounds.md). Every
+/// number key has finite bounds: a quantity kind's own, narrowed by the key where it needs it.
 enum class Range {
-  kAny,          ///< any finite value
-  kPositive,     ///< > 0
-  kNonNegative,  ///< >= 0
-  kOpen,         ///< (lo, hi)
-  kClosed,       ///< [lo, hi]
+  kClosed,     ///< [lo, hi]
+  kOpen,       ///< (lo, hi)
+  kLowerOpen,  ///< (lo, hi]: e.g. a positive quantity, lo = 0
+  kUpperOpen,  ///< [lo, hi)
 };
 
 /// One key of the scene format.
@@ -37,9 +37,11 @@ struct KeySpec {
   /// Required (for a group: one key of the group is required). Conditional requirements (e.g. the
   /// stiffness of the linear law) are checked by the loader.
   bool required = false;
-  Range range = Range::kAny;
-  double lo = 0.0;                                      ///< Lower bound for kOpen/kClosed [SI].
-  double hi = std::numeric_limits<double>::infinity();  ///< Upper bound for kOpen/kClosed [SI].
+  Range range = Range::kClosed;
+  /// Lower and upper bound [SI]. The defaults are no bounds, which no number key may keep
+  /// (tests/core/input_bounds_test.cpp); strings and booleans ignore them.
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
   /// Keys sharing a group are alternatives for one quantity (only one may be given; an override
   /// of one replaces the others). Empty: the group is the base name.
   std::string_view group = {};
@@ -71,11 +73,14 @@ struct KeyMatch {
 /// "vehicle" key; "vehicle" for vehicle files).
 KeyMatch MatchKey(std::string_view section, std::string_view key);
 
-/// Whether `si` lies in the valid range of `spec` [SI].
+/// Whether `si` is finite and lies in the valid range of `spec` [SI].
 bool InSpecRange(const KeySpec& spec, double si);
 
+/// Whether `spec` takes numbers (kNumber, kInteger, kNumberArray).
+bool IsNumeric(const KeySpec& spec);
+
 /// Text for the "expected ..." part of a range error, in the unit the user wrote, e.g.
-/// "a positive stiffness" or "an angle in (0, 180) deg".
+/// "a stiffness in [0.571015, 57101.5] lbf_per_in" or "an angle in (0, 180) deg".
 std::string ExpectedRange(const KeySpec& spec, std::string_view suffix);
 
 /// Comma-separated list of the keys a section accepts, with "_<unit>" for dimensioned ones.

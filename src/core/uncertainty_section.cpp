@@ -8,10 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "core/errors.h"
 #include "core/scene_schema.h"
+#include "core/section_keys.h"
 #include "core/toml_file.h"
 
 namespace sideswipe::core {
@@ -29,6 +31,27 @@ constexpr std::array<std::string_view, 10> kInputs{"contact.stiffness",
                                                    "target.yaw_inertia",
                                                    "impact.contact_point_x",
                                                    "measured.patch_width"};
+
+// The numbers of a range (section_keys.h): plus_minus and sd as fractions of the width of the
+// varied key's own range, the percentage and rho as they are written.
+// clang-format off
+const KeySpec kKeys[] = {
+  {.section = "uncertainty", .base = "plus_minus", .range = Range::kClosed, .lo = 0.0, .hi = 1.0,
+   .doc = "half range in the key's unit, at most the width of the key's range"},
+  {.section = "uncertainty", .base = "plus_minus_percent", .range = Range::kUpperOpen, .lo = 0.0,
+   .hi = 100.0, .doc = "half range as a percentage of the scene's value"},
+  {.section = "uncertainty", .base = "sd", .range = Range::kLowerOpen, .lo = 0.0, .hi = 1.0,
+   .doc = "standard deviation in the key's unit, at most the width of the key's range"},
+  {.section = "uncertainty", .base = "rho", .range = Range::kClosed, .lo = -1.0, .hi = 1.0,
+   .doc = "correlation of two inputs"},
+};
+// clang-format on
+const KeySpec& Row(std::string_view base) {
+  for (const KeySpec& row : kKeys) {
+    if (row.base == base) return row;
+  }
+  throw std::logic_error("no [uncertainty] row " + std::string(base));
+}
 
 std::string Number(double value) {
   std::ostringstream out;
@@ -74,6 +97,31 @@ KeyInfo Resolve(const std::string& key, const std::string& where) {
   return info;
 }
 
+/// The largest value of a spread (`row`: plus_minus or sd) of input `info` [SI]: the row's upper
+/// bound times the width of the input's own range.
+double MaxSpread(const KeyInfo& info, std::string_view row) {
+  return Row(row).hi * (info.spec->hi - info.spec->lo);
+}
+
+/// Whether spread `a` (in the key's unit) is finite and within `row`'s bounds for `info`.
+bool SpreadInRange(const KeyInfo& info, std::string_view row, double a) {
+  const KeySpec& spec = Row(row);
+  const double si = a * info.factor;
+  const double max = MaxSpread(info, row);
+  if (!std::isfinite(a) || !std::isfinite(si)) return false;
+  return (spec.range == Range::kLowerOpen ? si > 0.0 : si >= 0.0) && si <= max;
+}
+
+/// "in [0, W] unit" for spread `row` of `info`, W in the key's unit.
+std::string SpreadRange(const KeyInfo& info, std::string_view row) {
+  std::ostringstream max;
+  max.precision(6);  // as the ranges of ExpectedRange
+  max << MaxSpread(info, row) / info.factor;
+  const std::string open = Row(row).range == Range::kLowerOpen ? "(" : "[";
+  return "in " + open + "0, " + max.str() + "]" + (info.suffix.empty() ? "" : " " + info.suffix) +
+         " (the width of the key's range)";
+}
+
 UncertainRange Checked(const KeyInfo& info, const std::string& key, UncertainRange::Form form,
                        double a, double b, const std::string& where, const std::string& written) {
   const std::string at = where + ": uncertainty.\"" + key + "\"";
@@ -95,14 +143,15 @@ UncertainRange Checked(const KeyInfo& info, const std::string& key, UncertainRan
     case UncertainRange::Form::kPlusMinus:
       r.lo = -(a * info.factor);
       r.hi = a * info.factor;
-      if (!(a >= 0.0) || !std::isfinite(a) || a != b) {
-        throw InputError(at, written, "{ plus_minus = h } with a finite h >= 0 in the key's unit");
+      if (!SpreadInRange(info, "plus_minus", a) || a != b) {
+        throw InputError(at, written,
+                         "{ plus_minus = h } with h " + SpreadRange(info, "plus_minus"));
       }
       break;
     case UncertainRange::Form::kFraction:
       r.lo = 1.0 - a;
       r.hi = 1.0 + a;
-      if (!(a >= 0.0 && a < 1.0) || a != b) {
+      if (!InSpecRange(Row("plus_minus_percent"), 100.0 * a) || a != b) {
         throw InputError(at, written, "{ plus_minus_percent = p } with 0 <= p < 100");
       }
       break;
@@ -155,8 +204,9 @@ UncertainRange ReadForm(const toml::table& form, const KeyInfo& info, const std:
                     written);
   }
   if (normal) {
-    if (!std::isfinite(*sd) || !(*sd > 0.0)) {
-      throw InputError(at, "sd = " + Number(*sd), "a standard deviation > 0 in the key's unit");
+    if (!SpreadInRange(info, "sd", *sd)) {
+      throw InputError(at, "sd = " + Number(*sd),
+                       "a standard deviation " + SpreadRange(info, "sd"));
     }
     range.distribution = UncertainRange::Distribution::kNormal;
     range.sd = *sd * info.factor;
@@ -199,7 +249,7 @@ void ReadCorrelations(const toml::node& node, const std::string& path, Uncertain
         triple && triple->size() == 3 ? (*triple)[2].value<double>() : std::nullopt;
     if (!a || !b || !rho) throw InputError(at, text.str(), expected);
     const double r = rho.value_or(0.0);
-    if (!(r >= -1.0 && r <= 1.0)) {
+    if (!InSpecRange(Row("rho"), r)) {
       throw InputError(at, text.str(), "a correlation rho in [-1, 1]");
     }
     UncertainCorrelation c;
@@ -317,6 +367,8 @@ const toml::table* UncertaintyTable(const toml::table& root, const std::string& 
 }  // namespace
 
 std::span<const std::string_view> UncertainInputPaths() { return kInputs; }
+
+std::span<const KeySpec> UncertaintyKeys() { return kKeys; }
 
 UncertaintyParams LoadUncertainty(const std::string& scene_path) {
   UncertaintyParams params;

@@ -90,8 +90,8 @@ class SideswipeCliTest : public sideswipe::testing::CliTest {
 TEST_F(SideswipeCliTest, NegativeStiffnessExits2NamingFileKeyValue) {
   const std::string scene = Scene("stiffness_lbf_per_in = 110.0", "stiffness_lbf_per_in = -3");
   EXPECT_EQ(Run("simulate '" + scene + "' --out '" + Out().string() + "'"), 2);
-  EXPECT_NE(err_.find(scene + ": contact.stiffness_lbf_per_in: got -3, expected a positive "
-                              "stiffness"),
+  EXPECT_NE(err_.find(scene + ": contact.stiffness_lbf_per_in: got -3, expected a stiffness "
+                              "in [0.571015, 57101.5] lbf_per_in"),
             std::string::npos)
       << err_;
   EXPECT_FALSE(fs::exists(Out()));

@@ -104,7 +104,7 @@ TEST_F(DriverSectionTest, BadInputNamesFileKeyValueAndExpectation) {
               {"target.driver.brake_g_table", "at most tires.mu"});
   // A negative drive force.
   ExpectError(Scene("[bullet.driver]\ndrive_force_N = -100\n"),
-              {"scene.toml: bullet.driver.drive_force_N", "got -100", "non-negative force"});
+              {"scene.toml: bullet.driver.drive_force_N", "got -100", "a force in [0, 1e+07] N"});
   // A start after the end.
   ExpectError(Scene("[target.driver]\nbrake_g = 0.2\nstart_s = 2.0\nend_s = 1.0\n"),
               {"target.driver.start_s", "got 2", "a start time before target.driver.end"});

@@ -262,7 +262,8 @@ TEST_F(ScenarioLoaderFileTest, BadOverrides) {
   ExpectError(ScenePath(), {"--set: contact.stiffness_lbf_per_ft", "lbf_per_in"},
               {"contact.stiffness_lbf_per_ft=3"});
   ExpectError(ScenePath(),
-              {"--set: contact.stiffness_lbf_per_in: got -3", "expected a positive stiffness"},
+              {"--set: contact.stiffness_lbf_per_in: got -3",
+               "expected a stiffness in [0.571015, 57101.5] lbf_per_in"},
               {"contact.stiffness_lbf_per_in=-3"});
   ExpectError(ScenePath(), {"--set: bullet.mass_kg: got 0", "a mass in [100, 40000] kg"},
               {"bullet.mass_kg=0"});
@@ -315,7 +316,7 @@ TEST_F(ScenarioLoaderFileTest, NonPositiveMassInertiaLengths) {
   Vehicle("mass_kg = 1500.0", "mass_kg = 0");
   ExpectError(Scene(), {CarPath() + ": mass_kg: got 0", "a mass in [100, 40000] kg"});
   Vehicle("yaw_inertia_kgm2 = 2500.0", "yaw_inertia_kgm2 = -5");
-  ExpectError(Scene(), {CarPath() + ": yaw_inertia_kgm2: got -5", "a positive inertia"});
+  ExpectError(Scene(), {CarPath() + ": yaw_inertia_kgm2: got -5", "an inertia in [1, 1e+07] kgm2"});
   Vehicle("width_m = 1.8", "width_m = -1.8");
   ExpectError(Scene(), {CarPath() + ": width_m: got -1.8", "a length in [1, 2.6] m"});
   Vehicle("length_m = 4.8", "length_m = 0.0");

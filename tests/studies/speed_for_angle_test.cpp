@@ -55,8 +55,9 @@ TEST(SpeedForAngle, SteeperAngleNeedsMoreSpeedForTheSameDamage) {
 }
 
 TEST(SpeedForAngle, OutOfRangeSpeedsAreNoSolutionRows) {
-  // 30 m of damage needs far more than 60 km/h at any of these angles.
-  const core::Scenario o3 = testing::LoadTest("O3", {"measured.damage_length_m=30"});
+  // 19 m of damage (the loader takes at most 20 m, the longest vehicle) needs far more than
+  // 60 km/h at any of these angles.
+  const core::Scenario o3 = testing::LoadTest("O3", {"measured.damage_length_m=19"});
   SweepOptions options;
   options.angles = ParseAngleRange("10:20:5", "--angles");
   const SpeedAngleFamily f = SweepSpeedForAngle(o3, options);

@@ -225,7 +225,7 @@ TEST_F(UncertaintyScene, BadEvidenceIsRefusedNamingKeyAndValue) {
            {"target_delta_v_kph = 3.4", "only the damage length may be exact"},
            {"target_delta_v_kph = { value = 3.4, sd = 0.0 }", "s > 0"},
            {"target_delta_v_kph = { value = 3.4, sd = 0.2, half_range = 0.3 }", "half_range"},
-           {"damage_length_m = { value = -1.0, sd = 0.1 }", ">= 0"},
+           {"damage_length_m = { value = -1.0, sd = 0.1 }", "a length in (0, 20] m"},
            {"approach_speed_prior_kph = [9.0, 4.0]", "lo < hi"},
        }) {
     const std::string e = ErrorOf(std::string(kDefaults) + "[evidence]\n" + text + "\n");
