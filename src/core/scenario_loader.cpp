@@ -582,6 +582,72 @@ void MergeSmacDefaults(Section& smac, const std::string& scene_path) {
   }
 }
 
+/// The [solver] values over the defaults, with the cross-key checks of the recording.
+SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path) {
+  SolverParams p;
+  p.end_time_s = solver.Number("end_time", p.end_time_s);
+  p.rel_tolerance = solver.Number("rel_tolerance", p.rel_tolerance);
+  p.abs_tolerance = solver.Number("abs_tolerance", p.abs_tolerance);
+  p.max_step_s = solver.Number("max_step", p.max_step_s);
+  p.output_hz = solver.Number("output", p.output_hz);
+  p.filter_hz = solver.Number("filter", p.filter_hz);
+  p.separation_hold_s = solver.Number("separation_hold", p.separation_hold_s);
+  if (const Resolved* steps = solver.Find("max_steps")) {
+    if (steps->integer > std::numeric_limits<int>::max()) {
+      throw InputError(steps->where, steps->repr, "an integer below 2^31");
+    }
+    p.max_steps = static_cast<int>(steps->integer);
+  }
+  if (!(p.end_time_s * p.output_hz <= kMaxOutputSamples)) {
+    const Resolved* rate = solver.Find("output");
+    const Resolved* end = solver.Find("end_time");
+    const Resolved* named = rate ? rate : end;
+    throw InputError(named ? named->where : path + ": solver.output_hz",
+                     named ? named->repr : FormatNumber(p.output_hz),
+                     "at most " + FormatNumber(kMaxOutputSamples) +
+                         " recorded samples, end_time_s * output_hz (here " +
+                         FormatNumber(p.end_time_s) + " s * " + FormatNumber(p.output_hz) +
+                         " Hz = " + FormatNumber(p.end_time_s * p.output_hz) + ")");
+  }
+  if (!(p.filter_hz < 0.5 * p.output_hz)) {
+    const Resolved* filter = solver.Find("filter");
+    throw InputError(
+        filter ? filter->where : path + ": solver.filter_hz", FormatNumber(p.filter_hz),
+        "a filter cut-off below half the output rate (" + FormatNumber(0.5 * p.output_hz) + " Hz)");
+  }
+  return p;
+}
+
+/// The [effects] values over the defaults (each effect off by default).
+EffectsParams EffectsFrom(const ResolvedSection& effects) {
+  EffectsParams fx;
+  fx.rolling_resistance_c_rr =
+      effects.Number("rolling_resistance_c_rr", fx.rolling_resistance_c_rr);
+  fx.contact_damping_N_s_per_m = effects.Number("contact_damping", fx.contact_damping_N_s_per_m);
+  fx.progressive_k2_N_per_m2 = effects.Number("progressive_stiffness", fx.progressive_k2_N_per_m2);
+  fx.hysteresis_ku_over_k = effects.Number("ku_over_k", fx.hysteresis_ku_over_k);
+  if (fx.hysteresis_ku_over_k > 0.0 && fx.hysteresis_ku_over_k <= 1.0) {
+    throw InputError(effects.Find("ku_over_k")->where, FormatNumber(fx.hysteresis_ku_over_k),
+                     "an unloading slope ratio ku_over_k > 1 (0 turns hysteresis off)");
+  }
+  fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
+  fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
+  if (const Resolved* roll = effects.Find("body_roll")) fx.body_roll = roll->boolean;
+  for (int p = 0; p < kTermPlaceCount; ++p) {
+    const auto place = static_cast<TermPlace>(p);
+    const std::string key = PlaceKey(place);
+    if (const Resolved* r = effects.Find(key)) {
+      for (const GenericTerm& t : ParseTerms(place, r->text, r->where)) fx.terms.push_back(t);
+    }
+  }
+  fx.braked_target_mu = effects.Number("braked_target_mu", fx.braked_target_mu);
+  fx.cornering_coefficient_per_rad =
+      effects.Number("cornering_coefficient_per_rad", fx.cornering_coefficient_per_rad);
+  fx.friction_speed_slope_s_per_m =
+      effects.Number("friction_speed_slope_s_per_m", fx.friction_speed_slope_s_per_m);
+  return fx;
+}
+
 }  // namespace
 
 VehicleParams LoadVehicle(const std::string& path) {
@@ -660,37 +726,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   m.crush_depth_m = measured.Optional("crush_depth");
 
   const ResolvedSection solver = ResolveSection(sections.at("solver"), "solver", path, "solver");
-  SolverParams& p = s.solver;
-  p.end_time_s = solver.Number("end_time", p.end_time_s);
-  p.rel_tolerance = solver.Number("rel_tolerance", p.rel_tolerance);
-  p.abs_tolerance = solver.Number("abs_tolerance", p.abs_tolerance);
-  p.max_step_s = solver.Number("max_step", p.max_step_s);
-  p.output_hz = solver.Number("output", p.output_hz);
-  p.filter_hz = solver.Number("filter", p.filter_hz);
-  p.separation_hold_s = solver.Number("separation_hold", p.separation_hold_s);
-  if (const Resolved* steps = solver.Find("max_steps")) {
-    if (steps->integer > std::numeric_limits<int>::max()) {
-      throw InputError(steps->where, steps->repr, "an integer below 2^31");
-    }
-    p.max_steps = static_cast<int>(steps->integer);
-  }
-  if (!(p.end_time_s * p.output_hz <= kMaxOutputSamples)) {
-    const Resolved* rate = solver.Find("output");
-    const Resolved* end = solver.Find("end_time");
-    const Resolved* named = rate ? rate : end;
-    throw InputError(named ? named->where : path + ": solver.output_hz",
-                     named ? named->repr : FormatNumber(p.output_hz),
-                     "at most " + FormatNumber(kMaxOutputSamples) +
-                         " recorded samples, end_time_s * output_hz (here " +
-                         FormatNumber(p.end_time_s) + " s * " + FormatNumber(p.output_hz) +
-                         " Hz = " + FormatNumber(p.end_time_s * p.output_hz) + ")");
-  }
-  if (!(p.filter_hz < 0.5 * p.output_hz)) {
-    const Resolved* filter = solver.Find("filter");
-    throw InputError(
-        filter ? filter->where : path + ": solver.filter_hz", FormatNumber(p.filter_hz),
-        "a filter cut-off below half the output rate (" + FormatNumber(0.5 * p.output_hz) + " Hz)");
-  }
+  s.solver = SolverFrom(solver, path);
 
   for (const Entry& e : sections.at("scene3d").entries) RejectMovedScene3dKey(e.key, e.Where());
   const ResolvedSection scene3d =
@@ -733,31 +769,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   // [effects]: model extensions (docs/measured-data.md "The effects"); each off by default.
   const ResolvedSection effects =
       ResolveSection(sections.at("effects"), "effects", path, "effects");
-  EffectsParams& fx = s.effects;
-  fx.rolling_resistance_c_rr =
-      effects.Number("rolling_resistance_c_rr", fx.rolling_resistance_c_rr);
-  fx.contact_damping_N_s_per_m = effects.Number("contact_damping", fx.contact_damping_N_s_per_m);
-  fx.progressive_k2_N_per_m2 = effects.Number("progressive_stiffness", fx.progressive_k2_N_per_m2);
-  fx.hysteresis_ku_over_k = effects.Number("ku_over_k", fx.hysteresis_ku_over_k);
-  if (fx.hysteresis_ku_over_k > 0.0 && fx.hysteresis_ku_over_k <= 1.0) {
-    throw InputError(effects.Find("ku_over_k")->where, FormatNumber(fx.hysteresis_ku_over_k),
-                     "an unloading slope ratio ku_over_k > 1 (0 turns hysteresis off)");
-  }
-  fx.sprung_frequency_hz = effects.Number("sprung_frequency", fx.sprung_frequency_hz);
-  fx.sprung_damping_ratio = effects.Number("sprung_damping_ratio", fx.sprung_damping_ratio);
-  if (const Resolved* roll = effects.Find("body_roll")) fx.body_roll = roll->boolean;
-  for (int p = 0; p < kTermPlaceCount; ++p) {
-    const auto place = static_cast<TermPlace>(p);
-    const std::string key = PlaceKey(place);
-    if (const Resolved* r = effects.Find(key)) {
-      for (const GenericTerm& t : ParseTerms(place, r->text, r->where)) fx.terms.push_back(t);
-    }
-  }
-  fx.braked_target_mu = effects.Number("braked_target_mu", fx.braked_target_mu);
-  fx.cornering_coefficient_per_rad =
-      effects.Number("cornering_coefficient_per_rad", fx.cornering_coefficient_per_rad);
-  fx.friction_speed_slope_s_per_m =
-      effects.Number("friction_speed_slope_s_per_m", fx.friction_speed_slope_s_per_m);
+  s.effects = EffectsFrom(effects);
   s.uncertainty = LoadUncertainty(path);  // [uncertainty]: core/uncertainty_section.h
   s.evidence = LoadEvidence(path);        // [evidence]: core/evidence_section.h
 

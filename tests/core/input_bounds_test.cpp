@@ -60,6 +60,17 @@ TEST(InputBounds, EveryNumericKeyHasAFiniteRange) {
   EXPECT_GT(numeric, 90);  // about 75 schema keys, 14 evidence keys, 4 uncertainty numbers
 }
 
+// The evidence items share their bounds with the [measured] key of the same quantity.
+TEST(InputBounds, EvidenceBoundsAreThoseOfTheMeasuredKeys) {
+  for (const KeySpec& item : EvidenceKeys()) {
+    for (const KeySpec& measured : SceneSchema()) {
+      if (measured.section != "measured" || measured.base != item.base) continue;
+      EXPECT_EQ(item.hi, measured.hi) << item.base;
+      EXPECT_EQ(item.lo, measured.lo) << item.base;
+    }
+  }
+}
+
 TEST(InputBounds, EveryShippedFileLoads) {
   int files = 0;
   for (const fs::directory_entry& entry : fs::recursive_directory_iterator(kSource / "data")) {
