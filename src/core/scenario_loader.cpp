@@ -375,8 +375,7 @@ Resolved ResolveEntry(const Entry& entry, const KeySpec& spec, const std::string
       for (double x : v.numbers) {
         CheckFinite(entry, x);
         if (!InSpecRange(spec, x * factor)) {
-          throw InputError(entry.Where(), v.repr,
-                           "every element " + ExpectedRange(spec, suffix).substr(2));
+          throw InputError(entry.Where(), v.repr, "every element " + ExpectedRange(spec, suffix));
         }
         r.si_array.push_back(x * factor);
       }
