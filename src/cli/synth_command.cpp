@@ -5,7 +5,6 @@
 
 #include "cli/output_request.h"
 #include "cli/scene_run.h"
-#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/output_file.h"
 #include "core/scenario_loader.h"
