@@ -92,9 +92,10 @@ TEST_F(HardeningProbesTest, StepLimitIsAModelFailure) {
   EXPECT_FALSE(fs::exists(Out() / "summary.json"));
 }
 
-// Before: accepted, and a 3-D run of 6e11 steps ran for weeks without a word.
+// Before: accepted, and a 3-D run of 6e11 steps (1e-9 s for 600 s) ran for weeks without a word.
+// A step of 1e-9 s is now outside the key's range; one inside it, 1e-5 s, for 100 s, is 1e7 steps.
 TEST_F(HardeningProbesTest, Scene3dStepCountIsBoundedBeforeTheRun) {
-  EXPECT_EQ(SimulateO3("scene3d.time_step_s=1e-9", "scene3d"), 2);
+  EXPECT_EQ(SimulateO3("scene3d.time_step_s=1e-5 --set solver.end_time_s=100", "scene3d"), 2);
   ExpectMessage("scene3d.time_step_s");
   ExpectMessage("steps of the 3-D scene");
   EXPECT_FALSE(fs::exists(Out()));
