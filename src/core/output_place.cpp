@@ -1,7 +1,9 @@
 // The output place checks (see output_place.h).
 #include "core/output_place.h"
 
+#include <climits>
 #include <cstdlib>
+#include <string>
 
 #include "core/errors.h"
 
@@ -27,6 +29,16 @@ bool Contains(const fs::path& folder, const fs::path& path) {
   throw InputError("--out", "\"" + destination.string() + "\"", why);
 }
 
+/// Refuses a name the file system cannot hold (found before the work, not at the final rename).
+void RequireNamesFit(const fs::path& destination) {
+  for (const fs::path& part : destination) {
+    if (part.string().size() > NAME_MAX) {
+      Refuse(destination, "names of at most " + std::to_string(NAME_MAX) + " bytes each (one is " +
+                              std::to_string(part.string().size()) + ")");
+    }
+  }
+}
+
 }  // namespace
 
 fs::path NormalOutputPath(const fs::path& path) {
@@ -36,6 +48,7 @@ fs::path NormalOutputPath(const fs::path& path) {
 }
 
 void CheckFolderPlace(const fs::path& destination, const OutputRequest& request) {
+  RequireNamesFit(destination);
   std::error_code ec;
   const fs::path out = Resolved(destination);
   if (fs::exists(destination, ec) && !fs::is_directory(destination, ec)) {
@@ -61,6 +74,7 @@ void CheckFolderPlace(const fs::path& destination, const OutputRequest& request)
 }
 
 void CheckFilePlace(const fs::path& destination, const OutputRequest& request) {
+  RequireNamesFit(destination);
   std::error_code ec;
   if (fs::is_directory(destination, ec)) Refuse(destination, "a file name (this is a folder)");
   const fs::path out = Resolved(destination);

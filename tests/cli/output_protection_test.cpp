@@ -173,6 +173,10 @@ TEST_F(OutputProtectionTest, TrailingSlashAndLongNamesNameOneFolder) {
     ASSERT_EQ(Run("simulate " + Scene() + " --out '" + longest.string() + "'"), 0) << err_;
   }
   EXPECT_TRUE(fs::exists(longest / "summary.json"));
+  // One byte more is refused before the run, not at the final rename.
+  EXPECT_EQ(Run("simulate " + Scene() + " --out '" + (dir_ / std::string(256, 'r')).string() + "'"),
+            2);
+  EXPECT_NE(err_.find("names of at most 255 bytes each"), std::string::npos) << err_;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 4);  // run, longest, std out/err
 }
 
