@@ -21,6 +21,7 @@
 #include "core/scenario_loader.h"
 #include "core/value_status.h"
 #include "tests/cli/cli_test_fixture.h"
+#include "tests/cli/edited_case.h"
 
 namespace {
 
@@ -38,27 +39,11 @@ class CaseCommandsTest : public sideswipe::testing::CliTest {
     std::ifstream in(path);
     return nlohmann::json::parse(in);
   }
-  /// A copy of the data folders a case needs in the scratch folder, with the light case's file
-  /// edited: each line that starts with `replace[i].first` becomes `replace[i].second` ("" drops
-  /// it), and `append` is added at the end. Returns the copied case file.
+  /// The light case edited (tests/cli/edited_case.h), in the scratch folder.
   fs::path EditedLightCase(const std::vector<std::pair<std::string, std::string>>& replace,
                            const std::string& append = "") {
-    for (const char* folder : {"vehicles", "smac", "uncertainty"}) {
-      fs::copy(kSourceDir / "data" / folder, dir_ / folder, fs::copy_options::recursive);
-    }
-    fs::create_directories(dir_ / "cases");
-    const fs::path file = dir_ / "cases" / "light.toml";
-    std::ifstream in(kSourceDir / "data/cases/light_civic_into_rav4.toml");
-    std::ofstream out(file);
-    std::string line;
-    while (std::getline(in, line)) {
-      for (const auto& [start, with] : replace) {
-        if (line.rfind(start, 0) == 0) line = with;
-      }
-      out << line << "\n";
-    }
-    out << append;
-    return file;
+    return sideswipe::testing::EditedCase(dir_, "light_civic_into_rav4.toml", "light.toml", replace,
+                                          append);
   }
   /// Runs `case` on `file` and expects exit 2 with a message holding every one of `parts`, and
   /// no output folder.

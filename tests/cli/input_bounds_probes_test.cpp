@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/cli/cli_test_fixture.h"
+#include "tests/cli/edited_case.h"
 
 namespace {
 
@@ -54,20 +55,9 @@ TEST_F(InputBoundsProbesTest, AbsurdValuesExitTwoNamingTheKey) {
 
 TEST_F(InputBoundsProbesTest, AnEvidenceSdOf1e308ExitsTwoNamingTheFileAndKey) {
   // The overtaking case with its evidence's delta-V sd made absurd.
-  for (const char* folder : {"vehicles", "smac", "uncertainty"}) {
-    fs::copy(kSourceDir / "data" / folder, dir_ / folder, fs::copy_options::recursive);
-  }
-  fs::create_directories(dir_ / "cases");
-  const fs::path file = dir_ / "cases" / "overtaking.toml";
-  std::ifstream in(kSourceDir / "data/cases/overtaking_camry_civic.toml");
-  std::ofstream out(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("target_delta_v_kph", 0) == 0)
-      line = "target_delta_v_kph = { value = 5.0, sd = 1e308 }";
-    out << line << "\n";
-  }
-  out.close();
+  const fs::path file = sideswipe::testing::EditedCase(
+      dir_, "overtaking_camry_civic.toml", "overtaking.toml",
+      {{"target_delta_v_kph", "target_delta_v_kph = { value = 5.0, sd = 1e308 }"}});
   EXPECT_EQ(Run("simulate '" + file.string() + "' --out '" + Out().string() + "'"), 2) << err_;
   ExpectMessage(file.string() + ": evidence.target_delta_v_kph");
   ExpectMessage("1e+308");

@@ -19,6 +19,7 @@
 
 #include "core/output_folder.h"
 #include "tests/cli/cli_test_fixture.h"
+#include "tests/cli/edited_case.h"
 
 namespace {
 
@@ -209,18 +210,9 @@ TEST_F(OutputProtectionTest, UnknownCommandIsNamed) {
 TEST_F(OutputProtectionTest, SpeedPriorFromZeroIsAccepted) {
   // docs/reconstruction.md allows a prior whose lower end is 0 km/h; the solve starts at the
   // slowest speed that still makes a collision.
-  std::string text = Read(kSourceDir / "data/cases/light_civic_into_rav4.toml");
-  const std::string anchor = "[evidence]\n";
-  text.insert(text.find(anchor) + anchor.size(), "approach_speed_prior_kph = [0.0, 9.0]\n");
-  // The case's files are named relative to data/cases/: made absolute for the copy.
-  const std::string relative = "\"../";
-  const std::string absolute = "\"" + (kSourceDir / "data").string() + "/";
-  for (std::size_t at = text.find(relative); at != std::string::npos;
-       at = text.find(relative, at + absolute.size())) {
-    text.replace(at, relative.size(), absolute);
-  }
-  const fs::path file = dir_ / "prior0.toml";
-  Write(file, text);
+  const fs::path file = sideswipe::testing::EditedCase(
+      dir_, "light_civic_into_rav4.toml", "prior0.toml",
+      {{"[evidence]", "[evidence]\napproach_speed_prior_kph = [0.0, 9.0]"}});
   EXPECT_EQ(Run("case '" + file.string() + "' --samples 16 --no-animation --out '" +
                 (dir_ / "case").string() + "'"),
             0)
