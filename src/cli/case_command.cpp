@@ -123,70 +123,68 @@ int RunCase(const CaseCommandOptions& options) {
   std::error_code ec;
   fs::create_directories(staged / "plots", ec);
   if (ec) throw core::InputError(staged.string() + ": cannot create folder (" + ec.message() + ")");
-  {
-    ProgressBar bar("case " + scenario.id + ": reconstruction");
-    studies::CaseOptions co;
-    co.samples = options.samples;
-    co.seed = options.seed;
-    co.threads = options.threads;
-    co.progress = [&bar](int done, int total) { bar.Update(done, total); };
-    co.step = [&bar](const std::string& what) {
-      if (what.rfind("reconstruction", 0) != 0) {
-        bar.Finish();
-        std::cerr << "case " << what << "\n";
-      }
-    };
-    const studies::CaseStudy study = studies::RunCaseStudy(scenario, co);
-    bar.Finish();
 
-    report::CaseReportInput input;
-    input.study = &study;
-    input.version = Version();
-    input.case_file = options.case_file;
-    input.command = CommandLine(options, dir);
-    if (options.no_animation) {
-      input.animation.error = "not rendered (--no-animation)";
-    } else if (!study.median) {
-      input.animation.error = "no median case to animate: " + study.no_solution;
-    } else {
-      std::cerr << "case rendering the animation\n";
-      input.animation = Animate(*study.median, options, width_px, height_px, staged);
+  ProgressBar bar("case " + scenario.id + ": reconstruction");
+  studies::CaseOptions co;
+  co.samples = options.samples;
+  co.seed = options.seed;
+  co.threads = options.threads;
+  co.progress = [&bar](int done, int total) { bar.Update(done, total); };
+  co.step = [&bar](const std::string& what) {
+    if (what.rfind("reconstruction", 0) != 0) {
+      bar.Finish();
+      std::cerr << "case " << what << "\n";
     }
-    std::cerr << "case writing the report\n";
-    const report::CaseReportFiles files = report::BuildCaseReport(input, staged / "plots");
-    core::WriteFileAtomically(staged / "report.html", files.html);
-    core::WriteFileAtomically(staged / "results.json", files.json);
-    folder.Commit();
+  };
+  const studies::CaseStudy study = studies::RunCaseStudy(scenario, co);
+  bar.Finish();
 
-    if (!study.no_solution.empty()) {
-      std::cout << "case " << scenario.id << ": " << study.no_solution << "\n";
-    } else {
-      const studies::PosteriorResult& r = study.reconstruction;
-      std::cout << Format(
-          "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% posterior interval, "
-          "effective sample size %.0f of %d), struck car delta-V %.1f-%.1f km/h, peak a_x "
-          "%.3f-%.3f g\n",
-          scenario.id.c_str(), r.closing_speed_mps.p5 / kKph_mps,
-          r.closing_speed_mps.p95 / kKph_mps, r.closing_speed_mps.p50 / kKph_mps,
-          r.effective_samples, r.options.samples, r.target_delta_v_mps.p5 / kKph_mps,
-          r.target_delta_v_mps.p95 / kKph_mps, r.peak_target_ax_mps2.p5 / kG_mps2,
-          r.peak_target_ax_mps2.p95 / kG_mps2);
-      if (!study.few_samples.empty())
-        std::cout << "case " << scenario.id << ": " << study.few_samples << "\n";
-    }
-    if (!study.braking.empty()) {
-      std::cout << "case " << scenario.id << ": braking: "
-                << (study.braking_note.empty() ? "no hypothesis reproduces the evidence"
-                                               : study.braking_note)
-                << "\n";
-    }
-    for (const std::string& w : files.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
-    if (!input.animation.rendered) {
-      std::cerr << "sideswipe: warning: no animation: " << input.animation.error << "\n";
-    }
-    std::cout << "wrote " << (dir / "report.html").string() << ", "
-              << (dir / "results.json").string() << "\n";
+  report::CaseReportInput input;
+  input.study = &study;
+  input.version = Version();
+  input.case_file = options.case_file;
+  input.command = CommandLine(options, dir);
+  if (options.no_animation) {
+    input.animation.error = "not rendered (--no-animation)";
+  } else if (!study.median) {
+    input.animation.error = "no median case to animate: " + study.no_solution;
+  } else {
+    std::cerr << "case rendering the animation\n";
+    input.animation = Animate(*study.median, options, width_px, height_px, staged);
   }
+  std::cerr << "case writing the report\n";
+  const report::CaseReportFiles files = report::BuildCaseReport(input, staged / "plots");
+  core::WriteFileAtomically(staged / "report.html", files.html);
+  core::WriteFileAtomically(staged / "results.json", files.json);
+  folder.Commit();
+
+  if (!study.no_solution.empty()) {
+    std::cout << "case " << scenario.id << ": " << study.no_solution << "\n";
+  } else {
+    const studies::PosteriorResult& r = study.reconstruction;
+    std::cout << Format(
+        "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% posterior interval, "
+        "effective sample size %.0f of %d), struck car delta-V %.1f-%.1f km/h, peak a_x "
+        "%.3f-%.3f g\n",
+        scenario.id.c_str(), r.closing_speed_mps.p5 / kKph_mps, r.closing_speed_mps.p95 / kKph_mps,
+        r.closing_speed_mps.p50 / kKph_mps, r.effective_samples, r.options.samples,
+        r.target_delta_v_mps.p5 / kKph_mps, r.target_delta_v_mps.p95 / kKph_mps,
+        r.peak_target_ax_mps2.p5 / kG_mps2, r.peak_target_ax_mps2.p95 / kG_mps2);
+    if (!study.few_samples.empty())
+      std::cout << "case " << scenario.id << ": " << study.few_samples << "\n";
+  }
+  if (!study.braking.empty()) {
+    std::cout << "case " << scenario.id << ": braking: "
+              << (study.braking_note.empty() ? "no hypothesis reproduces the evidence"
+                                             : study.braking_note)
+              << "\n";
+  }
+  for (const std::string& w : files.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
+  if (!input.animation.rendered) {
+    std::cerr << "sideswipe: warning: no animation: " << input.animation.error << "\n";
+  }
+  std::cout << "wrote " << (dir / "report.html").string() << ", " << (dir / "results.json").string()
+            << "\n";
   return 0;
 }
 
