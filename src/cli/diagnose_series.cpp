@@ -1,6 +1,7 @@
 // The --series option of the diagnose subcommand (see diagnose_series.h).
 #include "cli/diagnose_series.h"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -214,6 +215,14 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
   o.terms = series.terms;
   o.max_rounds = single.max_rounds;
   o.parallel = !single.serial;
+  const auto started = std::chrono::steady_clock::now();
+  o.progress = [&](const std::string& phase, int round, long model_runs) {
+    const double elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::cerr << Format("diagnose --series: %s%s done (%ld model runs, %.1f s)\n", phase.c_str(),
+                        round > 0 ? Format(", round %d", round).c_str() : "", model_runs,
+                        elapsed_s);
+  };
   std::vector<fs::path> inputs;
   for (const diagnose::MeasuredCase& c : cases) {
     for (const fs::path& p : ScenarioInputs(c.scenario)) inputs.push_back(p);

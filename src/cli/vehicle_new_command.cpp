@@ -159,7 +159,7 @@ int RunVehicleNew(const VehicleNewOptions& options) {
   // here is a bug in the rules.
   const core::VehicleParams loaded = core::LoadVehicle(file.partial().string());
   file.Commit();
-  std::cout << "wrote " << options.out << " (" << loaded.name
+  std::cout << "wrote " << options.out << " (" << core::QuotedString(loaded.name)
             << Format(": yaw inertia %.0f kg m^2, CG %.3f m behind the front axle)\n",
                       loaded.yaw_inertia_kgm2, loaded.cg_to_front_axle_m);
   return 0;

@@ -861,6 +861,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
                         std::chrono::duration<double>(now - mark_time).count()});
     runs_mark = now_runs;
     mark_time = now;
+    if (options.progress) options.progress(phase, round, now_runs);
   };
   mark("paper's model (k tuned per test)", 0);
   const double log_n = std::log(r.data_count);

@@ -18,6 +18,7 @@
 // with the 95 % point of chi2 for its degrees of freedom.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,8 @@ struct SeriesOptions {
   int heldout_evaluations = 160;  ///< Per leave-one-out refit.
   int screened_candidates = kSeriesScreenedCandidates;
   bool parallel = true;  ///< Candidates and folds on several threads.
+  /// Called as each phase of the search ends (phase, round, model runs so far); may be empty.
+  std::function<void(const std::string& phase, int round, long model_runs)> progress;
 };
 
 /// One fitted parameter of the series model.
