@@ -44,6 +44,21 @@ TEST_F(DiagnoseCommandsTest, SynthThenDiagnoseWritesJsonAndReport) {
   const std::string report = Read(out / "REPORT.md");
   EXPECT_NE(report.find("## Candidates"), std::string::npos);
   EXPECT_NE(report.find("## Windows where the residual"), std::string::npos);
+  // A run of seconds shows its stages on stderr, with the model runs so far.
+  for (const char* stage : {"diagnose M6: calibrating the base model (", "library round 1: "}) {
+    EXPECT_NE(err_.find(stage), std::string::npos) << stage << " missing in: " << err_;
+  }
+}
+
+TEST_F(DiagnoseCommandsTest, OutputPlaceIsCheckedBeforeTheRun) {
+  // A folder that cannot be made (a file is in its way): exit 2 at once, not after the run.
+  std::ofstream(dir_ / "a_file") << "x";
+  EXPECT_EQ(Run("diagnose " + Scene("O3") + " --out '" + (dir_ / "a_file" / "d").string() + "'"),
+            2);
+  EXPECT_NE(err_.find("a place where a folder can be created (Not a directory)"),
+            std::string::npos)
+      << err_;
+  EXPECT_EQ(err_.find("calibrating"), std::string::npos) << "the run started: " << err_;
 }
 
 TEST_F(DiagnoseCommandsTest, BadEffectOrParameterExitsTwo) {
