@@ -13,7 +13,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 
 file(GLOB _python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(sideswipe_python MODULE NO_EXTRAS ${_python_sources})
-target_link_libraries(sideswipe_python PRIVATE sideswipe_diagnose sideswipe_options)
+target_link_libraries(sideswipe_python PRIVATE sideswipe_diagnose sideswipe_report sideswipe_options)
 target_compile_definitions(sideswipe_python PRIVATE
                            SIDESWIPE_VERSION="${SIDESWIPE_VERSION_STRING}")
 set_target_properties(sideswipe_python PROPERTIES OUTPUT_NAME sideswipe

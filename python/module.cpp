@@ -19,10 +19,11 @@
 #include "core/trajectory_io.h"
 #include "core/units.h"
 #include "diagnose/diagnosis.h"
-#include "diagnose/diagnosis_report.h"
 #include "diagnose/measured_case.h"
 #include "models/model_kind.h"
 #include "python/set_values.h"
+#include "report/diagnosis_files.h"
+#include "report/reconstruction_tables.h"
 #include "studies/model_tuning.h"
 #include "studies/reconstruction.h"
 #include "studies/scene_run.h"
@@ -242,7 +243,7 @@ py::dict Reconstruct(const Scene& scene, int samples, std::uint64_t seed, int th
   out["target_delta_v_kph"] = PercentileDict(r.target_delta_v_mps, kKph_mps);
   out["peak_target_ax_g"] = PercentileDict(r.peak_target_ax_mps2, kG_mps2);
   out["sample_values"] = columns;
-  out["markdown"] = studies::ReconstructMarkdown(r);
+  out["markdown"] = report::ReconstructMarkdown(r);
   return out;
 }
 
@@ -261,7 +262,7 @@ py::object Diagnose(const Scene& scene, const std::string& measured, int max_rou
     py::gil_scoped_release release;
     const diagnose::MeasuredCase measured_case =
         diagnose::LoadMeasuredCase(scene.path, measured, scene.sets);
-    json = diagnose::DiagnosisJson(diagnose::Diagnose(measured_case, options));
+    json = report::DiagnosisJson(diagnose::Diagnose(measured_case, options));
   }
   return FromJson(json);
 }

@@ -10,8 +10,8 @@
 #include "core/errors.h"
 #include "core/output_folder.h"
 #include "diagnose/diagnosis.h"
-#include "diagnose/diagnosis_report.h"
 #include "models/model_kind.h"
+#include "report/diagnosis_files.h"
 
 namespace sideswipe::cli {
 
@@ -60,7 +60,7 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
                               : std::filesystem::path(options.out_dir);
   core::OutputFolder folder(dir, OutputRequestFor("diagnose", options.force, inputs));
   const diagnose::DiagnosisResult r = diagnose::Diagnose(measured, o, second);
-  const std::string problems = diagnose::WriteDiagnosis(r, folder.staging().string());
+  const std::string problems = report::WriteDiagnosis(r, folder.staging().string());
   folder.Commit();
   if (!problems.empty()) std::cerr << "sideswipe: warning: " << problems;
   std::cout << Format(
@@ -68,7 +68,7 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
       "%d model runs, %.1f s)\n",
       r.case_id.c_str(), r.effect.c_str(), r.gap_before, r.gap_library, r.gap_after, r.mode.c_str(),
       r.model_kind.c_str(), r.model_runs, r.seconds);
-  std::cout << "  after the library: " << diagnose::VerdictText(r.adequacy_library) << "\n";
+  std::cout << "  after the library: " << report::VerdictText(r.adequacy_library) << "\n";
   for (const diagnose::Discovered& d : r.discovered) {
     std::string terms;
     for (const diagnose::DiscoveredTerm& t : d.terms) {
@@ -83,7 +83,7 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
     std::cout << "  discovery: nothing accepted (" << r.discovery.reason << ")\n";
   }
   if (r.discovery.tried) std::cout << "  carry-over: " << r.discovery.carry_over << "\n";
-  std::cout << "  final model: " << diagnose::VerdictText(r.adequacy) << "\n";
+  std::cout << "  final model: " << report::VerdictText(r.adequacy) << "\n";
   for (const std::string& w : r.warnings) std::cerr << "sideswipe: warning: " << w << "\n";
   const std::string shown = dir.string();
   std::cout << Format("  wrote %s/diagnosis.json, %s/REPORT.md and %s/final_scene.toml\n",

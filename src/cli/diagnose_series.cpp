@@ -13,7 +13,7 @@
 #include "core/output_folder.h"
 #include "core/paper_reference.h"
 #include "diagnose/series.h"
-#include "diagnose/series_report.h"
+#include "report/series_markdown.h"
 
 namespace sideswipe::cli {
 namespace {
@@ -151,7 +151,7 @@ json SeriesJson(const diagnose::SeriesResult& r) {
   }
   j["tests"] = tests;
   json errors = json::array();
-  for (const diagnose::SeriesErrorSummary& e : diagnose::SeriesErrors(r)) {
+  for (const report::SeriesErrorSummary& e : report::SeriesErrors(r)) {
     json row = {{"quantity", e.quantity},
                 {"tests", e.tests},
                 {"paper_model_mean", e.paper_mean},
@@ -241,7 +241,7 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
   const std::optional<core::PaperReference> paper = core::LoadPaperReference(reference.string());
   core::WriteFileAtomically(folder.staging() / "series.json", SeriesJson(r).dump(2) + "\n");
   core::WriteFileAtomically(folder.staging() / "REPORT.md",
-                            diagnose::SeriesMarkdown(r, "#", paper ? &*paper : nullptr));
+                            report::SeriesMarkdown(r, "#", paper ? &*paper : nullptr));
   folder.Commit();
 
   std::string terms;
@@ -251,7 +251,7 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
       "runs, %.1f s\n",
       r.tests.size(), r.verdict == "explained" ? "explained" : "UNEXPLAINED",
       terms.empty() ? "none" : terms.c_str(), r.chi2_final, r.chi2_limit, r.model_runs, r.seconds);
-  for (const diagnose::SeriesErrorSummary& e : diagnose::SeriesErrors(r)) {
+  for (const report::SeriesErrorSummary& e : report::SeriesErrors(r)) {
     std::cout << Format(
         "  %-13s mean abs error: paper's model %5.1f %%, series %5.1f %%, "
         "leave-one-out %5.1f %%%s\n",

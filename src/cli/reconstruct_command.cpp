@@ -22,6 +22,8 @@
 #include "core/units.h"
 #include "models/model_kind.h"
 #include "models/model_run.h"
+#include "report/posterior_tables.h"
+#include "report/reconstruction_tables.h"
 #include "report/study_plots.h"
 #include "studies/posterior.h"
 #include "studies/reconstruction.h"
@@ -192,8 +194,8 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
     }
     const auto plot_error =
         report::PlotReconstructionHistogram(folder.staging(), "closing_speed_histogram", r);
-    WriteOutputs(folder, scenario, studies::ReconstructMarkdown(r),
-                 studies::ReconstructSamplesCsv(r), provenance, plot_error, r.evaluations);
+    WriteOutputs(folder, scenario, report::ReconstructMarkdown(r), report::ReconstructSamplesCsv(r),
+                 provenance, plot_error, r.evaluations);
     return 0;
   }
   po.progress = progress;
@@ -218,7 +220,7 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
   }
   const auto plot_error =
       report::PlotPosteriorHistogram(folder.staging(), "closing_speed_histogram", r);
-  WriteOutputs(folder, scenario, studies::PosteriorMarkdown(r), studies::PosteriorSamplesCsv(r),
+  WriteOutputs(folder, scenario, report::PosteriorMarkdown(r), report::PosteriorSamplesCsv(r),
                provenance, plot_error, r.evaluations);
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "core/scenario_loader.h"
 #include "models/model_kind.h"
 #include "models/model_run.h"
+#include "report/sensitivity_tables.h"
 #include "report/study_plots.h"
 #include "studies/sensitivity.h"
 #include "studies/study_run.h"
@@ -33,10 +34,10 @@ int RunSensitivity(const SensitivityCommandOptions& options) {
       dir, OutputRequestFor("sensitivity", options.force, ScenarioInputs(scenario)));
   const studies::SensitivityStudy study = studies::RunSensitivity(scenario, model);
   const std::filesystem::path& stage = folder.staging();
-  const std::string markdown = studies::SensitivityMarkdown(study);
+  const std::string markdown = report::SensitivityMarkdown(study);
   core::WriteFileAtomically(stage / "sensitivity.md",
                             "# Sensitivity of " + scenario.id + "\n\n" + markdown);
-  core::WriteFileAtomically(stage / "sensitivity.csv", studies::SensitivityCsv(study));
+  core::WriteFileAtomically(stage / "sensitivity.csv", report::SensitivityCsv(study));
   WriteStudyProvenance(stage, "sensitivity", scenario,
                        {{"model", JsonString(models::ModelName(model))}});
   const auto plot_error = report::PlotTornado(stage, "tornado", study);

@@ -17,6 +17,7 @@
 #include "core/units.h"
 #include "models/model_kind.h"
 #include "models/model_run.h"
+#include "report/speed_angle_csv.h"
 #include "report/study_plots.h"
 #include "studies/damage_match.h"
 #include "studies/speed_for_angle.h"
@@ -57,7 +58,7 @@ int RunSweep(const SweepCommandOptions& options) {
   if (bar) bar->Finish();
   const bool smac = model == models::ModelKind::kSmac;
   const std::filesystem::path& stage = folder.staging();
-  core::WriteFileAtomically(stage / "speed_angle.csv", studies::SpeedAngleCsv(family));
+  core::WriteFileAtomically(stage / "speed_angle.csv", report::SpeedAngleCsv(family));
   WriteStudyProvenance(
       stage, "sweep", scenario,
       {{"model", JsonString(models::ModelName(model))},

@@ -7,7 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/csv_table.h"
 #include "core/text_format.h"
-#include "diagnose/diagnosis_report.h"
+#include "report/diagnosis_files.h"
 
 namespace sideswipe::report {
 namespace {
@@ -62,7 +62,7 @@ void AppendSuspensionCase(const diagnose::ReproductionDiagnosis& d, std::string&
         " s. The 3-D bodies roll, heave and pitch on their springs; the planar `body_roll` "
         "effect has the roll alone (docs/body-roll.md), so what it leaves is the heave and "
         "pitch. Full report with overlays: `diagnosis/bullet_suspension/REPORT.md`.\n\n" +
-        diagnose::CandidateTable(r) + "\n";
+        report::CandidateTable(r) + "\n";
 }
 
 void AppendPaperTests(const diagnose::ReproductionDiagnosis& d, std::string& md) {
@@ -215,8 +215,7 @@ std::vector<std::string> WriteDiagnosisFiles(const ReportInput& input,
   std::filesystem::create_directories(dir);
   std::vector<std::string> problems;
   if (d.suspension && d.suspension->result) {
-    const std::string p =
-        diagnose::WriteDiagnosis(*d.suspension->result, dir / "bullet_suspension");
+    const std::string p = report::WriteDiagnosis(*d.suspension->result, dir / "bullet_suspension");
     if (!p.empty()) problems.push_back("diagnosis/bullet_suspension: " + p);
   }
   core::WriteFileAtomically(dir / "paper_tests.csv", DiagnosisPaperTestsCsv(d));

@@ -1,7 +1,7 @@
 // The series section of the report: see series_section.h.
 #include "report/series_section.h"
 
-#include "diagnose/series_report.h"
+#include "report/series_markdown.h"
 
 namespace sideswipe::report {
 
@@ -13,7 +13,7 @@ void AppendSeriesSection(const ReportInput& input, std::string& md) {
     return;
   }
   const std::optional<core::PaperReference>& paper = input.studies().paper;
-  md += diagnose::SeriesMarkdown(*r.series, "##", paper ? &*paper : nullptr);
+  md += report::SeriesMarkdown(*r.series, "##", paper ? &*paper : nullptr);
 }
 
 }  // namespace sideswipe::report

@@ -1,6 +1,6 @@
 // The report section "What the paper's model misses" (docs/series.md): the staged tests diagnosed
 // as one series on their measured scalars (the results' series, diagnose/series.h), formatted by
-// diagnose/series_report.h: the series verdict and terms, per test and quantity the paper's model,
+// report/series_markdown.h: the series verdict and terms, per test and quantity the paper's model,
 // the series model and its leave-one-test-out prediction against the measurement, and the mean
 // absolute errors beside the paper's own.
 #pragma once

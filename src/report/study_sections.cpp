@@ -12,6 +12,8 @@
 #include "core/gnuplot_plot.h"
 #include "core/text_format.h"
 #include "core/units.h"
+#include "report/reconstruction_tables.h"
+#include "report/sensitivity_tables.h"
 #include "report/study_plots.h"
 #include "studies/study_run.h"
 
@@ -393,17 +395,16 @@ std::vector<std::string> WriteStudyFiles(const ReportInput& input,
   Warn(warnings, PlotSpeedAngleFamilies(plots, "speed_angle_families", r.families));
   if (r.sensitivity) {
     core::WriteFileAtomically(out / ("sensitivity_" + r.sensitivity->scene_id + ".csv"),
-                              studies::SensitivityCsv(*r.sensitivity));
+                              SensitivityCsv(*r.sensitivity));
     Warn(warnings, PlotTornado(plots, "tornado_" + r.sensitivity->scene_id, *r.sensitivity));
   }
   for (const studies::SensitivityStudy& s : r.miss_sensitivities) {
-    core::WriteFileAtomically(out / ("sensitivity_" + s.scene_id + ".csv"),
-                              studies::SensitivityCsv(s));
+    core::WriteFileAtomically(out / ("sensitivity_" + s.scene_id + ".csv"), SensitivityCsv(s));
   }
   if (r.reconstruction) {
     core::WriteFileAtomically(
         out / ("reconstruction_" + r.reconstruction->scene_id + "_samples.csv"),
-        studies::ReconstructSamplesCsv(*r.reconstruction));
+        ReconstructSamplesCsv(*r.reconstruction));
     Warn(warnings, PlotReconstructionHistogram(
                        plots, "reconstruction_" + r.reconstruction->scene_id, *r.reconstruction));
   }
@@ -683,7 +684,7 @@ void AppendSensitivitySection(const ReportInput& input, std::string& md) {
     }
     md += ".\n\n";
   }
-  md += studies::SensitivityMarkdown(s);
+  md += SensitivityMarkdown(s);
   md += "![tornado](plots/tornado_" + s.scene_id + ".png)\n\nTable: `sensitivity_" + s.scene_id +
         ".csv`.\n\n";
 }
@@ -701,7 +702,7 @@ void AppendReconstructionSection(const ReportInput& input, std::string& md) {
         rec.scene_id +
         "`): the closing speeds that reproduce the measured damage when the "
         "approach angle and the other inputs are uncertain.\n\n";
-  md += studies::ReconstructMarkdown(rec);
+  md += ReconstructMarkdown(rec);
   if (const TunedTest* t = FindTest(r, rec.scene_id)) {
     const double v = studies::ClosingSpeed_mps(t->scenario) / kKph_mps;
     const bool inside =

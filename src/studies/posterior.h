@@ -26,7 +26,7 @@
 //   o.solve.model = models::ModelKind::kSpring;                  // method kAuto picks per model
 //   const studies::PosteriorResult r = studies::ReconstructPosterior(s, o);
 //   r.closing_speed_mps.p5 / .p50 / .p95, r.target_delta_v_mps, r.effective_samples,
-//   studies::PosteriorMarkdown(r), studies::PosteriorSamplesCsv(r).
+//   report::PosteriorMarkdown(r), report::PosteriorSamplesCsv(r) (report/posterior_tables.h).
 // Calibration (SBC) and the misspecified set are in studies/calibration.h.
 #pragma once
 
@@ -138,12 +138,5 @@ double WeightedPercentile(const std::vector<double>& values, const std::vector<d
 /// The evidence `scenario` gives when none is passed: its [evidence], else its [measured] damage
 /// length as an exact item. Throws InputError when neither has a damage length.
 core::EvidenceParams EvidenceOf(const core::Scenario& scenario);
-
-/// CSV of every sample (inputs, results and weights, SI).
-std::string PosteriorSamplesCsv(const PosteriorResult& result);
-
-/// Markdown: the prior, the evidence and its likelihoods, the distributions drawn, the ESS and
-/// the weighted percentile table (km/h, g).
-std::string PosteriorMarkdown(const PosteriorResult& result);
 
 }  // namespace sideswipe::studies

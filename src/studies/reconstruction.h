@@ -94,10 +94,4 @@ struct ReconstructResult {
 /// range is counted as unsolved.
 ReconstructResult Reconstruct(const core::Scenario& scenario, const ReconstructOptions& options);
 
-/// CSV of every sample (inputs and results, SI).
-std::string ReconstructSamplesCsv(const ReconstructResult& result);
-
-/// Markdown: the ranges drawn and the percentile table (km/h, g).
-std::string ReconstructMarkdown(const ReconstructResult& result);
-
 }  // namespace sideswipe::studies

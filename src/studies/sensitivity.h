@@ -71,11 +71,4 @@ SensitivityStudy RunSensitivity(const core::Scenario& scenario,
 std::optional<double> RelativeChange(const SensitivityStudy& study,
                                      const std::optional<SensitivityOutputs>& outputs, int index);
 
-/// Markdown table: one row per input end, each output's value and change, both columns.
-std::string SensitivityMarkdown(const SensitivityStudy& study);
-
-/// CSV: input, end, value, column (direct/retuned), k_lbf_per_in and the four outputs in SI with
-/// their relative changes.
-std::string SensitivityCsv(const SensitivityStudy& study);
-
 }  // namespace sideswipe::studies

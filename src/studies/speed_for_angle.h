@@ -110,8 +110,4 @@ SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepO
 /// Same, with its own trajectory.
 SpeedAngleFamily SweepSpeedForAngle(const core::Scenario& scenario, const SweepOptions& options);
 
-/// CSV of a family: angle_deg, approach_speed_kph, closing_speed_kph, sliding_distance_m,
-/// evaluations, solved, note; for smac also speed_lo_kph, speed_hi_kph (the bracket) at the end.
-std::string SpeedAngleCsv(const SpeedAngleFamily& family);
-
 }  // namespace sideswipe::studies

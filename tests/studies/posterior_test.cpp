@@ -20,6 +20,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
+#include "report/posterior_tables.h"
 #include "studies/input_draws.h"
 #include "studies/study_run.h"
 #include "tests/shipped_scenes.h"
@@ -74,7 +75,7 @@ TEST(Posterior, BitIdenticalForOneAndTwoThreads) {
         << i;
   }
   EXPECT_TRUE(BitEqual(one.closing_speed_mps.p5, two.closing_speed_mps.p5));
-  EXPECT_EQ(PosteriorSamplesCsv(one), PosteriorSamplesCsv(two));
+  EXPECT_EQ(report::PosteriorSamplesCsv(one), report::PosteriorSamplesCsv(two));
   EXPECT_EQ(one.options.method, PosteriorMethod::kRootSolve);
 }
 

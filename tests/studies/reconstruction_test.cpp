@@ -13,6 +13,7 @@
 
 #include "core/errors.h"
 #include "core/uncertainty_section.h"
+#include "report/reconstruction_tables.h"
 #include "studies/study_run.h"
 #include "tests/shipped_scenes.h"
 
@@ -47,7 +48,7 @@ TEST(Reconstruction, BitIdenticalForOneAndTwoThreads) {
     EXPECT_TRUE(BitEqual(a.peak_target_ax_mps2, b.peak_target_ax_mps2)) << i;
   }
   EXPECT_TRUE(BitEqual(one.closing_speed_mps.p50, two.closing_speed_mps.p50));
-  EXPECT_EQ(ReconstructSamplesCsv(one), ReconstructSamplesCsv(two));
+  EXPECT_EQ(report::ReconstructSamplesCsv(one), report::ReconstructSamplesCsv(two));
 }
 
 TEST(Reconstruction, AnotherSeedDrawsOtherSamples) {

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
+#include "report/sensitivity_tables.h"
 #include "studies/stiffness_tuning.h"
 #include "tests/shipped_scenes.h"
 
@@ -58,7 +59,7 @@ TEST(Sensitivity, RetunedCasesMatchTheDamageAndPatchActsOnlyThroughRetuning) {
   EXPECT_TRUE(saw_patch);
   // Two ends of mu_slide, mu_tire, two masses, two yaw inertias and the contact point: 14 ends.
   EXPECT_GE(retuned, kRetunableEnds);
-  EXPECT_NE(SensitivityCsv(s).find("retuned"), std::string::npos);
+  EXPECT_NE(report::SensitivityCsv(s).find("retuned"), std::string::npos);
 }
 
 TEST(Sensitivity, InputsComeFromTheUncertaintySection) {

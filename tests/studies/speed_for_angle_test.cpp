@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
+#include "report/speed_angle_csv.h"
 #include "studies/stiffness_tuning.h"
 #include "studies/study_run.h"
 #include "tests/shipped_scenes.h"
@@ -66,7 +67,7 @@ TEST(SpeedForAngle, OutOfRangeSpeedsAreNoSolutionRows) {
     EXPECT_FALSE(s.solved);
     EXPECT_NE(s.note.find("more than 60.0 km/h"), std::string::npos) << s.note;
   }
-  EXPECT_NE(SpeedAngleCsv(f).find("false"), std::string::npos);
+  EXPECT_NE(report::SpeedAngleCsv(f).find("false"), std::string::npos);
 }
 
 TEST(SpeedForAngle, AngleRangeParsing) {

@@ -11,7 +11,7 @@
 #include "core/paper_reference.h"
 #include "diagnose/series.h"
 
-namespace sideswipe::diagnose {
+namespace sideswipe::report {
 
 /// Mean signed and mean absolute relative errors (model - measured) / |measured| of one quantity
 /// over the tests that measured it.
@@ -26,14 +26,14 @@ struct SeriesErrorSummary {
 };
 
 /// The five Table 3 quantities (peak a_x, peak a_y, delta-V, duration, damage length).
-std::vector<SeriesErrorSummary> SeriesErrors(const SeriesResult& result);
+std::vector<SeriesErrorSummary> SeriesErrors(const diagnose::SeriesResult& result);
 
 /// True when every quantity with a goal meets it with the series fit.
 bool SeriesMeetsGoals(const std::vector<SeriesErrorSummary>& errors);
 
 /// The Markdown report. `heading` is the prefix of its top heading ("#", "##"); `paper` (may be
 /// null) gives the paper's own peak a_x errors.
-std::string SeriesMarkdown(const SeriesResult& result, const std::string& heading,
+std::string SeriesMarkdown(const diagnose::SeriesResult& result, const std::string& heading,
                            const core::PaperReference* paper);
 
-}  // namespace sideswipe::diagnose
+}  // namespace sideswipe::report

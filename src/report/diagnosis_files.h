@@ -10,20 +10,21 @@
 
 #include "diagnose/diagnosis.h"
 
-namespace sideswipe::diagnose {
+namespace sideswipe::report {
 
 /// The verdict in one line: "explained (...)" or "UNEXPLAINED: ..., channels ..., windows ...".
-std::string VerdictText(const Adequacy& a);
+std::string VerdictText(const diagnose::Adequacy& a);
 
 /// The JSON summary.
-std::string DiagnosisJson(const DiagnosisResult& result);
+std::string DiagnosisJson(const diagnose::DiagnosisResult& result);
 
 /// The candidate table in Markdown (shared with the reproduce report).
-std::string CandidateTable(const DiagnosisResult& result);
+std::string CandidateTable(const diagnose::DiagnosisResult& result);
 
 /// Writes diagnosis.json, final_scene.toml, REPORT.md and the overlay plots into `dir` (created).
 /// Returns the plotting problems (empty when every plot was drawn); throws InputError when `dir`
 /// cannot be written.
-std::string WriteDiagnosis(const DiagnosisResult& result, const std::filesystem::path& dir);
+std::string WriteDiagnosis(const diagnose::DiagnosisResult& result,
+                           const std::filesystem::path& dir);
 
-}  // namespace sideswipe::diagnose
+}  // namespace sideswipe::report

@@ -1,5 +1,5 @@
-// Presentation of a series diagnosis: see series_report.h.
-#include "diagnose/series_report.h"
+// Presentation of a series diagnosis: see series_markdown.h.
+#include "report/series_markdown.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,22 @@
 #include "core/text_format.h"
 #include "core/units.h"
 
-namespace sideswipe::diagnose {
+namespace sideswipe::report {
+using diagnose::Discovered;
+using diagnose::DiscoveredTerm;
+using diagnose::kDegenerateCosine;
+using diagnose::kSeriesScreenedCandidates;
+using diagnose::ScalarQuantity;
+using diagnose::SeriesCandidate;
+using diagnose::SeriesCorrelation;
+using diagnose::SeriesLimit;
+using diagnose::SeriesParameter;
+using diagnose::SeriesPhase;
+using diagnose::SeriesQuantityRow;
+using diagnose::SeriesResult;
+using diagnose::SeriesScreenedTerm;
+using diagnose::SeriesTestResult;
+
 namespace {
 
 constexpr double kKph = core::units::kKph_mps;
@@ -633,4 +648,4 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
   return md;
 }
 
-}  // namespace sideswipe::diagnose
+}  // namespace sideswipe::report

@@ -1,5 +1,5 @@
-// JSON and Markdown output of a diagnosis: see diagnosis_report.h.
-#include "diagnose/diagnosis_report.h"
+// JSON and Markdown output of a diagnosis: see diagnosis_files.h.
+#include "report/diagnosis_files.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,24 @@
 #include "core/atomic_file.h"
 #include "core/gnuplot_plot.h"
 
-namespace sideswipe::diagnose {
+namespace sideswipe::report {
+using diagnose::Adequacy;
+using diagnose::Candidate;
+using diagnose::ChannelData;
+using diagnose::ChannelGap;
+using diagnose::ChannelNoise;
+using diagnose::Discovered;
+using diagnose::DiscoveredTerm;
+using diagnose::kScalarBicThreshold;
+using diagnose::kSeriesBicThreshold;
+using diagnose::ScalarQuantity;
+using diagnose::ScreenedTerm;
+using diagnose::DiagnosisResult;
+using diagnose::FinalSceneToml;
+using diagnose::NamedValues;
+using diagnose::ResidualWindow;
+using diagnose::ScalarRow;
+
 namespace {
 
 std::string Num(double v) {
@@ -360,4 +377,4 @@ std::string WriteDiagnosis(const DiagnosisResult& r, const std::filesystem::path
   return problems;
 }
 
-}  // namespace sideswipe::diagnose
+}  // namespace sideswipe::report
