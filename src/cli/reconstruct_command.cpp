@@ -18,6 +18,7 @@
 #include "core/errors.h"
 #include "core/output_folder.h"
 #include "core/scenario_loader.h"
+#include "core/scene_schema.h"
 #include "core/uncertainty_section.h"
 #include "core/units.h"
 #include "models/model_kind.h"
@@ -156,9 +157,12 @@ int RunReconstruct(const ReconstructCommandOptions& options) {
   po.evidence = studies::EvidenceOf(scenario);
   if (!options.speed_prior_kph.empty()) {
     const auto [lo, hi] = ParseInterval(options.speed_prior_kph, "--speed-prior-kph");
-    if (!(lo > 0.0) || !(hi > lo)) {
+    // As the case file's approach_speed_prior_kph: from 0 up to the fastest approach speed a scene
+    // may state (the schema's bound of impact.approach_speed, docs/input-bounds.md).
+    const double fastest_kph = core::MatchKey("impact", "approach_speed_kph").spec->hi / kKph_mps;
+    if (!(lo >= 0.0) || !(hi > lo) || !(hi <= fastest_kph)) {
       throw core::InputError("--speed-prior-kph", "\"" + options.speed_prior_kph + "\"",
-                             "lo:hi with 0 < lo < hi [km/h]");
+                             "lo:hi with 0 <= lo < hi <= " + Format("%g", fastest_kph) + " [km/h]");
     }
     po.evidence->approach_speed_prior_mps = std::array<double, 2>{lo * kKph_mps, hi * kKph_mps};
     po.evidence->prior_written = "--speed-prior-kph " + options.speed_prior_kph;

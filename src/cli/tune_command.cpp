@@ -8,6 +8,7 @@
 #include "cli/scene_run.h"
 #include "core/errors.h"
 #include "core/scenario_loader.h"
+#include "core/scene_schema.h"
 #include "core/units.h"
 #include "models/model_kind.h"
 #include "studies/model_tuning.h"
@@ -19,10 +20,15 @@ int RunTune(const TuneCommandOptions& options) {
   using core::units::kLbfPerIn_N_per_m;
   const models::ModelKind model = models::ParseModelKind(options.model, "--model");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
-  if (!(options.k_min_lbf_per_in > 0.0) || !(options.k_max_lbf_per_in > options.k_min_lbf_per_in)) {
+  // Within the range a scene's contact stiffness may take (docs/input-bounds.md).
+  const core::KeySpec& k_spec = *core::MatchKey("contact", "stiffness_lbf_per_in").spec;
+  const double softest = k_spec.lo / kLbfPerIn_N_per_m, stiffest = k_spec.hi / kLbfPerIn_N_per_m;
+  if (!(options.k_min_lbf_per_in >= softest) ||
+      !(options.k_max_lbf_per_in > options.k_min_lbf_per_in) ||
+      !(options.k_max_lbf_per_in <= stiffest)) {
     throw core::InputError("--k-min-lbf-per-in/--k-max-lbf-per-in",
                            Format("%g/%g", options.k_min_lbf_per_in, options.k_max_lbf_per_in),
-                           "0 < k-min < k-max");
+                           Format("%g <= k-min < k-max <= %g [lbf/in]", softest, stiffest));
   }
   studies::ModelTuneOptions tune;
   tune.model = model;

@@ -114,4 +114,17 @@ TEST_F(HardeningProbesTest, SampleAndAngleCountsAreBounded) {
   EXPECT_FALSE(fs::exists(Out()));
 }
 
+// Before: a prior up to 1e308 km/h ran and failed as "no approach speed in 9.0-1000...0 km/h"
+// (exit 3); a stiffness range up to 1e308 lbf/in was searched. Both are bounded like the scene's
+// own keys.
+TEST_F(HardeningProbesTest, StudyRangesAreBoundedLikeTheKeys) {
+  EXPECT_EQ(Run("reconstruct " + ShippedScene("O4") + " --speed-prior-kph 9:1e308 --out '" +
+                Out().string() + "'"),
+            2);
+  ExpectMessage("--speed-prior-kph: got \"9:1e308\", expected lo:hi with 0 <= lo < hi <= 250");
+  EXPECT_EQ(Run("tune " + ShippedScene("O3") + " --k-max-lbf-per-in 1e308"), 2);
+  ExpectMessage("k-min < k-max <= 57101.5 [lbf/in]");
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
 }  // namespace
