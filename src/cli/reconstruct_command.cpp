@@ -26,6 +26,7 @@
 #include "report/posterior_tables.h"
 #include "report/reconstruction_tables.h"
 #include "report/study_plots.h"
+#include "studies/damage_match.h"
 #include "studies/posterior.h"
 #include "studies/reconstruction.h"
 #include "studies/uncertain_inputs.h"
@@ -129,6 +130,7 @@ void WriteOutputs(core::OutputFolder& folder, const core::Scenario& scenario,
 int RunReconstruct(const ReconstructCommandOptions& options) {
   using core::units::kKph_mps;
   const models::ModelKind model = models::ParseModelKind(options.model, "--model");
+  studies::RequireDamageMeasure(model, "reconstruct");
   const bool pushforward = options.method == "pushforward";
   const studies::PosteriorMethod method =
       pushforward ? studies::PosteriorMethod::kAuto

@@ -15,6 +15,7 @@
 #include "models/model_run.h"
 #include "report/sensitivity_tables.h"
 #include "report/study_plots.h"
+#include "studies/damage_match.h"
 #include "studies/sensitivity.h"
 #include "studies/study_run.h"
 
@@ -22,6 +23,7 @@ namespace sideswipe::cli {
 
 int RunSensitivity(const SensitivityCommandOptions& options) {
   const models::ModelKind model = models::ParseModelKind(options.model, "--model");
+  studies::RequireDamageMeasure(model, "sensitivity");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
   studies::RequireCanVary(model, "contact.stiffness", "sensitivity");  // it re-tunes k
   models::RequireCanRun(scenario, model);

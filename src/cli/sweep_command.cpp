@@ -29,6 +29,7 @@ int RunSweep(const SweepCommandOptions& options) {
   using core::units::kDeg_rad;
   using core::units::kKph_mps;
   const models::ModelKind model = models::ParseModelKind(options.model, "--model");
+  studies::RequireDamageMeasure(model, "sweep");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
   models::RequireCanRun(scenario, model);
   studies::SweepOptions sweep;

@@ -11,6 +11,7 @@
 #include "core/scene_schema.h"
 #include "core/units.h"
 #include "models/model_kind.h"
+#include "studies/damage_match.h"
 #include "studies/model_tuning.h"
 
 namespace sideswipe::cli {
@@ -19,6 +20,7 @@ int RunTune(const TuneCommandOptions& options) {
   using core::units::kLbfPerIn2_N_per_m2;
   using core::units::kLbfPerIn_N_per_m;
   const models::ModelKind model = models::ParseModelKind(options.model, "--model");
+  studies::RequireDamageMeasure(model, "tune");
   const core::Scenario scenario = core::LoadScenario(options.scene, options.sets);
   // Within the range a scene's contact stiffness may take (docs/input-bounds.md).
   const core::KeySpec& k_spec = *core::MatchKey("contact", "stiffness_lbf_per_in").spec;

@@ -16,6 +16,14 @@ DamageMeasure MeasureOf(models::ModelKind model) {
                                            : DamageMeasure::kSlidingDistance;
 }
 
+void RequireDamageMeasure(models::ModelKind model, const std::string& command) {
+  if (model != models::ModelKind::kImpulse) return;
+  throw core::InputError("--model", models::ModelName(model),
+                         "a model with a damage to match (spring, smac or scene3d): `" + command +
+                             "` matches the damage length, and the impulse model has neither a "
+                             "sliding distance nor a crushed extent");
+}
+
 std::string MeasureName(DamageMeasure measure) {
   return measure == DamageMeasure::kCrushedExtent ? "damage length (crushed extent)"
                                                   : "sliding distance";

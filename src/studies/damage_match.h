@@ -25,6 +25,11 @@ enum class DamageMeasure {
 
 DamageMeasure MeasureOf(models::ModelKind model);
 
+/// Throws InputError naming --model when `model` has no damage to match: the impulse model has
+/// neither a sliding distance nor a crushed extent (docs/impulse-model.md), so `command` (tune,
+/// sweep, sensitivity, reconstruct) cannot use it.
+void RequireDamageMeasure(models::ModelKind model, const std::string& command);
+
 /// "sliding distance" or "damage length (crushed extent)", for messages and reports.
 std::string MeasureName(DamageMeasure measure);
 

@@ -114,6 +114,19 @@ TEST_F(HardeningProbesTest, SampleAndAngleCountsAreBounded) {
   EXPECT_FALSE(fs::exists(Out()));
 }
 
+// Before: tune, sensitivity and reconstruct ran the impulse model and failed with exit 3, sweep
+// reported "needs more than 60 km/h" at every angle with exit 0: the impulse model has no damage
+// to match (docs/impulse-model.md). Now each refuses it before any run.
+TEST_F(HardeningProbesTest, StudiesRefuseTheImpulseModelUpFront) {
+  for (const std::string command : {"tune", "sweep", "sensitivity", "reconstruct"}) {
+    const std::string out = command == "tune" ? "" : " --out '" + Out().string() + "'";
+    EXPECT_EQ(Run(command + " " + ShippedScene("O3") + " --model impulse" + out), 2) << command;
+    ExpectMessage("--model: got impulse, expected a model with a damage to match");
+    ExpectMessage("`" + command + "`");
+  }
+  EXPECT_FALSE(fs::exists(Out()));
+}
+
 // Before: a prior up to 1e308 km/h ran and failed as "no approach speed in 9.0-1000...0 km/h"
 // (exit 3); a stiffness range up to 1e308 lbf/in was searched. Both are bounded like the scene's
 // own keys.
