@@ -39,7 +39,6 @@ constexpr double kMinTolerance = 1e-15;    // the round-off of a double
 constexpr double kMaxTolerance = 1e-2;     // a 1 % error: coarser resolves no contact
 constexpr double kMaxLength_m = 20.0;      // the longest vehicle (vehicle length_m)
 constexpr double kMaxWidth_m = 2.6;        // the widest vehicle (vehicle width_m)
-constexpr double kMaxRest_m = 1e4;         // a run-out of 600 s at walking pace and more
 
 // clang-format off
 const KeySpec kSchema[] = {
