@@ -39,6 +39,43 @@ json SeriesJson(const diagnose::SeriesResult& r) {
   json j;
   j["verdict"] = r.verdict;
   j["terms"] = r.terms;
+  // Whether the terms survive the stability runs (docs/diagnosis.md "A stable series selection"):
+  // "stable", "undecided" (every selection the runs gave is in selection_candidates) or
+  // "not checked".
+  j["selection"] = r.selection;
+  json selections = json::array();
+  for (const diagnose::SeriesSelectionCandidate& c : r.selection_candidates) {
+    selections.push_back({{"terms", c.terms},
+                          {"runs", c.runs},
+                          {"chi2_final", c.chi2_final},
+                          {"leave_one_out_final", c.loo_final}});
+  }
+  j["selection_candidates"] = selections;
+  json stability = json::array();
+  for (const diagnose::SeriesStabilityRun& s : r.stability) {
+    // Each run's fitted candidates in short: where two runs part, and by how much.
+    json fitted = json::array();
+    for (const diagnose::SeriesCandidate& c : s.candidates) {
+      if (!c.refused.empty() || c.failed) continue;
+      json e = {{"round", c.round},
+                {"term", c.term},
+                {"chi2", c.chi2},
+                {"delta_bic", c.delta_bic},
+                {"verdict", c.verdict}};
+      if (c.loo_folds > 0) e["leave_one_out"] = c.loo;
+      fitted.push_back(e);
+    }
+    stability.push_back({{"perturbation", s.perturbation},
+                         {"terms", s.terms},
+                         {"chi2_final", s.chi2_final},
+                         {"leave_one_out_final", s.loo_final},
+                         {"model_runs", s.model_runs},
+                         {"seconds", s.seconds},
+                         {"candidates", fitted}});
+  }
+  j["stability_runs"] = stability;
+  j["stability_seconds"] = r.stability_seconds;
+  j["stability_model_runs"] = r.stability_model_runs;
   j["effects"] = r.model.effects;
   j["k_per_test"] = r.model.k_per_test;
   j["mu_slide_per_pair"] = r.model.mu_per_pair;
@@ -251,6 +288,20 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
       "runs, %.1f s\n",
       r.tests.size(), r.verdict == "explained" ? "explained" : "UNEXPLAINED",
       terms.empty() ? "none" : terms.c_str(), r.chi2_final, r.chi2_limit, r.model_runs, r.seconds);
+  if (r.selection == "undecided") {
+    std::cout << Format("  selection UNDECIDED: %zu stability runs give %zu selections\n",
+                        r.stability.size(), r.selection_candidates.size());
+    for (const diagnose::SeriesSelectionCandidate& c : r.selection_candidates) {
+      std::string t, runs;
+      for (const std::string& x : c.terms) t += (t.empty() ? "" : ", ") + x;
+      for (const std::string& x : c.runs) runs += (runs.empty() ? "" : "; ") + x;
+      std::cout << Format("    %s (chi2 %.1f; %s)\n", t.empty() ? "none" : t.c_str(), c.chi2_final,
+                          runs.c_str());
+    }
+  } else if (r.selection == "stable") {
+    std::cout << Format("  selection stable: the same terms in %zu stability runs (%.1f s more)\n",
+                        r.stability.size(), r.stability_seconds);
+  }
   for (const report::SeriesErrorSummary& e : report::SeriesErrors(r)) {
     std::cout << Format(
         "  %-13s mean abs error: paper's model %5.1f %%, series %5.1f %%, "

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <future>
 #include <limits>
@@ -37,6 +38,21 @@ constexpr double kKph = core::units::kKph_mps;
 constexpr double kFitStallChi2 = 0.05;
 /// Worker threads of the leave-one-test-out folds (issue 12 sets the series budget on 2 cores).
 constexpr int kSeriesThreads = 2;
+/// Jittered copies of its own start that every fit adds to its starts (seeded by start_seed).
+constexpr int kExtraStarts = 3;
+/// Half-width of that jitter in each parameter's unit range [0, 1]: a tenth of the range reaches
+/// the neighbouring valley of a frequency traded against a damping ratio, yet stays in the region
+/// the previous model's fit found [-].
+constexpr double kStartJitterUnit = 0.1;
+/// Local runs of a leave-one-test-out fold's refit: two, so that no fold rests on one path.
+constexpr int kFoldLocalRuns = 2;
+/// Two local fits whose chi2 differ by less than this are ties: inside each other's 1-sigma region
+/// of one parameter (delta chi2 1), the data cannot prefer one; the tie goes to the fit nearest
+/// its start (the previous model's values), which no start order or seed changes [-].
+constexpr double kFitTieChi2 = 1.0;
+/// A leave-one-test-out score must fall by more than this to justify a term: a held-out chi2 is
+/// -2 ln of the predictive likelihood, on the scale of the BIC tie (kSeriesBicTie) [-].
+constexpr double kHeldOutTieChi2 = 2.0;
 
 std::string Fixed(double v, int digits) { return core::Format("%.*f", digits, v); }
 
@@ -161,15 +177,19 @@ double SeriesChi2(const std::vector<CaseScorer>& cases, const Layout& layout,
 }
 
 /// Bounded derivative-free minimisation of SeriesChi2 from the given starts (unit-cube vectors;
-/// each is scored, the best `local_runs` refined by LN_BOBYQA).
+/// each is scored, the best `local_runs` refined by LN_BOBYQA, best first or, with
+/// options.reverse_start_order, the other way round). Each local run ends at its own best point;
+/// of those within kFitTieChi2 of the lowest, the one nearest the first start (the layout's own
+/// start) is the fit.
 FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
-              const std::vector<std::vector<double>>& starts, int budget, int local_runs) {
+              const std::vector<std::vector<double>>& starts, int budget, int local_runs,
+              const SeriesOptions& options) {
   const std::size_t n = layout.slots.size();
   FitResult best;
-  std::vector<double> best_x;
   int evaluations = 0;
   nlopt::opt* running = nullptr;  // the local run in progress, stopped when it stalls
   double run_best = kFailedObjective;
+  std::vector<double> run_best_x;
   int since_gain = 0;
   const int stall_window = static_cast<int>(2 * n + 2);
   auto score = [&](const std::vector<double>& x) {
@@ -183,28 +203,31 @@ FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
     }
     ++evaluations;
     if (running) {
+      if (f < run_best) run_best_x = x;
       if (f < run_best - kFitStallChi2) {
         run_best = f;
         since_gain = 0;
-      } else if (++since_gain > stall_window) {
-        running->force_stop();
+      } else {
+        run_best = std::min(run_best, f);
+        if (++since_gain > stall_window) running->force_stop();
       }
     }
     if (f < best.chi2) {
       best.chi2 = f;
       best.values = v;
-      best_x = x;
     }
     return f;
   };
   std::vector<std::pair<double, std::vector<double>>> scored;
   for (const std::vector<double>& x : starts) scored.push_back({score(x), x});
-  std::sort(scored.begin(), scored.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   using Score = decltype(score);
   const int runs = std::clamp(local_runs, 1, static_cast<int>(scored.size()));
-  for (int run = 0; run < runs && n > 0; ++run) {
-    const int left = (budget - evaluations) / (runs - run);
+  std::vector<std::pair<double, std::vector<double>>> ends;  // each local run's best (unit)
+  for (int k = 0; k < runs && n > 0; ++k) {
+    const int run = options.reverse_start_order ? runs - 1 - k : k;
+    const int left = (budget - evaluations) / (runs - k);
     if (left <= static_cast<int>(2 * n + 2)) break;
     nlopt::opt opt(n == 1 ? nlopt::LN_SBPLX : nlopt::LN_BOBYQA, static_cast<unsigned>(n));
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -222,6 +245,7 @@ FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
     double f = 0.0;
     running = &opt;
     run_best = scored[static_cast<std::size_t>(run)].first;
+    run_best_x = x;
     since_gain = 0;
     try {
       opt.optimize(x, f);
@@ -229,6 +253,25 @@ FitResult Fit(const std::vector<CaseScorer>& cases, const Layout& layout,
       // Budget, stall or round-off stop: the best point seen is kept.
     }
     running = nullptr;
+    ends.push_back({run_best, run_best_x});
+  }
+  // The tie rule: of the local runs' ends within kFitTieChi2 of the lowest chi2, the nearest to
+  // the layout's own start.
+  if (!ends.empty() && best.chi2 < kFailedObjective && !starts.empty()) {
+    const std::vector<double>& origin = starts.front();
+    const double lowest = best.chi2;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& [f, x] : ends) {
+      if (!(f < lowest + kFitTieChi2)) continue;
+      double d2 = 0.0;
+      for (std::size_t j = 0; j < n; ++j) d2 += (x[j] - origin[j]) * (x[j] - origin[j]);
+      if (d2 < nearest) {
+        nearest = d2;
+        best.chi2 = f;
+        best.values.assign(n, 0.0);
+        for (std::size_t j = 0; j < n; ++j) best.values[j] = FromUnit(layout.slots[j], x[j]);
+      }
+    }
   }
   if (best.values.empty()) {
     for (std::size_t j = 0; j < n; ++j) best.values.push_back(layout.slots[j].parameter.value);
@@ -402,13 +445,52 @@ struct Fitted {
   std::vector<SeriesParameter> parameters;
 };
 
+/// SplitMix64: a small counter-based generator whose stream is the same on every platform.
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// Uniform in [-1, 1) from a seed and a counter.
+double UniformPlusMinusOne(std::uint64_t seed, std::uint64_t counter) {
+  const std::uint64_t bits = SplitMix64(SplitMix64(seed) ^ counter) >> 11;  // 53 bits
+  return 2.0 * static_cast<double>(bits) * 0x1.0p-53 - 1.0;
+}
+
+/// kExtraStarts copies of the layout's own start, each coordinate moved by up to
+/// kStartJitterUnit, from a seed made of options.start_seed and what the fit is (its slots and
+/// its cases), so that a fold's starts do not depend on the thread that runs it.
+std::vector<std::vector<double>> JitteredStarts(const Layout& layout, unsigned start_seed) {
+  std::uint64_t seed = SplitMix64(start_seed);
+  for (const Slot& slot : layout.slots) {
+    for (char ch : slot.parameter.name + "|" + slot.parameter.scope) seed = SplitMix64(seed ^ ch);
+  }
+  for (int i : layout.active) seed = SplitMix64(seed ^ static_cast<std::uint64_t>(i + 1));
+  const std::vector<double> x0 = StartVector(layout);
+  std::vector<std::vector<double>> out;
+  std::uint64_t counter = 0;
+  for (int k = 0; k < kExtraStarts; ++k) {
+    std::vector<double> x = x0;
+    for (double& xj : x) {
+      xj = std::clamp(xj + kStartJitterUnit * UniformPlusMinusOne(seed, counter++), 0.0, 1.0);
+    }
+    out.push_back(x);
+  }
+  return out;
+}
+
 Fitted FitModel(const std::vector<CaseScorer>& cases, const SeriesModel& model,
                 const std::vector<int>& active, const std::vector<SeriesParameter>& previous,
                 const std::vector<double>& k_paper, const SeriesOptions& options,
                 const std::string& new_effect, int budget, int local_runs) {
   Fitted f;
   f.layout = MakeLayout(cases, model, active, previous, k_paper, options);
-  f.fit = Fit(cases, f.layout, Starts(f.layout, new_effect), budget, local_runs);
+  std::vector<std::vector<double>> starts = Starts(f.layout, new_effect);
+  for (std::vector<double>& x : JitteredStarts(f.layout, options.start_seed))
+    starts.push_back(std::move(x));
+  f.fit = Fit(cases, f.layout, starts, budget, local_runs, options);
   f.parameters = ParametersOf(f.layout, f.fit.values);
   return f;
 }
@@ -504,7 +586,7 @@ LeaveOneOut LeaveOneTestOut(const std::vector<CaseScorer>& cases, const Fitted& 
       if (i != j) active.push_back(i);
     }
     const Fitted f = FitModel(cases, full.layout.model, active, full.parameters, k_paper, options,
-                              "", options.heldout_evaluations, 1);
+                              "", options.heldout_evaluations, kFoldLocalRuns);
     Prediction p = Predict(cases, j, f, runs);
     const std::lock_guard<std::mutex> lock(mutex);
     partial += p.chi2;
@@ -743,9 +825,70 @@ double Chi2Quantile95(double dof) {
   return dof * std::pow(1.0 - a + z * std::sqrt(a), 3);
 }
 
-SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
-                            const SeriesOptions& options) {
+std::vector<std::size_t> SeriesCheckOrder(const std::vector<SeriesCandidate>& candidates) {
+  std::vector<std::size_t> pool;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const SeriesCandidate& c = candidates[i];
+    if (c.refused.empty() && !c.failed && c.delta_bic < -kScalarBicThreshold) pool.push_back(i);
+  }
+  std::vector<std::size_t> order;
+  while (!pool.empty()) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i : pool) lowest = std::min(lowest, candidates[i].delta_bic);
+    // Of the ties with the lowest, the fewest free parameters, then the earliest in the list.
+    std::size_t pick = pool.size();
+    for (std::size_t k = 0; k < pool.size(); ++k) {
+      const SeriesCandidate& c = candidates[pool[k]];
+      if (!(c.delta_bic < lowest + kSeriesBicTie)) continue;
+      if (pick == pool.size() || c.free_parameters < candidates[pool[pick]].free_parameters)
+        pick = k;
+    }
+    order.push_back(pool[pick]);
+    pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(pick));
+  }
+  return order;
+}
+
+namespace {
+
+/// `cases` with every input a fit reads (the measured scalars, the nominal closing speed, the
+/// time-series samples) multiplied by 1 + options.input_relative * u, u uniform in [-1, 1) from
+/// options.input_seed and a counter; unchanged when the seed is 0.
+std::vector<MeasuredCase> PerturbedInputs(const std::vector<MeasuredCase>& cases,
+                                          const SeriesOptions& options) {
+  std::vector<MeasuredCase> out = cases;
+  if (options.input_seed == 0) return out;
+  std::uint64_t counter = 0;
+  auto nudge = [&](double& v) {
+    v *= 1.0 + options.input_relative * UniformPlusMinusOne(options.input_seed, counter++);
+  };
+  auto nudge_optional = [&](std::optional<double>& v) {
+    if (v) nudge(*v);
+  };
+  for (MeasuredCase& c : out) {
+    core::MeasuredValues& m = c.scenario.measured;
+    for (std::optional<double>* v :
+         {&m.damage_length_m, &m.patch_width_m, &m.duration_s, &m.peak_ax_g, &m.peak_ay_g,
+          &m.delta_v_mps, &m.bullet_fx_N, &m.bullet_fy_N, &m.target_fx_N, &m.target_fy_N,
+          &m.crush_depth_m}) {
+      nudge_optional(*v);
+    }
+    nudge(c.scenario.impact.approach_speed_mps);
+    if (c.series) {
+      for (std::vector<double>& channel : c.series->values) {
+        for (double& v : channel) {
+          if (std::isfinite(v)) nudge(v);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+/// The search of DiagnoseSeries, once, with the options' seeds and start order.
+SeriesResult SearchSeries(const std::vector<MeasuredCase>& given, const SeriesOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<MeasuredCase> measured = PerturbedInputs(given, options);
   if (measured.size() < 2) {
     throw core::InputError("diagnose --series", std::to_string(measured.size()) + " scene(s)",
                            "at least two scenes (a series fits what the tests share)");
@@ -942,7 +1085,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     // fresh fit, so a current model that had not quite converged would make any term look good.
     auto polish = [&] {
       return FitModel(cases, current.layout.model, all, current.parameters, k_paper, options, "",
-                      options.fit_evaluations / 2, 1);
+                      options.fit_evaluations / 2, 2);
     };
     std::future<Fitted> polished;
     if (options.parallel) polished = std::async(std::launch::async, polish);
@@ -972,14 +1115,10 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     }
     // The leave-one-test-out check, in the order of dBIC, until a term passes it: the first that
     // does is the justified term of lowest BIC.
-    std::vector<std::size_t> order;
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      const SeriesCandidate& c = outcomes[i].candidate;
-      if (c.refused.empty() && !c.failed && c.delta_bic < -kScalarBicThreshold) order.push_back(i);
-    }
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return outcomes[a].candidate.delta_bic < outcomes[b].candidate.delta_bic;
-    });
+    std::vector<SeriesCandidate> round_candidates;
+    for (const Outcome& o : outcomes) round_candidates.push_back(o.candidate);
+    const std::vector<std::size_t> order = SeriesCheckOrder(round_candidates);
+    const double must_beat = loo_current.score - kHeldOutTieChi2;
     int best = -1;
     for (std::size_t i : order) {
       Outcome& o = outcomes[i];
@@ -988,15 +1127,18 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
         c.verdict = "not checked: a term of lower BIC passed first";
         continue;
       }
-      o.loo = LeaveOneTestOut(cases, o.fitted, k_paper, options, runs, options.parallel,
-                              loo_current.score);
+      o.loo = LeaveOneTestOut(cases, o.fitted, k_paper, options, runs, options.parallel, must_beat);
       c.loo = o.loo.score;
       c.loo_folds = o.loo.folds;
-      c.justified = !o.loo.stopped && c.loo < loo_current.score;
-      c.verdict = c.justified ? "justified" : "leave-one-test-out score does not improve";
+      c.justified = !o.loo.stopped && c.loo < must_beat;
+      c.verdict = c.justified ? "justified"
+                              : core::Format(
+                                    "leave-one-test-out score does not fall by more "
+                                    "than %.0f",
+                                    kHeldOutTieChi2);
       if (o.loo.stopped) {
         c.verdict += core::Format(" (stopped after %d of %zu folds: already above %.1f)",
-                                  o.loo.folds, cases.size(), loo_current.score);
+                                  o.loo.folds, cases.size(), must_beat);
       }
       if (c.justified) best = static_cast<int>(i);
     }
@@ -1130,6 +1272,75 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
   mark("final model: errors, per-test tables", 0);
   r.model_runs = runs.load();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace
+
+SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
+                            const SeriesOptions& options) {
+  if (options.stability_runs < 0 || options.stability_runs > kSeriesStabilityRuns) {
+    throw core::InputError("series options", std::to_string(options.stability_runs),
+                           "0 to " + std::to_string(kSeriesStabilityRuns) + " stability runs");
+  }
+  if (!(options.input_relative >= 0.0 && options.input_relative <= 1e-3)) {
+    throw core::InputError("series options", Fixed(options.input_relative, 12),
+                           "an input perturbation of 0 to 1e-3 (round-off, not noise)");
+  }
+  SeriesResult r = SearchSeries(measured, options);
+  if (options.stability_runs == 0) return r;
+  // The perturbations, in order: two other seeds of the extra starts, the inputs perturbed with
+  // two seeds, the other order of the local runs.
+  std::vector<std::pair<std::string, SeriesOptions>> perturbations;
+  for (unsigned k = 1; k <= 2; ++k) {
+    SeriesOptions o = options;
+    o.start_seed = options.start_seed + k;
+    perturbations.push_back({"start seed " + std::to_string(o.start_seed), o});
+  }
+  for (unsigned k = 1; k <= 2; ++k) {
+    SeriesOptions o = options;
+    o.input_seed = options.input_seed + k;
+    o.input_relative = kStabilityInputRelative;
+    perturbations.push_back(
+        {core::Format("inputs x (1 + %.0e u), seed %u", o.input_relative, o.input_seed), o});
+  }
+  {
+    SeriesOptions o = options;
+    o.reverse_start_order = !options.reverse_start_order;
+    perturbations.push_back({"other start order", o});
+  }
+  r.stability.push_back(
+      {"as given", r.terms, r.chi2_final, r.loo_final, r.model_runs, r.seconds, r.candidates});
+  for (int k = 0; k < options.stability_runs; ++k) {
+    auto [label, o] = perturbations[static_cast<std::size_t>(k)];
+    o.stability_runs = 0;
+    if (options.progress) {
+      o.progress = [&options, label = label](const std::string& phase, int round, long runs) {
+        options.progress("stability run (" + label + "): " + phase, round, runs);
+      };
+    }
+    const SeriesResult p = SearchSeries(measured, o);
+    r.stability.push_back(
+        {label, p.terms, p.chi2_final, p.loo_final, p.model_runs, p.seconds, p.candidates});
+    if (options.progress) {
+      std::string terms;
+      for (const std::string& t : p.terms) terms += (terms.empty() ? "" : ", ") + t;
+      options.progress("stability run (" + label + ") gave " + (terms.empty() ? "none" : terms), 0,
+                       r.model_runs + r.stability_model_runs + p.model_runs);
+    }
+    r.stability_seconds += p.seconds;
+    r.stability_model_runs += p.model_runs;
+  }
+  for (const SeriesStabilityRun& run : r.stability) {
+    auto it = std::find_if(r.selection_candidates.begin(), r.selection_candidates.end(),
+                           [&](const SeriesSelectionCandidate& c) { return c.terms == run.terms; });
+    if (it == r.selection_candidates.end()) {
+      r.selection_candidates.push_back({run.terms, {}, run.chi2_final, run.loo_final});
+      it = r.selection_candidates.end() - 1;
+    }
+    it->runs.push_back(run.perturbation);
+  }
+  r.selection = r.selection_candidates.size() == 1 ? "stable" : "undecided";
   return r;
 }
 

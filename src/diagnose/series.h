@@ -47,6 +47,19 @@ inline constexpr int kSeriesScreenedCandidates = 3;
 /// |cosine| between two screened terms' columns (nuisance parameters projected out) above which
 /// the series' scalars cannot tell the two apart.
 inline constexpr double kDegenerateCosine = 0.95;
+/// Candidates whose dBIC differ by less than this are ties, broken by fewer free parameters, then
+/// by the order of the term list (library order, then screening rank): below 2 the evidence is
+/// "not worth more than a bare mention" on the Kass-Raftery scale, while a candidate fit's own
+/// spread under round-off stays below the fit tie of 1 in chi2 (docs/diagnosis.md) [-].
+inline constexpr double kSeriesBicTie = 2.0;
+/// Stability re-runs of the whole search (docs/diagnosis.md "A stable series selection"): two other
+/// seeds of the extra starts, the inputs perturbed at kStabilityInputRelative with two seeds, and
+/// the other order of the optimiser's local runs.
+inline constexpr int kSeriesStabilityRuns = 5;
+/// Relative size of the stability runs' input perturbation: far below any measurement's
+/// uncertainty (1e-2 and more) and far above double round-off (1e-16), so a selection it changes
+/// rests on the path of the fit, not on the data [-].
+inline constexpr double kStabilityInputRelative = 1e-9;
 
 struct SeriesOptions {
   double speed_sigma_kph = kSeriesSpeedSigma_kph;
@@ -60,6 +73,16 @@ struct SeriesOptions {
   int heldout_evaluations = 160;  ///< Per leave-one-out refit.
   int screened_candidates = kSeriesScreenedCandidates;
   bool parallel = true;  ///< Candidates and folds on several threads.
+  /// Re-runs of the whole search on perturbations (0 to kSeriesStabilityRuns; 0: not checked).
+  int stability_runs = kSeriesStabilityRuns;
+  /// Seed of the extra starts of every fit (jittered copies of its own start).
+  unsigned start_seed = 0;
+  /// Seed of a relative perturbation of every input (measured values, nominal speeds, time-series
+  /// samples) by up to input_relative; 0: the inputs as given.
+  unsigned input_seed = 0;
+  double input_relative = kStabilityInputRelative;  ///< [-]
+  /// Refine a fit's starts from the worst of the chosen ones to the best instead of best first.
+  bool reverse_start_order = false;
   /// Called as each phase of the search ends (phase, round, model runs so far); may be empty.
   std::function<void(const std::string& phase, int round, long model_runs)> progress;
 };
@@ -169,6 +192,25 @@ struct SeriesLimit {
   double floor_mae = 0.0;  ///< Smallest mean absolute relative error over the tests [-].
 };
 
+/// One run of the search in the stability check: the reported run or a perturbation of it.
+struct SeriesStabilityRun {
+  std::string perturbation;  ///< "as given", "start seed 1", ...
+  std::vector<std::string> terms;
+  double chi2_final = 0.0;
+  double loo_final = 0.0;
+  long model_runs = 0;
+  double seconds = 0.0;
+  std::vector<SeriesCandidate> candidates;  ///< Every round's candidates of that run.
+};
+
+/// A selection some of the stability runs gave: its terms and which runs gave it.
+struct SeriesSelectionCandidate {
+  std::vector<std::string> terms;
+  std::vector<std::string> runs;  ///< Perturbations that gave it.
+  double chi2_final = 0.0;        ///< Of the first run that gave it.
+  double loo_final = 0.0;
+};
+
 /// Model runs and wall time of one phase of the search (round 0: before or after the rounds).
 struct SeriesPhase {
   std::string name;
@@ -199,12 +241,27 @@ struct SeriesResult {
   long model_runs = 0;
   std::vector<SeriesPhase> phases;  ///< In order; their runs add up to model_runs.
   std::vector<SeriesLimit> limits;  ///< Floors of the mean absolute errors under speed scaling.
+  /// "stable" (every stability run gave `terms`), "undecided" (they differ: see
+  /// selection_candidates) or "not checked" (stability_runs 0).
+  std::string selection = "not checked";
+  std::vector<SeriesStabilityRun> stability;  ///< The reported run first, then the perturbations.
+  std::vector<SeriesSelectionCandidate> selection_candidates;  ///< Distinct selections, by runs.
+  double stability_seconds = 0.0;  ///< Wall time of the perturbation runs (not in `seconds`).
+  long stability_model_runs = 0;   ///< Their model runs (not in `model_runs`).
 };
 
-/// Diagnoses `cases` together. Throws InputError for fewer than two cases, a case with neither
-/// time series nor scalars, or an unknown term.
+/// Diagnoses `cases` together, then (options.stability_runs > 0) runs the search again on that
+/// many perturbations and reports whether they all give the same terms (`selection`). Throws
+/// InputError for fewer than two cases, a case with neither time series nor scalars, an unknown
+/// term or a stability run count outside 0..kSeriesStabilityRuns.
 SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& cases,
                             const SeriesOptions& options = {});
+
+/// The order in which a round's leave-one-test-out check takes `candidates` (given in the term
+/// list's order; only the fitted ones with dBIC below -kScalarBicThreshold): repeatedly, of those
+/// within kSeriesBicTie of the lowest remaining dBIC, the one of fewest free parameters, the
+/// earliest in the list among equals. Returns indices into `candidates`.
+std::vector<std::size_t> SeriesCheckOrder(const std::vector<SeriesCandidate>& candidates);
 
 /// The bumper-pair key of a scene: the bullet's striking corner (with its offset) and the struck
 /// side of the target, e.g. "front corner +0.20/+0.20 m on the right side".

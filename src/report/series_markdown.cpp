@@ -214,6 +214,37 @@ std::string RollLine(const SeriesResult& r) {
   return out.empty() ? out : "; the final model's largest target roll: " + out;
 }
 
+/// Whether the selection survived the stability runs (docs/diagnosis.md "A stable series
+/// selection"), with every selection they gave when it did not.
+std::string SelectionNote(const SeriesResult& r) {
+  auto list = [](const std::vector<std::string>& v, const char* sep, bool code) {
+    std::string out;
+    for (const std::string& x : v) out += (out.empty() ? "" : sep) + (code ? "`" + x + "`" : x);
+    return out.empty() ? std::string("none") : out;
+  };
+  if (r.selection == "not checked") return "Selection stability: not checked.\n\n";
+  std::string md;
+  if (r.selection == "stable") {
+    md += core::Format(
+        "**Selection stable:** the %zu stability runs (the run above and its perturbations: "
+        "other seeds of the extra starts, the inputs perturbed at 1e-9 relative, the other start "
+        "order; %.1f s more) all give these terms.\n\n",
+        r.stability.size(), r.stability_seconds);
+    return md;
+  }
+  md += core::Format(
+      "**Selection undecided:** the %zu stability runs (%.1f s more) give %zu different "
+      "selections; the data do not decide between them, and the terms above are only the first "
+      "run's.\n\n| selection | chi2 | leave-one-out | runs |\n|---|---|---|---|\n",
+      r.stability.size(), r.stability_seconds, r.selection_candidates.size());
+  for (const diagnose::SeriesSelectionCandidate& c : r.selection_candidates) {
+    md += "| " + list(c.terms, ", ", true) +
+          core::Format(" | %.1f | %.1f | ", c.chi2_final, c.loo_final) + list(c.runs, "; ", false) +
+          " |\n";
+  }
+  return md + "\n";
+}
+
 /// What a parameter at the bound of its range says: the data ask for a value the range (a
 /// physical one) does not allow. The range is reported, not widened.
 std::string BoundNotes(const SeriesResult& r) {
@@ -380,6 +411,7 @@ std::string SeriesMarkdown(const SeriesResult& r, const std::string& h,
       r.chi2_final, r.data_count, r.tests.size(), r.free_parameters,
       r.data_count - r.free_parameters, r.chi2_limit, r.chi2_base, r.loo_base, r.loo_final,
       r.model_runs, r.seconds);
+  md += SelectionNote(r);
 
   md +=
       "Shared and per-pair parameters of the final model (the error is the linearised 1-sigma "

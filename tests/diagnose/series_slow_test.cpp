@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 #include "../shipped_scenes.h"
@@ -35,12 +36,12 @@ constexpr double kSpeedOffsets_kph[] = {0.2, -0.3, 0.1, 0.3, -0.1, 0.0, -0.2};
 constexpr double kFsTolerance = 0.35;
 // A held-out test is predicted at its nominal speed with the others' fit: its z values carry the
 // noise (1 sigma), the speed offset (up to 0.6 sigma on delta-V and damage) and the fit's own
-// uncertainty; a missed effect gives 4 and more. The limit was 2.0 until 2026-12-21, when the
-// merged code (the planar stuck mode's response from two solves, a change of round-off only, which
-// moves the fit's path) gave 2.03 for O6, the fastest test of its pair and so an extrapolation of
-// the others' fit. 2.5 keeps half the distance to a missed effect: five z of unit variance reach
-// an RMS of 2.5 (chi2 31 for 5) with probability below 1e-5.
-constexpr double kHeldOutRmsZ = 2.5;
+// uncertainty; a missed effect gives 4 and more. 2.0 (chi2 20 for five z of unit variance, a
+// probability of about 1e-3) leaves twice that margin to a missed effect. It was loosened to 2.5
+// on 2026-12-21 when a round-off change moved one fold's single-start fit (O6: 2.03); every fold
+// now refits from several starts with the tie rule of docs/diagnosis.md, and the limit is 2.0
+// again.
+constexpr double kHeldOutRmsZ = 2.0;
 
 const SeriesResult& Result() {
   static const SeriesResult r = [] {
@@ -72,6 +73,8 @@ TEST(SeriesSynthetic, NamesTheSharedEffect) {
   }
   EXPECT_EQ(r.verdict, "explained") << "chi2 " << r.chi2_final << " limit " << r.chi2_limit;
   EXPECT_TRUE(r.discovered.empty()) << "a generic term was discovered on a library truth";
+  // An effect the data carry far above their noise is found on every stability run.
+  EXPECT_EQ(r.selection, "stable") << r.selection_candidates.size() << " selections";
 }
 
 TEST(SeriesSynthetic, RecoversTheSharedFrequency) {
@@ -99,6 +102,7 @@ TEST(SeriesSynthetic, LeaveOneOutPredictsWithinTheNoise) {
       ++n;
     }
     ASSERT_GT(n, 0);
+    std::cout << "held-out RMS z " << t.id << " " << std::sqrt(sum / n) << "\n";
     EXPECT_LT(std::sqrt(sum / n), kHeldOutRmsZ) << t.id;
   }
   // And far better than the base model without the effect predicts them.
@@ -125,6 +129,7 @@ const SeriesResult& BrakedResult() {
     SeriesOptions o;
     o.terms = {kDiscoveryTerms};
     o.max_rounds = 1;
+    o.stability_runs = 0;  // the stability of a selection is proved on the library truth above
     return DiagnoseSeries(cases, o);
   }();
   return r;

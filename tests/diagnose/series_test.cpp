@@ -150,6 +150,7 @@ TEST(SeriesRefusal, TwoModelsOfTheBodysGiveAreNotFittedTogether) {
   o.fit_evaluations = 40;
   o.heldout_evaluations = 10;
   o.parallel = false;
+  o.stability_runs = 0;  // the refusal is of one run; SeriesStability checks the re-runs
   MeasuredCase a{LoadTest("O2"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
   const SeriesResult r = DiagnoseSeries({a, b}, o);
   ASSERT_EQ(r.terms.size(), 1u) << "round 1 added no body term on O2 and O4";
@@ -166,6 +167,84 @@ TEST(SeriesRefusal, TwoModelsOfTheBodysGiveAreNotFittedTogether) {
     EXPECT_FALSE(c.justified);
   }
   EXPECT_TRUE(seen);
+}
+
+SeriesCandidate Fitted(const std::string& term, double delta_bic, int free_parameters) {
+  SeriesCandidate c;
+  c.term = term;
+  c.delta_bic = delta_bic;
+  c.free_parameters = free_parameters;
+  return c;
+}
+
+TEST(SeriesSelectionRule, DbicTiesGoToFewerParametersThenToTheListOrder) {
+  // A dBIC difference below kSeriesBicTie is no evidence: round-off in the fits must not decide.
+  // Inside the tie, the term of fewer free parameters is checked first; among equals the earlier
+  // in the term list; outside it the lower dBIC; a dBIC above -6 is never checked.
+  const double kRoundOff = 1e-6;  // a fit's change under a 2e-7 change of an input (well above)
+  const std::vector<SeriesCandidate> c = {
+      Fitted("body_roll", -228.7, 13),
+      Fitted("sprung_mass_compliance", -228.7 - kRoundOff, 13),
+      Fitted("contact_damping", -228.7 + 0.5 * kSeriesBicTie, 12),
+      Fitted("k_per_test", -240.0, 16),
+      Fitted("rolling_resistance", -3.0, 12),
+  };
+  const std::vector<std::size_t> order = SeriesCheckOrder(c);
+  ASSERT_EQ(order.size(), 4u);
+  EXPECT_EQ(c[order[0]].term, "k_per_test");       // 11 below the rest: not a tie
+  EXPECT_EQ(c[order[1]].term, "contact_damping");  // tied, one parameter fewer
+  EXPECT_EQ(c[order[2]].term, "body_roll");        // tied, equal parameters, earlier in the list
+  EXPECT_EQ(c[order[3]].term, "sprung_mass_compliance");
+  // The round-off the other way round gives the same order.
+  std::vector<SeriesCandidate> flipped = c;
+  flipped[1].delta_bic = -228.7 + kRoundOff;
+  const std::vector<std::size_t> again = SeriesCheckOrder(flipped);
+  ASSERT_EQ(again.size(), order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(again[i], order[i]) << i;
+}
+
+TEST(SeriesStability, EveryRerunIsReportedAndEverySelectionListed) {
+  // Two tests, two terms, small budgets: the reported run and its five perturbations each give a
+  // selection; "stable" when they agree, "undecided" with every selection otherwise.
+  SeriesOptions o;
+  o.terms = {"sprung_mass_compliance", "contact_damping"};
+  o.max_rounds = 1;
+  o.fit_evaluations = 40;
+  o.heldout_evaluations = 10;
+  o.parallel = false;
+  MeasuredCase a{LoadTest("O2"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
+  const SeriesResult r = DiagnoseSeries({a, b}, o);
+  ASSERT_EQ(r.stability.size(), static_cast<std::size_t>(1 + kSeriesStabilityRuns));
+  EXPECT_EQ(r.stability.front().perturbation, "as given");
+  EXPECT_EQ(r.stability.front().terms, r.terms);
+  std::size_t listed = 0;
+  for (const SeriesSelectionCandidate& c : r.selection_candidates) listed += c.runs.size();
+  EXPECT_EQ(listed, r.stability.size());
+  EXPECT_EQ(r.selection, r.selection_candidates.size() == 1 ? "stable" : "undecided");
+  EXPECT_GT(r.stability_model_runs, 0);
+  o.stability_runs = kSeriesStabilityRuns + 1;
+  EXPECT_THROW(DiagnoseSeries({a, b}, o), core::InputError);
+}
+
+TEST(SeriesStability, InputPerturbationIsRoundOffNotNoise) {
+  // The stability runs' inputs move by 1e-9 relative: far below any measurement's uncertainty.
+  // With no term open, the fitted base model's chi2 moves by no more than the fit's own tie.
+  SeriesOptions o;
+  o.terms = {"contact_damping"};
+  o.max_rounds = 1;
+  o.fit_evaluations = 40;
+  o.heldout_evaluations = 10;
+  o.parallel = false;
+  o.stability_runs = 0;
+  MeasuredCase a{LoadTest("O2"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
+  const SeriesResult given = DiagnoseSeries({a, b}, o);
+  o.input_seed = 7;
+  const SeriesResult nudged = DiagnoseSeries({a, b}, o);
+  const double kFitTie = 1.0;  // series.cpp kFitTieChi2
+  EXPECT_NEAR(nudged.chi2_base, given.chi2_base, kFitTie);
+  EXPECT_NE(nudged.tests.front().speed_nominal_kph, given.tests.front().speed_nominal_kph);
+  EXPECT_NEAR(nudged.tests.front().speed_nominal_kph, given.tests.front().speed_nominal_kph,
+              2e-9 * given.tests.front().speed_nominal_kph);
 }
 
 TEST(SeriesInput, OneCaseIsRefused) {
