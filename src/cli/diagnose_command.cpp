@@ -68,6 +68,11 @@ int RunDiagnose(const DiagnoseCommandOptions& options) {
       "%d model runs, %.1f s)\n",
       r.case_id.c_str(), r.effect.c_str(), r.gap_before, r.gap_library, r.gap_after, r.mode.c_str(),
       r.model_kind.c_str(), r.model_runs, r.seconds);
+  for (std::size_t i = 0; i < r.library_effects.size() && i < r.library_stand_ins.size(); ++i) {
+    if (r.library_stand_ins[i].empty()) continue;
+    std::cout << "  library effect " << r.library_effects[i] << ": " << r.library_stand_ins[i]
+              << "\n";
+  }
   std::cout << "  after the library: " << report::VerdictText(r.adequacy_library) << "\n";
   for (const diagnose::Discovered& d : r.discovered) {
     std::string terms;

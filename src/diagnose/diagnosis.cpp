@@ -371,6 +371,33 @@ DiagnosisResult Diagnose(const MeasuredCase& measured, const DiagnoseOptions& op
   } else {
     r.adequacy_library = JudgeScalars(ev.z(current), p_current);
   }
+  // Stand-ins: an effect fitted at a bound of its range or beyond its typical range stands for
+  // something the library does not hold; when every named effect is one, the library has not
+  // explained the case, whatever its chi2 says.
+  const NamedValues library_values = ParametersOf(current, r.effects);
+  bool all_stand_ins = !r.effects.empty();
+  std::string stand_ins;
+  for (const std::string& e : r.effects) {
+    std::vector<double> v;
+    for (const EffectParam& p : FindEffect(e).params) {
+      for (const auto& [name, value] : library_values) {
+        if (name == p.name) v.push_back(value);
+      }
+    }
+    r.library_stand_ins.push_back(StandInReason(e, v));
+    if (r.library_stand_ins.back().empty()) {
+      all_stand_ins = false;
+    } else {
+      stand_ins += (stand_ins.empty() ? "" : "; ") + e + " " + r.library_stand_ins.back();
+      r.warnings.push_back(e + " is a " + r.library_stand_ins.back());
+    }
+  }
+  if (all_stand_ins && r.adequacy_library.explained) {
+    r.adequacy_library.explained = false;
+    r.adequacy_library.verdict = "unexplained";
+    r.adequacy_library.reason =
+        "only stand-ins explain it (" + stand_ins + "); with them: " + r.adequacy_library.reason;
+  }
   r.library_verdict = r.adequacy_library.verdict;
   r.chi2_per_sample_library = r.adequacy_library.chi2_per_sample;
   r.adequacy = r.adequacy_library;

@@ -86,7 +86,11 @@ struct DiagnosisResult {
   std::string effect = "none";               ///< First effect added, or "none".
   std::vector<std::string> effects;          ///< In the order added (final model).
   std::vector<std::string> library_effects;  ///< Named by the library stage.
-  NamedValues parameters;                    ///< Final model: k and the added effects' parameters.
+  /// Per library effect: why it is a stand-in (StandInReason, "stand-in (parameter at bound):
+  /// ..."), "" when its parameters are inside their typical ranges. A case whose library effects
+  /// are all stand-ins is "unexplained" after the library, and discovery runs on top of them.
+  std::vector<std::string> library_stand_ins;
+  NamedValues parameters;  ///< Final model: k and the added effects' parameters.
   double k_scene_N_per_m = 0.0;
   double k_base_N_per_m = 0.0;
   double gap_scene = 0.0;    ///< Scene as given.

@@ -4,6 +4,7 @@
 // every fit adjusts with them is the contact stiffness k (k1 of progressive_stiffness).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +19,14 @@ struct EffectParam {
   double lo = 0.0;         ///< Lower bound [unit of the name].
   double hi = 1.0;         ///< Upper bound.
   bool log_scale = false;  ///< Searched in log space.
+  /// Typical range documented in docs/measured-data.md [unit of the name]; none: only the bounds.
+  std::optional<double> typical_lo, typical_hi;
 };
+
+/// Share of a parameter's unit range (linear or log, as it is searched) within which a fitted
+/// value counts as at a bound: the local fits start with steps of 6 % of the range and stop on
+/// steps of 1e-4, so a value this close was held by the bound, not by the data [-].
+inline constexpr double kStandInBoundShare = 0.01;
 
 struct EffectSpec {
   std::string name;                 ///< "rolling_resistance", ...
@@ -37,6 +45,13 @@ void ApplyEffect(core::Scenario& scenario, const std::string& effect,
 /// InputError for an unknown or missing parameter.
 void ApplyEffectParams(core::Scenario& scenario, const std::string& effect,
                        const std::vector<std::pair<std::string, double>>& params);
+/// Why the fitted `values` (one per EffectSpec::params) make `effect` a stand-in for something
+/// else rather than the effect itself: a parameter within kStandInBoundShare of a bound of its fit
+/// range, or beyond its documented typical range (the label is the same for both), e.g.
+/// "stand-in (parameter at bound): ku_over_k 20 at the upper bound 20" or "stand-in (parameter at
+/// bound): zeta_r 0.86 beyond its typical range 0.2-0.4". "" when no parameter is.
+std::string StandInReason(const std::string& effect, const std::vector<double>& values);
+
 /// Sets the linear contact stiffness k [N/m].
 void SetStiffness(core::Scenario& scenario, double k_N_per_m);
 

@@ -14,17 +14,17 @@ using diagnose::Candidate;
 using diagnose::ChannelData;
 using diagnose::ChannelGap;
 using diagnose::ChannelNoise;
+using diagnose::DiagnosisResult;
 using diagnose::Discovered;
 using diagnose::DiscoveredTerm;
+using diagnose::FinalSceneToml;
 using diagnose::kScalarBicThreshold;
 using diagnose::kSeriesBicThreshold;
-using diagnose::ScalarQuantity;
-using diagnose::ScreenedTerm;
-using diagnose::DiagnosisResult;
-using diagnose::FinalSceneToml;
 using diagnose::NamedValues;
 using diagnose::ResidualWindow;
+using diagnose::ScalarQuantity;
 using diagnose::ScalarRow;
+using diagnose::ScreenedTerm;
 
 namespace {
 
@@ -117,7 +117,11 @@ std::string DiagnosisJson(const DiagnosisResult& r) {
     << ",\n  \"calibration\": " << Str(r.calibration) << ",\n  \"effect\": " << Str(r.effect)
     << ",\n  \"library_effects\": [";
   for (std::size_t i = 0; i < r.library_effects.size(); ++i) {
-    o << (i ? ", " : "") << Str(r.library_effects[i]);
+    const std::string why = i < r.library_stand_ins.size() ? r.library_stand_ins[i] : "";
+    o << (i ? ", " : "") << "{\"name\": " << Str(r.library_effects[i])
+      << ", \"stand_in\": " << (why.empty() ? "false" : "true");
+    if (!why.empty()) o << ", \"why\": " << Str(why);
+    o << "}";
   }
   o << "],\n  \"effects\": [";
   for (std::size_t i = 0; i < r.effects.size(); ++i) o << (i ? ", " : "") << Str(r.effects[i]);
@@ -237,6 +241,10 @@ std::string WriteDiagnosis(const DiagnosisResult& r, const std::filesystem::path
   std::ostringstream md;
   md << "# Diagnosis of " << r.case_id << "\n\n"
      << "Named effect: **" << r.effect << "**";
+  if (!r.library_stand_ins.empty() && !r.library_stand_ins.front().empty() &&
+      !r.library_effects.empty() && r.library_effects.front() == r.effect) {
+    md << " (" << r.library_stand_ins.front() << ")";
+  }
   if (r.effects.size() > 1) {
     md << " (effects added in order:";
     for (const std::string& e : r.effects) md << " " << e;
