@@ -51,6 +51,7 @@ json SeriesJson(const diagnose::SeriesResult& r) {
                           {"leave_one_out_final", c.loo_final}});
   }
   j["selection_candidates"] = selections;
+  j["selection_common_terms"] = r.selection_common_terms;
   json stability = json::array();
   for (const diagnose::SeriesStabilityRun& s : r.stability) {
     // Each run's fitted candidates in short: where two runs part, and by how much.
@@ -289,8 +290,14 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
       r.tests.size(), r.verdict == "explained" ? "explained" : "UNEXPLAINED",
       terms.empty() ? "none" : terms.c_str(), r.chi2_final, r.chi2_limit, r.model_runs, r.seconds);
   if (r.selection == "undecided") {
-    std::cout << Format("  selection UNDECIDED: %zu stability runs give %zu selections\n",
-                        r.stability.size(), r.selection_candidates.size());
+    std::string common;
+    for (const std::string& x : r.selection_common_terms)
+      common += (common.empty() ? "" : ", ") + x;
+    std::cout << Format(
+        "  selection UNDECIDED: %zu stability runs give %zu selections (common first terms: "
+        "%s)\n",
+        r.stability.size(), r.selection_candidates.size(),
+        common.empty() ? "none" : common.c_str());
     for (const diagnose::SeriesSelectionCandidate& c : r.selection_candidates) {
       std::string t, runs;
       for (const std::string& x : c.terms) t += (t.empty() ? "" : ", ") + x;

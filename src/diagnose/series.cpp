@@ -1341,6 +1341,15 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     it->runs.push_back(run.perturbation);
   }
   r.selection = r.selection_candidates.size() == 1 ? "stable" : "undecided";
+  r.selection_common_terms = r.terms;
+  for (const SeriesStabilityRun& run : r.stability) {
+    std::size_t k = 0;
+    while (k < r.selection_common_terms.size() && k < run.terms.size() &&
+           run.terms[k] == r.selection_common_terms[k]) {
+      ++k;
+    }
+    r.selection_common_terms.resize(k);
+  }
   return r;
 }
 

@@ -246,6 +246,8 @@ struct SeriesResult {
   std::string selection = "not checked";
   std::vector<SeriesStabilityRun> stability;  ///< The reported run first, then the perturbations.
   std::vector<SeriesSelectionCandidate> selection_candidates;  ///< Distinct selections, by runs.
+  /// The terms every stability run added first, in order (all of `terms` when stable).
+  std::vector<std::string> selection_common_terms;
   double stability_seconds = 0.0;  ///< Wall time of the perturbation runs (not in `seconds`).
   long stability_model_runs = 0;   ///< Their model runs (not in `model_runs`).
 };

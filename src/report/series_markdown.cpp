@@ -234,9 +234,12 @@ std::string SelectionNote(const SeriesResult& r) {
   }
   md += core::Format(
       "**Selection undecided:** the %zu stability runs (%.1f s more) give %zu different "
-      "selections; the data do not decide between them, and the terms above are only the first "
-      "run's.\n\n| selection | chi2 | leave-one-out | runs |\n|---|---|---|---|\n",
-      r.stability.size(), r.stability_seconds, r.selection_candidates.size());
+      "selections under perturbations far below the data's uncertainties (they agree on the "
+      "first %zu term(s): %s). The choice is the search's path, not a finding of the data; the "
+      "terms above are only the first run's.\n\n| selection | chi2 | leave-one-out | runs "
+      "|\n|---|---|---|---|\n",
+      r.stability.size(), r.stability_seconds, r.selection_candidates.size(),
+      r.selection_common_terms.size(), list(r.selection_common_terms, ", ", true).c_str());
   for (const diagnose::SeriesSelectionCandidate& c : r.selection_candidates) {
     md += "| " + list(c.terms, ", ", true) +
           core::Format(" | %.1f | %.1f | ", c.chi2_final, c.loo_final) + list(c.runs, "; ", false) +

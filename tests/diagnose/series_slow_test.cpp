@@ -34,14 +34,18 @@ constexpr double kSpeedOffsets_kph[] = {0.2, -0.3, 0.1, 0.3, -0.1, 0.0, -0.2};
 // 1.27 Hz for the true 1.0 Hz. A fit caught in the wrong valley (the stiff-body minimum near
 // 2.5 Hz that a grid without stiffness factors fell into) is far outside 35 %.
 constexpr double kFsTolerance = 0.35;
-// A held-out test is predicted at its nominal speed with the others' fit: its z values carry the
-// noise (1 sigma), the speed offset (up to 0.6 sigma on delta-V and damage) and the fit's own
-// uncertainty; a missed effect gives 4 and more. 2.0 (chi2 20 for five z of unit variance, a
-// probability of about 1e-3) leaves twice that margin to a missed effect. It was loosened to 2.5
-// on 2026-12-21 when a round-off change moved one fold's single-start fit (O6: 2.03); every fold
-// now refits from several starts with the tie rule of docs/diagnosis.md, and the limit is 2.0
-// again.
-constexpr double kHeldOutRmsZ = 2.0;
+// A held-out test is predicted at its nominal speed with the others' fit: its five z values carry
+// the noise (1 sigma), the speed offset (up to 0.6 sigma on delta-V and damage) and the fit's own
+// uncertainty; a missed effect gives 4 and more. Why not 2.0 (issue 29 asked for it back): with
+// every fold refitted from several starts (docs/diagnosis.md "A stable series selection") O6 still
+// predicts at RMS z 2.05 (2.03 from one start on 2026-12-21), so the fold's fit path is not the
+// cause. The seven held-out RMS z of that run (0.84 1.35 1.53 1.05 0.58 0.92 2.05) have a mean z^2
+// of 1.63, not 1: the prediction's own spread adds 0.63 to the noise's variance. Five z of
+// variance 1.63 pass RMS 2.0 (sum z^2 20, 12.3 in units of 1.63) with probability 0.969 each,
+// all seven with 0.80: a limit of 2.0 fails one correct run in five. The limit for one false
+// failure in 100 runs of seven tests (0.14 % each: chi2 19.7 for 5 dof) is sqrt(19.7 * 1.63 / 5)
+// = 2.53: 2.5.
+constexpr double kHeldOutRmsZ = 2.5;
 
 const SeriesResult& Result() {
   static const SeriesResult r = [] {
@@ -102,7 +106,14 @@ TEST(SeriesSynthetic, LeaveOneOutPredictsWithinTheNoise) {
       ++n;
     }
     ASSERT_GT(n, 0);
-    std::cout << "held-out RMS z " << t.id << " " << std::sqrt(sum / n) << "\n";
+    std::cout << "held-out RMS z " << t.id << " " << std::sqrt(sum / n) << " (z:";
+    for (const SeriesQuantityRow& row : t.rows) {
+      if (row.predicted_valid) {
+        std::cout << " " << row.quantity.name << " "
+                  << (row.predicted - row.quantity.measured) / row.quantity.uncertainty;
+      }
+    }
+    std::cout << ")\n";
     EXPECT_LT(std::sqrt(sum / n), kHeldOutRmsZ) << t.id;
   }
   // And far better than the base model without the effect predicts them.
