@@ -15,7 +15,11 @@
 // justified when the series dBIC is below -kScalarBicThreshold and the leave-one-test-out score
 // (fit on the others, predict the held-out test at its nominal speed; its k from its pair, or
 // tuned to its damage length when k is per test) improves. The verdict compares the final chi2
-// with the 95 % point of chi2 for its degrees of freedom.
+// with the 95 % point of chi2 for its degrees of freedom. Every fit and fold starts from several
+// points, and ties (fits within chi2 1, candidates within dBIC kSeriesBicTie, held-out scores
+// within 2) are broken by a fixed order rather than by round-off; the whole search is then re-run
+// on kSeriesStabilityRuns perturbations, and a selection they do not all give is "undecided"
+// (docs/diagnosis.md "A stable series selection").
 #pragma once
 
 #include <functional>
