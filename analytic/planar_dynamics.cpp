@@ -50,6 +50,38 @@ VehicleResponse AffineResponse(const VehicleResponse& r0, const VehicleResponse&
   return r;
 }
 
+/// The brush tires replace the grip constraint; a second lateral tire law (the diagnosis' tire-law
+/// terms, synth's cornering tires) would act beside them: refused.
+void RefuseSecondTireLaw(const core::Scenario& scenario) {
+  const core::EffectsParams& e = scenario.effects;
+  if (e.CorneringOn()) {
+    throw core::InputError(scenario.source_file + ": effects.cornering_coefficient_per_rad",
+                           std::to_string(e.cornering_coefficient_per_rad),
+                           "0 (off) with tires.model = \"brush\", which has its own cornering "
+                           "stiffness (tires.cornering_coefficient_per_rad)");
+  }
+  for (const core::GenericTerm& t : e.terms) {
+    if (!core::IsLawPlace(t.place) || t.place == core::TermPlace::kContactFriction) continue;
+    throw core::InputError(scenario.source_file + ": effects." + core::PlaceKey(t.place),
+                           "\"" + core::FormatTerms(e.terms, t.place) + "\"",
+                           "no tire-law term with tires.model = \"brush\" (the brush law is the "
+                           "tires' lateral law)");
+  }
+}
+
+/// One axle's brush constants from the [tires] section and its static load (brush_tire.h).
+BrushAxle BrushAxleOf(const core::TireParams& tires, double load_N) {
+  BrushAxle b;
+  b.cornering_N_per_rad = tires.cornering_coefficient_per_rad * load_N;
+  b.relaxation_m = tires.relaxation_length_m;
+  const double spring_N_per_m = b.cornering_N_per_rad / b.relaxation_m;
+  const double axle_mass_kg = load_N / core::units::kG_mps2;
+  b.damping_N_s_per_m =
+      2.0 * tires.standstill_damping_ratio * std::sqrt(spring_N_per_m * axle_mass_kg);
+  b.fade_speed_mps = tires.damping_fade_speed_mps;
+  return b;
+}
+
 }  // namespace
 
 PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPairGeometry& geometry,
@@ -67,6 +99,16 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
   }
   const core::VehicleParams* vehicles[2] = {&scenario.bullet, &scenario.target};
+  brush_ = scenario.tires.Brush();
+  if (brush_) {
+    RefuseSecondTireLaw(scenario);
+    for (int v = 0; v < 2; ++v) {
+      const AxleLoads loads = StaticAxleLoads(axle_model_[v]);
+      for (int a = 0; a < 2; ++a) {
+        brush_axle_[v][a] = BrushAxleOf(scenario.tires, loads[a]);
+      }
+    }
+  }
   if (effects_.BodyRollOn() && effects_.SprungOn()) {
     throw core::InputError(scenario.source_file + ": effects.sprung_frequency_hz",
                            std::to_string(effects_.sprung_frequency_hz) + " Hz",
@@ -80,8 +122,13 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
           BodyRollModel::Of(*vehicles[v], scenario.suspension.ride[v], scenario.suspension,
                             scenario.source_file + ": suspension.ride_frequency_hz (" + key + ")");
     }
-    rolling_limit_N_[v] =
-        effects_.rolling_resistance_c_rr * vehicles[v]->mass_kg * core::units::kG_mps2;
+    // A coasting car in a run to rest rolls against the tires' rolling resistance (docs/tires.md);
+    // the effect, when on, is the diagnosis' own and replaces it.
+    const double c_rr = effects_.RollingOn() ? effects_.rolling_resistance_c_rr
+                        : scenario.solver.run_to_rest && !driver_[v].Any()
+                            ? scenario.tires.rolling_resistance
+                            : 0.0;
+    rolling_limit_N_[v] = c_rr * vehicles[v]->mass_kg * core::units::kG_mps2;
     if (effects_.SprungOn()) {
       sprung_[v] = SprungMassModel::Of(vehicles[v]->mass_kg, effects_.sprung_frequency_hz,
                                        effects_.sprung_damping_ratio);
@@ -118,6 +165,52 @@ AxleLoads PlanarDynamics::AxleLoadsAt(int vehicle, const PlanarState& /*state*/,
                                       double tire_fx_N) const {
   const AxleModel& am = axle_model_[vehicle];
   return WithLongitudinalTransfer(StaticAxleLoads(am), am, tire_fx_N);
+}
+
+BrushAxleForces PlanarDynamics::BrushAxles(int v, const PlanarState& state, double t_s,
+                                           const std::array<double, 2>& limit_N,
+                                           const std::array<double, 2>& wheel_fx_N,
+                                           const std::array<bool, 2>& sliding,
+                                           const std::array<double, 2>& slide_fy_N) const {
+  const int o = 6 * v;
+  const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
+  const AxleModel& am = axle_model_[v];
+  const double axle_vy[2] = {vl + r * am.a_m, vl - r * am.b_m};
+  const double steer_rad = driver_[v].SteerOn() ? driver_[v].Steer_rad(t_s) : 0.0;
+  BrushAxleForces out;
+  for (int a = 0; a < 2; ++a) {
+    const double delta = a == 0 ? steer_rad : 0.0;
+    const double c = std::cos(delta), s = std::sin(delta);
+    // The axle's velocity in its wheels' frame (x along the wheel, y to its right).
+    const double u_w = u * c + axle_vy[a] * s, v_w = -u * s + axle_vy[a] * c;
+    const double y = state[DeflectionIndex(v, a)];
+    if (sliding[a]) {
+      // Locked wheels slide along their velocity (slide_fy_N, body frame); the tread relaxes
+      // over one relaxation length of sliding travel.
+      out.lateral[a] = {false, slide_fy_N[a]};
+      out.fx_N += wheel_fx_N[a];
+      out.deflection_rate_mps[a] =
+          -(std::abs(u_w) + std::abs(v_w)) / brush_axle_[v][a].relaxation_m * y;
+      continue;
+    }
+    const BrushResult b = EvaluateBrush(brush_axle_[v][a], y, u_w, v_w, limit_N[a]);
+    out.lateral[a] = {false, wheel_fx_N[a] * s + b.force_N * c};
+    out.fx_N += wheel_fx_N[a] * c - b.force_N * s;
+    out.deflection_rate_mps[a] = b.deflection_rate_mps;
+  }
+  return out;
+}
+
+double PlanarDynamics::TireEnergy_J(const PlanarState& state) const {
+  if (!brush_) return 0.0;
+  double energy_J = 0.0;
+  for (int v = 0; v < 2; ++v) {
+    const double limit_N[2] = {axle_model_[v].front_limit_N, axle_model_[v].rear_limit_N};
+    for (int a = 0; a < 2; ++a) {
+      energy_J += BrushEnergy_J(brush_axle_[v][a], state[DeflectionIndex(v, a)], limit_N[a]);
+    }
+  }
+  return energy_J;
 }
 
 ContactFrames PlanarDynamics::Frames(const PlanarState& state) const {
@@ -203,15 +296,29 @@ void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMod
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
                                              const PlanarMode& mode, double t_s,
-                                             const BodyWrench& w, double offset_m,
+                                             const BodyWrench& wrench, double offset_m,
                                              double contact_roll_Nm) const {
-  if (DriverOn(v)) return SolveDrivenVehicle(v, state, mode, t_s, w);
+  if (DriverOn(v)) return SolveDrivenVehicle(v, state, mode, t_s, wrench);
   const int o = 6 * v;
   const double u = state[o + 3], vl = state[o + 4], r = state[o + 5];
   const AxleModel& am = axle_model_[v];
   VehicleResponse out;
   const bool sprung = effects_.SprungOn();
   double e = 0.0, e_rate = 0.0;
+  // Brush tires: the axles' forces follow from the state; they join the wrench and replace the
+  // grip solve's modes (every axle a known force).
+  BrushAxleForces tire;
+  BodyWrench w = wrench;
+  if (brush_) {
+    tire = BrushAxles(v, state, t_s, {am.front_limit_N, am.rear_limit_N}, {0.0, 0.0});
+    w.fx_N += tire.fx_N;
+    out.deflection_rate_mps = tire.deflection_rate_mps;
+    out.tire_fx_N = tire.fx_N;
+  }
+  auto solve = [&](const AxleModel& model, const BodyWrench& on) {
+    return brush_ ? SolveAxleForces(model, tire.lateral, on, u, r)
+                  : SolveAxleForces(model, mode.axle[v][0], mode.axle[v][1], on, u, r);
+  };
   if (effects_.BodyRollOn()) {
     // Table 1 on the roll axis' point with the roll equation eliminated (body_roll.h).
     const BodyRollModel& rm = roll_[v];
@@ -222,15 +329,13 @@ VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
     axis.mass_kg = c.effective_mass_kg;
     // The contact moment is about the contact frame; about the axis point it gains -e*F_x.
     const BodyWrench on_axis{w.fx_N, c.lateral_force_N, w.mz_Nm - offset_m * w.fx_N};
-    static_cast<AxleResponse&>(out) =
-        SolveAxleForces(axis, mode.axle[v][0], mode.axle[v][1], on_axis, u, r);
+    static_cast<AxleResponse&>(out) = solve(axis, on_axis);
     out.e_ddot_mps2 = c.RollAcceleration(out.ay_mps2, rm.AxisInertia_kgm2());
     // The CG moves along body y by h sin(phi): its rate enters the longitudinal balance.
     e_rate = rm.Arm_m() * std::cos(phi) * phi_rate;
     out.ax_mps2 = (w.fx_N + 2.0 * am.mass_kg * r * e_rate) / am.mass_kg;
   } else if (!sprung) {
-    static_cast<AxleResponse&>(out) =
-        SolveAxleForces(am, mode.axle[v][0], mode.axle[v][1], w, u, r);
+    static_cast<AxleResponse&>(out) = solve(am, w);
   } else {
     // Wheels: Table 1 with the unsprung mass under the suspension force; limits from total weight.
     const SprungMassModel& sm = sprung_[v];
@@ -241,8 +346,7 @@ VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
     wheels.mass_kg = sm.unsprung_kg;
     // The contact moment is about the body CG; about the wheels' reference it gains -e*F_x.
     const BodyWrench on_wheels{w.fx_N, suspension_N, w.mz_Nm - offset_m * w.fx_N};
-    static_cast<AxleResponse&>(out) =
-        SolveAxleForces(wheels, mode.axle[v][0], mode.axle[v][1], on_wheels, u, r);
+    static_cast<AxleResponse&>(out) = solve(wheels, on_wheels);
     out.ax_mps2 = (w.fx_N + 2.0 * sm.sprung_kg * r * e_rate) / am.mass_kg;
     out.e_ddot_mps2 = (w.fy_N - suspension_N) / sm.sprung_kg - out.v_dot_mps2 - (u - r * e) * r;
   }
@@ -355,20 +459,35 @@ VehicleResponse PlanarDynamics::SolveDrivenVehicle(int v, const PlanarState& sta
     out.stop_event = braking ? mode.travel[v] * u : 1.0;
   }
   BodyWrench with_tires = w;
-  with_tires.fx_N += fx[0] + fx[1];
   const double loads[2] = {load(0, x_total), load(1, x_total)};
   const AxleModel circles =
       am.WithLimits(LateralLimit_N(mu, loads[0], fx[0]), LateralLimit_N(mu, loads[1], fx[1]));
   std::array<AxleLateral, 2> lateral;
   const double limit[2] = {circles.front_limit_N, circles.rear_limit_N};
+  if (brush_) {
+    // Brush tires: the lateral force of each rolling axle from its deflection within what the
+    // friction circle leaves; a locked axle slides along its velocity as with Coulomb tires.
+    const std::array<bool, 2> sliding = {mode.tire[v][0] == TireMode::kSliding,
+                                         mode.tire[v][1] == TireMode::kSliding};
+    const BrushAxleForces t =
+        BrushAxles(v, state, t_s, {limit[0], limit[1]}, fx, sliding, slide_fy);
+    lateral = t.lateral;
+    with_tires.fx_N += t.fx_N;
+    out.deflection_rate_mps = t.deflection_rate_mps;
+    out.tire_fx_N = t.fx_N;
+  } else {
+    with_tires.fx_N += fx[0] + fx[1];
+  }
   for (int a = 0; a < 2; ++a) {
-    if (mode.tire[v][a] == TireMode::kSliding) {
-      lateral[a] = {false, slide_fy[a]};
-    } else if (circles.TiresOff()) {
-      lateral[a] = {false, 0.0};
-    } else {
-      lateral[a].grip = mode.axle[v][a] == AxleMode::kGrip;
-      lateral[a].force_N = lateral[a].grip ? 0.0 : SlipSign(mode.axle[v][a]) * limit[a];
+    if (!brush_) {  // the brush law has set lateral[a]
+      if (mode.tire[v][a] == TireMode::kSliding) {
+        lateral[a] = {false, slide_fy[a]};
+      } else if (circles.TiresOff()) {
+        lateral[a] = {false, 0.0};
+      } else {
+        lateral[a].grip = mode.axle[v][a] == AxleMode::kGrip;
+        lateral[a].force_N = lateral[a].grip ? 0.0 : SlipSign(mode.axle[v][a]) * limit[a];
+      }
     }
     out.axle_fx_N[a] = fx[a];
     out.axle_load_N[a] = loads[a];
@@ -504,6 +623,8 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
     e.derivative[o + 5] = resp.r_dot_radps2;
     e.derivative[kRigidStateSize + 2 * v] = state[kRigidStateSize + 2 * v + 1];
     e.derivative[kRigidStateSize + 2 * v + 1] = resp.e_ddot_mps2;
+    e.derivative[DeflectionIndex(v, 0)] = resp.deflection_rate_mps[0];
+    e.derivative[DeflectionIndex(v, 1)] = resp.deflection_rate_mps[1];
     double& roll_event = e.event[kBulletRoll + v];
     switch (mode.roll[v]) {
       case RollMode::kForward:
@@ -525,8 +646,10 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
     const double axle_limit[2] = {am.front_limit_N, am.rear_limit_N};
     for (int a = 0; a < 2; ++a) {
       double& g = e.event[2 * v + a];
-      if (am.TiresOff() || mode.tire[v][a] == TireMode::kSliding) {
-        g = 1.0;  // a sliding axle's lateral force follows its velocity: no lateral state
+      if (brush_ || am.TiresOff() || mode.tire[v][a] == TireMode::kSliding) {
+        // A sliding axle's lateral force follows its velocity, a brush axle's its deflection: no
+        // grip or slip mode to switch.
+        g = 1.0;
       } else if (mode.axle[v][a] == AxleMode::kGrip) {
         g = (DriverOn(v) ? resp.lateral_limit_N[a] : axle_limit[a]) - std::abs(axle_force[a]);
       } else {

@@ -28,6 +28,7 @@
 #include <memory>
 
 #include "analytic/body_roll.h"
+#include "analytic/brush_tire.h"
 #include "analytic/contact_geometry.h"
 #include "analytic/contact_law.h"
 #include "analytic/generic_force_terms.h"
@@ -41,9 +42,15 @@
 namespace sideswipe::analytic {
 
 /// bullet (x, y, psi, u, v, r), target (same), then the body offsets (e, de/dt) of bullet, target
-/// (body roll: the roll angles and rates (phi, dphi/dt)).
-inline constexpr int kStateSize = 16;
+/// (body roll: the roll angles and rates (phi, dphi/dt)), then the brush tires' lateral deflections
+/// (bullet front, rear, target front, rear; brush_tire.h; zero with the Coulomb tires).
+inline constexpr int kStateSize = 20;
 inline constexpr int kRigidStateSize = 12;  ///< States of the rigid-body model (no body offsets).
+inline constexpr int kBodyStateSize = 16;   ///< ... with the body offsets or roll.
+/// Index of the tire deflection of `vehicle`'s `axle` (0 front, 1 rear).
+inline constexpr int DeflectionIndex(int vehicle, int axle) {
+  return kBodyStateSize + 2 * vehicle + axle;
+}
 using PlanarState = Eigen::Matrix<double, kStateSize, 1>;
 
 /// Which contact model couples the vehicles.
@@ -118,6 +125,17 @@ struct VehicleResponse : AxleResponse {
   std::array<double, 2> tire_event{1.0, 1.0};       ///< kBulletFrontTire.. of this vehicle.
   double stop_event = 1.0;                          ///< kBulletStop of this vehicle.
   double hold_force_N = 0.0;  ///< Held: the brakes' share of the holding force.
+  /// Brush tires: dy/dt of each axle's tread deflection [m/s], and the tires' total body-x force
+  /// [N] (the steered wheel's lateral force has a body-x part).
+  std::array<double, 2> deflection_rate_mps{0.0, 0.0};
+  double tire_fx_N = 0.0;
+};
+
+/// Brush tires: both axles' forces in the body frame and their deflection rates.
+struct BrushAxleForces {
+  std::array<AxleLateral, 2> lateral;  ///< Body-y force of each axle (never a grip).
+  double fx_N = 0.0;                   ///< Total body-x force of both axles [N].
+  std::array<double, 2> deflection_rate_mps{0.0, 0.0};
 };
 
 /// Everything known at one (state, mode).
@@ -179,10 +197,27 @@ class PlanarDynamics {
   double rolling_limit_N(int vehicle) const { return rolling_limit_N_[vehicle]; }
   /// Deepest overlap so far (hysteresis memory) [m].
   double max_overlap_m() const { return contact_law_.max_overlap_m(); }
-  /// State components the integrator's error norm counts (12 without body offsets or roll).
+  /// State components the integrator's error norm counts (12 without body offsets or roll, all
+  /// with the brush tires).
   int NormSize() const {
-    return effects_.SprungOn() || effects_.BodyRollOn() ? kStateSize : kRigidStateSize;
+    if (brush_) return kStateSize;
+    return effects_.SprungOn() || effects_.BodyRollOn() ? kBodyStateSize : kRigidStateSize;
   }
+  /// The brush tires are on (core::TireParams::kBrush).
+  bool brush() const { return brush_; }
+  /// `vehicle` rolls against a rolling resistance (the effect, or a coasting car's in a run to
+  /// rest).
+  bool RollingOn(int vehicle) const { return rolling_limit_N_[vehicle] > 0.0; }
+  /// The energy the brush tires' treads store at `state` (static loads; 0 with Coulomb tires) [J].
+  double TireEnergy_J(const PlanarState& state) const;
+  /// The brush axles of `vehicle` at `state` and time `t_s`: `limit_N` is each axle's lateral
+  /// friction limit, `wheel_fx_N` each axle's longitudinal force along its wheel, `sliding` the
+  /// axles whose wheels are locked (their `slide_fy_N` body-y force is taken as it is).
+  BrushAxleForces BrushAxles(int vehicle, const PlanarState& state, double t_s,
+                             const std::array<double, 2>& limit_N,
+                             const std::array<double, 2>& wheel_fx_N,
+                             const std::array<bool, 2>& sliding = {false, false},
+                             const std::array<double, 2>& slide_fy_N = {0.0, 0.0}) const;
   /// The roll constants of `vehicle` (body roll on).
   const BodyRollModel& roll_model(int vehicle) const { return roll_[vehicle]; }
   /// The bodies as the contact sees them at `state`.
@@ -243,6 +278,8 @@ class PlanarDynamics {
   double unrolled_height_m_ = 0.0;  ///< Body roll: the contact height of the unrolled bodies [m].
   ExtraForces extra_;  ///< Generic terms and the truth effects (generic_force_terms.h).
   std::array<core::DriverInputs, 2> driver_;
+  bool brush_ = false;
+  std::array<std::array<BrushAxle, 2>, 2> brush_axle_{};  ///< [vehicle][axle]
 };
 
 }  // namespace sideswipe::analytic

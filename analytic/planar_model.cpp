@@ -15,6 +15,8 @@
 // through zero) is a located event.
 #include "analytic/planar_model.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -37,6 +39,9 @@ constexpr double kRootTimeTolerance_s = 1e-10;  // event location accuracy in ti
 constexpr int kMaxRootEvaluations = 100;        // event location budget
 constexpr int kMaxModeIterations = 12;          // consistency passes after an event
 constexpr double kRestSpeed_mps = 1e-6;         // "at rest" for the end condition
+/// "At rest" in a run to rest (docs/model.md "Run to rest"): every point of the car slower than
+/// 1 cm/s. A car that slow against 0.012 g of rolling resistance stops within 0.1 s and 0.5 mm.
+constexpr double kRunToRestSpeed_mps = 0.01;
 
 const char* kVehicleName[2] = {"bullet", "target"};
 const char* kAxleName[2] = {"front", "rear"};
@@ -96,7 +101,8 @@ class PlanarRun {
       const PlanarBodyState& b = v == 0 ? setup.bullet : setup.target;
       y_.segment<6>(6 * v) << b.x_m, b.y_m, b.psi_rad, b.u_mps, b.v_mps, b.r_radps;
       v0_[v] = core::BodyToInertial(b.psi_rad, b.u_mps, b.v_mps);
-      if (dyn_.effects().RollingOn()) {
+      psi0_[v] = b.psi_rad;
+      if (dyn_.RollingOn(v)) {
         mode_.roll[v] = b.u_mps > 0.0   ? RollMode::kForward
                         : b.u_mps < 0.0 ? RollMode::kBackward
                                         : RollMode::kRest;
@@ -121,7 +127,7 @@ class PlanarRun {
     traj_.has_forces = options_.record_forces;
     traj_.has_pulse = true;
     const auto expected_samples =
-        static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) + 2;
+        static_cast<std::size_t>(sc_.solver.LongestRun_s() * sc_.solver.output_hz) + 2;
     if (options_.recording == core::Recording::kSamples) traj_.samples.reserve(expected_samples);
     if (options_.recording == core::Recording::kSummary) {
       traj_.reduction.Reset(sc_.solver.output_hz, expected_samples);
@@ -148,8 +154,14 @@ class PlanarRun {
             << h << " s); raise solver.max_steps or shorten the run";
         throw core::ModelError(msg.str());
       }
-      if (t >= sp.end_time_s * (1.0 - 1e-12)) break;
-      h = std::min({h, sp.max_step_s, sp.end_time_s - t});
+      const double t_end = RunEnd_s();
+      if (t >= t_end * (1.0 - 1e-12)) {
+        if (sp.run_to_rest && traj_.key.separated && !IsActive(mode_.contact)) {
+          traj_.key.end_reason = "time limit";
+        }
+        break;
+      }
+      h = std::min({h, sp.max_step_s, t_end - t});
       // Crush model: EDSMAC's collision step while the surfaces slide faster than ZETAV (the crush
       // grows); creeping below ZETAV, the error control alone sets the step.
       if (dyn_.smac() && IsActive(mode_.contact) && mode_.contact != ContactMode::kStuck) {
@@ -217,13 +229,19 @@ class PlanarRun {
         Track(t, e0);
         h = std::max(h, 1e-6);
       }
-      if (traj_.key.separated && !IsActive(mode_.contact) &&
+      TrackMotion(t);
+      if (!sp.run_to_rest && traj_.key.separated && !IsActive(mode_.contact) &&
           t - traj_.key.separation_t_s >= sp.separation_hold_s) {
         traj_.key.end_reason = "vehicles stayed apart for the separation hold time";
         break;
       }
-      if (!IsActive(mode_.contact) && AtRest()) {
+      if (!sp.run_to_rest && !IsActive(mode_.contact) && AtRest()) {
         traj_.key.end_reason = "both vehicles at rest";
+        break;
+      }
+      if (sp.run_to_rest && rest_since_s_[0] && rest_since_s_[1]) {
+        traj_.key.end_reason = IsActive(mode_.contact) ? "both vehicles at rest, still in contact"
+                                                       : "both vehicles at rest";
         break;
       }
       if (options_.recording == core::Recording::kKeyInstants &&
@@ -236,6 +254,15 @@ class PlanarRun {
     }
     traj_.key.peak_normal_force_N = peak_normal_N_;
     traj_.key.peak_overlap_m = peak_overlap_m_;
+    for (int v = 0; v < 2; ++v) {
+      traj_.key.rest[v].reset();
+      if (!rest_since_s_[v]) continue;
+      traj_.key.rest[v] =
+          core::RestPose{y_[6 * v], y_[6 * v + 1], y_[6 * v + 2], *rest_since_s_[v]};
+    }
+    traj_.key.max_yaw_change_rad = max_yaw_change_rad_;
+    traj_.key.end_normal_force_N =
+        IsActive(mode_.contact) ? dyn_.Evaluate(y_, mode_, t_).normal_N : 0.0;
     if (const SmacContact* smac = dyn_.smac()) {
       traj_.target_crush = smac->TargetSideProfile();
       traj_.bullet_crush = smac->BulletCornerProfile();
@@ -307,6 +334,34 @@ class PlanarRun {
     }
   }
 
+  /// Where the run must end [s]: end_time_s, or in a run to rest after separation, the rest time
+  /// limit after it.
+  double RunEnd_s() const {
+    const core::SolverParams& sp = sc_.solver;
+    if (sp.run_to_rest && traj_.key.separated && !IsActive(mode_.contact)) {
+      return traj_.key.separation_t_s + sp.rest_time_limit_s;
+    }
+    return sp.end_time_s;
+  }
+
+  /// Each vehicle's largest yaw change, and since when it has been at rest (run to rest: every
+  /// point of it slower than kRunToRestSpeed_mps).
+  void TrackMotion(double t) {
+    for (int v = 0; v < 2; ++v) {
+      max_yaw_change_rad_[v] = std::max(max_yaw_change_rad_[v], std::abs(y_[6 * v + 2] - psi0_[v]));
+      const double corner_m = 0.5 * std::hypot(v == 0 ? sc_.bullet.length_m : sc_.target.length_m,
+                                               v == 0 ? sc_.bullet.width_m : sc_.target.width_m);
+      const double speed_mps =
+          std::hypot(y_[6 * v + 3], y_[6 * v + 4]) + std::abs(y_[6 * v + 5]) * corner_m;
+      const double rest_mps = sc_.solver.run_to_rest ? kRunToRestSpeed_mps : kRestSpeed_mps;
+      if (speed_mps > rest_mps) {
+        rest_since_s_[v].reset();
+      } else if (!rest_since_s_[v]) {
+        rest_since_s_[v] = t;
+      }
+    }
+  }
+
   bool AtRest() const {
     for (int v = 0; v < 2; ++v) {
       if (std::hypot(y_[6 * v + 3], y_[6 * v + 4]) > kRestSpeed_mps) return false;
@@ -322,6 +377,9 @@ class PlanarRun {
         std::ostringstream msg;
         if (i < kRigidStateSize) {
           msg << "planar model: the " << kVehicleName[i / 6] << " " << kNames[i % 6];
+        } else if (i >= kBodyStateSize) {
+          msg << "planar model: the " << kVehicleName[(i - kBodyStateSize) / 2] << " "
+              << kAxleName[(i - kBodyStateSize) % 2] << " tire deflection";
         } else {
           msg << "planar model: the " << kVehicleName[(i - kRigidStateSize) / 2]
               << (dyn_.effects().BodyRollOn() ? " body roll" : " body offset");
@@ -466,7 +524,7 @@ class PlanarRun {
       bool changed = false;
       for (int v = 0; v < 2; ++v) {
         const AxleModel& am = dyn_.axle_model(v);
-        if (am.TiresOff()) continue;
+        if (am.TiresOff() || dyn_.brush()) continue;  // the brush law has no grip or slip mode
         const double force[2] = {e.vehicle[v].front_force_N, e.vehicle[v].rear_force_N};
         const bool driven = dyn_.DriverOn(v);
         const double limit[2] = {driven ? e.vehicle[v].lateral_limit_N[0] : am.front_limit_N,
@@ -631,6 +689,9 @@ class PlanarRun {
   bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass
   double peak_normal_N_ = 0.0;
   double peak_overlap_m_ = 0.0;
+  double psi0_[2] = {0.0, 0.0};                         // headings at t = 0 [rad]
+  std::array<double, 2> max_yaw_change_rad_{0.0, 0.0};  // TrackMotion
+  std::array<std::optional<double>, 2> rest_since_s_;   // TrackMotion: at rest since [s]
 };
 
 }  // namespace

@@ -32,6 +32,10 @@ double DriverInputs::DriveForce_N(double t_s) const {
   return Active(t_s) ? DriveDemand_N(t_s) : 0.0;
 }
 
+double DriverInputs::Steer_rad(double t_s) const {
+  return steer_table_s_rad.empty() ? steer_rad : InterpolateRows(steer_table_s_rad, t_s);
+}
+
 double DriverInputs::PeakBrake_mps2() const {
   double peak = brake_mps2;
   for (const auto& row : brake_table_s_mps2) peak = std::max(peak, row.second);

@@ -33,10 +33,19 @@ struct DriverInputs {
   /// mu times its load along its sliding velocity, or holds while the car is at rest.
   bool brakes_locked = false;
   std::string source;  ///< "file: bullet.driver" for messages ("" when not given).
+  /// Front-wheel steering angle [rad], positive to the right (body y) (steer_deg); acts over the
+  /// whole run, not only in the window of brakes and drive. Needs the brush tires.
+  double steer_rad = 0.0;
+  /// Steering in time, (t [s], angle [rad]) rows (steer_deg_table); replaces steer_rad when given.
+  std::vector<std::pair<double, double>> steer_table_s_rad;
 
   bool BrakesOn() const { return brakes_locked || brake_mps2 > 0.0 || !brake_table_s_mps2.empty(); }
   bool DriveOn() const { return drive_force_N > 0.0 || !drive_table_s_N.empty(); }
+  /// Brakes or drive (the longitudinal inputs the driven-vehicle solve handles).
   bool Any() const { return BrakesOn() || DriveOn(); }
+  bool SteerOn() const { return steer_rad != 0.0 || !steer_table_s_rad.empty(); }
+  /// Front-wheel angle at t [rad].
+  double Steer_rad(double t_s) const;
   /// The inputs act at time t (inside [start_s, end_s)).
   bool Active(double t_s) const { return t_s >= start_s && t_s < end_s; }
   /// Braking demand at t from the constant or the table, whatever the window [m/s^2].

@@ -195,7 +195,9 @@ DriverInputs LoadDriverInputs(const std::string& scene_path, std::string_view ve
     const std::string repr = Repr(node);
     const std::string_view base = k.spec->base;
     if (k.table) {
-      (base == "brake" ? d.brake_table_s_mps2 : d.drive_table_s_N) = ReadTable(entry, k);
+      (base == "brake"   ? d.brake_table_s_mps2
+       : base == "steer" ? d.steer_table_s_rad
+                         : d.drive_table_s_N) = ReadTable(entry, k);
     } else if (k.spec->type == ValueType::kNumber) {
       const std::optional<double> value = AsNumber(node);
       if (!value) throw InputError(entry.where, repr, "a number");
@@ -205,6 +207,7 @@ DriverInputs LoadDriverInputs(const std::string& scene_path, std::string_view ve
       if (base == "drive_force") d.drive_force_N = si;
       if (base == "start") d.start_s = si;
       if (base == "end") d.end_s = si;
+      if (base == "steer") d.steer_rad = si;
     } else if (k.spec->type == ValueType::kString) {
       const auto* text = node.as_string();
       if (text == nullptr || (text->get() != "front" && text->get() != "rear")) {

@@ -66,8 +66,26 @@ struct ContactParams {
   double mu_slide = 0.5;  ///< Inter-vehicle sliding friction coefficient [-] (paper eq. 2).
 };
 
+/// The tire-ground law ([tires] section; docs/tires.md). kCoulomb is the paper's (Table 1: an axle
+/// grips with infinite lateral stiffness up to mu*W_axle, then slips at it); kBrush is the brush
+/// model of analytic/brush_tire.h (Fiala's law with a relaxation length): slip angles, cornering
+/// force, steering.
 struct TireParams {
+  enum class Model { kCoulomb, kBrush };
+  Model model = Model::kCoulomb;
   double mu = 0.6;  ///< Tire-ground friction coefficient [-] (paper eq. 4; 0 turns tires off).
+  /// Brush: cornering stiffness per unit axle load, C_alpha / N [1/rad] (estimate, docs/tires.md).
+  double cornering_coefficient_per_rad = 10.0;
+  /// Brush: relaxation length of the lateral deflection [m] (estimate, docs/tires.md).
+  double relaxation_length_m = 0.5;
+  /// Brush: damping ratio of an axle's lateral tire spring at standstill, faded out linearly up to
+  /// damping_fade_speed_mps [-] (estimate, docs/tires.md).
+  double standstill_damping_ratio = 0.5;
+  double damping_fade_speed_mps = 2.0;  ///< Speed where the standstill damping is gone [m/s].
+  /// Rolling resistance of a car that coasts in a run to rest (no driver section), c_rr [-]
+  /// (estimate, docs/tires.md).
+  double rolling_resistance = 0.012;
+  bool Brush() const { return model == Model::kBrush; }
 };
 
 /// Measured values of a staged test, each optional (paper Table 3, Table 4).
@@ -100,6 +118,14 @@ struct SolverParams {
   double filter_hz = 40.0;      ///< Cut-off of the zero-phase Butterworth filter [Hz].
   double separation_hold_s = 0.3;  ///< Run ends this long after separation [s].
   int max_steps = 200000;          ///< Step limit; reaching it is reported in the summary.
+  /// Continue after separation until both vehicles are at rest (docs/model.md "Run to rest"); the
+  /// separation hold then does not end the run.
+  bool run_to_rest = false;
+  /// A run to rest ends this long after separation if the vehicles still move [s]
+  /// (end_reason "time limit"; not a failure).
+  double rest_time_limit_s = 30.0;
+  /// The longest run the settings allow [s]: end_time_s, plus the rest time limit in a run to rest.
+  double LongestRun_s() const { return end_time_s + (run_to_rest ? rest_time_limit_s : 0.0); }
 };
 
 /// Settings of the Bullet 3-D scene ([scene3d] section; scenes/ reads them).

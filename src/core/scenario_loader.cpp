@@ -591,22 +591,25 @@ SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path) 
   p.output_hz = solver.Number("output", p.output_hz);
   p.filter_hz = solver.Number("filter", p.filter_hz);
   p.separation_hold_s = solver.Number("separation_hold", p.separation_hold_s);
+  if (const Resolved* rest = solver.Find("run_to_rest")) p.run_to_rest = rest->boolean;
+  p.rest_time_limit_s = solver.Number("rest_time_limit", p.rest_time_limit_s);
   if (const Resolved* steps = solver.Find("max_steps")) {
     if (steps->integer > std::numeric_limits<int>::max()) {
       throw InputError(steps->where, steps->repr, "an integer below 2^31");
     }
     p.max_steps = static_cast<int>(steps->integer);
   }
-  if (!(p.end_time_s * p.output_hz <= kMaxOutputSamples)) {
+  if (!(p.LongestRun_s() * p.output_hz <= kMaxOutputSamples)) {
     const Resolved* rate = solver.Find("output");
-    const Resolved* end = solver.Find("end_time");
+    const Resolved* end = solver.Find(p.run_to_rest ? "rest_time_limit" : "end_time");
     const Resolved* named = rate ? rate : end;
+    const std::string span = p.run_to_rest ? "(end_time_s + rest_time_limit_s)" : "end_time_s";
     throw InputError(named ? named->where : path + ": solver.output_hz",
                      named ? named->repr : FormatNumber(p.output_hz),
-                     "at most " + FormatNumber(kMaxOutputSamples) +
-                         " recorded samples, end_time_s * output_hz (here " +
-                         FormatNumber(p.end_time_s) + " s * " + FormatNumber(p.output_hz) +
-                         " Hz = " + FormatNumber(p.end_time_s * p.output_hz) + ")");
+                     "at most " + FormatNumber(kMaxOutputSamples) + " recorded samples, " + span +
+                         " * output_hz (here " + FormatNumber(p.LongestRun_s()) + " s * " +
+                         FormatNumber(p.output_hz) +
+                         " Hz = " + FormatNumber(p.LongestRun_s() * p.output_hz) + ")");
   }
   if (!(p.filter_hz < 0.5 * p.output_hz)) {
     const Resolved* filter = solver.Find("filter");
@@ -615,6 +618,22 @@ SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path) 
         "a filter cut-off below half the output rate (" + FormatNumber(0.5 * p.output_hz) + " Hz)");
   }
   return p;
+}
+
+/// The [tires] values over the defaults (TireParams).
+TireParams TiresFrom(const ResolvedSection& tires) {
+  TireParams t;
+  t.mu = tires.Number("mu", t.mu);
+  if (const Resolved* model = tires.Find("model")) {
+    t.model = model->text == "brush" ? TireParams::Model::kBrush : TireParams::Model::kCoulomb;
+  }
+  t.cornering_coefficient_per_rad =
+      tires.Number("cornering_coefficient_per_rad", t.cornering_coefficient_per_rad);
+  t.relaxation_length_m = tires.Number("relaxation_length", t.relaxation_length_m);
+  t.standstill_damping_ratio = tires.Number("standstill_damping_ratio", t.standstill_damping_ratio);
+  t.damping_fade_speed_mps = tires.Number("damping_fade_speed", t.damping_fade_speed_mps);
+  t.rolling_resistance = tires.Number("rolling_resistance", t.rolling_resistance);
+  return t;
 }
 
 /// The [effects] values over the defaults (each effect off by default).
@@ -705,8 +724,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.contact.mu_slide = contact.Number("mu_slide", s.contact.mu_slide);
 
   const ResolvedSection tires = ResolveSection(sections.at("tires"), "tires", path, "tires");
-  s.tires.mu = tires.Number("mu", s.tires.mu);
+  s.tires = TiresFrom(tires);
   LoadDriverSections(path, overrides, s);  // [bullet.driver], [target.driver]: driver_section.h
+  for (int v = 0; v < 2; ++v) {
+    const DriverInputs& d = s.Driver(v);
+    if (d.SteerOn() && !s.tires.Brush()) {
+      throw InputError(d.source + ".steer_deg", "steering with tires.model = \"coulomb\"",
+                       "tires.model = \"brush\": the paper's Coulomb tires grip with no slip "
+                       "angle, so a steered wheel has no cornering force (docs/tires.md)");
+    }
+  }
   s.braking_question = LoadBrakingQuestion(path, s.tires.mu);  // braking_question_section.h
 
   const ResolvedSection measured =

@@ -130,6 +130,19 @@ const KeySpec kSchema[] = {
 
   // [tires].
   {.section = "tires", .base = "mu", .range = Range::kClosed, .lo = 0.0, .hi = 2.0},
+  {.section = "tires", .base = "model", .type = VT::kString, .choices = "coulomb|brush",
+   .doc = "coulomb: the paper's grip or slip; brush: slip angles (docs/tires.md)"},
+  // Brush tires (analytic/brush_tire.h): passenger-car tires lie near 8-12 per rad.
+  {.section = "tires", .base = "cornering_coefficient_per_rad", .range = Range::kClosed,
+   .lo = 0.5, .hi = 50.0, .doc = "cornering stiffness per unit axle load, C_alpha/N [1/rad]"},
+  {.section = "tires", .base = "relaxation_length", .kind = QK::kLength, .range = Range::kClosed,
+   .lo = 0.01, .hi = 5.0, .doc = "lateral relaxation length (0.3-0.7 m for passenger tires)"},
+  {.section = "tires", .base = "standstill_damping_ratio", .range = Range::kClosed, .lo = 0.0,
+   .hi = 2.0, .doc = "damping ratio of the lateral tire spring at standstill"},
+  {.section = "tires", .base = "damping_fade_speed", .kind = QK::kSpeed, .range = Range::kLowerOpen,
+   .lo = 0.0, .hi = kMaxSpeed_mps, .doc = "speed where the standstill damping has faded out"},
+  {.section = "tires", .base = "rolling_resistance", .range = Range::kClosed, .lo = 0.0,
+   .hi = 0.5, .doc = "c_rr of a car that coasts in a run to rest (no driver section)"},
 
   // [measured]: every value optional.
   {.section = "measured", .base = "damage_length", .kind = QK::kLength, .range = Range::kClosed,
@@ -174,6 +187,10 @@ const KeySpec kSchema[] = {
    .lo = 0.0, .hi = kMaxTime_s},
   {.section = "solver", .base = "max_steps", .type = VT::kInteger, .range = Range::kClosed,
    .lo = 1.0, .hi = 1e9},
+  {.section = "solver", .base = "run_to_rest", .type = VT::kBool,
+   .doc = "continue after separation until both vehicles are at rest"},
+  {.section = "solver", .base = "rest_time_limit", .kind = QK::kTime, .range = Range::kLowerOpen,
+   .lo = 0.0, .hi = kMaxTime_s, .doc = "a run to rest ends this long after separation"},
 
   // [scene3d]: the Bullet 3-D scene (scenes/).
   {.section = "scene3d", .base = "mode", .type = VT::kString, .choices = "rigid|suspension"},
@@ -311,6 +328,9 @@ const KeySpec kSchema[] = {
   {.section = "driver", .base = "end", .kind = QK::kTime, .range = Range::kLowerOpen, .lo = 0.0,
    .hi = kMaxTime_s,
    .doc = "the inputs act until this time (default: the whole run)"},
+  {.section = "driver", .base = "steer", .kind = QK::kAngle, .range = Range::kClosed,
+   .lo = -0.7, .hi = 0.7,
+   .doc = "front-wheel angle, + to the right (brush tires; at most 40 deg of lock)"},
   {.section = "driver", .base = "brakes_locked", .type = VT::kBool,
    .doc = "all wheels locked: each axle slides at mu times its load"},
 

@@ -4,6 +4,8 @@
 // trajectory_summary.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,13 @@ struct Event {
 };
 
 /// Exact values the model knows at its events, which sampling alone would blur.
+/// Where a vehicle came to rest: inertial pose and the time it stopped moving.
+struct RestPose {
+  double x_m = 0.0, y_m = 0.0;
+  double psi_rad = 0.0;  ///< Heading [rad].
+  double t_s = 0.0;      ///< First time it stayed below the rest speed [s].
+};
+
 struct KeyInstants {
   bool reached_common_velocity = false;
   double common_velocity_t_s = 0.0;        ///< First slide-to-stick transition [s].
@@ -82,6 +91,13 @@ struct KeyInstants {
   double peak_overlap_m = 0.0;             ///< Largest overlap [m].
   std::string end_reason;                  ///< Why the run ended.
   int steps = 0;                           ///< Integrator steps taken.
+  /// Each vehicle's rest (bullet, target): where and when it came to rest, when it is at rest at
+  /// the end of the run (unset: still moving, e.g. a run to rest ended by its time limit).
+  std::array<std::optional<RestPose>, 2> rest;
+  /// Largest |heading - heading at t = 0| of each vehicle over the run [rad].
+  std::array<double, 2> max_yaw_change_rad{0.0, 0.0};
+  /// Normal contact force at the end of the run [N] (0 unless the run ends in contact).
+  double end_normal_force_N = 0.0;
 };
 
 /// One ray of a crush profile (crush model): where on the undamaged outline, how deep the

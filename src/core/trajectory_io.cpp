@@ -3,6 +3,7 @@
 // acceleration deg/s^2, forces N; axle slip 1/0; contact state 0 open, 1 sliding, 2 stuck.
 #include "core/trajectory_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -118,7 +119,14 @@ json ScenarioJson(const Scenario& s) {
             {"table_deflection_m", deflection},
             {"table_force_N", force},
             {"mu_slide", s.contact.mu_slide}}},
-          {"tires", {{"mu", s.tires.mu}}},
+          {"tires",
+           {{"model", s.tires.Brush() ? "brush" : "coulomb"},
+            {"mu", s.tires.mu},
+            {"cornering_coefficient_per_rad", s.tires.cornering_coefficient_per_rad},
+            {"relaxation_length_m", s.tires.relaxation_length_m},
+            {"standstill_damping_ratio", s.tires.standstill_damping_ratio},
+            {"damping_fade_speed_mps", s.tires.damping_fade_speed_mps},
+            {"rolling_resistance", s.tires.rolling_resistance}}},
           {"impulse",
            {{"restitution", s.impulse.restitution},
             {"ratio_mode",
@@ -144,7 +152,9 @@ json ScenarioJson(const Scenario& s) {
             {"output_hz", s.solver.output_hz},
             {"filter_hz", s.solver.filter_hz},
             {"separation_hold_s", s.solver.separation_hold_s},
-            {"max_steps", s.solver.max_steps}}},
+            {"max_steps", s.solver.max_steps},
+            {"run_to_rest", s.solver.run_to_rest},
+            {"rest_time_limit_s", s.solver.rest_time_limit_s}}},
           {"scene3d",
            {{"mode", s.scene3d.mode == Scene3dParams::Mode::kRigid ? "rigid" : "suspension"},
             {"rigid_frequency_hz", s.scene3d.rigid_frequency_hz},
@@ -177,7 +187,13 @@ json VehicleSummaryJson(const VehicleSummary& v) {
           {"final_x_m", Number(v.final_x_m)},
           {"final_y_m", Number(v.final_y_m)},
           {"final_psi_deg", Number(v.final_psi_rad / kDeg_rad)},
-          {"final_speed_kph", Number(v.final_speed_mps / kKph_mps)}};
+          {"final_speed_kph", Number(v.final_speed_mps / kKph_mps)},
+          {"rest", v.rest ? json{{"x_m", Number(v.rest->x_m)},
+                                 {"y_m", Number(v.rest->y_m)},
+                                 {"heading_deg", Number(v.rest->psi_rad / kDeg_rad)},
+                                 {"t_s", Number(v.rest->t_s)}}
+                          : json(nullptr)},
+          {"max_yaw_change_deg", Number(v.max_yaw_change_rad / kDeg_rad)}};
 }
 
 }  // namespace
@@ -292,6 +308,8 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
         {"separated", c.separated},
         {"separation_reason", trajectory.key.separation_reason},
         {"duration_s", Number(c.duration_s)},
+        {"delta_t_s", Number(c.delta_t_s)},
+        {"end_normal_force_N", Number(c.end_normal_force_N)},
         {"sliding_distance_m", Number(c.sliding_distance_m)},
         {"damage_length_m", Number(c.damage_length_m)},
         {"patch_width_m", Number(c.patch_width_m)},
@@ -307,6 +325,9 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
         {"duration_s", Optional(m.duration_s)},
         {"damage_length_m", Optional(m.damage_length_m)},
         {"sliding_distance_m", Optional(m.SlidingDistance_m())}}},
+      {"max_yaw_change_deg",
+       Number(std::max(summary.bullet.max_yaw_change_rad, summary.target.max_yaw_change_rad) /
+              kDeg_rad)},
       {"end_time_s", Number(summary.end_time_s)},
       {"end_reason", summary.end_reason},
       {"steps", trajectory.key.steps},
@@ -322,7 +343,7 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
       }
     }
     for (const char* key :
-         {"reached_common_velocity", "time_to_common_velocity_s", "duration_s",
+         {"reached_common_velocity", "time_to_common_velocity_s", "duration_s", "delta_t_s",
           "sliding_distance_m", "damage_length_m", "peak_normal_force_N", "peak_overlap_m"}) {
       doc["contact"][key] = nullptr;
     }

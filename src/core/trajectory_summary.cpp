@@ -72,6 +72,19 @@ VehicleSummary SummarizeVehicle(const SampleReduction& reduction, const VehicleR
   return summary;
 }
 
+/// Time of the last sample whose filtered target |a_x| exceeds kPulseEndFraction of `peak_mps2`
+/// (0 when there is no pulse) [s].
+double PulseEnd_s(const SampleReduction& reduction, const std::vector<double>& filtered,
+                  double peak_mps2) {
+  const double threshold = kPulseEndFraction * peak_mps2;
+  const double* row = filtered.data() + reduction.pad() * kLanes + 2;  // target a_x lane
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < reduction.size(); ++i, row += kLanes) {
+    if (std::abs(row[0]) > threshold) last = i;
+  }
+  return peak_mps2 > 0.0 ? static_cast<double>(last) / reduction.sample_hz() : 0.0;
+}
+
 Summary SummarizeReduction(const SampleReduction& reduction, const Trajectory& trajectory,
                            const Scenario& scenario) {
   if (!(reduction.sample_hz() > 2.0 * scenario.solver.filter_hz)) {
@@ -88,6 +101,10 @@ Summary SummarizeReduction(const SampleReduction& reduction, const Trajectory& t
                                     key.reached_common_velocity, key.target_delta_v_common_mps);
   summary.bullet = SummarizeVehicle(reduction, reduction.bullet(), -target_push, filtered, 0,
                                     key.reached_common_velocity, key.bullet_delta_v_common_mps);
+  summary.bullet.rest = key.rest[0];
+  summary.target.rest = key.rest[1];
+  summary.bullet.max_yaw_change_rad = key.max_yaw_change_rad[0];
+  summary.target.max_yaw_change_rad = key.max_yaw_change_rad[1];
 
   const double last_t_s = reduction.last_t_s();
   ContactSummary& c = summary.contact;
@@ -95,6 +112,8 @@ Summary SummarizeReduction(const SampleReduction& reduction, const Trajectory& t
   c.time_to_common_velocity_s = key.reached_common_velocity ? key.common_velocity_t_s : last_t_s;
   c.separated = key.separated;
   c.duration_s = key.separated ? key.separation_t_s : last_t_s;
+  c.delta_t_s = PulseEnd_s(reduction, filtered, std::abs(summary.target.peak_ax_mps2));
+  c.end_normal_force_N = key.end_normal_force_N;
   c.sliding_distance_m = key.max_position_m - key.min_position_m;
   c.patch_width_m = scenario.measured.patch_width_m.value_or(kDefaultPatchWidth_m);
   c.damage_length_m = c.sliding_distance_m + c.patch_width_m;

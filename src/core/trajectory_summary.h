@@ -4,6 +4,7 @@
 // length.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/scenario.h"
@@ -24,13 +25,19 @@ struct VehicleSummary {
   double delta_v_peak_mps = 0.0;  ///< Largest |dV| over the run [m/s].
   double final_x_m = 0.0, final_y_m = 0.0, final_psi_rad = 0.0;  ///< Pose at the end.
   double final_speed_mps = 0.0;                                  ///< CG speed at the end [m/s].
+  std::optional<RestPose> rest;     ///< Where it came to rest (unset: moving at the end).
+  double max_yaw_change_rad = 0.0;  ///< Largest |heading - heading at t = 0| [rad].
 };
 
 struct ContactSummary {
   bool reached_common_velocity = false;
   double time_to_common_velocity_s = 0.0;  ///< First slide-to-stick instant (or run end) [s].
   bool separated = false;
-  double duration_s = 0.0;          ///< Until separation, or the run's end [s].
+  double duration_s = 0.0;  ///< Until separation, or the run's end [s].
+  /// The accelerometers' contact time: first contact until the target's filtered |a_x| last
+  /// exceeds kPulseEndFraction of its peak [s] (how the paper read Table 3's dt).
+  double delta_t_s = 0.0;
+  double end_normal_force_N = 0.0;  ///< Normal force at the end of the run (0 apart) [N].
   double sliding_distance_m = 0.0;  ///< max s - min s over the contact [m].
   /// Sliding distance + patch width; crush model: the crushed extent of the target's side [m].
   double damage_length_m = 0.0;
@@ -41,6 +48,9 @@ struct ContactSummary {
   /// Largest trace drop while in contact (body roll, 3-D scene; docs/body-roll.md) [m].
   double trace_drop_m = 0.0;
 };
+
+/// The fraction of the peak filtered |a_x| that ends the accelerometers' contact time [-].
+inline constexpr double kPulseEndFraction = 0.1;
 
 struct Summary {
   VehicleSummary target;
