@@ -648,6 +648,8 @@ class PlanarRun {
         vs.ay_mps2 = dydt[o + 4] + vs.u_mps * vs.r_radps;
       }
       vs.yaw_accel_radps2 = dydt[o + 5];
+      vs.front_tire_deflection_m = y[DeflectionIndex(v, 0)];
+      vs.rear_tire_deflection_m = y[DeflectionIndex(v, 1)];
       // A locked (sliding) axle slips in every direction.
       vs.front_axle = mode_.tire[v][0] == TireMode::kSliding ? core::AxleState::kSlip
                                                              : ToAxleState(mode_.axle[v][0]);

@@ -36,6 +36,9 @@ struct VehicleSample {
   double rear_axle_fx_N = 0.0;      ///< Longitudinal rear-axle force, body x [N].
   AxleState front_axle = AxleState::kGrip;
   AxleState rear_axle = AxleState::kGrip;
+  /// Brush tires: each axle's tread deflection (analytic/brush_tire.h; 0 otherwise) [m].
+  double front_tire_deflection_m = 0.0;
+  double rear_tire_deflection_m = 0.0;
   // 3-D scene (roll also with the planar body-roll effect; zero otherwise).
   double roll_rad = 0.0;   ///< Body roll, right side down positive [rad].
   double pitch_rad = 0.0;  ///< Body pitch, nose up positive [rad].
