@@ -71,6 +71,23 @@ void BM_PlanarO3To3sWithSummary(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanarO3To3sWithSummary)->Unit(benchmark::kMicrosecond);
 
+/// The same run on the brush tires (docs/tires.md): issue 23 asks for at most twice the Coulomb
+/// run above.
+void BM_PlanarO3BrushTo3sWithSummary(benchmark::State& state) {
+  const core::Scenario scenario = core::LoadScenario(
+      sideswipe::bench::TestScene("O3"),
+      {"contact.stiffness_lbf_per_in=110", "solver.end_time_s=3", "tires.model=brush"});
+  const models::RunOptions options{.record_forces = false, .recording = core::Recording::kSummary};
+  core::Trajectory trajectory;
+  for (auto _ : state) {
+    models::Run(scenario, models::ModelKind::kSpring, trajectory, options);
+    const core::Summary summary = core::Summarize(trajectory, scenario);
+    benchmark::DoNotOptimize(summary.target.peak_ax_mps2);
+  }
+  state.counters["steps"] = static_cast<double>(trajectory.key.steps);
+}
+BENCHMARK(BM_PlanarO3BrushTo3sWithSummary)->Unit(benchmark::kMicrosecond);
+
 /// The summary alone of that run.
 void BM_SummaryO3To3s(benchmark::State& state) {
   const core::Scenario scenario = LoadO3To3s();
