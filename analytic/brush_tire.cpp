@@ -33,8 +33,11 @@ BrushResult EvaluateBrush(const BrushAxle& axle, double y_m, double u_w_mps, dou
                           double limit_N) {
   const double sigma = axle.relaxation_m, c = axle.cornering_N_per_rad;
   const double l = std::max(limit_N, 0.0);
-  const double sliding_m =
-      c > 0.0 ? std::max(3.0 * l * sigma / c, kMinSlidingDeflection_m) : kMinSlidingDeflection_m;
+  // As the friction circle's lateral share L falls (hard braking), so does the sliding
+  // deflection; its floor keeps the collapse of the tread's deflection a fast transient rather
+  // than an infinitely stiff one.
+  const double sliding_m = std::max({c > 0.0 ? 3.0 * l * sigma / c : 0.0,
+                                     axle.min_sliding_deflection_m, kMinSlidingDeflection_m});
   const double q = y_m / sliding_m;
   const double lambda_per_s = std::abs(u_w_mps) / sigma + std::abs(v_w_mps) * q * q / sliding_m;
   BrushResult out;

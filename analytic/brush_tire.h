@@ -4,6 +4,8 @@
 //
 // State: the lateral deflection y [m] of the contact patch relative to the rim, one per axle.
 //   dy/dt = v_w - lambda*y,  lambda = |u_w|/sigma + |v_w|*y^2/y_sat^3
+// (y_sat floored at kSlidingFloorShare of its full-grip value, so that a braked axle's collapsing
+// deflection stays a fast transient, not an infinitely stiff one)
 // The first term is the relaxation length sigma (in steady rolling y = sigma*tan(alpha), the slip
 // angle's tangent); the second keeps |y| at or below the deflection y_sat where the whole patch
 // slides (a sliding tire's tread stops deflecting further). Any lambda >= 0 dissipates, so the
@@ -31,7 +33,13 @@ struct BrushAxle {
   double relaxation_m = 0.0;         ///< sigma [m].
   double damping_N_s_per_m = 0.0;    ///< Standstill damper c [N s/m].
   double fade_speed_mps = 1.0;       ///< Speed where the damper is gone [m/s].
+  /// Floor of the sliding deflection y_sat in the relaxation rate [m]: kSlidingFloorShare of the
+  /// full-grip y_sat = 3 mu N sigma / C (a braked axle whose circle leaves little lateral grip).
+  double min_sliding_deflection_m = 0.0;
 };
+
+/// Share of the full-grip sliding deflection below which the relaxation rate stops growing [-].
+inline constexpr double kSlidingFloorShare = 0.05;
 
 /// What the brush law gives at one instant.
 struct BrushResult {

@@ -1,4 +1,5 @@
-// Geometry and kinematics of the corner-on-side contact (docs/model.md "Contact between the vehicles").
+// Geometry and kinematics of the corner-on-side contact (docs/model.md "Contact between the
+// vehicles").
 //
 // Target frame: p = R(psi_t)^T (C - X_t) is the striking corner C seen from the target; the struck
 // side is the line y = -sigma*w_t/2 with inward normal (0, sigma), sigma = +1 for the left side,
@@ -64,8 +65,8 @@ inline ContactKinematics ComputeContactKinematics(const ContactPairGeometry& geo
                                   HeadingTrig::Of(bullet.psi_rad, target.psi_rad));
 }
 
-/// Newton's third law in the bullet frame (paper eq. 3, read as docs/model.md fixes it): the force on
-/// the bullet is -R(theta)^T times the force (fx, fy) on the target, target frame [N].
+/// Newton's third law in the bullet frame (paper eq. 3, read as docs/model.md fixes it): the force
+/// on the bullet is -R(theta)^T times the force (fx, fy) on the target, target frame [N].
 inline void TargetToBulletForce(double cos_theta, double sin_theta, double fx_target_N,
                                 double fy_target_N, double& fx_bullet_N, double& fy_bullet_N) {
   fx_bullet_N = -(cos_theta * fx_target_N + sin_theta * fy_target_N);

@@ -1,9 +1,9 @@
-// Placement of the two vehicles at first contact (docs/model.md "Start, end, integration"): the target
-// at the origin heading along +x (moving straight ahead at its given speed, if any); the bullet
-// travelling at the approach angle toward the struck side, its striking corner on the target's side
-// at the initial contact point, d_lat = 0. For a rearward strike the bullet reverses into the
-// target: its heading is its travel direction plus 180 degrees and its rear corner leads. The
-// striking corner is the one of the striking end that lies furthest toward the target.
+// Placement of the two vehicles at first contact (docs/model.md "Start, end, integration"): the
+// target at the origin heading along +x (moving straight ahead at its given speed, if any); the
+// bullet travelling at the approach angle toward the struck side, its striking corner on the
+// target's side at the initial contact point, d_lat = 0. For a rearward strike the bullet reverses
+// into the target: its heading is its travel direction plus 180 degrees and its rear corner leads.
+// The striking corner is the one of the striking end that lies furthest toward the target.
 #pragma once
 
 #include "analytic/contact_geometry.h"

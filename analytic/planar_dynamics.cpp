@@ -106,6 +106,9 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
       const AxleLoads loads = StaticAxleLoads(axle_model_[v]);
       for (int a = 0; a < 2; ++a) {
         brush_axle_[v][a] = BrushAxleOf(scenario.tires, loads[a]);
+        brush_axle_[v][a].min_sliding_deflection_m = kSlidingFloorShare * 3.0 * scenario.tires.mu *
+                                                     loads[a] * scenario.tires.relaxation_length_m /
+                                                     brush_axle_[v][a].cornering_N_per_rad;
       }
     }
   }

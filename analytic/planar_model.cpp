@@ -38,6 +38,7 @@ using Integrator = DormandPrince<kStateSize>;
 constexpr double kRootTimeTolerance_s = 1e-10;  // event location accuracy in time
 constexpr int kMaxRootEvaluations = 100;        // event location budget
 constexpr int kMaxModeIterations = 12;          // consistency passes after an event
+constexpr double kNonFiniteStepShrink = 0.1;    // step factor after a trial step that overflowed
 constexpr double kRestSpeed_mps = 1e-6;         // "at rest" for the end condition
 /// "At rest" in a run to rest (docs/model.md "Run to rest"): every point of the car slower than
 /// 1 cm/s. A car that slow against 0.012 g of rolling resistance stops within 0.1 s and 0.5 mm.
@@ -170,8 +171,10 @@ class PlanarRun {
       Integrator::Attempt(rhs, t, y_, e0.derivative, h, sp.rel_tolerance, sp.abs_tolerance, step,
                           dyn_.NormSize());
       if (!(step.error_norm <= 1.0)) {
-        if (!std::isfinite(step.error_norm)) CheckFinite(t, step.y1);
-        h = Integrator::NextStep(h, step.error_norm);
+        // A trial step that overflowed is rejected like any other, with a tenth of the step; a
+        // state that stays non-finite ends in the step-size underflow below.
+        h = std::isfinite(step.error_norm) ? Integrator::NextStep(h, step.error_norm)
+                                           : kNonFiniteStepShrink * h;
         if (h < 1e-14) {
           throw core::ModelError("planar model: step size underflow at t = " + std::to_string(t) +
                                  " s");
@@ -303,9 +306,17 @@ class PlanarRun {
 
   /// A held car's brakes give way: it moves against the holding force, braked (locked: sliding).
   void StartMoving(int v, const PlanarEvaluation& e) {
-    mode_.travel[v] = e.vehicle[v].hold_force_N > 0.0 ? -1 : 1;
+    const int pushed = e.vehicle[v].hold_force_N > 0.0 ? -1 : 1;
     const TireMode moving = dyn_.driver(v).brakes_locked ? TireMode::kSliding : TireMode::kBraked;
     mode_.tire[v] = {moving, moving};
+    // The way it starts to roll must be the way its acceleration takes it: in a spin the
+    // kinematic v*r of du/dt = a_x + v*r can outweigh the push the holding force saw. Without
+    // that check the brakes could drive a car the wrong way (their force opposes `travel`).
+    for (const int travel : {pushed, -pushed}) {
+      mode_.travel[v] = travel;
+      if (travel * dyn_.Evaluate(y_, mode_, t_).derivative[6 * v + 3] > 0.0) return;
+    }
+    mode_.travel[v] = pushed;
   }
 
   /// Braked <-> sliding on axle a of vehicle v; an axle that rolls again takes the lateral state
@@ -344,15 +355,25 @@ class PlanarRun {
     return sp.end_time_s;
   }
 
+  /// Both cars' delta-V at the first separation (the contact's, before any braking after it).
+  void KeepSeparationDeltaV() {
+    if (traj_.key.delta_v_at_separation_mps) return;
+    traj_.key.delta_v_at_separation_mps = std::array<double, 2>{DeltaV(0), DeltaV(1)};
+  }
+
+  /// Distance of `v`'s corners from its CG [m] (its fastest point turns on this radius).
+  double CornerRadius_m(int v) const {
+    const core::VehicleParams& p = v == 0 ? sc_.bullet : sc_.target;
+    return 0.5 * std::hypot(p.length_m, p.width_m);
+  }
+
   /// Each vehicle's largest yaw change, and since when it has been at rest (run to rest: every
   /// point of it slower than kRunToRestSpeed_mps).
   void TrackMotion(double t) {
     for (int v = 0; v < 2; ++v) {
       max_yaw_change_rad_[v] = std::max(max_yaw_change_rad_[v], std::abs(y_[6 * v + 2] - psi0_[v]));
-      const double corner_m = 0.5 * std::hypot(v == 0 ? sc_.bullet.length_m : sc_.target.length_m,
-                                               v == 0 ? sc_.bullet.width_m : sc_.target.width_m);
       const double speed_mps =
-          std::hypot(y_[6 * v + 3], y_[6 * v + 4]) + std::abs(y_[6 * v + 5]) * corner_m;
+          std::hypot(y_[6 * v + 3], y_[6 * v + 4]) + std::abs(y_[6 * v + 5]) * CornerRadius_m(v);
       const double rest_mps = sc_.solver.run_to_rest ? kRunToRestSpeed_mps : kRestSpeed_mps;
       if (speed_mps > rest_mps) {
         rest_since_s_[v].reset();
@@ -441,6 +462,7 @@ class PlanarRun {
         traj_.key.separated = true;
         traj_.key.separation_t_s = t;
         traj_.key.separation_reason = "overlap closed";
+        KeepSeparationDeltaV();
         AddEvent(t, "vehicles separate");
       } else if (mode_.contact == ContactMode::kOpen) {
         mode_.contact = e.kin.tangential_slip_mps >= 0.0 ? ContactMode::kSlidePositive
@@ -482,7 +504,13 @@ class PlanarRun {
         }
         mode_.tire[v] = {TireMode::kHeld, TireMode::kHeld};
         y_[6 * v + 3] = 0.0;
-        AddEvent(t, std::string(kVehicleName[v]) + " comes to rest (its brakes hold it)");
+        // u reaches zero also in a spin, with the car still sliding sideways: then only its
+        // wheels stop turning (the brakes hold them; the car slides on).
+        const bool sliding =
+            std::hypot(y_[6 * v + 4], y_[6 * v + 5] * CornerRadius_m(v)) > kRunToRestSpeed_mps;
+        AddEvent(t, std::string(kVehicleName[v]) +
+                        (sliding ? " wheels stop turning (its brakes hold them; it slides on)"
+                                 : " comes to rest (its brakes hold it)"));
       }
       return;
     }
@@ -511,6 +539,7 @@ class PlanarRun {
         traj_.key.separated = true;
         traj_.key.separation_t_s = t;
         traj_.key.separation_reason = "corner passed the end of the side";
+        KeepSeparationDeltaV();
       }
       mode_.contact = ContactMode::kEnded;
       AddEvent(t, "corner passes the end of the target's side");
@@ -545,6 +574,13 @@ class PlanarRun {
       }
       for (int v = 0; v < 2; ++v) {
         if (!dyn_.DriverOn(v)) continue;
+        if (mode_.tire[v][0] != TireMode::kHeld && mode_.tire[v][0] != TireMode::kRolling &&
+            mode_.travel[v] * y_[6 * v + 3] < 0.0) {
+          // Braked or sliding while rolling against its recorded travel: the brakes oppose the
+          // way it rolls now.
+          mode_.travel[v] = -mode_.travel[v];
+          changed = true;
+        }
         if (mode_.tire[v][0] == TireMode::kHeld && e.event[kBulletStop + v] < 0.0) {
           StartMoving(v, e);
           changed = true;

@@ -1,6 +1,6 @@
-// Plots through gnuplot (docs/toolchain.md: pngcairo works without a display). A plot is a data file
-// and a script, both written atomically into the output folder so the user can re-run or edit the
-// plot, and a PNG that gnuplot writes to a temporary name in that folder, renamed over the
+// Plots through gnuplot (docs/toolchain.md: pngcairo works without a display). A plot is a data
+// file and a script, both written atomically into the output folder so the user can re-run or edit
+// the plot, and a PNG that gnuplot writes to a temporary name in that folder, renamed over the
 // destination only when gnuplot succeeded: a reader sees the old PNG or the whole new one.
 #pragma once
 

@@ -581,9 +581,11 @@ void MergeSmacDefaults(Section& smac, const std::string& scene_path) {
   }
 }
 
-/// The [solver] values over the defaults, with the cross-key checks of the recording.
-SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path) {
+/// The [solver] values over the defaults, with the cross-key checks of the recording; a case runs
+/// to rest unless it says otherwise (docs/model.md "Run to rest").
+SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path, bool is_case) {
   SolverParams p;
+  p.run_to_rest = is_case;
   p.end_time_s = solver.Number("end_time", p.end_time_s);
   p.rel_tolerance = solver.Number("rel_tolerance", p.rel_tolerance);
   p.abs_tolerance = solver.Number("abs_tolerance", p.abs_tolerance);
@@ -620,9 +622,11 @@ SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path) 
   return p;
 }
 
-/// The [tires] values over the defaults (TireParams).
-TireParams TiresFrom(const ResolvedSection& tires) {
+/// The [tires] values over the defaults (TireParams); a case (a scene with [evidence]) defaults to
+/// the brush tires (docs/tires.md "Defaults").
+TireParams TiresFrom(const ResolvedSection& tires, bool is_case) {
   TireParams t;
+  if (is_case) t.model = TireParams::Model::kBrush;
   t.mu = tires.Number("mu", t.mu);
   if (const Resolved* model = tires.Find("model")) {
     t.model = model->text == "brush" ? TireParams::Model::kBrush : TireParams::Model::kCoulomb;
@@ -724,7 +728,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.contact.mu_slide = contact.Number("mu_slide", s.contact.mu_slide);
 
   const ResolvedSection tires = ResolveSection(sections.at("tires"), "tires", path, "tires");
-  s.tires = TiresFrom(tires);
+  // A file with an [evidence] section is a case, whatever command runs it: its defaults are the
+  // brush tires and a run to rest (docs/tires.md "Defaults").
+  s.evidence = LoadEvidence(path);  // [evidence]: core/evidence_section.h
+  const bool is_case = s.evidence.Any();
+  s.tires = TiresFrom(tires, is_case);
   LoadDriverSections(path, overrides, s);  // [bullet.driver], [target.driver]: driver_section.h
   for (int v = 0; v < 2; ++v) {
     const DriverInputs& d = s.Driver(v);
@@ -752,7 +760,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   m.crush_depth_m = measured.Optional("crush_depth");
 
   const ResolvedSection solver = ResolveSection(sections.at("solver"), "solver", path, "solver");
-  s.solver = SolverFrom(solver, path);
+  s.solver = SolverFrom(solver, path, is_case);
 
   for (const Entry& e : sections.at("scene3d").entries) RejectMovedScene3dKey(e.key, e.Where());
   const ResolvedSection scene3d =
@@ -806,7 +814,6 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       ResolveSection(sections.at("effects"), "effects", path, "effects");
   s.effects = EffectsFrom(effects);
   s.uncertainty = LoadUncertainty(path);  // [uncertainty]: core/uncertainty_section.h
-  s.evidence = LoadEvidence(path);        // [evidence]: core/evidence_section.h
 
   // [impulse]: the impulse-momentum model's inputs (docs/impulse-model.md).
   const ResolvedSection impulse =

@@ -99,6 +99,9 @@ struct KeyInstants {
   std::array<std::optional<RestPose>, 2> rest;
   /// Largest |heading - heading at t = 0| of each vehicle over the run [rad].
   std::array<double, 2> max_yaw_change_rad{0.0, 0.0};
+  /// Each car's |delta-V| at the first separation (bullet, target) [m/s]; unset when the run
+  /// started apart (the impulse model's run-out) or never separated.
+  std::optional<std::array<double, 2>> delta_v_at_separation_mps;
   /// Normal contact force at the end of the run [N] (0 unless the run ends in contact).
   double end_normal_force_N = 0.0;
 };

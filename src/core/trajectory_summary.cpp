@@ -101,6 +101,13 @@ Summary SummarizeReduction(const SampleReduction& reduction, const Trajectory& t
                                     key.reached_common_velocity, key.target_delta_v_common_mps);
   summary.bullet = SummarizeVehicle(reduction, reduction.bullet(), -target_push, filtered, 0,
                                     key.reached_common_velocity, key.bullet_delta_v_common_mps);
+  // A run to rest goes on through the braking after the contact: without a common velocity its
+  // delta-V is the contact's, at the first separation, not the end's (docs/model.md "Run to rest").
+  if (scenario.solver.run_to_rest && !key.reached_common_velocity &&
+      key.delta_v_at_separation_mps) {
+    summary.bullet.delta_v_mps = (*key.delta_v_at_separation_mps)[0];
+    summary.target.delta_v_mps = (*key.delta_v_at_separation_mps)[1];
+  }
   summary.bullet.rest = key.rest[0];
   summary.target.rest = key.rest[1];
   summary.bullet.max_yaw_change_rad = key.max_yaw_change_rad[0];

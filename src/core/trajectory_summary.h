@@ -19,9 +19,11 @@ struct VehicleSummary {
   double peak_ax_raw_mps2 = 0.0;       ///< Unfiltered a_x peak [m/s^2].
   double peak_ay_raw_mps2 = 0.0;       ///< Unfiltered a_y peak [m/s^2].
   double peak_yaw_rate_radps = 0.0;    ///< Yaw rate, signed sample of largest magnitude [rad/s].
-  double peak_roll_rad = 0.0;    ///< Body roll, signed sample of largest magnitude [rad] (0: flat).
-  double delta_v_mps = 0.0;      ///< |dV| at first common velocity (or at the end) [m/s].
-  double delta_v_end_mps = 0.0;  ///< |dV| at the end of the run [m/s].
+  double peak_roll_rad = 0.0;  ///< Body roll, signed sample of largest magnitude [rad] (0: flat).
+  /// |dV| at first common velocity, else at the end; in a run to rest at the first separation
+  /// [m/s].
+  double delta_v_mps = 0.0;
+  double delta_v_end_mps = 0.0;   ///< |dV| at the end of the run [m/s].
   double delta_v_peak_mps = 0.0;  ///< Largest |dV| over the run [m/s].
   double final_x_m = 0.0, final_y_m = 0.0, final_psi_rad = 0.0;  ///< Pose at the end.
   double final_speed_mps = 0.0;                                  ///< CG speed at the end [m/s].

@@ -146,6 +146,28 @@ void RequireDriverCanRun(const core::Scenario& scenario, ModelKind kind) {
   }
 }
 
+/// The 3-D scene solves its wheels with its own lateral law and ends on the separation hold: the
+/// brush tires, steering and a run to rest are refused there until it has them (docs/tires.md).
+void RequireScene3dTires(const core::Scenario& scenario) {
+  const char* why =
+      " with --model scene3d: the 3-D scene's wheels have their own lateral law "
+      "and no brush tires, steering or run to rest yet (docs/tires.md); run --model "
+      "spring or --model smac";
+  if (scenario.tires.Brush()) {
+    throw core::InputError(scenario.source_file + ": tires.model", "\"brush\"",
+                           std::string("\"coulomb\"") + why);
+  }
+  for (int v = 0; v < 2; ++v) {
+    if (!scenario.Driver(v).SteerOn()) continue;
+    throw core::InputError(scenario.Driver(v).source + ".steer_deg", "steering",
+                           std::string("no steering") + why);
+  }
+  if (scenario.solver.run_to_rest) {
+    throw core::InputError(scenario.source_file + ": solver.run_to_rest", "true",
+                           std::string("false") + why);
+  }
+}
+
 }  // namespace
 
 void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
@@ -161,6 +183,7 @@ void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
               std::to_string(1.0 / scenario.solver.output_hz) + " s for --model scene3d");
     }
   }
+  if (kind == ModelKind::kScene3d) RequireScene3dTires(scenario);
   RequireDriverCanRun(scenario, kind);
   const core::EffectsParams& fx = scenario.effects;
   if (fx.BodyRollOn() && fx.SprungOn() && kind != ModelKind::kImpulse) {

@@ -33,10 +33,6 @@ constexpr double kSlopeStepFraction = 5e-3;
 constexpr double kSlopeStepFloor_mps = 1e-3;
 /// Normal patch-width evidence becomes a normal truncated to value +/- this many sd [-].
 constexpr double kPatchTruncationSd = 4.0;
-/// Time a run goes on after separation when the evidence has rest positions [s].
-constexpr double kRestHold_s = 3.0;
-/// A vehicle slower than this at the end of the run is at rest [m/s].
-constexpr double kRestSpeed_mps = 0.05;
 
 bool IsRest(EvidenceKind kind) {
   return kind == EvidenceKind::kTargetRestX || kind == EvidenceKind::kTargetRestY ||
@@ -92,15 +88,19 @@ void Record(const core::Trajectory& scratch, const core::Scenario& trial, bool n
   s.bullet_rest_x_m = summary.bullet.final_x_m;
   s.bullet_rest_y_m = summary.bullet.final_y_m;
   if (need_rest) {
+    const char* names[2] = {"target", "bullet"};
+    int i = 0;
     for (const auto* v : {&summary.target, &summary.bullet}) {
-      if (v->final_speed_mps > kRestSpeed_mps) {
+      if (!v->rest) {
         throw core::ModelError(
-            trial.id + ": a vehicle still moves at " +
+            trial.id + ": the " + names[i] + " still moves at " +
             core::Format("%.2f m/s", v->final_speed_mps) + " " +
-            core::Format("%.1f s", kRestHold_s) +
-            " after separation, so the run gives no rest position to weigh the [evidence] rest "
-            "positions by (the model has no driver braking after the collision); drop them");
+            core::Format("%.0f s", trial.solver.rest_time_limit_s) +
+            " after separation (solver.rest_time_limit_s), so the run gives no rest position to "
+            "weigh the [evidence] rest positions by; give its driver brakes ([" +
+            names[i] + ".driver], docs/driver-inputs.md), raise the limit, or drop them");
       }
+      ++i;
     }
   }
 }
@@ -118,9 +118,7 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
   const PosteriorOptions& o = r.options;
   std::mt19937_64 rng = SampleStream(o.seed, index);
   core::Scenario trial = *setup.scenario;
-  if (setup.need_rest) {
-    trial.solver.separation_hold_s = std::max(trial.solver.separation_hold_s, kRestHold_s);
-  }
+  if (setup.need_rest) trial.solver.run_to_rest = true;  // rest positions need the run-out
   const std::vector<double> x = setup.sampler->Draw(rng);
   for (std::size_t i = 0; i < r.inputs.size(); ++i) SetInput(trial, r.inputs[i].path, x[i]);
   PosteriorSample s;
