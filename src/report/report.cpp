@@ -8,6 +8,7 @@
 #include "report/animation_section.h"
 #include "report/benchmark_section.h"
 #include "report/calibration_section.h"
+#include "report/contact_end_section.h"
 #include "report/braking_section.h"
 #include "report/crush_section.h"
 #include "report/diagnosis_section.h"
@@ -39,6 +40,7 @@ std::vector<ReportSection> ReportSections() {
       {AppendEdsmacSpeedSection, WriteEdsmacSpeedFiles},
       {AppendImpulseComparisonSection, nullptr},
       {AppendBrakingSection, WriteBrakingFiles},
+      {AppendContactEndSection, nullptr},
       {AppendScene3dSection, nullptr},
       {AppendBenchmarkSection, WriteBenchmarkFiles},
       {AppendDiagnosisSection, WriteDiagnosisFiles},

@@ -14,6 +14,7 @@
 #include "core/scenario.h"
 #include "studies/braking_study.h"
 #include "studies/calibration.h"
+#include "studies/contact_end_study.h"
 #include "studies/impulse_comparison.h"
 #include "studies/paper_reproduction.h"
 #include "studies/scene3d_cross_validation.h"
@@ -50,6 +51,9 @@ struct ReproductionResults {
   /// The braking study on O3 and O6 (nullopt: it failed).
   std::optional<BrakingStudy> braking;
   std::string braking_error;       ///< Why `braking` is missing.
+  /// The seven tests run to rest under the tire and compliance variants (nullopt: it failed).
+  std::optional<ContactEndStudy> contact_end;
+  std::string contact_end_error;  ///< Why `contact_end` is missing.
   Scene3dCrossValidation scene3d;  ///< The 3-D scene on each successful run.
   /// Calibration of the posterior reconstruction on the calibration test: the calibrated set,
   /// then the misspecified ones (studies/calibration.h); empty when it failed or was off.

@@ -95,6 +95,12 @@ ReproductionResults RunReproductionStudies(const std::vector<core::Scenario>& sc
   } catch (const std::exception& e) {
     results.braking_error = e.what();
   }
+  Progress(options, "how the contact ends", 0, 1);
+  try {
+    results.contact_end = RunContactEndStudy(ran);
+  } catch (const std::exception& e) {
+    results.contact_end_error = e.what();
+  }
   Progress(options, "3-D scene cross-validation", 0, 1);
   // The body-roll check's own scenes outside the staged tests (docs/body-roll.md).
   std::vector<std::string> roll_files;

@@ -14,6 +14,7 @@
 #include "core/units.h"
 #include "report/benchmark_section.h"
 #include "report/calibration_section.h"
+#include "report/contact_end_section.h"
 #include "report/staged_tests_section.h"
 #include "tests/scratch_folder.h"
 
@@ -239,6 +240,39 @@ TEST(Report, TheAnimationSectionLinksThePresentationVideoFromItsPosterBeforeTheO
   const std::string failed = ReportOf(results, {}, animation);
   ExpectContains(failed, "The presentation video could not be rendered: no OSMesa context");
   ExpectContains(failed, "![O3 animation](O3_animation.gif)");
+}
+
+TEST(Report, ContactEndSectionFromHandBuiltRows) {
+  studies::ContactEndStudy study;
+  study.end_time_s = 20.0;
+  studies::ContactEndRow apart;
+  apart.id = "M2";
+  apart.variant = "brush";
+  apart.measured_duration_s = 1.0;
+  apart.separated = true;
+  apart.separation_t_s = 0.5;
+  apart.separation_reason = "overlap closed";
+  apart.restitution = 0.1;
+  apart.delta_t_s = 0.8;
+  apart.reached_common_velocity = true;
+  apart.time_to_common_velocity_s = 0.4;
+  apart.target_delta_v_mps = 1.0;
+  studies::ContactEndRow stuck = apart;
+  stuck.id = "O3";
+  stuck.measured_duration_s = 0.82;
+  stuck.separated = false;
+  stuck.end_reason = "both vehicles at rest, still in contact";
+  stuck.end_time_s = 2.33;
+  stuck.end_normal_force_N = 3387.0;
+  stuck.delta_t_s = 2.33;
+  study.rows = {apart, stuck};
+  const std::string md = ContactEndMarkdown(study);
+  ExpectContains(md,
+                 "| M2 | 1.00 | - | brush | separates at 0.50 s (overlap closed; normal "
+                 "parting/approach speed 0.10) | 0.80 | 0.40 | 3.60 |");
+  ExpectContains(md, "stuck; at rest at 2.33 s with 3387 N on the contact");
+  ExpectContains(md, "Table 3's contact times lie in 0.82-1.00 s.");
+  ExpectContains(md, "brush: 1 of 2 tests separate; delta_t_s 0.80-2.33 s");
 }
 
 }  // namespace
