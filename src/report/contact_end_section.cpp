@@ -51,8 +51,7 @@ std::string ContactEndMarkdown(const studies::ContactEndStudy& study) {
       "\"How the contact ends\" gives why). Observed: Table 3's contact time and delta-V; the "
       "paper saw the cars reach a common velocity and stick together in most tests, with little "
       "restitution, and the suspension's rebound separate them in some of the slowest "
-      "(M2 and O2 are the candidates). `scripts/tire-variants` prints the same runs from the "
-      "command line.\n\n",
+      "(M2 and O2 are the candidates).\n\n",
       study.end_time_s);
   md +=
       "| test | observed dt s | observed dV km/h | variant | outcome | delta_t_s | time to "

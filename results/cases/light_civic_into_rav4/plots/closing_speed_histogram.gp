@@ -1,16 +1,16 @@
 # closing_speed_histogram.png, written by sideswipe; re-run in this folder with
 #   gnuplot -e "set output 'closing_speed_histogram.png'" closing_speed_histogram.gp
 set terminal pngcairo size 900,600 enhanced font 'Sans,10'
-set title 'Posterior of the closing speed of light-civic-rav4 (effective sample size 382)'
+set title 'Posterior of the closing speed of light-civic-rav4 (effective sample size 388)'
 set xlabel 'closing speed [km/h]'
 set ylabel 'posterior share'
 set grid
 set style fill solid 0.6 border lc rgb '#08519c'
-set boxwidth 0.165925
-set arrow from 5.4202, graph 0 to 5.4202, graph 1 nohead lw 2 dt 2 lc rgb '#a63603'
-set label '5 % 5.42' at 5.4202, graph 0.95 offset 0.5,0 font ',9'
-set arrow from 7.86098, graph 0 to 7.86098, graph 1 nohead lw 2 dt 2 lc rgb '#a63603'
-set label '50 % 7.86' at 7.86098, graph 0.95 offset 0.5,0 font ',9'
-set arrow from 9.99012, graph 0 to 9.99012, graph 1 nohead lw 2 dt 2 lc rgb '#a63603'
-set label '95 % 9.99' at 9.99012, graph 0.95 offset 0.5,0 font ',9'
+set boxwidth 0.120328
+set arrow from 4.65901, graph 0 to 4.65901, graph 1 nohead lw 2 dt 2 lc rgb '#a63603'
+set label '5 % 4.66' at 4.65901, graph 0.95 offset 0.5,0 font ',9'
+set arrow from 6.59487, graph 0 to 6.59487, graph 1 nohead lw 2 dt 2 lc rgb '#a63603'
+set label '50 % 6.59' at 6.59487, graph 0.95 offset 0.5,0 font ',9'
+set arrow from 8.27841, graph 0 to 8.27841, graph 1 nohead lw 2 dt 2 lc rgb '#a63603'
+set label '95 % 8.28' at 8.27841, graph 0.95 offset 0.5,0 font ',9'
 plot 'closing_speed_histogram.dat' using 1:2 with boxes lc rgb '#6baed6' title 'weighted samples'

@@ -11,13 +11,13 @@ bar(c) = column(c)
 lo(c) = (column(c) < 0 ? column(c) : 0)
 hi(c) = (column(c) > 0 ? column(c) : 0)
 set tmargin 4
-set multiplot layout 2,2 title 'Sensitivity of light-civic-rav4 (tuned k 147 lbf/in)'
+set multiplot layout 2,2 title 'Sensitivity of light-civic-rav4 (tuned k 107 lbf/in)'
 set title 'target peak a\_x'
 set autoscale x
 set key at screen 0.5, 0.955 center top horizontal font ',9'
 plot 'tornado.dat' using (bar(2)/2):1:(lo(2)):(hi(2)):($1-0.40):($1-0.02) with boxxyerror lc rgb '#9ecae1' title 'direct, low end', 'tornado.dat' using (bar(3)/2):1:(lo(3)):(hi(3)):($1-0.40):($1-0.02) with boxxyerror lc rgb '#08519c' title 'direct, high end', 'tornado.dat' using (bar(4)/2):1:(lo(4)):(hi(4)):($1+0.02):($1+0.40) with boxxyerror lc rgb '#fdae6b' title 're-tuned, low end', 'tornado.dat' using (bar(5)/2):1:(lo(5)):(hi(5)):($1+0.02):($1+0.40) with boxxyerror lc rgb '#a63603' title 're-tuned, high end'
-set title 'target delta-V (no relative change: its baseline is 0)'
-set xrange [-1:1]
+set title 'target delta-V'
+set autoscale x
 unset key
 plot 'tornado.dat' using (bar(6)/2):1:(lo(6)):(hi(6)):($1-0.40):($1-0.02) with boxxyerror lc rgb '#9ecae1' title 'direct, low end', 'tornado.dat' using (bar(7)/2):1:(lo(7)):(hi(7)):($1-0.40):($1-0.02) with boxxyerror lc rgb '#08519c' title 'direct, high end', 'tornado.dat' using (bar(8)/2):1:(lo(8)):(hi(8)):($1+0.02):($1+0.40) with boxxyerror lc rgb '#fdae6b' title 're-tuned, low end', 'tornado.dat' using (bar(9)/2):1:(lo(9)):(hi(9)):($1+0.02):($1+0.40) with boxxyerror lc rgb '#a63603' title 're-tuned, high end'
 set title 'sliding distance'
