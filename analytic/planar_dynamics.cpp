@@ -79,6 +79,10 @@ BrushAxle BrushAxleOf(const core::TireParams& tires, double load_N) {
   b.damping_N_s_per_m =
       2.0 * tires.standstill_damping_ratio * std::sqrt(spring_N_per_m * axle_mass_kg);
   b.fade_speed_mps = tires.damping_fade_speed_mps;
+  // The full-grip sliding deflection 3 mu N sigma / C (brush_tire.h), of which the floor is a
+  // share.
+  b.min_sliding_deflection_m =
+      kSlidingFloorShare * 3.0 * tires.mu * load_N * b.relaxation_m / b.cornering_N_per_rad;
   return b;
 }
 
@@ -106,9 +110,6 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
       const AxleLoads loads = StaticAxleLoads(axle_model_[v]);
       for (int a = 0; a < 2; ++a) {
         brush_axle_[v][a] = BrushAxleOf(scenario.tires, loads[a]);
-        brush_axle_[v][a].min_sliding_deflection_m = kSlidingFloorShare * 3.0 * scenario.tires.mu *
-                                                     loads[a] * scenario.tires.relaxation_length_m /
-                                                     brush_axle_[v][a].cornering_N_per_rad;
       }
     }
   }

@@ -2,7 +2,7 @@
 // u^2/(2a) puts it, and its rest pose and time are the summary's; a road-speed sideswipe with
 // both cars braking after a reaction time ends with both at rest, each rest pose the car's last;
 // coasting cars that cannot stop within the rest time limit end with "time limit" and no rest; the
-// accelerometers' contact time delta_t_s lies between the filtered peak and the end of the run.
+// accelerometers' contact time delta_t_s of every staged test is positive and within the run.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,7 +91,7 @@ TEST(RunToRest, CoastingCarsEndAtTheTimeLimitWithNoRest) {
   EXPECT_LT(sum.target.final_speed_mps, parted_mps - 0.9 * 0.012 * kG * 5.0);
 }
 
-TEST(RunToRest, DeltaTLiesBetweenThePeakAndTheEndOfTheRun) {
+TEST(RunToRest, DeltaTIsPositiveAndWithinTheRun) {
   for (const std::string& id : testing::kStagedTests) {
     SCOPED_TRACE(id);
     const core::Scenario s = LoadTest(id);
