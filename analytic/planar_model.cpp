@@ -15,6 +15,8 @@
 // through zero) is a located event.
 #include "analytic/planar_model.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -36,7 +38,11 @@ using Integrator = DormandPrince<kStateSize>;
 constexpr double kRootTimeTolerance_s = 1e-10;  // event location accuracy in time
 constexpr int kMaxRootEvaluations = 100;        // event location budget
 constexpr int kMaxModeIterations = 12;          // consistency passes after an event
+constexpr double kNonFiniteStepShrink = 0.1;    // step factor after a trial step that overflowed
 constexpr double kRestSpeed_mps = 1e-6;         // "at rest" for the end condition
+/// "At rest" in a run to rest (docs/model.md "Run to rest"): every point of the car slower than
+/// 1 cm/s. A car that slow against 0.012 g of rolling resistance stops within 0.1 s and 0.5 mm.
+constexpr double kRunToRestSpeed_mps = 0.01;
 
 const char* kVehicleName[2] = {"bullet", "target"};
 const char* kAxleName[2] = {"front", "rear"};
@@ -96,7 +102,8 @@ class PlanarRun {
       const PlanarBodyState& b = v == 0 ? setup.bullet : setup.target;
       y_.segment<6>(6 * v) << b.x_m, b.y_m, b.psi_rad, b.u_mps, b.v_mps, b.r_radps;
       v0_[v] = core::BodyToInertial(b.psi_rad, b.u_mps, b.v_mps);
-      if (dyn_.effects().RollingOn()) {
+      psi0_[v] = b.psi_rad;
+      if (dyn_.RollingOn(v)) {
         mode_.roll[v] = b.u_mps > 0.0   ? RollMode::kForward
                         : b.u_mps < 0.0 ? RollMode::kBackward
                                         : RollMode::kRest;
@@ -121,7 +128,7 @@ class PlanarRun {
     traj_.has_forces = options_.record_forces;
     traj_.has_pulse = true;
     const auto expected_samples =
-        static_cast<std::size_t>(sc_.solver.end_time_s * sc_.solver.output_hz) + 2;
+        static_cast<std::size_t>(sc_.solver.LongestRun_s() * sc_.solver.output_hz) + 2;
     if (options_.recording == core::Recording::kSamples) traj_.samples.reserve(expected_samples);
     if (options_.recording == core::Recording::kSummary) {
       traj_.reduction.Reset(sc_.solver.output_hz, expected_samples);
@@ -148,8 +155,14 @@ class PlanarRun {
             << h << " s); raise solver.max_steps or shorten the run";
         throw core::ModelError(msg.str());
       }
-      if (t >= sp.end_time_s * (1.0 - 1e-12)) break;
-      h = std::min({h, sp.max_step_s, sp.end_time_s - t});
+      const double t_end = RunEnd_s();
+      if (t >= t_end * (1.0 - 1e-12)) {
+        if (sp.run_to_rest && traj_.key.separated && !IsActive(mode_.contact)) {
+          traj_.key.end_reason = "time limit";
+        }
+        break;
+      }
+      h = std::min({h, sp.max_step_s, t_end - t});
       // Crush model: EDSMAC's collision step while the surfaces slide faster than ZETAV (the crush
       // grows); creeping below ZETAV, the error control alone sets the step.
       if (dyn_.smac() && IsActive(mode_.contact) && mode_.contact != ContactMode::kStuck) {
@@ -158,8 +171,10 @@ class PlanarRun {
       Integrator::Attempt(rhs, t, y_, e0.derivative, h, sp.rel_tolerance, sp.abs_tolerance, step,
                           dyn_.NormSize());
       if (!(step.error_norm <= 1.0)) {
-        if (!std::isfinite(step.error_norm)) CheckFinite(t, step.y1);
-        h = Integrator::NextStep(h, step.error_norm);
+        // A trial step that overflowed is rejected like any other, with a tenth of the step; a
+        // state that stays non-finite ends in the step-size underflow below.
+        h = std::isfinite(step.error_norm) ? Integrator::NextStep(h, step.error_norm)
+                                           : kNonFiniteStepShrink * h;
         if (h < 1e-14) {
           throw core::ModelError("planar model: step size underflow at t = " + std::to_string(t) +
                                  " s");
@@ -217,13 +232,19 @@ class PlanarRun {
         Track(t, e0);
         h = std::max(h, 1e-6);
       }
-      if (traj_.key.separated && !IsActive(mode_.contact) &&
+      TrackMotion(t);
+      if (!sp.run_to_rest && traj_.key.separated && !IsActive(mode_.contact) &&
           t - traj_.key.separation_t_s >= sp.separation_hold_s) {
         traj_.key.end_reason = "vehicles stayed apart for the separation hold time";
         break;
       }
-      if (!IsActive(mode_.contact) && AtRest()) {
+      if (!sp.run_to_rest && !IsActive(mode_.contact) && AtRest()) {
         traj_.key.end_reason = "both vehicles at rest";
+        break;
+      }
+      if (sp.run_to_rest && rest_since_s_[0] && rest_since_s_[1]) {
+        traj_.key.end_reason = IsActive(mode_.contact) ? "both vehicles at rest, still in contact"
+                                                       : "both vehicles at rest";
         break;
       }
       if (options_.recording == core::Recording::kKeyInstants &&
@@ -236,6 +257,15 @@ class PlanarRun {
     }
     traj_.key.peak_normal_force_N = peak_normal_N_;
     traj_.key.peak_overlap_m = peak_overlap_m_;
+    for (int v = 0; v < 2; ++v) {
+      traj_.key.rest[v].reset();
+      if (!rest_since_s_[v]) continue;
+      traj_.key.rest[v] =
+          core::RestPose{y_[6 * v], y_[6 * v + 1], y_[6 * v + 2], *rest_since_s_[v]};
+    }
+    traj_.key.max_yaw_change_rad = max_yaw_change_rad_;
+    traj_.key.end_normal_force_N =
+        IsActive(mode_.contact) ? dyn_.Evaluate(y_, mode_, t_).normal_N : 0.0;
     if (const SmacContact* smac = dyn_.smac()) {
       traj_.target_crush = smac->TargetSideProfile();
       traj_.bullet_crush = smac->BulletCornerProfile();
@@ -276,9 +306,17 @@ class PlanarRun {
 
   /// A held car's brakes give way: it moves against the holding force, braked (locked: sliding).
   void StartMoving(int v, const PlanarEvaluation& e) {
-    mode_.travel[v] = e.vehicle[v].hold_force_N > 0.0 ? -1 : 1;
+    const int pushed = e.vehicle[v].hold_force_N > 0.0 ? -1 : 1;
     const TireMode moving = dyn_.driver(v).brakes_locked ? TireMode::kSliding : TireMode::kBraked;
     mode_.tire[v] = {moving, moving};
+    // The way it starts to roll must be the way its acceleration takes it: in a spin the
+    // kinematic v*r of du/dt = a_x + v*r can outweigh the push the holding force saw. Without
+    // that check the brakes could drive a car the wrong way (their force opposes `travel`).
+    for (const int travel : {pushed, -pushed}) {
+      mode_.travel[v] = travel;
+      if (travel * dyn_.Evaluate(y_, mode_, t_).derivative[6 * v + 3] > 0.0) return;
+    }
+    mode_.travel[v] = pushed;
   }
 
   /// Braked <-> sliding on axle a of vehicle v; an axle that rolls again takes the lateral state
@@ -307,6 +345,44 @@ class PlanarRun {
     }
   }
 
+  /// Where the run must end [s]: end_time_s, or in a run to rest after separation, the rest time
+  /// limit after it.
+  double RunEnd_s() const {
+    const core::SolverParams& sp = sc_.solver;
+    if (sp.run_to_rest && traj_.key.separated && !IsActive(mode_.contact)) {
+      return traj_.key.separation_t_s + sp.rest_time_limit_s;
+    }
+    return sp.end_time_s;
+  }
+
+  /// Both cars' delta-V at the first separation (the contact's, before any braking after it).
+  void KeepSeparationDeltaV() {
+    if (traj_.key.delta_v_at_separation_mps) return;
+    traj_.key.delta_v_at_separation_mps = std::array<double, 2>{DeltaV(0), DeltaV(1)};
+  }
+
+  /// Distance of `v`'s corners from its CG [m] (its fastest point turns on this radius).
+  double CornerRadius_m(int v) const {
+    const core::VehicleParams& p = v == 0 ? sc_.bullet : sc_.target;
+    return 0.5 * std::hypot(p.length_m, p.width_m);
+  }
+
+  /// Each vehicle's largest yaw change, and since when it has been at rest (run to rest: every
+  /// point of it slower than kRunToRestSpeed_mps).
+  void TrackMotion(double t) {
+    for (int v = 0; v < 2; ++v) {
+      max_yaw_change_rad_[v] = std::max(max_yaw_change_rad_[v], std::abs(y_[6 * v + 2] - psi0_[v]));
+      const double speed_mps =
+          std::hypot(y_[6 * v + 3], y_[6 * v + 4]) + std::abs(y_[6 * v + 5]) * CornerRadius_m(v);
+      const double rest_mps = sc_.solver.run_to_rest ? kRunToRestSpeed_mps : kRestSpeed_mps;
+      if (speed_mps > rest_mps) {
+        rest_since_s_[v].reset();
+      } else if (!rest_since_s_[v]) {
+        rest_since_s_[v] = t;
+      }
+    }
+  }
+
   bool AtRest() const {
     for (int v = 0; v < 2; ++v) {
       if (std::hypot(y_[6 * v + 3], y_[6 * v + 4]) > kRestSpeed_mps) return false;
@@ -322,6 +398,9 @@ class PlanarRun {
         std::ostringstream msg;
         if (i < kRigidStateSize) {
           msg << "planar model: the " << kVehicleName[i / 6] << " " << kNames[i % 6];
+        } else if (i >= kBodyStateSize) {
+          msg << "planar model: the " << kVehicleName[(i - kBodyStateSize) / 2] << " "
+              << kAxleName[(i - kBodyStateSize) % 2] << " tire deflection";
         } else {
           msg << "planar model: the " << kVehicleName[(i - kRigidStateSize) / 2]
               << (dyn_.effects().BodyRollOn() ? " body roll" : " body offset");
@@ -383,6 +462,7 @@ class PlanarRun {
         traj_.key.separated = true;
         traj_.key.separation_t_s = t;
         traj_.key.separation_reason = "overlap closed";
+        KeepSeparationDeltaV();
         AddEvent(t, "vehicles separate");
       } else if (mode_.contact == ContactMode::kOpen) {
         mode_.contact = e.kin.tangential_slip_mps >= 0.0 ? ContactMode::kSlidePositive
@@ -424,7 +504,13 @@ class PlanarRun {
         }
         mode_.tire[v] = {TireMode::kHeld, TireMode::kHeld};
         y_[6 * v + 3] = 0.0;
-        AddEvent(t, std::string(kVehicleName[v]) + " comes to rest (its brakes hold it)");
+        // u reaches zero also in a spin, with the car still sliding sideways: then only its
+        // wheels stop turning (the brakes hold them; the car slides on).
+        const bool sliding =
+            std::hypot(y_[6 * v + 4], y_[6 * v + 5] * CornerRadius_m(v)) > kRunToRestSpeed_mps;
+        AddEvent(t, std::string(kVehicleName[v]) +
+                        (sliding ? " wheels stop turning (its brakes hold them; it slides on)"
+                                 : " comes to rest (its brakes hold it)"));
       }
       return;
     }
@@ -453,6 +539,7 @@ class PlanarRun {
         traj_.key.separated = true;
         traj_.key.separation_t_s = t;
         traj_.key.separation_reason = "corner passed the end of the side";
+        KeepSeparationDeltaV();
       }
       mode_.contact = ContactMode::kEnded;
       AddEvent(t, "corner passes the end of the target's side");
@@ -466,7 +553,7 @@ class PlanarRun {
       bool changed = false;
       for (int v = 0; v < 2; ++v) {
         const AxleModel& am = dyn_.axle_model(v);
-        if (am.TiresOff()) continue;
+        if (am.TiresOff() || dyn_.brush()) continue;  // the brush law has no grip or slip mode
         const double force[2] = {e.vehicle[v].front_force_N, e.vehicle[v].rear_force_N};
         const bool driven = dyn_.DriverOn(v);
         const double limit[2] = {driven ? e.vehicle[v].lateral_limit_N[0] : am.front_limit_N,
@@ -487,6 +574,13 @@ class PlanarRun {
       }
       for (int v = 0; v < 2; ++v) {
         if (!dyn_.DriverOn(v)) continue;
+        if (mode_.tire[v][0] != TireMode::kHeld && mode_.tire[v][0] != TireMode::kRolling &&
+            mode_.travel[v] * y_[6 * v + 3] < 0.0) {
+          // Braked or sliding while rolling against its recorded travel: the brakes oppose the
+          // way it rolls now.
+          mode_.travel[v] = -mode_.travel[v];
+          changed = true;
+        }
         if (mode_.tire[v][0] == TireMode::kHeld && e.event[kBulletStop + v] < 0.0) {
           StartMoving(v, e);
           changed = true;
@@ -590,6 +684,8 @@ class PlanarRun {
         vs.ay_mps2 = dydt[o + 4] + vs.u_mps * vs.r_radps;
       }
       vs.yaw_accel_radps2 = dydt[o + 5];
+      vs.front_tire_deflection_m = y[DeflectionIndex(v, 0)];
+      vs.rear_tire_deflection_m = y[DeflectionIndex(v, 1)];
       // A locked (sliding) axle slips in every direction.
       vs.front_axle = mode_.tire[v][0] == TireMode::kSliding ? core::AxleState::kSlip
                                                              : ToAxleState(mode_.axle[v][0]);
@@ -631,6 +727,9 @@ class PlanarRun {
   bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass
   double peak_normal_N_ = 0.0;
   double peak_overlap_m_ = 0.0;
+  double psi0_[2] = {0.0, 0.0};                         // headings at t = 0 [rad]
+  std::array<double, 2> max_yaw_change_rad_{0.0, 0.0};  // TrackMotion
+  std::array<std::optional<double>, 2> rest_since_s_;   // TrackMotion: at rest since [s]
 };
 
 }  // namespace
