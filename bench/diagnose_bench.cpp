@@ -89,6 +89,7 @@ void BM_SeriesSevenScalarTestsSmallBudget(benchmark::State& state) {
   o.max_rounds = 1;
   o.fit_evaluations = 60;
   o.heldout_evaluations = 20;
+  o.stability_runs = 0;  // one search: the stability re-runs repeat it on perturbations
   long runs = 0;
   for (auto _ : state) {
     const diagnose::SeriesResult r = diagnose::DiagnoseSeries(cases, o);

@@ -236,6 +236,10 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
   if (single.max_rounds < 1) {
     throw core::InputError("--max-rounds", std::to_string(single.max_rounds), "at least 1");
   }
+  if (series.stability_runs < 0 || series.stability_runs > diagnose::kSeriesStabilityRuns) {
+    throw core::InputError("--stability-runs", std::to_string(series.stability_runs),
+                           "0 to " + std::to_string(diagnose::kSeriesStabilityRuns));
+  }
   std::vector<diagnose::MeasuredCase> cases;
   for (std::size_t i = 0; i < series.scenes.size(); ++i) {
     const std::string csv =
@@ -253,6 +257,7 @@ int RunDiagnoseOrSeries(const DiagnoseSeriesOptions& series, DiagnoseCommandOpti
   o.terms = series.terms;
   o.max_rounds = single.max_rounds;
   o.parallel = !single.serial;
+  o.stability_runs = series.stability_runs;
   const auto started = std::chrono::steady_clock::now();
   o.progress = [&](const std::string& phase, int round, long model_runs) {
     const double elapsed_s =

@@ -20,6 +20,8 @@ struct DiagnoseSeriesOptions {
   double speed_sigma_kph = 0.5;       ///< Nominal closing speed, 1 sigma.
   double patch_sigma_m = 0.03;        ///< Patch width, 1 sigma.
   std::vector<std::string> terms;     ///< Terms the search may add (default: all).
+  /// Re-runs of the search on perturbations that check the selection (0 to 5; 0: not checked).
+  int stability_runs = 5;
 };
 
 /// Runs the series diagnosis with `series`, or (without --series) the one-case diagnosis of

@@ -83,6 +83,11 @@ int main(int argc, char** argv) {
   reproduce_cmd->add_flag("--quick", reproduce.quick,
                           "For quick checks only: no diagnoses, calibration or EDSMAC-speed "
                           "study, 200 reconstruction samples");
+  reproduce_cmd
+      ->add_option("--series-stability-runs", reproduce.series_stability_runs,
+                   "Re-runs of the series search that check its selection (0-5; each costs a "
+                   "whole search, about as long as the rest of the series diagnosis)")
+      ->capture_default_str();
 
   cli::TuneCommandOptions tune;
   CLI::App* tune_cmd =
@@ -126,6 +131,11 @@ int main(int argc, char** argv) {
           "--terms", diagnose_series.terms,
           "--series: terms the search may add (k_per_test, mu_slide_per_pair, effect names)")
       ->delimiter(',');
+  diagnose_cmd
+      ->add_option("--stability-runs", diagnose_series.stability_runs,
+                   "--series: re-runs of the search on perturbations that check the selection "
+                   "(0-5, 0: not checked; each costs a whole search)")
+      ->capture_default_str();
   diagnose_cmd
       ->add_option("--set", diagnose.sets, "Override a scene value, section.key=value (repeatable)")
       ->allow_extra_args(false);

@@ -133,6 +133,11 @@ std::vector<fs::path> TestInputs(const std::vector<core::Scenario>& scenarios) {
 }  // namespace
 
 int RunReproduce(const ReproduceOptions& options) {
+  if (options.series_stability_runs < 0 ||
+      options.series_stability_runs > diagnose::kSeriesStabilityRuns) {
+    throw core::InputError("--series-stability-runs", std::to_string(options.series_stability_runs),
+                           "0 to " + std::to_string(diagnose::kSeriesStabilityRuns));
+  }
   const std::vector<core::Scenario> scenarios = LoadTests(options);
   // The report folder is written whole into a staging folder and swapped in at the end
   // (core/output_folder.h): killed at any moment, `out` is the old report or the new one. Its
@@ -149,6 +154,7 @@ int RunReproduce(const ReproduceOptions& options) {
   studies::ReproductionOptions run;
   run.version = Version();
   run.data_dir = options.data_dir;
+  run.series_stability_runs = options.series_stability_runs;
   if (options.quick) {
     run.diagnoses = false;
     run.calibration_cases = 0;

@@ -22,6 +22,9 @@ struct ReproduceOptions {
   /// instead of 2000 (seconds of computation instead of minutes). Never for results: the report
   /// says what was left out.
   bool quick = false;
+  /// Stability re-runs of the series search (0 to 5; docs/series.md): 0 by default, so the
+  /// series costs one search; the selection is then reported "not checked".
+  int series_stability_runs = 0;
 };
 
 /// Runs the subcommand; returns 0, or 3 when a run failed with a ModelError (the report is still

@@ -20,7 +20,9 @@ Reproduction RunReproduction(const std::vector<core::Scenario>& scenarios,
   std::vector<MeasuredCase> cases;
   for (const studies::SceneRun& run : r.studies.runs) cases.push_back({run.scenario, std::nullopt});
   try {
-    r.series = DiagnoseSeries(cases);
+    SeriesOptions series;
+    series.stability_runs = options.series_stability_runs;
+    r.series = DiagnoseSeries(cases, series);
   } catch (const std::exception& e) {
     r.series_error = e.what();
   }

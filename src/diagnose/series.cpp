@@ -1331,6 +1331,17 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     r.stability_seconds += p.seconds;
     r.stability_model_runs += p.model_runs;
   }
+  SummariseStability(r);
+  return r;
+}
+
+void SummariseStability(SeriesResult& r) {
+  r.selection_candidates.clear();
+  r.selection_common_terms.clear();
+  if (r.stability.size() < 2) {
+    r.selection = "not checked";
+    return;
+  }
   for (const SeriesStabilityRun& run : r.stability) {
     auto it = std::find_if(r.selection_candidates.begin(), r.selection_candidates.end(),
                            [&](const SeriesSelectionCandidate& c) { return c.terms == run.terms; });
@@ -1341,7 +1352,7 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     it->runs.push_back(run.perturbation);
   }
   r.selection = r.selection_candidates.size() == 1 ? "stable" : "undecided";
-  r.selection_common_terms = r.terms;
+  r.selection_common_terms = r.stability.front().terms;
   for (const SeriesStabilityRun& run : r.stability) {
     std::size_t k = 0;
     while (k < r.selection_common_terms.size() && k < run.terms.size() &&
@@ -1350,7 +1361,6 @@ SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& measured,
     }
     r.selection_common_terms.resize(k);
   }
-  return r;
 }
 
 }  // namespace sideswipe::diagnose

@@ -263,6 +263,13 @@ struct SeriesResult {
 SeriesResult DiagnoseSeries(const std::vector<MeasuredCase>& cases,
                             const SeriesOptions& options = {});
 
+/// Fills `r.selection`, `r.selection_candidates` and `r.selection_common_terms` from
+/// `r.stability` (the reported run first): "stable" when every run gave the same terms,
+/// "undecided" otherwise, with each distinct selection once, in the order of the first run that
+/// gave it, with every run that gave it; "not checked" when `r.stability` holds at most the
+/// reported run.
+void SummariseStability(SeriesResult& r);
+
 /// The order in which a round's leave-one-test-out check takes `candidates` (given in the term
 /// list's order; only the fitted ones with dBIC below -kScalarBicThreshold): repeatedly, of those
 /// within kSeriesBicTie of the lowest remaining dBIC, the one of fewest free parameters, the

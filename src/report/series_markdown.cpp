@@ -222,7 +222,12 @@ std::string SelectionNote(const SeriesResult& r) {
     for (const std::string& x : v) out += (out.empty() ? "" : sep) + (code ? "`" + x + "`" : x);
     return out.empty() ? std::string("none") : out;
   };
-  if (r.selection == "not checked") return "Selection stability: not checked.\n\n";
+  if (r.selection == "not checked") {
+    return "Selection stability: not checked (no stability runs asked for: "
+           "`reproduce --series-stability-runs 5` or `diagnose --series --stability-runs 5`; "
+           "docs/diagnosis.md \"A stable series selection\" has the paper's seven tests "
+           "checked).\n\n";
+  }
   std::string md;
   if (r.selection == "stable") {
     md += core::Format(

@@ -89,6 +89,10 @@ struct ReproductionOptions {
   /// Run the diagnosis cases and the series diagnosis of the staged tests (docs/series.md);
   /// `reproduce --quick` leaves them out.
   bool diagnoses = true;
+  /// Stability re-runs of the series search (diagnose::SeriesOptions::stability_runs, 0 to 5):
+  /// none by default, since each costs a whole search (about as long as the rest of the series
+  /// diagnosis); `reproduce --series-stability-runs N` asks for them (docs/series.md).
+  int series_stability_runs = 0;
 };
 
 /// Runs every study on `scenarios` (the staged tests, loaded and validated). Never throws a

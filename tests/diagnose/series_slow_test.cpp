@@ -63,6 +63,10 @@ const SeriesResult& Result() {
     SeriesOptions o;
     o.terms = {kPerTestStiffness, "contact_damping", "sprung_mass_compliance", kDiscoveryTerms};
     o.max_rounds = 2;
+    // One search: five stability runs would make each of the three tests below six searches
+    // (about 8 min each on 2 shared cores); SeriesStability in series_test.cpp checks that a
+    // clear effect is found on every stability run.
+    o.stability_runs = 0;
     return DiagnoseSeries(cases, o);
   }();
   return r;
@@ -77,8 +81,6 @@ TEST(SeriesSynthetic, NamesTheSharedEffect) {
   }
   EXPECT_EQ(r.verdict, "explained") << "chi2 " << r.chi2_final << " limit " << r.chi2_limit;
   EXPECT_TRUE(r.discovered.empty()) << "a generic term was discovered on a library truth";
-  // An effect the data carry far above their noise is found on every stability run.
-  EXPECT_EQ(r.selection, "stable") << r.selection_candidates.size() << " selections";
 }
 
 TEST(SeriesSynthetic, RecoversTheSharedFrequency) {
@@ -140,7 +142,7 @@ const SeriesResult& BrakedResult() {
     SeriesOptions o;
     o.terms = {kDiscoveryTerms};
     o.max_rounds = 1;
-    o.stability_runs = 0;  // the stability of a selection is proved on the library truth above
+    o.stability_runs = 0;  // one search, as above
     return DiagnoseSeries(cases, o);
   }();
   return r;

@@ -1,18 +1,26 @@
 // The series diagnosis (src/diagnose/series.h) on what it must refuse, and its small parts: the
-// chi2 quantile of the verdict, the bumper-pair key, the synthetic scalars; and the command line
+// chi2 quantile of the verdict, the bumper-pair key, the synthetic scalars, the tie rule of the
+// candidates and the stability rule of the selection (stable when the re-runs agree, undecided
+// when they part; a clear effect on small budgets is stable); and the command line
 // `diagnose --series`, whose bad input must exit 2 naming what is wrong.
 #include "diagnose/series.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "../cli/cli_test_fixture.h"
 #include "../shipped_scenes.h"
 #include "core/errors.h"
 #include "core/units.h"
+#include "diagnose/effect_library.h"
 #include "diagnose/series_limits.h"
 #include "diagnose/series_synthetic.h"
+#include "report/series_markdown.h"
 
 namespace sideswipe::diagnose {
 namespace {
@@ -203,27 +211,119 @@ TEST(SeriesSelectionRule, DbicTiesGoToFewerParametersThenToTheListOrder) {
   for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(again[i], order[i]) << i;
 }
 
-TEST(SeriesStability, EveryRerunIsReportedAndEverySelectionListed) {
-  // Two tests, two terms, small budgets: the reported run and its five perturbations each give a
-  // selection; "stable" when they agree, "undecided" with every selection otherwise.
+SeriesStabilityRun MadeRun(const std::string& perturbation, const std::vector<std::string>& terms,
+                           double chi2_final) {
+  SeriesStabilityRun run;
+  run.perturbation = perturbation;
+  run.terms = terms;
+  run.chi2_final = chi2_final;
+  return run;
+}
+
+TEST(SeriesStability, RunsThatAgreeAreStableRunsThatPartAreUndecided) {
+  // The stability rule on constructed runs: six runs of one selection are "stable"; one run of
+  // the six whose round-2 term differs (a tie the perturbations break both ways) makes the
+  // selection "undecided", with both selections listed, every run under the one it gave, and
+  // the round-1 term as the common first term.
+  SeriesResult r;
+  SummariseStability(r);
+  EXPECT_EQ(r.selection, "not checked") << "no stability runs";
+  const std::vector<std::string> a = {"body_roll", "term_bullet_x:d"};
+  const std::vector<std::string> b = {"body_roll", "term_bullet_x:dh"};
+  for (const char* label :
+       {"as given", "start seed 1", "start seed 2", "inputs 1", "inputs 2", "other start order"}) {
+    r.stability.push_back(MadeRun(label, a, 69.9));
+  }
+  SummariseStability(r);
+  EXPECT_EQ(r.selection, "stable");
+  ASSERT_EQ(r.selection_candidates.size(), 1u);
+  EXPECT_EQ(r.selection_candidates.front().terms, a);
+  EXPECT_EQ(r.selection_candidates.front().runs.size(), 6u);
+  EXPECT_EQ(r.selection_common_terms, a);
+
+  r.stability[4] = MadeRun("inputs 2", b, 100.3);
+  SummariseStability(r);
+  EXPECT_EQ(r.selection, "undecided");
+  ASSERT_EQ(r.selection_candidates.size(), 2u);
+  EXPECT_EQ(r.selection_candidates[0].terms, a);  // the reported run's selection first
+  EXPECT_EQ(r.selection_candidates[0].runs.size(), 5u);
+  EXPECT_EQ(r.selection_candidates[1].terms, b);
+  EXPECT_EQ(r.selection_candidates[1].runs, std::vector<std::string>{"inputs 2"});
+  EXPECT_EQ(r.selection_candidates[1].chi2_final, 100.3);
+  EXPECT_EQ(r.selection_common_terms, std::vector<std::string>{"body_roll"});
+
+  // A run that adds nothing: the runs share no first term.
+  r.stability[2] = MadeRun("start seed 2", {}, 395.0);
+  SummariseStability(r);
+  EXPECT_EQ(r.selection, "undecided");
+  EXPECT_EQ(r.selection_candidates.size(), 3u);
+  EXPECT_TRUE(r.selection_common_terms.empty());
+}
+
+// Two tests of one bumper pair made from a truth with a body on its wheels far above the noise
+// (sprung_mass_compliance at 1 Hz, zeta 0.15: it changes peak a_y and the duration by many
+// sigma), the true k and speeds off the nominal ones.
+std::vector<MeasuredCase> ClearBodyCompliance() {
+  constexpr double kTruthFs_hz = 1.0;
+  constexpr double kTruthZeta = 0.15;
+  constexpr double kTruthK_lbf_per_in = 125.0;
+  const std::vector<std::pair<std::string, double>> tests = {{"O2", 0.2}, {"O4", -0.2}};
+  std::vector<MeasuredCase> cases;
+  std::uint64_t seed = 4200;
+  for (const auto& [id, offset_kph] : tests) {
+    const core::Scenario nominal = LoadTest(id);
+    core::Scenario truth = nominal;
+    ApplyEffect(truth, "sprung_mass_compliance", {kTruthFs_hz, kTruthZeta});
+    SetStiffness(truth, kTruthK_lbf_per_in * core::units::kLbfPerIn_N_per_m);
+    truth.impact.approach_speed_mps += offset_kph * core::units::kKph_mps;
+    cases.push_back({WithSyntheticScalars(nominal, truth, seed++), std::nullopt});
+  }
+  return cases;
+}
+
+TEST(SeriesStability, AClearEffectIsStableOnEveryRerun) {
+  // Small budgets, one round, the true effect and a wrong one open: the reported run and its
+  // five perturbations (two start seeds, inputs x (1 + 1e-9 u) with two seeds, the other start
+  // order) must each name the true effect, so the selection is "stable".
   SeriesOptions o;
   o.terms = {"sprung_mass_compliance", "contact_damping"};
   o.max_rounds = 1;
   o.fit_evaluations = 40;
   o.heldout_evaluations = 10;
   o.parallel = false;
-  MeasuredCase a{LoadTest("O2"), std::nullopt}, b{LoadTest("O4"), std::nullopt};
-  const SeriesResult r = DiagnoseSeries({a, b}, o);
+  const SeriesResult r = DiagnoseSeries(ClearBodyCompliance(), o);
+  auto describe = [&r] {
+    std::string out;
+    for (const SeriesStabilityRun& s : r.stability) {
+      out += "\n  " + s.perturbation + ":";
+      for (const std::string& t : s.terms) out += " " + t;
+    }
+    return out;
+  };
   ASSERT_EQ(r.stability.size(), static_cast<std::size_t>(1 + kSeriesStabilityRuns));
   EXPECT_EQ(r.stability.front().perturbation, "as given");
   EXPECT_EQ(r.stability.front().terms, r.terms);
-  std::size_t listed = 0;
-  for (const SeriesSelectionCandidate& c : r.selection_candidates) listed += c.runs.size();
-  EXPECT_EQ(listed, r.stability.size());
-  EXPECT_EQ(r.selection, r.selection_candidates.size() == 1 ? "stable" : "undecided");
+  EXPECT_EQ(r.terms, std::vector<std::string>{"sprung_mass_compliance"}) << describe();
+  EXPECT_EQ(r.selection, "stable") << describe();
+  ASSERT_EQ(r.selection_candidates.size(), 1u) << describe();
+  EXPECT_EQ(r.selection_candidates.front().runs.size(), r.stability.size());
+  EXPECT_EQ(r.selection_common_terms, r.terms);
   EXPECT_GT(r.stability_model_runs, 0);
+  EXPECT_GT(r.stability_seconds, 0.0);
+
+  // The report says which, and lists every selection when they part (here: one run's changed).
+  EXPECT_NE(report::SeriesMarkdown(r, "##", nullptr).find("**Selection stable:**"),
+            std::string::npos);
+  SeriesResult parted = r;
+  parted.stability.back().terms = {"contact_damping"};
+  SummariseStability(parted);
+  const std::string md = report::SeriesMarkdown(parted, "##", nullptr);
+  EXPECT_NE(md.find("**Selection undecided:**"), std::string::npos);
+  EXPECT_NE(md.find("| `sprung_mass_compliance` |"), std::string::npos);
+  EXPECT_NE(md.find("| `contact_damping` |"), std::string::npos);
+
   o.stability_runs = kSeriesStabilityRuns + 1;
-  EXPECT_THROW(DiagnoseSeries({a, b}, o), core::InputError);
+  EXPECT_THROW(DiagnoseSeries(ClearBodyCompliance(), o), core::InputError);
 }
 
 TEST(SeriesStability, InputPerturbationIsRoundOffNotNoise) {
@@ -284,6 +384,22 @@ TEST_F(SeriesCli, MeasuredCountMismatchExitsTwo) {
 TEST_F(SeriesCli, SeveralScenesWithoutSeriesExitTwo) {
   EXPECT_EQ(Run("diagnose " + ShippedScene("O3") + " " + ShippedScene("O4")), 2);
   EXPECT_NE(err_.find("--series"), std::string::npos) << err_;
+}
+
+TEST_F(SeriesCli, StabilityRunsOutsideZeroToFiveExitTwoBeforeAnyWork) {
+  // Both commands that run the series take a stability run count of 0 to 5 and refuse another
+  // before loading a scene or writing a folder.
+  EXPECT_EQ(Run("diagnose --series " + ShippedScene("O3") + " " + ShippedScene("O4") +
+                " --stability-runs 6 --out '" + dir_.string() + "/s'"),
+            2);
+  EXPECT_NE(err_.find("--stability-runs"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("0 to 5"), std::string::npos) << err_;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "s"));
+  EXPECT_EQ(Run("reproduce --series-stability-runs -1 --data '" + dir_.string() + "/none' --out '" +
+                dir_.string() + "/r'"),
+            2);
+  EXPECT_NE(err_.find("--series-stability-runs"), std::string::npos) << err_;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "r"));
 }
 
 }  // namespace
