@@ -6,6 +6,8 @@
 // The striking corner is the one of the striking end that lies furthest toward the target.
 #pragma once
 
+#include <array>
+
 #include "analytic/contact_geometry.h"
 #include "core/scenario.h"
 
@@ -15,6 +17,10 @@ struct ImpactSetup {
   ContactPairGeometry geometry;  ///< Corner and side of the contact.
   PlanarBodyState bullet;        ///< Bullet at t = 0.
   PlanarBodyState target;        ///< Target at t = 0.
+  /// The states beyond the rigid bodies' at t = 0, in planar_dynamics.h's order (each car's body
+  /// offset or roll and its rate, then the tire deflections): what the approach leaves there
+  /// (approach.h); zero when the run starts at first contact.
+  std::array<double, 8> compliance_state{};
 };
 
 /// Places the vehicles. Throws core::InputError when the contact point is off the struck side or

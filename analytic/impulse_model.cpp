@@ -48,6 +48,10 @@ double SpeedChange_mps(const ImpulseBody& before, const ImpulseVelocity& after) 
 ImpulseProblem ImpulseProblemAtFirstContact(const core::Scenario& scenario, ImpactSetup* setup) {
   const ImpactSetup placed = PlaceVehicles(scenario);
   if (setup) *setup = placed;
+  return ImpulseProblemAt(scenario, placed);
+}
+
+ImpulseProblem ImpulseProblemAt(const core::Scenario& scenario, const ImpactSetup& placed) {
   ImpulseProblem p;
   p.bullet = BodyOf(scenario.bullet, placed.bullet);
   p.target = BodyOf(scenario.target, placed.target);
@@ -66,8 +70,13 @@ ImpulseProblem ImpulseProblemAtFirstContact(const core::Scenario& scenario, Impa
 
 void SimulateImpulseInto(const core::Scenario& scenario, const PlanarOptions& options,
                          core::Trajectory& out) {
-  ImpactSetup setup;
-  const ImpulseProblem problem = ImpulseProblemAtFirstContact(scenario, &setup);
+  SimulateImpulseFromInto(scenario, PlaceVehicles(scenario), options, out);
+}
+
+void SimulateImpulseFromInto(const core::Scenario& scenario, const ImpactSetup& start,
+                             const PlanarOptions& options, core::Trajectory& out) {
+  ImpactSetup setup = start;
+  const ImpulseProblem problem = ImpulseProblemAt(scenario, setup);
   const ImpulseSolution solution = SolveImpulse(problem);
   const PlanarBodyState bullet_before = setup.bullet, target_before = setup.target;
   setup.bullet = WithVelocity(setup.bullet, solution.bullet);

@@ -20,10 +20,18 @@ namespace sideswipe::analytic {
 ImpulseProblem ImpulseProblemAtFirstContact(const core::Scenario& scenario,
                                             ImpactSetup* setup = nullptr);
 
+/// The same problem with the vehicles as `placed` gives them (the approach's state at first
+/// contact, approach.h).
+ImpulseProblem ImpulseProblemAt(const core::Scenario& scenario, const ImpactSetup& placed);
+
 /// Solves the impulse and runs the post-impact motion into `out` (model "impulse", an event
 /// "impulse" at t = 0; key delta-Vs are the impulse's). Throws core::ModelError (no closing
 /// velocity, run failure) and core::InputError (placement).
 void SimulateImpulseInto(const core::Scenario& scenario, const PlanarOptions& options,
                          core::Trajectory& out);
+
+/// The same from `start`, the vehicles at first contact as the approach leaves them.
+void SimulateImpulseFromInto(const core::Scenario& scenario, const ImpactSetup& start,
+                             const PlanarOptions& options, core::Trajectory& out);
 
 }  // namespace sideswipe::analytic

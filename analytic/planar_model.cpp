@@ -95,6 +95,7 @@ class PlanarRun {
         traj_(out) {
     y_.setZero();
     traj_.samples.clear();
+    traj_.approach.clear();
     traj_.reduction.Clear();
     traj_.events.clear();
     traj_.key = core::KeyInstants{};
@@ -108,6 +109,11 @@ class PlanarRun {
                         : b.u_mps < 0.0 ? RollMode::kBackward
                                         : RollMode::kRest;
       }
+    }
+    static_assert(std::tuple_size_v<decltype(setup.compliance_state)> ==
+                  kStateSize - kRigidStateSize);
+    for (int i = kRigidStateSize; i < kStateSize; ++i) {
+      y_[i] = setup.compliance_state[i - kRigidStateSize];
     }
     const ContactKinematics kin =
         ComputeContactKinematics(setup.geometry, setup.bullet, setup.target);
@@ -271,6 +277,9 @@ class PlanarRun {
       traj_.bullet_crush = smac->BulletCornerProfile();
     }
   }
+
+  /// The state where the run ended.
+  const PlanarState& State() const { return y_; }
 
  private:
   void StartWithoutContact(const ImpactSetup& setup) {
@@ -736,15 +745,21 @@ class PlanarRun {
 
 void SimulatePlanarInto(const core::Scenario& scenario, const PlanarOptions& options,
                         core::Trajectory& out) {
-  const ImpactSetup setup = PlaceVehicles(scenario);
-  PlanarRun run(scenario, setup, options, out);
+  SimulatePlanarFromInto(scenario, PlaceVehicles(scenario), options, out);
+}
+
+void SimulatePlanarFromInto(const core::Scenario& scenario, const ImpactSetup& start,
+                            const PlanarOptions& options, core::Trajectory& out) {
+  PlanarRun run(scenario, start, options, out);
   run.Run();
 }
 
 void SimulatePlanarFreeInto(const core::Scenario& scenario, const ImpactSetup& start,
-                            const PlanarOptions& options, core::Trajectory& out) {
+                            const PlanarOptions& options, core::Trajectory& out,
+                            PlanarState* final_state) {
   PlanarRun run(scenario, start, options, out, /*in_contact=*/false);
   run.Run();
+  if (final_state != nullptr) *final_state = run.State();
 }
 
 core::Trajectory SimulatePlanar(const core::Scenario& scenario, const PlanarOptions& options) {

@@ -40,10 +40,19 @@ core::Trajectory SimulatePlanar(const core::Scenario& scenario, const PlanarOpti
 void SimulatePlanarInto(const core::Scenario& scenario, const PlanarOptions& options,
                         core::Trajectory& out);
 
+/// The same run from `start`, the vehicles at first contact as the approach leaves them
+/// (approach.h): the stated placement with the lateral velocities, yaw rates and compliance
+/// states the driving before the contact gives.
+void SimulatePlanarFromInto(const core::Scenario& scenario, const ImpactSetup& start,
+                            const PlanarOptions& options, core::Trajectory& out);
+
 /// The vehicles of `start` on their tires alone, the contact ended at t = 0 (the post-impact motion
 /// of the impulse model, impulse_model.h): the same dynamics, events and end condition (the
 /// separation hold counts from t = 0); every axle with a lateral velocity starts sliding.
+/// `final_state`, when given, receives the state where the run ended (the approach, approach.h,
+/// continues from it).
 void SimulatePlanarFreeInto(const core::Scenario& scenario, const ImpactSetup& start,
-                            const PlanarOptions& options, core::Trajectory& out);
+                            const PlanarOptions& options, core::Trajectory& out,
+                            PlanarState* final_state = nullptr);
 
 }  // namespace sideswipe::analytic

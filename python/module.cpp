@@ -75,13 +75,18 @@ Result Simulate(const Scene& scene, const std::string& model) {
   return Result{studies::RunScene(scene.scenario, kind)};
 }
 
+/// The columns of timeseries.csv: the approach (t < 0), then the run from first contact.
 py::dict Timeseries(const Result& result) {
-  const std::vector<core::Sample>& samples = result.run.trajectory.samples;
+  const core::Trajectory& t = result.run.trajectory;
+  const std::size_t n = t.approach.size() + t.samples.size();
   py::dict out;
   for (const core::TimeseriesColumn& column : core::TimeseriesColumns()) {
-    py::array_t<double> values(static_cast<py::ssize_t>(samples.size()));
+    py::array_t<double> values(static_cast<py::ssize_t>(n));
     double* data = values.mutable_data();
-    for (std::size_t i = 0; i < samples.size(); ++i) data[i] = column.value(samples[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      data[i] =
+          column.value(i < t.approach.size() ? t.approach[i] : t.samples[i - t.approach.size()]);
+    }
     out[py::str(column.name)] = std::move(values);
   }
   return out;

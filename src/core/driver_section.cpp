@@ -110,7 +110,9 @@ std::vector<std::pair<double, double>> ReadTable(const DriverEntry& entry, const
   const toml::array* rows = entry.node.as_array();
   const std::string shape = "a table [[t_s, value], ...] of at least one row";
   if (rows == nullptr || rows->empty()) throw InputError(entry.where, repr, shape);
-  // Row times within the window keys' own bounds ([0, end_s's upper bound]).
+  // Row times within the window keys' own bounds (start_s's lower bound, before first contact, to
+  // end_s's upper bound); solver.start_before_contact_s narrows the lower one (scenario_loader).
+  const double t_min = MatchKey("driver", "start_s").spec->lo;
   const double t_max = MatchKey("driver", "end_s").spec->hi;
   std::vector<std::pair<double, double>> out;
   for (const toml::node& row : *rows) {
@@ -120,9 +122,10 @@ std::vector<std::pair<double, double>> ReadTable(const DriverEntry& entry, const
       t = AsNumber(*pair->get(0));
       v = AsNumber(*pair->get(1));
     }
-    if (!t || !v || !(*t >= 0.0 && *t <= t_max)) {
-      throw InputError(entry.where, repr,
-                       shape + ", each time a number in [0, " + Number(t_max) + "] s");
+    if (!t || !v || !(*t >= t_min && *t <= t_max)) {
+      throw InputError(
+          entry.where, repr,
+          shape + ", each time a number in [" + Number(t_min) + ", " + Number(t_max) + "] s");
     }
     if (!out.empty() && !(*t > out.back().first)) {
       throw InputError(entry.where, repr,

@@ -109,6 +109,10 @@ struct MeasuredValues {
   }
 };
 
+/// How long before first contact a case's run starts unless it says otherwise [s] (docs/model.md
+/// "The approach"): long enough for a lane change and a driver's reaction before the contact.
+inline constexpr double kCaseStartBeforeContact_s = 1.5;
+
 struct SolverParams {
   double end_time_s = 6.0;      ///< Largest simulated time after first contact [s].
   double rel_tolerance = 1e-7;  ///< Relative local error tolerance of the adaptive integrator [-].
@@ -124,8 +128,15 @@ struct SolverParams {
   /// A run to rest ends this long after separation if the vehicles still move [s]
   /// (end_reason "time limit"; not a failure).
   double rest_time_limit_s = 30.0;
-  /// The longest run the settings allow [s]: end_time_s, plus the rest time limit in a run to rest.
-  double LongestRun_s() const { return end_time_s + (run_to_rest ? rest_time_limit_s : 0.0); }
+  /// The run starts this long before first contact [s] (docs/model.md "The approach"): each car's
+  /// motion before t = 0 on its tires and driver inputs, found so that the contact still happens
+  /// at the stated point, headings and speeds. 0: the run starts at first contact.
+  double start_before_contact_s = 0.0;
+  /// The longest run the settings allow [s]: the approach, end_time_s, and the rest time limit in
+  /// a run to rest.
+  double LongestRun_s() const {
+    return start_before_contact_s + end_time_s + (run_to_rest ? rest_time_limit_s : 0.0);
+  }
 };
 
 /// Settings of the Bullet 3-D scene ([scene3d] section; scenes/ reads them).

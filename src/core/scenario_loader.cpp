@@ -581,6 +581,31 @@ void MergeSmacDefaults(Section& smac, const std::string& scene_path) {
   }
 }
 
+/// Driver inputs may act before first contact (negative times), but not before the run starts:
+/// every time of the windows and tables at or after -solver.start_before_contact_s.
+void RequireDriverTimesInRun(const Scenario& s) {
+  const double first_s = -s.solver.start_before_contact_s;
+  for (int v = 0; v < 2; ++v) {
+    const DriverInputs& d = s.Driver(v);
+    const std::pair<const char*, double> times[] = {
+        {".start_s", d.start_s},
+        {".end_s", d.end_s},
+        {".brake_g_table", d.brake_table_s_mps2.empty() ? 0.0 : d.brake_table_s_mps2.front().first},
+        {".drive_force_N_table", d.drive_table_s_N.empty() ? 0.0 : d.drive_table_s_N.front().first},
+        {".steer_deg_table", d.steer_table_s_rad.empty() ? 0.0 : d.steer_table_s_rad.front().first},
+    };
+    for (const auto& [key, t_s] : times) {
+      if (t_s >= first_s) continue;
+      throw InputError(
+          d.source + key, FormatNumber(t_s) + " s",
+          "a time at or after the start of the run, -solver.start_before_contact_s = " +
+              FormatNumber(first_s) +
+              " s (negative times are before first contact; raise "
+              "solver.start_before_contact_s for inputs earlier than that)");
+    }
+  }
+}
+
 /// The [solver] values over the defaults, with the cross-key checks of the recording; a case runs
 /// to rest unless it says otherwise (docs/model.md "Run to rest").
 SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path, bool is_case) {
@@ -595,6 +620,8 @@ SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path, 
   p.separation_hold_s = solver.Number("separation_hold", p.separation_hold_s);
   if (const Resolved* rest = solver.Find("run_to_rest")) p.run_to_rest = rest->boolean;
   p.rest_time_limit_s = solver.Number("rest_time_limit", p.rest_time_limit_s);
+  p.start_before_contact_s =
+      solver.Number("start_before_contact", is_case ? kCaseStartBeforeContact_s : 0.0);
   if (const Resolved* steps = solver.Find("max_steps")) {
     if (steps->integer > std::numeric_limits<int>::max()) {
       throw InputError(steps->where, steps->repr, "an integer below 2^31");
@@ -605,7 +632,9 @@ SolverParams SolverFrom(const ResolvedSection& solver, const std::string& path, 
     const Resolved* rate = solver.Find("output");
     const Resolved* end = solver.Find(p.run_to_rest ? "rest_time_limit" : "end_time");
     const Resolved* named = rate ? rate : end;
-    const std::string span = p.run_to_rest ? "(end_time_s + rest_time_limit_s)" : "end_time_s";
+    const std::string span =
+        std::string(p.start_before_contact_s > 0.0 ? "(start_before_contact_s + " : "(") +
+        (p.run_to_rest ? "end_time_s + rest_time_limit_s)" : "end_time_s)");
     throw InputError(named ? named->where : path + ": solver.output_hz",
                      named ? named->repr : FormatNumber(p.output_hz),
                      "at most " + FormatNumber(kMaxOutputSamples) + " recorded samples, " + span +
@@ -761,6 +790,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
   const ResolvedSection solver = ResolveSection(sections.at("solver"), "solver", path, "solver");
   s.solver = SolverFrom(solver, path, is_case);
+  RequireDriverTimesInRun(s);
 
   for (const Entry& e : sections.at("scene3d").entries) RejectMovedScene3dKey(e.key, e.Where());
   const ResolvedSection scene3d =

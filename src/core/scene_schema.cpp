@@ -22,6 +22,7 @@ constexpr double kKph = units::kKph_mps;
 // the unit conversion, a unit mistaken by orders of magnitude), not the validity of a model.
 constexpr double kMaxSpeed_mps = 250.0 * kKph;  // a road vehicle's top speed
 constexpr double kMaxTime_s = 600.0;            // the longest run (solver.end_time_s)
+constexpr double kMaxApproach_s = 60.0;         // a minute of driving before the contact
 constexpr double kMinStep_s = 1e-7;             // no contact or tire needs a finer step
 constexpr double kMaxStep_s = 1.0;              // fixed steps of the 3-D scene and the crush model
 constexpr double kMinStiffness_N_per_m = 1e2;   // 0.57 lbf/in: softer than any car body
@@ -191,6 +192,9 @@ const KeySpec kSchema[] = {
    .doc = "continue after separation until both vehicles are at rest"},
   {.section = "solver", .base = "rest_time_limit", .kind = QK::kTime, .range = Range::kLowerOpen,
    .lo = 0.0, .hi = kMaxTime_s, .doc = "a run to rest ends this long after separation"},
+  {.section = "solver", .base = "start_before_contact", .kind = QK::kTime,
+   .range = Range::kClosed, .lo = 0.0, .hi = kMaxApproach_s,
+   .doc = "the run starts this long before first contact (the approach)"},
 
   // [scene3d]: the Bullet 3-D scene (scenes/).
   {.section = "scene3d", .base = "mode", .type = VT::kString, .choices = "rigid|suspension"},
@@ -322,11 +326,11 @@ const KeySpec kSchema[] = {
    .doc = "drive force at the driven axle"},
   {.section = "driver", .base = "driven_axle", .type = VT::kString, .choices = "front|rear",
    .doc = "axle the drive force acts at"},
-  {.section = "driver", .base = "start", .kind = QK::kTime, .range = Range::kClosed, .lo = 0.0,
-   .hi = kMaxTime_s,
-   .doc = "the inputs act from this time after first contact (default 0)"},
-  {.section = "driver", .base = "end", .kind = QK::kTime, .range = Range::kLowerOpen, .lo = 0.0,
-   .hi = kMaxTime_s,
+  {.section = "driver", .base = "start", .kind = QK::kTime, .range = Range::kClosed,
+   .lo = -kMaxApproach_s, .hi = kMaxTime_s,
+   .doc = "the inputs act from this time after first contact (default 0; before it: negative)"},
+  {.section = "driver", .base = "end", .kind = QK::kTime, .range = Range::kLowerOpen,
+   .lo = -kMaxApproach_s, .hi = kMaxTime_s,
    .doc = "the inputs act until this time (default: the whole run)"},
   {.section = "driver", .base = "steer", .kind = QK::kAngle, .range = Range::kClosed,
    .lo = -0.7, .hi = 0.7,

@@ -142,6 +142,10 @@ struct Trajectory {
   /// (peak accelerations, duration, sliding distance, time to common velocity) are null.
   bool has_pulse = true;
   std::vector<Sample> samples;  ///< Uniform in time from t = 0 (empty unless Recording::kSamples).
+  /// The approach (solver.start_before_contact_s > 0; docs/model.md "The approach"): samples at
+  /// the same rate from the start of the run up to, not including, t = 0, with t < 0. The summary
+  /// reads `samples` only; the time-history files, plots and renders show both.
+  std::vector<Sample> approach;
   /// The samples' reduction for the summary (Recording::kSummary; empty otherwise).
   SampleReduction reduction;
   std::vector<Event> events;

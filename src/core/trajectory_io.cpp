@@ -154,7 +154,8 @@ json ScenarioJson(const Scenario& s) {
             {"separation_hold_s", s.solver.separation_hold_s},
             {"max_steps", s.solver.max_steps},
             {"run_to_rest", s.solver.run_to_rest},
-            {"rest_time_limit_s", s.solver.rest_time_limit_s}}},
+            {"rest_time_limit_s", s.solver.rest_time_limit_s},
+            {"start_before_contact_s", s.solver.start_before_contact_s}}},
           {"scene3d",
            {{"mode", s.scene3d.mode == Scene3dParams::Mode::kRigid ? "rigid" : "suspension"},
             {"rigid_frequency_hz", s.scene3d.rigid_frequency_hz},
@@ -272,19 +273,35 @@ void WriteTimeseriesCsv(const std::filesystem::path& path, const Trajectory& tra
     std::vector<char> block(kBlockBytes + columns.size() * (kCsvNumberMaxChars + 1) + 1);
     char* const begin = block.data();
     char* p = begin;
-    for (const Sample& s : trajectory.samples) {
-      for (std::size_t i = 0; i < columns.size(); ++i) {
-        if (i) *p++ = ',';
-        p = WriteCsvNumber(p, columns[i].value(s), kCellDigits);
-      }
-      *p++ = '\n';
-      if (static_cast<std::size_t>(p - begin) >= kBlockBytes) {
-        out.write(begin, p - begin);
-        p = begin;
+    // The approach (t < 0) first, then the run from first contact: one uniform time grid.
+    for (const std::vector<Sample>* part : {&trajectory.approach, &trajectory.samples}) {
+      for (const Sample& s : *part) {
+        for (std::size_t i = 0; i < columns.size(); ++i) {
+          if (i) *p++ = ',';
+          p = WriteCsvNumber(p, columns[i].value(s), kCellDigits);
+        }
+        *p++ = '\n';
+        if (static_cast<std::size_t>(p - begin) >= kBlockBytes) {
+          out.write(begin, p - begin);
+          p = begin;
+        }
       }
     }
     out.write(begin, p - begin);
   });
+}
+
+/// Where the approach started (null without one): its first time and each car's pose and speed.
+json ApproachJson(const Trajectory& trajectory) {
+  if (trajectory.approach.empty()) return nullptr;
+  const Sample& first = trajectory.approach.front();
+  auto car = [](const VehicleSample& v) {
+    return json{{"x_m", v.x_m},
+                {"y_m", v.y_m},
+                {"heading_deg", v.psi_rad / kDeg_rad},
+                {"speed_kph", std::hypot(v.u_mps, v.v_mps) / kKph_mps}};
+  };
+  return {{"start_s", first.t_s}, {"bullet", car(first.bullet)}, {"target", car(first.target)}};
 }
 
 std::string ResolvedScenarioJson(const Scenario& scenario) {
@@ -328,6 +345,7 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
       {"max_yaw_change_deg",
        Number(std::max(summary.bullet.max_yaw_change_rad, summary.target.max_yaw_change_rad) /
               kDeg_rad)},
+      {"approach", ApproachJson(trajectory)},
       {"end_time_s", Number(summary.end_time_s)},
       {"end_reason", summary.end_reason},
       {"steps", trajectory.key.steps},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "analytic/approach.h"
 #include "analytic/impulse_model.h"
 #include "analytic/planar_model.h"
 #include "core/errors.h"
@@ -151,7 +152,7 @@ void RequireDriverCanRun(const core::Scenario& scenario, ModelKind kind) {
 void RequireScene3dTires(const core::Scenario& scenario) {
   const char* why =
       " with --model scene3d: the 3-D scene's wheels have their own lateral law "
-      "and no brush tires, steering or run to rest yet (docs/tires.md); run --model "
+      "and no brush tires, steering, run to rest or approach yet (docs/tires.md); run --model "
       "spring or --model smac";
   if (scenario.tires.Brush()) {
     throw core::InputError(scenario.source_file + ": tires.model", "\"brush\"",
@@ -165,6 +166,11 @@ void RequireScene3dTires(const core::Scenario& scenario) {
   if (scenario.solver.run_to_rest) {
     throw core::InputError(scenario.source_file + ": solver.run_to_rest", "true",
                            std::string("false") + why);
+  }
+  if (scenario.solver.start_before_contact_s > 0.0) {
+    throw core::InputError(scenario.source_file + ": solver.start_before_contact_s",
+                           std::to_string(scenario.solver.start_before_contact_s) + " s",
+                           std::string("0 (no approach)") + why);
   }
 }
 
@@ -212,6 +218,13 @@ void RequireCanRun(const core::Scenario& scenario, ModelKind kind) {
 void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
          const RunOptions& options) {
   RequireCanRun(scenario, kind);
+  // The approach (analytic/approach.h): integrated only where it changes the state at first
+  // contact or its samples are kept; the 3-D scene has refused it above.
+  analytic::Approach approach;
+  if (kind != ModelKind::kScene3d) {
+    approach =
+        analytic::ApproachToContact(scenario, options.recording == core::Recording::kSamples);
+  }
   switch (kind) {
     case ModelKind::kSpring:
     case ModelKind::kSmac: {
@@ -220,7 +233,7 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
       planar.recording = options.recording;
       planar.contact_model = kind == ModelKind::kSmac ? analytic::ContactModel::kSmac
                                                       : analytic::ContactModel::kSpring;
-      analytic::SimulatePlanarInto(scenario, planar, out);
+      analytic::SimulatePlanarFromInto(scenario, approach.start, planar, out);
       break;
     }
     case ModelKind::kScene3d:
@@ -232,11 +245,13 @@ void Run(const core::Scenario& scenario, ModelKind kind, core::Trajectory& out,
       // Its first sample is replaced by the pre-impact state after the run, so the summary needs
       // the stored samples whatever was asked.
       planar.recording = core::Recording::kSamples;
-      analytic::SimulateImpulseInto(scenario, planar, out);
+      analytic::SimulateImpulseFromInto(scenario, approach.start, planar, out);
       break;
     }
   }
   out.model = ModelName(kind);
+  out.approach = std::move(approach.samples);
+  out.events.insert(out.events.begin(), approach.events.begin(), approach.events.end());
 }
 
 core::Trajectory Run(const core::Scenario& scenario, ModelKind kind, const RunOptions& options) {

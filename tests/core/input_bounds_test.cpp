@@ -147,7 +147,7 @@ TEST(InputBounds, TheIssuesExamplesAreRefusedNamingTheKey) {
   ExpectRefused("solver.filter_hz=1e300");
   ExpectRefused("contact.stiffness_N_per_m=1e308", {"[100, 1e+07] N_per_m"});
   ExpectRefused("target.driver.drive_force_N_table=[[0, 1e300]]");
-  ExpectRefused("target.driver.brake_g_table=[[1e300, 0.1]]", {"each time a number in [0, 600] s"});
+  ExpectRefused("target.driver.brake_g_table=[[1e300, 0.1]]", {"each time a number in [-60, 600] s"});
 }
 
 class InputBoundsFileTest : public ::testing::Test {

@@ -73,6 +73,39 @@ TEST(TrajectoryIoTest, WritesConvertedRows) {
   fs::remove_all(dir);
 }
 
+TEST(TrajectoryIoTest, TheApproachComesFirstAndTheSummaryGivesItsStart) {
+  // Two approach samples at t = -0.002 and -0.001 s, then the run from first contact: one time
+  // grid in the file, and summary.json's approach names where the run started.
+  const fs::path dir = sideswipe::testing::FreshScratchFolder("trajectory_io_approach");
+  Trajectory t;
+  t.model = "spring";
+  Sample a0, a1, s0;
+  a0.t_s = -0.002;
+  a0.bullet.x_m = -3.0;
+  a0.bullet.u_mps = 20.0;
+  a0.bullet.psi_rad = 0.1;
+  a1.t_s = -0.001;
+  t.approach = {a0, a1};
+  t.samples = {s0};
+  WriteTimeseriesCsv(dir / "ts.csv", t);
+  std::ifstream in(dir / "ts.csv");
+  std::vector<double> times;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("#") || line.starts_with("t_s")) continue;
+    times.push_back(std::stod(Split(line).at(0)));
+  }
+  EXPECT_EQ(times, (std::vector<double>{-0.002, -0.001, 0.0}));
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(Summary{}, Scenario{}, t, "test"));
+  EXPECT_DOUBLE_EQ(j["approach"]["start_s"].get<double>(), -0.002);
+  EXPECT_DOUBLE_EQ(j["approach"]["bullet"]["x_m"].get<double>(), -3.0);
+  EXPECT_NEAR(j["approach"]["bullet"]["speed_kph"].get<double>(), 72.0, 1e-12);
+  EXPECT_NEAR(j["approach"]["bullet"]["heading_deg"].get<double>(), 0.1 / units::kDeg_rad, 1e-12);
+  t.approach.clear();
+  EXPECT_TRUE(
+      nlohmann::json::parse(SummaryJson(Summary{}, Scenario{}, t, "test"))["approach"].is_null());
+  fs::remove_all(dir);
+}
+
 TEST(TrajectoryIoTest, SummaryJsonKeys) {
   Scenario scenario;
   scenario.id = "X1";
