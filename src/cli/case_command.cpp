@@ -163,13 +163,25 @@ int RunCase(const CaseCommandOptions& options) {
   } else {
     const studies::PosteriorResult& r = study.reconstruction;
     std::cout << Format(
-        "case %s: closing speed %.1f-%.1f km/h (median %.1f; 90 %% posterior interval, "
-        "effective sample size %.0f of %d), struck car delta-V %.1f-%.1f km/h, peak a_x "
-        "%.3f-%.3f g\n",
-        scenario.id.c_str(), r.closing_speed_mps.p5 / kKph_mps, r.closing_speed_mps.p95 / kKph_mps,
+        "case %s: striking car %.1f to %.1f km/h (median %.1f), struck car %s, "
+        "closing speed %.1f to %.1f km/h (median %.1f; 90 %% posterior intervals, effective "
+        "sample size %.0f of %d), struck car delta-V %.1f to %.1f km/h, peak a_x %.3f to %.3f g\n",
+        scenario.id.c_str(), r.bullet_speed_mps.p5 / kKph_mps, r.bullet_speed_mps.p95 / kKph_mps,
+        r.bullet_speed_mps.p50 / kKph_mps,
+        (r.target_speed_mps.p95 > 0.0
+             ? Format("%.1f to %.1f km/h", r.target_speed_mps.p5 / kKph_mps,
+                      r.target_speed_mps.p95 / kKph_mps)
+             : std::string("at rest"))
+            .c_str(),
+        r.closing_speed_mps.p5 / kKph_mps, r.closing_speed_mps.p95 / kKph_mps,
         r.closing_speed_mps.p50 / kKph_mps, r.effective_samples, r.options.samples,
         r.target_delta_v_mps.p5 / kKph_mps, r.target_delta_v_mps.p95 / kKph_mps,
         r.peak_target_ax_mps2.p5 / kG_mps2, r.peak_target_ax_mps2.p95 / kG_mps2);
+    if (r.failures > 0) {
+      std::cout << Format("case %s: %d of %d samples dropped after a failed run (first: %s)\n",
+                          scenario.id.c_str(), r.failures, r.options.samples,
+                          r.first_failure.c_str());
+    }
     if (!study.few_samples.empty())
       std::cout << "case " << scenario.id << ": " << study.few_samples << "\n";
   }

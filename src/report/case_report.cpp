@@ -75,6 +75,7 @@ std::string Gees(double mps2) { return Num(mps2, kG_mps2, "%.3f"); }
 
 std::string Interval(const Percentiles& p, double scale, const char* format) {
   if (std::isnan(p.p50)) return "&ndash;";
+  if (Num(p.p5, scale, format) == Num(p.p95, scale, format)) return Num(p.p50, scale, format);
   return Num(p.p5, scale, format) + " &ndash; " + Num(p.p95, scale, format) + " (median " +
          Num(p.p50, scale, format) + ")";
 }
@@ -227,29 +228,47 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
   // The answer.
   const std::string prior = Kph(r.prior_mps[0]) + " &ndash; " + Kph(r.prior_mps[1]) + " km/h";
   h += "<h2 id=\"answer\">Answer</h2>\n";
-  if (!answered) {
+  if (!answered && c.evidence_unmatched) {
     h += "<div class=\"answer nosol\"><p class=\"big\">The evidence cannot be reproduced: " +
          HtmlEscape(c.no_solution) +
          ".</p><p>Check the damage length and the uncertainty ranges; no interval is given.</p>"
          "</div>\n";
+  } else if (!answered) {
+    h += "<div class=\"answer nosol\"><p class=\"big\">No answer: " + HtmlEscape(c.no_solution) +
+         ".</p><p>This is a limit of the computation, not a finding about the evidence; no "
+         "interval is given.</p></div>\n";
   } else {
-    h += "<div class=\"answer\"><p class=\"big\">Closing speed " +
-         Interval(r.closing_speed_mps, kKph_mps, "%.1f") +
-         " km/h</p>\n<p>90 % posterior interval (weighted 5th to 95th percentile) of the spring "
-         "model's reconstruction, with the striking car's approach speed uniform in " +
-         prior +
-         " before the evidence (the prior), every evidence item below and the inputs "
-         "drawn from their ranges; effective sample size " +
-         Num(r.effective_samples, 1.0, "%.0f") + " of " + std::to_string(samples) +
-         " samples. The struck car's delta-V " + Interval(r.target_delta_v_mps, kKph_mps, "%.1f") +
-         " km/h; its peak longitudinal acceleration " +
-         Interval(r.peak_target_ax_mps2, kG_mps2, "%.3f") + " g.</p>\n";
+    const bool target_moves = r.target_speed_mps.p95 > 0.0;
+    h +=
+        "<div class=\"answer\"><p class=\"big\">Striking car " +
+        Interval(r.bullet_speed_mps, kKph_mps, "%.1f") + " km/h" +
+        (target_moves ? ", struck car " + Interval(r.target_speed_mps, kKph_mps, "%.1f") + " km/h" +
+                            (r.target_speed_mps.p5 == r.target_speed_mps.p95 ? " (as stated)" : "")
+                      : std::string(", struck car at rest")) +
+        "; closing speed " + Interval(r.closing_speed_mps, kKph_mps, "%.1f") +
+        " km/h</p>\n<p>The closing speed is the magnitude of the striking car's velocity relative "
+        "to the struck car at first contact. Each is the 90 % posterior interval (weighted 5th to "
+        "95th percentile) of the spring "
+        "model's reconstruction, with the striking car's approach speed uniform in " +
+        prior +
+        " before the evidence (the prior), every evidence item below and the inputs "
+        "drawn from their ranges; effective sample size " +
+        Num(r.effective_samples, 1.0, "%.0f") + " of " + std::to_string(samples) +
+        " samples. The struck car's delta-V " + Interval(r.target_delta_v_mps, kKph_mps, "%.1f") +
+        " km/h; its peak longitudinal acceleration " +
+        Interval(r.peak_target_ax_mps2, kG_mps2, "%.3f") + " g.</p>\n";
     if (c.favoured >= 0) {
       h += "<p>Braking: " + HtmlEscape(c.braking_note) +
            "; the interval above is under that hypothesis (see <a href=\"#braking\">Braking</a>)."
            "</p>\n";
     }
     if (!c.few_samples.empty()) h += "<p class=\"warn\">" + HtmlEscape(c.few_samples) + ".</p>\n";
+    if (r.failures > 0) {
+      h += "<p class=\"warn\">" + std::to_string(r.failures) + " of " + std::to_string(samples) +
+           " samples were dropped: their model run failed as drawn and again with a tenth of the "
+           "step (the first: " +
+           HtmlEscape(r.first_failure) + ").</p>\n";
+    }
     h += "</div>\n";
   }
 

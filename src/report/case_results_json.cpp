@@ -13,6 +13,8 @@
 namespace sideswipe::report {
 namespace {
 
+using core::units::kDeg_rad;
+using core::units::kKph_mps;
 using nlohmann::json;
 
 /// A number, or null when it is not finite (JSON has no NaN).
@@ -65,6 +67,9 @@ json PosteriorJson(const studies::PosteriorResult& r) {
   rec["prior_approach_speed_mps"] = {Number(r.prior_mps[0]), Number(r.prior_mps[1])};
   rec["prior_written"] = r.evidence.prior_written;
   rec["closing_speed_mps"] = PercentilesJson(r.closing_speed_mps);
+  rec["bullet_speed_mps"] = PercentilesJson(r.bullet_speed_mps);
+  rec["target_speed_mps"] = PercentilesJson(r.target_speed_mps);
+  rec["failures"] = r.failures;
   rec["target_delta_v_mps"] = PercentilesJson(r.target_delta_v_mps);
   rec["peak_target_ax_mps2"] = PercentilesJson(r.peak_target_ax_mps2);
   json evidence = json::object();
@@ -113,6 +118,34 @@ std::string CaseResultsJson(const CaseReportInput& input) {
   j["command"] = input.command;
 
   j["reconstruction"] = PosteriorJson(r);
+  // The answer in the user's units (docs/case.md "results.json"): both cars' speeds and the
+  // closing speed, the magnitude of the relative velocity at first contact, each as the weighted
+  // median and 90 % interval; every sample's speeds, angle and weight; the drop count.
+  auto kph = [](const studies::Percentiles& p) {
+    return json{{"p05", Number(p.p5 / kKph_mps)},
+                {"p50", Number(p.p50 / kKph_mps)},
+                {"p95", Number(p.p95 / kKph_mps)}};
+  };
+  j["answer"] = {{"bullet_speed_kph", kph(r.bullet_speed_mps)},
+                 {"target_speed_kph", kph(r.target_speed_mps)},
+                 {"closing_speed_kph", kph(r.closing_speed_mps)}};
+  json samples = json::array();
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    const studies::PosteriorSample& s = r.samples[i];
+    const bool ran = s.run.solved;
+    samples.push_back(
+        {{"draw", i},
+         {"bullet_speed_kph", ran ? Number(s.run.approach_speed_mps / kKph_mps) : json()},
+         {"target_speed_kph", ran ? Number(s.run.target_speed_mps / kKph_mps) : json()},
+         {"closing_speed_kph", ran ? Number(s.run.closing_speed_mps / kKph_mps) : json()},
+         {"approach_angle_deg", ran ? Number(s.run.angle_rad / kDeg_rad) : json()},
+         {"weight", s.weight},
+         {"failed", s.failed}});
+  }
+  j["samples"] = samples;
+  j["effective_sample_size"] = Number(r.effective_samples);
+  j["failures"] = r.failures;
+  j["first_failure"] = r.first_failure;
   j["reconstruction"]["no_solution"] = c.no_solution;
   j["reconstruction"]["few_samples"] = c.few_samples;
   j["reconstruction"]["damage_length_m"] =

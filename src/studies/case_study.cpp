@@ -208,6 +208,8 @@ Attempt Reconstruct(const core::Scenario& scenario, const PosteriorOptions& opti
     a.solved = true;
   } catch (const NoPosteriorSolution&) {
     a.note = "no sample reproduces the evidence";
+  } catch (const RunFailure&) {
+    throw;  // the computation failed, not the evidence: the case exits 3 (posterior.h)
   } catch (const core::ModelError& e) {
     a.note = e.what();
   }
@@ -364,7 +366,8 @@ CaseStudy RunCaseStudy(const core::Scenario& scenario, const CaseOptions& option
   if (!chosen.solved) {
     const std::string under =
         question.Open() ? " under any of the braking hypotheses" : std::string();
-    c.no_solution = chosen.note == "no sample reproduces the evidence"
+    c.evidence_unmatched = chosen.note == "no sample reproduces the evidence";
+    c.no_solution = c.evidence_unmatched
                         ? NoSolutionText(base, prior_mps, damage.value, options.samples, under)
                         : "the reconstruction cannot answer: " + chosen.note;
     c.reconstruction.scene_id = scenario.id;
@@ -373,8 +376,9 @@ CaseStudy RunCaseStudy(const core::Scenario& scenario, const CaseOptions& option
     c.reconstruction.evidence = *po.evidence;
     c.reconstruction.prior_mps = prior_mps;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    c.reconstruction.closing_speed_mps = c.reconstruction.target_delta_v_mps =
-        c.reconstruction.peak_target_ax_mps2 = Percentiles{nan, nan, nan};
+    c.reconstruction.closing_speed_mps = c.reconstruction.bullet_speed_mps =
+        c.reconstruction.target_speed_mps = c.reconstruction.target_delta_v_mps =
+            c.reconstruction.peak_target_ax_mps2 = Percentiles{nan, nan, nan};
     c.reconstruction.effective_samples = 0.0;
   } else {
     c.reconstruction = std::move(chosen.result);

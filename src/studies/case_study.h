@@ -87,6 +87,10 @@ struct CaseStudy {
   /// Non-empty when no sample reproduces the evidence: the plain answer (no closing speed in
   /// the prior reproduces the damage with these inputs).
   std::string no_solution;
+  /// True when no_solution says the evidence was not matched (every run finished and none
+  /// reproduced it); false when the reconstruction could not answer for another reason (too few
+  /// effective samples), which is not a fact about the evidence.
+  bool evidence_unmatched = false;
   /// Non-empty when the posterior's effective sample size is below kCaseMinEffectiveSamples.
   std::string few_samples;
   int median_sample = -1;                       ///< Index of the median case's sample; -1: none.

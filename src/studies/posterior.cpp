@@ -113,11 +113,18 @@ struct Setup {
   bool need_rest = false;
 };
 
-PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Trajectory& scratch) {
+/// Step factor of the one retry of a sample whose run failed (a step-size underflow, a state that
+/// became non-finite, a car that never came to rest): a tenth of the largest step.
+constexpr double kRetryStepScale = 0.1;
+
+/// One sample as drawn, its runs' largest step scaled by `step_scale` (1, or the retry's).
+PosteriorSample EvaluateSample(const Setup& setup, std::uint64_t index, double step_scale,
+                               core::Trajectory& scratch) {
   const PosteriorResult& r = *setup.result;
   const PosteriorOptions& o = r.options;
   std::mt19937_64 rng = SampleStream(o.seed, index);
   core::Scenario trial = *setup.scenario;
+  trial.solver.max_step_s *= step_scale;
   if (setup.need_rest) trial.solver.run_to_rest = true;  // rest positions need the run-out
   const std::vector<double> x = setup.sampler->Draw(rng);
   for (std::size_t i = 0; i < r.inputs.size(); ++i) SetInput(trial, r.inputs[i].path, x[i]);
@@ -173,6 +180,23 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
   s.run.solved = true;
   s.log_weight = log_w;
   return s;
+}
+
+/// One sample: as drawn, and once more with a smaller step if its run fails; a sample that fails
+/// twice is dropped and says why (the same draws both times: the stream is the index's).
+PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Trajectory& scratch) {
+  try {
+    return EvaluateSample(setup, index, 1.0, scratch);
+  } catch (const core::ModelError&) {
+  }
+  try {
+    return EvaluateSample(setup, index, kRetryStepScale, scratch);
+  } catch (const core::ModelError& e) {
+    PosteriorSample s;
+    s.failed = true;
+    s.failure = e.what();
+    return s;
+  }
 }
 
 Percentiles WeightedPercentilesOf(const std::vector<PosteriorSample>& samples,
@@ -244,6 +268,10 @@ void PosteriorOptions::Validate() const {
   if (!(min_effective_samples >= 1.0) || !(min_effective_samples <= samples)) {
     throw core::InputError("--min-ess", core::Format("%g", min_effective_samples),
                            "at least 1 and at most --samples (" + std::to_string(samples) + ")");
+  }
+  if (!(max_failed_share >= 0.0 && max_failed_share <= 1.0)) {
+    throw core::InputError("max_failed_share", core::Format("%g", max_failed_share),
+                           "a share in [0, 1] of the samples whose failed runs may be dropped");
   }
 }
 
@@ -395,6 +423,21 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
       },
       options.progress);
 
+  for (const PosteriorSample& s : result.samples) {
+    if (!s.failed) continue;
+    if (result.failures++ == 0) result.first_failure = s.failure;
+  }
+  if (result.failures > 0 && (result.failures > o.max_failed_share * n || result.failures == n)) {
+    const auto first = std::find_if(result.samples.begin(), result.samples.end(),
+                                    [](const PosteriorSample& s) { return s.failed; });
+    throw RunFailure(core::Format(
+        "%s: a model run failed in %d of %d samples (%.1f %%, more than the %.0f %% a posterior "
+        "may drop), each also retried with a tenth of the step; the first, sample %d (model %s): "
+        "%s",
+        scenario.id.c_str(), result.failures, n, 100.0 * result.failures / n,
+        100.0 * o.max_failed_share, static_cast<int>(first - result.samples.begin()),
+        models::ModelName(model).c_str(), result.first_failure.c_str()));
+  }
   double max_log = kZeroLogWeight;
   for (const PosteriorSample& s : result.samples) {
     result.evaluations += s.run.evaluations;
@@ -420,9 +463,12 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   if (result.solved == 0) {
     throw NoPosteriorSolution(core::Format(
         "%s: no approach speed in %.1f-%.1f km/h (the prior) reproduces %.2f m of damage with "
-        "these inputs (%d samples, model %s)",
+        "these inputs (%d samples, model %s%s)",
         scenario.id.c_str(), result.prior_mps[0] / kKph_mps, result.prior_mps[1] / kKph_mps,
-        damage.value, n, models::ModelName(model).c_str()));
+        damage.value, n, models::ModelName(model).c_str(),
+        result.failures > 0
+            ? core::Format("; %d dropped after a failed run", result.failures).c_str()
+            : ""));
   }
   result.effective_samples = 1.0 / sum2;
   if (result.effective_samples < o.min_effective_samples) {
@@ -435,6 +481,10 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   }
   result.closing_speed_mps = WeightedPercentilesOf(
       result.samples, [](const PosteriorSample& s) { return s.run.closing_speed_mps; });
+  result.bullet_speed_mps = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.approach_speed_mps; });
+  result.target_speed_mps = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.target_speed_mps; });
   result.target_delta_v_mps = WeightedPercentilesOf(
       result.samples, [](const PosteriorSample& s) { return s.run.target_delta_v_mps; });
   result.peak_target_ax_mps2 = WeightedPercentilesOf(

@@ -65,6 +65,9 @@ struct PosteriorOptions {
   PosteriorMethod method = PosteriorMethod::kAuto;
   /// Smallest effective sample size accepted; below it the run is refused (exit 3).
   double min_effective_samples = 30.0;
+  /// Largest share of samples whose model run may fail (twice: once as drawn, once retried with a
+  /// tenth of the step) and be dropped; above it the posterior is not given (RunFailure, exit 3).
+  double max_failed_share = 0.05;
   /// Replaces the evidence (empty: the scene's [evidence], else its [measured] damage length,
   /// exact, and its patch width range from [uncertainty]).
   std::optional<core::EvidenceParams> evidence;
@@ -87,6 +90,10 @@ struct PosteriorSample {
   double damage_m = 0.0;       ///< The model's damage length (measure + patch, or extent) [m].
   double log_weight = -1e300;  ///< Natural log of the unnormalised weight (-1e300: zero).
   double weight = 0.0;         ///< Normalised weight (sums to 1 over the samples).
+  /// The model run failed as drawn and again with a tenth of the step: the sample is dropped
+  /// (weight 0, its inputs not kept) and `failure` says why.
+  bool failed = false;
+  std::string failure;
 };
 
 struct PosteriorResult {
@@ -98,8 +105,12 @@ struct PosteriorResult {
   std::vector<double> scene_values;      ///< The scene's value of each input [SI].
   std::vector<PosteriorSample> samples;  ///< In sample order.
   int solved = 0;                        ///< Samples with a positive weight.
+  int failures = 0;                      ///< Samples dropped because their run failed twice.
+  std::string first_failure;             ///< The lowest-index failed sample's reason (or "").
   double effective_samples = 0.0;        ///< (sum w)^2 / sum w^2 over the samples.
   Percentiles closing_speed_mps;         ///< Weighted [m/s].
+  Percentiles bullet_speed_mps;          ///< The striking car's approach speed, weighted [m/s].
+  Percentiles target_speed_mps;          ///< The struck car's speed, weighted [m/s].
   Percentiles target_delta_v_mps;        ///< Weighted [m/s].
   Percentiles peak_target_ax_mps2;       ///< Weighted, signed as the summary's [m/s^2].
   int evaluations = 0;                   ///< Simulations run in total.
@@ -118,10 +129,18 @@ class NoPosteriorSolution : public core::ModelError {
   using core::ModelError::ModelError;
 };
 
+/// Thrown when more than PosteriorOptions::max_failed_share of the samples' runs failed: a fact
+/// about the computation, not the evidence (`reconstruct` and `case` exit 3 with it).
+class RunFailure : public core::ModelError {
+ public:
+  using core::ModelError::ModelError;
+};
+
 /// The posterior reconstruction of `scenario` (see the top of this file). Throws InputError for a
 /// bad option, a missing damage length, evidence the model cannot compute (crush depth without
 /// the crush model) or an exact damage length with kPriorSampling on spring or scene3d; ModelError
-/// when no sample reproduces the damage or the effective sample size is below the minimum.
+/// when no sample reproduces the damage (NoPosteriorSolution), the effective sample size is below
+/// the minimum, or too many samples' runs failed (RunFailure).
 PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
                                      const PosteriorOptions& options);
 

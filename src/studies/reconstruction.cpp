@@ -81,6 +81,7 @@ ReconstructSample SampleInputs(const core::Scenario& trial) {
   s.bullet_yaw_inertia_kgm2 = trial.bullet.yaw_inertia_kgm2;
   s.target_yaw_inertia_kgm2 = trial.target.yaw_inertia_kgm2;
   s.contact_point_x_m = trial.impact.contact_point_x_m;
+  s.target_speed_mps = trial.impact.target_speed_mps;
   s.patch_width_m = trial.measured.patch_width_m.value_or(0.0);
   return s;
 }

@@ -56,6 +56,7 @@ struct ReconstructSample {
   double target_yaw_inertia_kgm2 = 0.0;  ///< [kg m^2].
   double contact_point_x_m = 0.0;        ///< [m].
   double patch_width_m = 0.0;            ///< [m].
+  double target_speed_mps = 0.0;         ///< The struck car's speed at first contact [m/s].
   double approach_speed_mps = 0.0;       ///< Solved approach speed [m/s].
   double closing_speed_mps = 0.0;        ///< [m/s].
   double target_delta_v_mps = 0.0;       ///< Target |dV| at first common velocity [m/s].

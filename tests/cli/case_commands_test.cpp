@@ -236,9 +236,16 @@ TEST_F(CaseCommandsTest, ReportIsSelfContainedAndResultsHoldTheInterval) {
   const nlohmann::json j = ReadJson(out / "results.json");
   const auto& p = j["reconstruction"]["closing_speed_mps"];
   char expected[64];
-  std::snprintf(expected, sizeof expected, "closing speed %.1f-%.1f km/h",
+  std::snprintf(expected, sizeof expected, "closing speed %.1f to %.1f km/h",
                 p["p5"].get<double>() * 3.6, p["p95"].get<double>() * 3.6);
   EXPECT_NE(console.find(expected), std::string::npos) << console << " vs " << expected;
+  // The answer's contract: both speeds and the closing speed in km/h, per sample too.
+  EXPECT_NEAR(j["answer"]["closing_speed_kph"]["p05"].get<double>(), p["p5"].get<double>() * 3.6,
+              1e-9);
+  EXPECT_LE(j["answer"]["bullet_speed_kph"]["p05"].get<double>(),
+            j["answer"]["bullet_speed_kph"]["p95"].get<double>());
+  EXPECT_EQ(j["samples"].size(), 24u);
+  EXPECT_EQ(j["failures"], 0);
   EXPECT_EQ(j["reconstruction"]["samples"], 24);
   EXPECT_FALSE(j["animation"]["rendered"].get<bool>());
 

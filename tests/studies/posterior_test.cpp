@@ -184,6 +184,57 @@ TEST(Posterior, TooFewEffectiveSamplesIsAModelError) {
   }
 }
 
+TEST(Posterior, RunsThatFailEverywhereAreARunFailureNotAFindingAboutTheEvidence) {
+  // 200 steps cannot reach O4's separation (its runs take about 330): every sample fails as drawn
+  // and again with a tenth of the step. That is the computation's failure (RunFailure, exit 3),
+  // never "no approach speed reproduces the damage".
+  const core::Scenario o4 = testing::LoadTest("O4", {"solver.max_steps=200"});
+  PosteriorOptions options;
+  options.samples = 8;
+  options.min_effective_samples = 1;
+  options.evidence = O4Evidence();
+  options.max_failed_share = 1.0;  // even a posterior that may drop every sample needs one
+  try {
+    ReconstructPosterior(o4, options);
+    FAIL() << "expected a RunFailure";
+  } catch (const NoPosteriorSolution& error) {
+    FAIL() << "a failed computation reported as unmatched evidence: " << error.what();
+  } catch (const RunFailure& error) {
+    const std::string text = error.what();
+    EXPECT_NE(text.find("failed in 8 of 8 samples"), std::string::npos) << text;
+    EXPECT_NE(text.find("solver.max_steps = 200"), std::string::npos) << text;
+  }
+}
+
+TEST(Posterior, SamplesWhoseRunFailsAreDroppedAndCounted) {
+  // The lane change with rest evidence and a rest time limit of 4.0 s after separation: the
+  // samples whose cars stop later (the faster ones) give no rest position and fail; in a run of
+  // 40 measured at 4.2 s, 7 failed, at 3.6 s 37. They are dropped with weight 0 and counted;
+  // the others answer.
+  const core::Scenario s = core::LoadScenario(
+      std::string(SIDESWIPE_SOURCE_DIR) + "/data/cases/lane_change_f150_corolla.toml",
+      {"solver.rest_time_limit_s=4.0"});
+  PosteriorOptions options;
+  options.samples = 12;
+  options.min_effective_samples = 1;
+  options.max_failed_share = 1.0;
+  const PosteriorResult r = ReconstructPosterior(s, options);
+  EXPECT_GT(r.failures, 0);
+  EXPECT_LT(r.failures, options.samples);
+  int failed = 0;
+  for (const PosteriorSample& sample : r.samples) {
+    if (!sample.failed) continue;
+    ++failed;
+    EXPECT_EQ(sample.weight, 0.0);
+    EXPECT_NE(sample.failure.find("still moves"), std::string::npos) << sample.failure;
+  }
+  EXPECT_EQ(failed, r.failures);
+  EXPECT_FALSE(r.first_failure.empty());
+  // With the default share (5 %) the same run is refused.
+  options.max_failed_share = 0.05;
+  EXPECT_THROW(ReconstructPosterior(s, options), RunFailure);
+}
+
 TEST(Posterior, EvidenceTheModelCannotUseIsAnInputError) {
   const core::Scenario o4 = testing::LoadTest("O4");
   PosteriorOptions options;
