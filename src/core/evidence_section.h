@@ -38,8 +38,14 @@ enum class EvidenceKind {
   kTargetRestY,   ///< Target CG y at rest [m].
   kBulletRestX,   ///< Bullet CG x at rest [m].
   kBulletRestY,   ///< Bullet CG y at rest [m].
+  /// The struck car's speed at first contact (its EDR or GPS) [m/s]: the distribution the
+  /// reconstruction draws that input from (as the patch width's).
+  kTargetSpeed,
+  /// The striking car's speed at first contact, when a record gives it [m/s]: a likelihood on the
+  /// solved approach speed.
+  kBulletSpeed,
 };
-inline constexpr std::size_t kEvidenceKinds = 13;
+inline constexpr std::size_t kEvidenceKinds = 15;
 
 /// How an item's uncertainty is written: a standard deviation (normal likelihood) or a half range
 /// (uniform likelihood: 1 within value +/- h, 0 outside).

@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<std::string_view, 10> kInputs{"contact.stiffness",
+constexpr std::array<std::string_view, 11> kInputs{"contact.stiffness",
                                                    "impact.approach_angle",
                                                    "contact.mu_slide",
                                                    "tires.mu",
@@ -30,6 +30,7 @@ constexpr std::array<std::string_view, 10> kInputs{"contact.stiffness",
                                                    "bullet.yaw_inertia",
                                                    "target.yaw_inertia",
                                                    "impact.contact_point_x",
+                                                   "impact.target_speed",
                                                    "measured.patch_width"};
 
 // The numbers of a range (section_keys.h): plus_minus and sd as fractions of the width of the

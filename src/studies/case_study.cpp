@@ -125,6 +125,10 @@ ItemDisplay DisplayOf(EvidenceKind kind) {
       return {"striking car rest x", "m", 1.0};
     case EvidenceKind::kBulletRestY:
       return {"striking car rest y", "m", 1.0};
+    case EvidenceKind::kTargetSpeed:
+      return {"struck car speed", "km/h", kKph_mps};
+    case EvidenceKind::kBulletSpeed:
+      return {"striking car speed", "km/h", kKph_mps};
   }
   return {"?", "", 1.0};
 }

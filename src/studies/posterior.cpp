@@ -61,12 +61,35 @@ double DrawNoise(const EvidenceItem& item, std::mt19937_64& rng) {
   return 0.0;
 }
 
-/// The items other than the damage length and the patch width, which enter as likelihoods.
+/// The distribution of an input that evidence item `item` measures: normal with its sd truncated
+/// at kPatchTruncationSd sd (and at 0), or uniform on its half range.
+core::UncertainRange RangeOfEvidence(const EvidenceItem& item) {
+  core::UncertainRange r;
+  const bool normal = item.form == EvidenceSpread::kStandardDeviation;
+  const double half = normal ? kPatchTruncationSd * item.spread : item.spread;
+  r.form = core::UncertainRange::Form::kInterval;
+  r.lo = std::max(0.0, item.value - half);
+  r.hi = item.value + half;
+  r.written = item.written;
+  r.origin = item.origin;
+  if (normal) {
+    r.distribution = core::UncertainRange::Distribution::kNormal;
+    r.mean = item.value;
+    r.sd = item.spread;
+  }
+  return r;
+}
+
+/// The items other than the damage length, the patch width and the struck car's speed (those
+/// three set distributions), which enter as likelihoods.
 std::vector<EvidenceKind> LikelihoodItems(const core::EvidenceParams& e) {
   std::vector<EvidenceKind> kinds;
   for (std::size_t i = 0; i < core::kEvidenceKinds; ++i) {
     const auto kind = static_cast<EvidenceKind>(i);
-    if (kind == EvidenceKind::kDamageLength || kind == EvidenceKind::kPatchWidth) continue;
+    if (kind == EvidenceKind::kDamageLength || kind == EvidenceKind::kPatchWidth ||
+        kind == EvidenceKind::kTargetSpeed) {
+      continue;
+    }
     if (e[kind]) kinds.push_back(kind);
   }
   return kinds;
@@ -237,6 +260,10 @@ double EvidenceValue(const PosteriorSample& s, EvidenceKind kind) {
       return s.bullet_rest_x_m;
     case EvidenceKind::kBulletRestY:
       return s.bullet_rest_y_m;
+    case EvidenceKind::kTargetSpeed:
+      return s.run.target_speed_mps;
+    case EvidenceKind::kBulletSpeed:
+      return s.run.approach_speed_mps;
     default:
       return s.damage_m;
   }
@@ -381,24 +408,21 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   result.prior_mps = e.approach_speed_prior_mps
                          ? *e.approach_speed_prior_mps
                          : std::array<double, 2>{o.solve.speed_min_mps, o.solve.speed_max_mps};
-  // Patch-width evidence is that input's distribution (unless a flag replaces it).
+  // Patch-width and struck-car-speed evidence are those inputs' distributions (unless a flag
+  // replaces them).
   RangeOverrides ranges = o.ranges;
-  if (const auto& patch = e[EvidenceKind::kPatchWidth];
-      patch && CanVary(model, "measured.patch_width") && !ranges.contains("measured.patch_width")) {
-    core::UncertainRange r;
-    const bool normal = patch->form == EvidenceSpread::kStandardDeviation;
-    const double half = normal ? kPatchTruncationSd * patch->spread : patch->spread;
-    r.form = core::UncertainRange::Form::kInterval;
-    r.lo = std::max(0.0, patch->value - half);
-    r.hi = patch->value + half;
-    r.written = patch->written;
-    r.origin = patch->origin;
-    if (normal) {
-      r.distribution = core::UncertainRange::Distribution::kNormal;
-      r.mean = patch->value;
-      r.sd = patch->spread;
+  const std::pair<EvidenceKind, const char*> drawn[] = {
+      {EvidenceKind::kPatchWidth, "measured.patch_width"},
+      {EvidenceKind::kTargetSpeed, "impact.target_speed"}};
+  for (const auto& [kind, path] : drawn) {
+    const auto& item = e[kind];
+    if (!item || !CanVary(model, path) || ranges.contains(path)) continue;
+    if (item->form == EvidenceSpread::kExact) {
+      throw core::InputError(item->origin + ": evidence." + item->written, "an exact value",
+                             "{ value = x, sd = s } or { value = x, half_range = h }: the "
+                             "reconstruction draws this input from its uncertainty");
     }
-    ranges["measured.patch_width"] = r;
+    ranges[path] = RangeOfEvidence(*item);
   }
   result.inputs = StudyInputs(scenario, ranges, model, "reconstruct");
   for (const StudyInput& input : result.inputs) {

@@ -23,6 +23,7 @@ double* Field(core::Scenario& s, const std::string& path) {
   if (path == "bullet.yaw_inertia") return &s.bullet.yaw_inertia_kgm2;
   if (path == "target.yaw_inertia") return &s.target.yaw_inertia_kgm2;
   if (path == "impact.contact_point_x") return &s.impact.contact_point_x_m;
+  if (path == "impact.target_speed") return &s.impact.target_speed_mps;
   if (path == "measured.patch_width") {
     if (!s.measured.patch_width_m) s.measured.patch_width_m = 0.0;
     return &*s.measured.patch_width_m;
@@ -93,6 +94,9 @@ InputDisplay DisplayOf(const std::string& path) {
   if (path == "bullet.yaw_inertia") return {"bullet yaw inertia [kg m^2]", 1.0, "%.0f"};
   if (path == "target.yaw_inertia") return {"target yaw inertia [kg m^2]", 1.0, "%.0f"};
   if (path == "impact.contact_point_x") return {"initial contact point x [m]", 1.0, "%+.2f"};
+  if (path == "impact.target_speed") {
+    return {"struck car speed [km/h]", core::units::kKph_mps, "%.1f"};
+  }
   if (path == "measured.patch_width") return {"patch width [m]", 1.0, "%.2f"};
   throw std::invalid_argument("studies: no uncertain input " + path);
 }

@@ -235,6 +235,34 @@ TEST(Posterior, SamplesWhoseRunFailsAreDroppedAndCounted) {
   EXPECT_THROW(ReconstructPosterior(s, options), RunFailure);
 }
 
+TEST(Posterior, StruckCarSpeedEvidenceIsDrawnAndStrikingCarSpeedEvidenceWeighs) {
+  // The overtaking case, the Civic's EDR speed 50 km/h with sd 2 km/h: the struck car's speed is
+  // drawn from it, so its posterior spreads about it (the damage hardly depends on it); a
+  // striking-car speed record (sd 1 km/h) narrows the Camry's interval to about its own width.
+  const core::Scenario s = core::LoadScenario(std::string(SIDESWIPE_SOURCE_DIR) +
+                                              "/data/cases/overtaking_camry_civic.toml");
+  PosteriorOptions options;
+  options.samples = 24;
+  options.min_effective_samples = 1;
+  core::EvidenceParams e = s.evidence;
+  e[EvidenceKind::kTargetSpeed] =
+      Item(50.0 * kKph_mps, 2.0 * kKph_mps, EvidenceSpread::kStandardDeviation);
+  options.evidence = e;
+  const PosteriorResult drawn = ReconstructPosterior(s, options);
+  EXPECT_LT(drawn.target_speed_mps.p5, 48.5 * kKph_mps);
+  EXPECT_GT(drawn.target_speed_mps.p95, 51.5 * kKph_mps);
+  e[EvidenceKind::kBulletSpeed] =
+      Item(drawn.bullet_speed_mps.p50, 1.0 * kKph_mps, EvidenceSpread::kStandardDeviation);
+  options.evidence = e;
+  const PosteriorResult known = ReconstructPosterior(s, options);
+  EXPECT_LT(known.bullet_speed_mps.p95 - known.bullet_speed_mps.p5,
+            drawn.bullet_speed_mps.p95 - drawn.bullet_speed_mps.p5);
+  // Exact is refused: the input is drawn from the item's uncertainty.
+  e[EvidenceKind::kTargetSpeed] = Item(50.0 * kKph_mps, 0.0, EvidenceSpread::kExact);
+  options.evidence = e;
+  EXPECT_THROW(ReconstructPosterior(s, options), core::InputError);
+}
+
 TEST(Posterior, EvidenceTheModelCannotUseIsAnInputError) {
   const core::Scenario o4 = testing::LoadTest("O4");
   PosteriorOptions options;

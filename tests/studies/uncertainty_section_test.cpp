@@ -67,7 +67,10 @@ class UncertaintyScene : public ::testing::Test {
 
 TEST(Uncertainty, ShippedSceneCarriesTheDefaultsInSi) {
   const Scenario o3 = testing::LoadTest("O3");
-  EXPECT_EQ(o3.uncertainty.inputs.size(), UncertainInputPaths().size());
+  // Every input has a default range but the struck car's speed, which a case states (its EDR or
+  // GPS speed, [evidence] target_speed) and the staged tests fix at rest.
+  EXPECT_EQ(o3.uncertainty.inputs.size(), UncertainInputPaths().size() - 1);
+  EXPECT_FALSE(o3.uncertainty.inputs.contains("impact.target_speed"));
   const UncertainRange& angle = o3.uncertainty.inputs.at("impact.approach_angle");
   EXPECT_EQ(angle.form, UncertainRange::Form::kInterval);
   EXPECT_DOUBLE_EQ(angle.lo, 10.0 * kDeg_rad);
