@@ -61,12 +61,35 @@ double DrawNoise(const EvidenceItem& item, std::mt19937_64& rng) {
   return 0.0;
 }
 
-/// The items other than the damage length and the patch width, which enter as likelihoods.
+/// The distribution of an input that evidence item `item` measures: normal with its sd truncated
+/// at kPatchTruncationSd sd (and at 0), or uniform on its half range.
+core::UncertainRange RangeOfEvidence(const EvidenceItem& item) {
+  core::UncertainRange r;
+  const bool normal = item.form == EvidenceSpread::kStandardDeviation;
+  const double half = normal ? kPatchTruncationSd * item.spread : item.spread;
+  r.form = core::UncertainRange::Form::kInterval;
+  r.lo = std::max(0.0, item.value - half);
+  r.hi = item.value + half;
+  r.written = item.written;
+  r.origin = item.origin;
+  if (normal) {
+    r.distribution = core::UncertainRange::Distribution::kNormal;
+    r.mean = item.value;
+    r.sd = item.spread;
+  }
+  return r;
+}
+
+/// The items other than the damage length, the patch width and the struck car's speed (those
+/// three set distributions), which enter as likelihoods.
 std::vector<EvidenceKind> LikelihoodItems(const core::EvidenceParams& e) {
   std::vector<EvidenceKind> kinds;
   for (std::size_t i = 0; i < core::kEvidenceKinds; ++i) {
     const auto kind = static_cast<EvidenceKind>(i);
-    if (kind == EvidenceKind::kDamageLength || kind == EvidenceKind::kPatchWidth) continue;
+    if (kind == EvidenceKind::kDamageLength || kind == EvidenceKind::kPatchWidth ||
+        kind == EvidenceKind::kTargetSpeed) {
+      continue;
+    }
     if (e[kind]) kinds.push_back(kind);
   }
   return kinds;
@@ -113,11 +136,18 @@ struct Setup {
   bool need_rest = false;
 };
 
-PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Trajectory& scratch) {
+/// Step factor of the one retry of a sample whose run failed (a step-size underflow, a state that
+/// became non-finite, a car that never came to rest): a tenth of the largest step.
+constexpr double kRetryStepScale = 0.1;
+
+/// One sample as drawn, its runs' largest step scaled by `step_scale` (1, or the retry's).
+PosteriorSample EvaluateSample(const Setup& setup, std::uint64_t index, double step_scale,
+                               core::Trajectory& scratch) {
   const PosteriorResult& r = *setup.result;
   const PosteriorOptions& o = r.options;
   std::mt19937_64 rng = SampleStream(o.seed, index);
   core::Scenario trial = *setup.scenario;
+  trial.solver.max_step_s *= step_scale;
   if (setup.need_rest) trial.solver.run_to_rest = true;  // rest positions need the run-out
   const std::vector<double> x = setup.sampler->Draw(rng);
   for (std::size_t i = 0; i < r.inputs.size(); ++i) SetInput(trial, r.inputs[i].path, x[i]);
@@ -175,6 +205,23 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
   return s;
 }
 
+/// One sample: as drawn, and once more with a smaller step if its run fails; a sample that fails
+/// twice is dropped and says why (the same draws both times: the stream is the index's).
+PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Trajectory& scratch) {
+  try {
+    return EvaluateSample(setup, index, 1.0, scratch);
+  } catch (const core::ModelError&) {
+  }
+  try {
+    return EvaluateSample(setup, index, kRetryStepScale, scratch);
+  } catch (const core::ModelError& e) {
+    PosteriorSample s;
+    s.failed = true;
+    s.failure = e.what();
+    return s;
+  }
+}
+
 Percentiles WeightedPercentilesOf(const std::vector<PosteriorSample>& samples,
                                   double (*value)(const PosteriorSample&)) {
   std::vector<double> values, weights;
@@ -213,6 +260,10 @@ double EvidenceValue(const PosteriorSample& s, EvidenceKind kind) {
       return s.bullet_rest_x_m;
     case EvidenceKind::kBulletRestY:
       return s.bullet_rest_y_m;
+    case EvidenceKind::kTargetSpeed:
+      return s.run.target_speed_mps;
+    case EvidenceKind::kBulletSpeed:
+      return s.run.approach_speed_mps;
     default:
       return s.damage_m;
   }
@@ -244,6 +295,10 @@ void PosteriorOptions::Validate() const {
   if (!(min_effective_samples >= 1.0) || !(min_effective_samples <= samples)) {
     throw core::InputError("--min-ess", core::Format("%g", min_effective_samples),
                            "at least 1 and at most --samples (" + std::to_string(samples) + ")");
+  }
+  if (!(max_failed_share >= 0.0 && max_failed_share <= 1.0)) {
+    throw core::InputError("max_failed_share", core::Format("%g", max_failed_share),
+                           "a share in [0, 1] of the samples whose failed runs may be dropped");
   }
 }
 
@@ -353,24 +408,21 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   result.prior_mps = e.approach_speed_prior_mps
                          ? *e.approach_speed_prior_mps
                          : std::array<double, 2>{o.solve.speed_min_mps, o.solve.speed_max_mps};
-  // Patch-width evidence is that input's distribution (unless a flag replaces it).
+  // Patch-width and struck-car-speed evidence are those inputs' distributions (unless a flag
+  // replaces them).
   RangeOverrides ranges = o.ranges;
-  if (const auto& patch = e[EvidenceKind::kPatchWidth];
-      patch && CanVary(model, "measured.patch_width") && !ranges.contains("measured.patch_width")) {
-    core::UncertainRange r;
-    const bool normal = patch->form == EvidenceSpread::kStandardDeviation;
-    const double half = normal ? kPatchTruncationSd * patch->spread : patch->spread;
-    r.form = core::UncertainRange::Form::kInterval;
-    r.lo = std::max(0.0, patch->value - half);
-    r.hi = patch->value + half;
-    r.written = patch->written;
-    r.origin = patch->origin;
-    if (normal) {
-      r.distribution = core::UncertainRange::Distribution::kNormal;
-      r.mean = patch->value;
-      r.sd = patch->spread;
+  const std::pair<EvidenceKind, const char*> drawn[] = {
+      {EvidenceKind::kPatchWidth, "measured.patch_width"},
+      {EvidenceKind::kTargetSpeed, "impact.target_speed"}};
+  for (const auto& [kind, path] : drawn) {
+    const auto& item = e[kind];
+    if (!item || !CanVary(model, path) || ranges.contains(path)) continue;
+    if (item->form == EvidenceSpread::kExact) {
+      throw core::InputError(item->origin + ": evidence." + item->written, "an exact value",
+                             "{ value = x, sd = s } or { value = x, half_range = h }: the "
+                             "reconstruction draws this input from its uncertainty");
     }
-    ranges["measured.patch_width"] = r;
+    ranges[path] = RangeOfEvidence(*item);
   }
   result.inputs = StudyInputs(scenario, ranges, model, "reconstruct");
   for (const StudyInput& input : result.inputs) {
@@ -395,6 +447,21 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
       },
       options.progress);
 
+  for (const PosteriorSample& s : result.samples) {
+    if (!s.failed) continue;
+    if (result.failures++ == 0) result.first_failure = s.failure;
+  }
+  if (result.failures > 0 && (result.failures > o.max_failed_share * n || result.failures == n)) {
+    const auto first = std::find_if(result.samples.begin(), result.samples.end(),
+                                    [](const PosteriorSample& s) { return s.failed; });
+    throw RunFailure(core::Format(
+        "%s: a model run failed in %d of %d samples (%.1f %%, more than the %.0f %% a posterior "
+        "may drop), each also retried with a tenth of the step; the first, sample %d (model %s): "
+        "%s",
+        scenario.id.c_str(), result.failures, n, 100.0 * result.failures / n,
+        100.0 * o.max_failed_share, static_cast<int>(first - result.samples.begin()),
+        models::ModelName(model).c_str(), result.first_failure.c_str()));
+  }
   double max_log = kZeroLogWeight;
   for (const PosteriorSample& s : result.samples) {
     result.evaluations += s.run.evaluations;
@@ -420,9 +487,12 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   if (result.solved == 0) {
     throw NoPosteriorSolution(core::Format(
         "%s: no approach speed in %.1f-%.1f km/h (the prior) reproduces %.2f m of damage with "
-        "these inputs (%d samples, model %s)",
+        "these inputs (%d samples, model %s%s)",
         scenario.id.c_str(), result.prior_mps[0] / kKph_mps, result.prior_mps[1] / kKph_mps,
-        damage.value, n, models::ModelName(model).c_str()));
+        damage.value, n, models::ModelName(model).c_str(),
+        result.failures > 0
+            ? core::Format("; %d dropped after a failed run", result.failures).c_str()
+            : ""));
   }
   result.effective_samples = 1.0 / sum2;
   if (result.effective_samples < o.min_effective_samples) {
@@ -435,6 +505,10 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   }
   result.closing_speed_mps = WeightedPercentilesOf(
       result.samples, [](const PosteriorSample& s) { return s.run.closing_speed_mps; });
+  result.bullet_speed_mps = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.approach_speed_mps; });
+  result.target_speed_mps = WeightedPercentilesOf(
+      result.samples, [](const PosteriorSample& s) { return s.run.target_speed_mps; });
   result.target_delta_v_mps = WeightedPercentilesOf(
       result.samples, [](const PosteriorSample& s) { return s.run.target_delta_v_mps; });
   result.peak_target_ax_mps2 = WeightedPercentilesOf(
