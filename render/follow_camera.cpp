@@ -8,14 +8,15 @@ namespace sideswipe::render {
 
 FollowCamera::FollowCamera(const SnapshotBuilder& builder, double end_s,
                            const FollowCameraOptions& options)
-    : options_(options) {
-  const int n = std::max(1, static_cast<int>(std::ceil(std::max(end_s, 0.0) / step_s_))) + 1;
+    : options_(options), start_s_(builder.StartTime_s()) {
+  const int n =
+      std::max(1, static_cast<int>(std::ceil(std::max(end_s - start_s_, 0.0) / step_s_))) + 1;
   std::vector<Eigen::Vector2d> raw;
   raw.reserve(n);
   double longest_m = 0.0;
   RoadSnapshot road;
   for (int k = 0; k < n; ++k) {
-    const FrameSnapshot f = builder.At(k * step_s_);
+    const FrameSnapshot f = builder.At(start_s_ + k * step_s_);
     raw.emplace_back(0.5 * (f.bullet.x_m + f.target.x_m), 0.5 * (f.bullet.y_m + f.target.y_m));
     longest_m = std::max({longest_m, f.bullet.length_m, f.target.length_m});
     road = f.road;
@@ -46,7 +47,8 @@ FollowCamera::FollowCamera(const SnapshotBuilder& builder, double end_s,
 }
 
 Camera FollowCamera::At(double t_s, int width_px, int height_px) const {
-  const double u = std::clamp(t_s / step_s_, 0.0, static_cast<double>(focus_m_.size() - 1));
+  const double u =
+      std::clamp((t_s - start_s_) / step_s_, 0.0, static_cast<double>(focus_m_.size() - 1));
   const std::size_t i = std::min(static_cast<std::size_t>(u), focus_m_.size() - 1);
   const std::size_t j = std::min(i + 1, focus_m_.size() - 1);
   const Eigen::Vector2d f = focus_m_[i] + (u - i) * (focus_m_[j] - focus_m_[i]);

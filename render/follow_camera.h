@@ -25,7 +25,7 @@ struct FollowCameraOptions {
 
 class FollowCamera {
  public:
-  /// The camera's track over [0, end_s] of `builder`'s run.
+  /// The camera's track over [builder.StartTime_s(), end_s] of `builder`'s run.
   FollowCamera(const SnapshotBuilder& builder, double end_s,
                const FollowCameraOptions& options = {});
   /// The camera at `t_s` for a `width_px` x `height_px` panel (kind kPresentation).
@@ -33,6 +33,7 @@ class FollowCamera {
 
  private:
   FollowCameraOptions options_;
+  double start_s_ = 0.0;  ///< Time of focus_m_[0] [s].
   double step_s_ = 0.02;
   std::vector<Eigen::Vector2d> focus_m_;  ///< Smoothed focus at t = k * step_s_ [m].
   Eigen::Vector3d offset_m_;              ///< Eye minus focus [m].

@@ -24,6 +24,7 @@ class RunFrames {
         renderer_(options.width_px, options.height_px, options.renderer) {}
 
   double end_s() const { return end_s_; }
+  double start_s() const { return builder_.StartTime_s(); }
 
   void Draw(double t_s, Image& out) {
     Panel panel;
@@ -59,7 +60,10 @@ class RunFrames {
 GroundBox RunGroundBox(const SnapshotBuilder& builder, double end_s) {
   GroundBox box;
   constexpr int kInstants = 200;
-  for (int i = 0; i <= kInstants; ++i) box.AddFootprints(builder.At(end_s * i / kInstants));
+  const double start_s = builder.StartTime_s();
+  for (int i = 0; i <= kInstants; ++i) {
+    box.AddFootprints(builder.At(start_s + (end_s - start_s) * i / kInstants));
+  }
   return box;
 }
 
@@ -71,7 +75,7 @@ Image RenderStill(const core::Scenario& scenario, const core::Trajectory& trajec
                   const StillOptions& options) {
   RunFrames frames(scenario, trajectory, 0.0, options);
   Image image;
-  frames.Draw(std::clamp(t_s, 0.0, frames.end_s()), image);
+  frames.Draw(std::clamp(t_s, frames.start_s(), frames.end_s()), image);
   return image;
 }
 
@@ -82,11 +86,13 @@ int RenderClip(const core::Scenario& scenario, const core::Trajectory& trajector
   }
   VideoFormatOf(path);  // refuses a bad extension before anything is drawn
   RunFrames frames(scenario, trajectory, options.end_s, options.still);
-  const int count = static_cast<int>(std::floor(frames.end_s() * options.fps + 1e-9)) + 1;
+  const double start_s = frames.start_s();
+  const int count =
+      static_cast<int>(std::floor((frames.end_s() - start_s) * options.fps + 1e-9)) + 1;
   VideoWriter video(path, options.still.width_px, options.still.height_px, options.fps);
   Image image;
   for (int k = 0; k < count; ++k) {
-    frames.Draw(k / options.fps, image);
+    frames.Draw(start_s + k / options.fps, image);
     video.Write(image);
   }
   video.Finish();

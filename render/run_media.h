@@ -27,7 +27,8 @@ struct StillOptions {
   bool caption = true;                      ///< Caption (HUD in the overhead view).
 };
 
-/// Overhead footprints of both vehicles over [0, end_s] of a run (201 instants).
+/// Overhead footprints of both vehicles from the run's start (its approach, if any) to end_s
+/// (201 instants).
 GroundBox RunGroundBox(const SnapshotBuilder& builder, double end_s);
 
 /// The time of the run's largest contact force [s] (0 without contact): the usual poster frame.
@@ -43,7 +44,8 @@ struct ClipOptions {
   double end_s = 0.0;  ///< Last drawn time [s]; 0: the whole run.
 };
 
-/// Writes the run from t = 0 to `path` (.mp4 or .gif, through ffmpeg: video_writer.h); returns the
+/// Writes the run from its start (the approach before first contact, if any; else t = 0) to
+/// `path` (.mp4 or .gif, through ffmpeg: video_writer.h); returns the
 /// number of frames.
 int RenderClip(const core::Scenario& scenario, const core::Trajectory& trajectory,
                const std::filesystem::path& path, const ClipOptions& options = {});

@@ -80,9 +80,15 @@ SnapshotBuilder::SnapshotBuilder(const core::Scenario& scenario, const core::Tra
   if (trajectory_.samples.empty()) {
     throw core::InputError("trajectory of " + scenario.id + " has no samples to render");
   }
+  // The approach before first contact (t < 0) is drawn too: one time line from the run's start.
+  const std::size_t contact_index = trajectory_.approach.size();
+  trajectory_.samples.insert(trajectory_.samples.begin(), trajectory_.approach.begin(),
+                             trajectory_.approach.end());
+  trajectory_.approach.clear();
   title_ = options.title.empty() ? scenario.id + " " + trajectory.model : options.title;
   model_ = trajectory.model;
-  const core::VehicleSample& target0 = trajectory_.samples.front().target;
+  // The road lies along the target as it was at first contact.
+  const core::VehicleSample& target0 = trajectory_.samples[contact_index].target;
   road_.origin_m = {target0.x_m, target0.y_m};
   road_.heading_rad = target0.psi_rad;
   bullet_template_ = TemplateOf(scenario.bullet, "bullet", options.bullet_color,
@@ -135,6 +141,8 @@ SnapshotBuilder::SnapshotBuilder(const core::Scenario& scenario, const core::Tra
 }
 
 double SnapshotBuilder::EndTime_s() const { return trajectory_.samples.back().t_s; }
+
+double SnapshotBuilder::StartTime_s() const { return trajectory_.samples.front().t_s; }
 
 double SnapshotBuilder::PeakContactForceTime_s(double until_s) const {
   double best_N = 0.0;

@@ -37,10 +37,13 @@ class SnapshotBuilder {
   SnapshotBuilder(const core::Scenario& scenario, const core::Trajectory& trajectory,
                   const SnapshotOptions& options = {});
 
-  /// The run at time `t_s` (clamped to [0, EndTime_s()]).
+  /// The run at time `t_s` (clamped to [StartTime_s(), EndTime_s()]).
   FrameSnapshot At(double t_s) const;
   /// Time of the last sample [s].
   double EndTime_s() const;
+  /// Time of the first sample [s]: 0, or the start of the approach (t < 0; docs/model.md "The
+  /// approach"), which is drawn like the rest of the run.
+  double StartTime_s() const;
   /// Time of the largest contact force magnitude |(F_n, F_t)| up to `until_s` [s] (0 when the run
   /// has none).
   double PeakContactForceTime_s(double until_s = 1e300) const;

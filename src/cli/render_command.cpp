@@ -84,6 +84,7 @@ class FrameComposer {
     // One ground box over every run and time, so all panels share a camera.
     for (const auto& b : builders_) {
       end_s_ = std::max(end_s_, b->EndTime_s());
+      start_s_ = std::min(start_s_, b->StartTime_s());
     }
     if (job.end_s > 0.0) end_s_ = std::min(end_s_, job.end_s);
     for (const auto& b : builders_) {
@@ -96,6 +97,8 @@ class FrameComposer {
   }
 
   double end_s() const { return end_s_; }
+  /// First drawn time [s]: 0, or the earliest start of an approach before first contact.
+  double start_s() const { return start_s_; }
   double peak_t_s() const { return builders_[0]->PeakContactForceTime_s(end_s_); }
 
   /// Camera of a panel `rect` showing `view` of run `run` at `t_s`.
@@ -154,6 +157,7 @@ class FrameComposer {
   int columns_ = 1;
   int rows_ = 1;
   double end_s_ = 0.0;
+  double start_s_ = 0.0;
   render::GroundBox box_;
   double side_y_sign_ = -1.0;
 };
@@ -179,7 +183,7 @@ std::pair<int, int> ParseSize(const std::string& size) {
 
 RenderResult RenderRuns(const RenderJob& job) {
   CheckView(job.view);
-  const bool still = job.still_s >= 0.0;
+  const bool still = job.still_s.has_value();
   CheckOutput(job.out, still);
   if (job.runs.empty() || job.runs.size() > 2) {
     throw core::InputError("render: one or two runs are drawn, got " +
@@ -200,11 +204,12 @@ RenderResult RenderRuns(const RenderJob& job) {
   if (still) {
     if (!job.out.parent_path().empty()) fs::create_directories(job.out.parent_path());
     result.poster = job.out;
-    result.poster_t_s = std::min(job.still_s, composer.end_s());
+    result.poster_t_s = std::clamp(*job.still_s, composer.start_s(), composer.end_s());
     render::WritePng(job.out, renderer.Render(composer.PanelsAt(result.poster_t_s)));
     return result;
   }
-  result.frames = static_cast<int>(std::floor(composer.end_s() * job.fps + 1e-9)) + 1;
+  result.frames =
+      static_cast<int>(std::floor((composer.end_s() - composer.start_s()) * job.fps + 1e-9)) + 1;
   result.scale_mm_per_px = composer.OverheadScale_mm_per_px();
   result.poster_t_s = composer.peak_t_s();
 
@@ -226,7 +231,7 @@ RenderResult RenderRuns(const RenderJob& job) {
   const auto start = std::chrono::steady_clock::now();
   render::Image image;
   for (int k = 0; k < result.frames; ++k) {
-    renderer.Render(composer.PanelsAt(k / job.fps), image);
+    renderer.Render(composer.PanelsAt(composer.start_s() + k / job.fps), image);
     if (video) {
       video->Write(image);
     } else {
@@ -259,7 +264,7 @@ int RunRender(const RenderOptions& options) {
   std::optional<models::ModelKind> second;
   if (!options.compare.empty()) second = models::ParseModelKind(options.compare, "--compare");
   CheckView(options.view);
-  const bool still = options.still_s >= 0.0;
+  const bool still = options.still_s.has_value();
   const auto [width_px, height_px] = ParseSize(options.size);
   if (options.scale_mm_per_px < 0.0) {
     throw core::InputError("--scale-mm-per-px", Format("%g", options.scale_mm_per_px),

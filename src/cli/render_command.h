@@ -9,6 +9,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,7 +30,8 @@ struct RenderOptions {
   std::string size = "1920x1080";  ///< Frame size WxH [px].
   double scale_mm_per_px = 0.0;    ///< Overhead scale [mm/px]; 0: fit the event to the frame.
   double end_s = 0.0;              ///< Last rendered time [s]; 0: the whole run.
-  double still_s = -1.0;           ///< >= 0: only the frame at this time [s], to --out FILE.png.
+  /// Set: only the frame at this time [s] (negative: in the approach), to --out FILE.png.
+  std::optional<double> still_s;
   int samples = 4;     ///< Antialiasing samples per pixel: 1, 2 or 4 (docs/rendering.md "Speed").
   std::string out;     ///< FILE.mp4, FILE.gif or DIR/; empty: out/<id>/<id>_<model>.mp4.
   bool force = false;  ///< --force: replace what sideswipe did not write (docs/outputs.md).
@@ -44,7 +46,7 @@ struct RenderJob {
   int height_px = 720;
   double scale_mm_per_px = 0.0;  ///< 0: fit.
   double end_s = 0.0;            ///< 0: the longest run's end.
-  double still_s = -1.0;         ///< >= 0: only the frame at this time, to `out` (.png).
+  std::optional<double> still_s;  ///< Set: only the frame at this time, to `out` (.png).
   int samples = 4;               ///< As RenderOptions::samples.
   std::filesystem::path out;     ///< .mp4, .gif, or a folder for PNG frames.
   bool progress = true;          ///< Progress line on stderr.

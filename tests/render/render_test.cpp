@@ -67,6 +67,27 @@ TEST(RenderTest, MarkersOfAVehicleAtAKnownPoseLandOnThePredictedPixels) {
   }
 }
 
+TEST(RenderTest, TheApproachIsDrawnFromTheStartOfTheRunOnTheRoadOfFirstContact) {
+  // O3 started 0.5 s before first contact: the frames begin at -0.5 s with the bullet where the
+  // approach puts it, and the road still lies along the target at t = 0.
+  const core::Scenario s = testing::LoadTest("O3", {"solver.start_before_contact_s=0.5"});
+  core::Trajectory run = analytic::SimulatePlanar(s);
+  core::Trajectory with = run;
+  core::Sample before = run.samples.front();
+  before.t_s = -0.5;
+  before.bullet.x_m -= 1.0;
+  before.target.x_m -= 2.0;  // so a road taken from the first sample would lie elsewhere
+  with.approach = {before};
+  const SnapshotBuilder builder(s, with);
+  EXPECT_DOUBLE_EQ(builder.StartTime_s(), -0.5);
+  EXPECT_DOUBLE_EQ(builder.At(-0.5).bullet.x_m, before.bullet.x_m);
+  EXPECT_DOUBLE_EQ(builder.At(-1.0).bullet.x_m, before.bullet.x_m);  // clamped to the start
+  EXPECT_DOUBLE_EQ(builder.At(0.0).bullet.x_m, run.samples.front().bullet.x_m);
+  const FrameSnapshot without = SnapshotBuilder(s, run).At(0.0);
+  EXPECT_EQ(builder.At(0.0).road.origin_m.x, without.road.origin_m.x);
+  EXPECT_EQ(builder.At(0.0).road.heading_rad, without.road.heading_rad);
+}
+
 TEST(RenderTest, OverheadColumnsFollowInertialXAndRowsInertialY) {
   // Clockwise-positive heading must turn clockwise on screen: +x is right, +y is down.
   const Camera camera = OverheadCamera(0.0, 0.0, 0.01, 200, 100);
