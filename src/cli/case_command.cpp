@@ -168,10 +168,12 @@ int RunCase(const CaseCommandOptions& options) {
         "sample size %.0f of %d), struck car delta-V %.1f to %.1f km/h, peak a_x %.3f to %.3f g\n",
         scenario.id.c_str(), r.bullet_speed_mps.p5 / kKph_mps, r.bullet_speed_mps.p95 / kKph_mps,
         r.bullet_speed_mps.p50 / kKph_mps,
-        (r.target_speed_mps.p95 > 0.0
-             ? Format("%.1f to %.1f km/h", r.target_speed_mps.p5 / kKph_mps,
-                      r.target_speed_mps.p95 / kKph_mps)
-             : std::string("at rest"))
+        (!(r.target_speed_mps.p95 > 0.0) ? std::string("at rest")
+         : Format("%.1f", r.target_speed_mps.p5 / kKph_mps) ==
+                 Format("%.1f", r.target_speed_mps.p95 / kKph_mps)
+             ? Format("%.1f km/h (as stated)", r.target_speed_mps.p50 / kKph_mps)
+             : Format("%.1f to %.1f km/h", r.target_speed_mps.p5 / kKph_mps,
+                      r.target_speed_mps.p95 / kKph_mps))
             .c_str(),
         r.closing_speed_mps.p5 / kKph_mps, r.closing_speed_mps.p95 / kKph_mps,
         r.closing_speed_mps.p50 / kKph_mps, r.effective_samples, r.options.samples,
