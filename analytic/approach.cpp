@@ -85,44 +85,56 @@ bool SteersBeforeContact(const core::DriverInputs& d, double first_s) {
 }
 
 /// One run of both cars from `starting` speeds at the origin, heading 0; returns the final state.
+/// `samples`: keep the time history (the final run), with the forces when `forces`; the root
+/// finder's runs keep only the reduction, several times cheaper.
 PlanarState RunFromOrigin(const core::Scenario& a, const ImpactSetup& placed,
-                          const std::array<double, 2>& u0_mps, core::Trajectory& traj) {
+                          const std::array<double, 2>& u0_mps, core::Trajectory& traj, bool samples,
+                          bool forces = false) {
   ImpactSetup start;
   start.geometry = placed.geometry;
   start.bullet = PlanarBodyState{0.0, 0.0, 0.0, u0_mps[0], 0.0, 0.0};
   start.target = PlanarBodyState{0.0, 0.0, 0.0, u0_mps[1], 0.0, 0.0};
   PlanarOptions options;
-  options.record_forces = true;
-  options.recording = core::Recording::kSamples;
+  options.record_forces = samples && forces;
+  options.recording = samples ? core::Recording::kSamples : core::Recording::kSummary;
   PlanarState end;
   SimulatePlanarFreeInto(a, start, options, traj, &end);
   return end;
 }
 
+/// One car's start: its speed at -T, and the state its run (the other car parked) ends in at t = 0.
+struct CarStart {
+  double u0_mps = 0.0;
+  PlanarState end;
+};
+
 /// Vehicle v's speed at the start of the run that brings it to `u_contact_mps` at t = 0, the other
 /// car parked (the two do not touch before the contact, so each is found alone).
-double StartSpeed_mps(const core::Scenario& a, const ImpactSetup& placed, int v,
-                      double u_contact_mps) {
+CarStart StartSpeed(const core::Scenario& a, const ImpactSetup& placed, int v,
+                    double u_contact_mps) {
   core::Scenario solo = a;
   (v == 0 ? solo.target_driver : solo.bullet_driver) = core::DriverInputs{};
   const double travel = u_contact_mps < 0.0 ? -1.0 : 1.0;  // a reversing bullet: u < 0
   const double wanted_mps = std::abs(u_contact_mps);
   core::Trajectory traj;
+  CarStart last;  // the latest evaluation: its starting speed and end state
   // Residual of a starting speed w along the travel: the end speed along it minus the stated one.
   auto residual = [&](double w_mps) {
     std::array<double, 2> u0{0.0, 0.0};
     u0[v] = travel * w_mps;
-    return travel * RunFromOrigin(solo, placed, u0, traj)[6 * v + 3] - wanted_mps;
+    last.u0_mps = u0[v];
+    last.end = RunFromOrigin(solo, placed, u0, traj, /*samples=*/false);
+    return travel * last.end[6 * v + 3] - wanted_mps;
   };
   double w1 = wanted_mps, g1 = residual(w1);
-  if (std::abs(g1) <= kSpeedTolerance_mps) return travel * w1;
+  if (std::abs(g1) <= kSpeedTolerance_mps) return last;
   // Bracket: the end speed grows with the starting speed; step away from the residual's sign.
   double step = std::max(std::abs(g1), 0.01 * wanted_mps + 0.01);
   double w2 = w1, g2 = g1;
   for (int i = 0; i < kMaxBracketSteps; ++i) {
     w2 = g1 < 0.0 ? w1 + step : std::max(0.0, w1 - step);
     g2 = residual(w2);
-    if (std::abs(g2) <= kSpeedTolerance_mps) return travel * w2;
+    if (std::abs(g2) <= kSpeedTolerance_mps) return last;
     if ((g2 > 0.0) != (g1 > 0.0)) break;
     if (g1 > 0.0 && w2 == 0.0) {
       throw core::InputError(
@@ -152,17 +164,16 @@ double StartSpeed_mps(const core::Scenario& a, const ImpactSetup& placed, int v,
                    found = w;
                    return true;
                  });
-  if (!found) {
-    const bool a_better = std::abs(bracket.fa) <= std::abs(bracket.fb);
-    const double best = a_better ? bracket.fa : bracket.fb;
-    if (!(std::abs(best) <= kSpeedFailure_mps)) {
-      throw core::ModelError(std::string("approach: the ") + kVehicleName[v] +
-                             "'s starting speed was not found (end speed still off by " +
-                             Shown(best) + " m/s)");
-    }
-    found = a_better ? bracket.a : bracket.b;
+  if (found) return last;  // accepted on the latest evaluation
+  const bool a_better = std::abs(bracket.fa) <= std::abs(bracket.fb);
+  const double best = a_better ? bracket.fa : bracket.fb;
+  if (!(std::abs(best) <= kSpeedFailure_mps)) {
+    throw core::ModelError(std::string("approach: the ") + kVehicleName[v] +
+                           "'s starting speed was not found (end speed still off by " +
+                           Shown(best) + " m/s)");
   }
-  return travel * *found;
+  residual(a_better ? bracket.a : bracket.b);  // its end state
+  return last;
 }
 
 /// Corners of a vehicle's rectangle at a sample, inertial [m].
@@ -218,20 +229,36 @@ void RequireApart(const core::Scenario& s, const std::vector<core::Sample>& samp
   }
 }
 
+/// First contact: the stated placement and forward speed of car v, with the lateral velocity, yaw
+/// rate and compliance states its approach run `end` arrives with.
+void HandOver(const PlanarState& end, int v, ImpactSetup& start) {
+  PlanarBodyState& car = v == 0 ? start.bullet : start.target;
+  car.v_mps = end[6 * v + 4];
+  car.r_radps = end[6 * v + 5];
+  // planar_dynamics.h: each car's offset or roll and its rate, then each car's two deflections.
+  const int body = kRigidStateSize + 2 * v;
+  start.compliance_state[body - kRigidStateSize] = end[body];
+  start.compliance_state[body + 1 - kRigidStateSize] = end[body + 1];
+  for (int axle = 0; axle < 2; ++axle) {
+    const int i = DeflectionIndex(v, axle);
+    start.compliance_state[i - kRigidStateSize] = end[i];
+  }
+}
+
 }  // namespace
 
-bool InputsBeforeContact(const core::Scenario& scenario) {
+bool CarActsBeforeContact(const core::Scenario& scenario, int v) {
   const double first_s = -scenario.solver.start_before_contact_s;
   if (first_s >= 0.0) return false;
-  const double speed_mps[2] = {scenario.impact.approach_speed_mps,
-                               scenario.impact.target_speed_mps};
-  for (int v = 0; v < 2; ++v) {
-    const core::DriverInputs& d = scenario.Driver(v);
-    if (SteersBeforeContact(d, first_s)) return true;
-    if (d.Any() && d.start_s < 0.0 && d.end_s > first_s) return true;
-    if (d.brakes_locked && speed_mps[v] != 0.0) return true;
-  }
-  return false;
+  const double speed_mps =
+      v == 0 ? scenario.impact.approach_speed_mps : scenario.impact.target_speed_mps;
+  const core::DriverInputs& d = scenario.Driver(v);
+  return SteersBeforeContact(d, first_s) || (d.Any() && d.start_s < 0.0 && d.end_s > first_s) ||
+         (d.brakes_locked && speed_mps != 0.0);
+}
+
+bool InputsBeforeContact(const core::Scenario& scenario) {
+  return CarActsBeforeContact(scenario, 0) || CarActsBeforeContact(scenario, 1);
 }
 
 Approach ApproachToContact(const core::Scenario& scenario, bool want_samples) {
@@ -245,10 +272,12 @@ Approach ApproachToContact(const core::Scenario& scenario, bool want_samples) {
   const core::Scenario a = ApproachScenario(scenario, length_s);
   const PlanarBodyState* stated[2] = {&out.start.bullet, &out.start.target};
   std::array<double, 2> u0_mps{};
-  for (int v = 0; v < 2; ++v) u0_mps[v] = StartSpeed_mps(a, out.start, v, stated[v]->u_mps);
+  for (int v = 0; v < 2; ++v) u0_mps[v] = StartSpeed(a, out.start, v, stated[v]->u_mps).u0_mps;
 
   core::Trajectory run;
-  const PlanarState end = RunFromOrigin(a, out.start, u0_mps, run);
+  // Poses for the overlap check always; the forces only for a time history that is kept.
+  const PlanarState end =
+      RunFromOrigin(a, out.start, u0_mps, run, /*samples=*/true, /*forces=*/want_samples);
   // Each car's start pose: its path from the origin rotated and moved so that it ends on the
   // stated pose.
   std::array<double, 2> psi0_rad{};
@@ -277,15 +306,7 @@ Approach ApproachToContact(const core::Scenario& scenario, bool want_samples) {
     e.t_s -= length_s;
     if (e.t_s < 0.0) out.events.push_back(std::move(e));
   }
-  // First contact: the stated placement and forward speeds, with what the approach brings to it.
-  PlanarBodyState* at_contact[2] = {&out.start.bullet, &out.start.target};
-  for (int v = 0; v < 2; ++v) {
-    at_contact[v]->v_mps = end[6 * v + 4];
-    at_contact[v]->r_radps = end[6 * v + 5];
-  }
-  for (int i = kRigidStateSize; i < kStateSize; ++i) {
-    out.start.compliance_state[i - kRigidStateSize] = end[i];
-  }
+  for (int v = 0; v < 2; ++v) HandOver(end, v, out.start);
   if (!want_samples) {
     out.samples.clear();
     out.events.clear();

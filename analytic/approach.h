@@ -28,6 +28,8 @@ struct Approach {
 /// opens before t = 0, or locked wheels on a moving car): only then does the state at first
 /// contact differ from the stated placement with no lateral velocity or yaw rate.
 bool InputsBeforeContact(const core::Scenario& scenario);
+/// The same for vehicle `v` alone (0 bullet, 1 target).
+bool CarActsBeforeContact(const core::Scenario& scenario, int v);
 
 /// The approach of `scenario` over solver.start_before_contact_s. With `want_samples` false and no
 /// input before contact it is the stated placement alone (nothing is integrated). Throws
