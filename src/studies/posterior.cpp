@@ -222,6 +222,26 @@ PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Traject
   }
 }
 
+/// Counts the dropped samples into `result` (failures, first_failure); throws RunFailure when
+/// more than the options' share of them, or all, failed.
+void CountFailures(const std::string& scene_id, const std::string& model, PosteriorResult& result) {
+  const int n = static_cast<int>(result.samples.size());
+  for (const PosteriorSample& s : result.samples) {
+    if (!s.failed) continue;
+    if (result.failures++ == 0) result.first_failure = s.failure;
+  }
+  const double share = result.options.max_failed_share;
+  if (result.failures == 0 || (result.failures <= share * n && result.failures < n)) return;
+  const auto first = std::find_if(result.samples.begin(), result.samples.end(),
+                                  [](const PosteriorSample& s) { return s.failed; });
+  throw RunFailure(core::Format(
+      "%s: a model run failed in %d of %d samples (%.1f %%, more than the %.0f %% a posterior "
+      "may drop), each also retried with a tenth of the step; the first, sample %d (model %s): %s",
+      scene_id.c_str(), result.failures, n, 100.0 * result.failures / n, 100.0 * share,
+      static_cast<int>(first - result.samples.begin()), model.c_str(),
+      result.first_failure.c_str()));
+}
+
 Percentiles WeightedPercentilesOf(const std::vector<PosteriorSample>& samples,
                                   double (*value)(const PosteriorSample&)) {
   std::vector<double> values, weights;
@@ -447,21 +467,7 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
       },
       options.progress);
 
-  for (const PosteriorSample& s : result.samples) {
-    if (!s.failed) continue;
-    if (result.failures++ == 0) result.first_failure = s.failure;
-  }
-  if (result.failures > 0 && (result.failures > o.max_failed_share * n || result.failures == n)) {
-    const auto first = std::find_if(result.samples.begin(), result.samples.end(),
-                                    [](const PosteriorSample& s) { return s.failed; });
-    throw RunFailure(core::Format(
-        "%s: a model run failed in %d of %d samples (%.1f %%, more than the %.0f %% a posterior "
-        "may drop), each also retried with a tenth of the step; the first, sample %d (model %s): "
-        "%s",
-        scenario.id.c_str(), result.failures, n, 100.0 * result.failures / n,
-        100.0 * o.max_failed_share, static_cast<int>(first - result.samples.begin()),
-        models::ModelName(model).c_str(), result.first_failure.c_str()));
-  }
+  CountFailures(scenario.id, models::ModelName(model), result);
   double max_log = kZeroLogWeight;
   for (const PosteriorSample& s : result.samples) {
     result.evaluations += s.run.evaluations;
