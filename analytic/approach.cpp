@@ -102,39 +102,31 @@ PlanarState RunFromOrigin(const core::Scenario& a, const ImpactSetup& placed,
   return end;
 }
 
-/// One car's start: its speed at -T, and the state its run (the other car parked) ends in at t = 0.
-struct CarStart {
-  double u0_mps = 0.0;
-  PlanarState end;
-};
-
 /// Vehicle v's speed at the start of the run that brings it to `u_contact_mps` at t = 0, the other
 /// car parked (the two do not touch before the contact, so each is found alone).
-CarStart StartSpeed(const core::Scenario& a, const ImpactSetup& placed, int v,
-                    double u_contact_mps) {
+double StartSpeed_mps(const core::Scenario& a, const ImpactSetup& placed, int v,
+                      double u_contact_mps) {
   core::Scenario solo = a;
   (v == 0 ? solo.target_driver : solo.bullet_driver) = core::DriverInputs{};
   const double travel = u_contact_mps < 0.0 ? -1.0 : 1.0;  // a reversing bullet: u < 0
   const double wanted_mps = std::abs(u_contact_mps);
   core::Trajectory traj;
-  CarStart last;  // the latest evaluation: its starting speed and end state
   // Residual of a starting speed w along the travel: the end speed along it minus the stated one.
   auto residual = [&](double w_mps) {
     std::array<double, 2> u0{0.0, 0.0};
     u0[v] = travel * w_mps;
-    last.u0_mps = u0[v];
-    last.end = RunFromOrigin(solo, placed, u0, traj, /*samples=*/false);
-    return travel * last.end[6 * v + 3] - wanted_mps;
+    return travel * RunFromOrigin(solo, placed, u0, traj, /*samples=*/false)[6 * v + 3] -
+           wanted_mps;
   };
   double w1 = wanted_mps, g1 = residual(w1);
-  if (std::abs(g1) <= kSpeedTolerance_mps) return last;
+  if (std::abs(g1) <= kSpeedTolerance_mps) return travel * w1;
   // Bracket: the end speed grows with the starting speed; step away from the residual's sign.
   double step = std::max(std::abs(g1), 0.01 * wanted_mps + 0.01);
   double w2 = w1, g2 = g1;
   for (int i = 0; i < kMaxBracketSteps; ++i) {
     w2 = g1 < 0.0 ? w1 + step : std::max(0.0, w1 - step);
     g2 = residual(w2);
-    if (std::abs(g2) <= kSpeedTolerance_mps) return last;
+    if (std::abs(g2) <= kSpeedTolerance_mps) return travel * w2;
     if ((g2 > 0.0) != (g1 > 0.0)) break;
     if (g1 > 0.0 && w2 == 0.0) {
       throw core::InputError(
@@ -164,7 +156,7 @@ CarStart StartSpeed(const core::Scenario& a, const ImpactSetup& placed, int v,
                    found = w;
                    return true;
                  });
-  if (found) return last;  // accepted on the latest evaluation
+  if (found) return travel * *found;
   const bool a_better = std::abs(bracket.fa) <= std::abs(bracket.fb);
   const double best = a_better ? bracket.fa : bracket.fb;
   if (!(std::abs(best) <= kSpeedFailure_mps)) {
@@ -172,8 +164,7 @@ CarStart StartSpeed(const core::Scenario& a, const ImpactSetup& placed, int v,
                            "'s starting speed was not found (end speed still off by " +
                            Shown(best) + " m/s)");
   }
-  residual(a_better ? bracket.a : bracket.b);  // its end state
-  return last;
+  return travel * (a_better ? bracket.a : bracket.b);
 }
 
 /// Corners of a vehicle's rectangle at a sample, inertial [m].
@@ -272,7 +263,7 @@ Approach ApproachToContact(const core::Scenario& scenario, bool want_samples) {
   const core::Scenario a = ApproachScenario(scenario, length_s);
   const PlanarBodyState* stated[2] = {&out.start.bullet, &out.start.target};
   std::array<double, 2> u0_mps{};
-  for (int v = 0; v < 2; ++v) u0_mps[v] = StartSpeed(a, out.start, v, stated[v]->u_mps).u0_mps;
+  for (int v = 0; v < 2; ++v) u0_mps[v] = StartSpeed_mps(a, out.start, v, stated[v]->u_mps);
 
   core::Trajectory run;
   // Poses for the overlap check always; the forces only for a time history that is kept.
