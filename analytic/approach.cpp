@@ -11,6 +11,7 @@
 #include <string>
 
 #include "analytic/illinois.h"
+#include "analytic/outline_contact.h"
 #include "analytic/planar_dynamics.h"
 #include "analytic/planar_model.h"
 #include "core/body_velocity.h"
@@ -95,6 +96,7 @@ PlanarState RunFromOrigin(const core::Scenario& a, const ImpactSetup& placed,
   start.bullet = PlanarBodyState{0.0, 0.0, 0.0, u0_mps[0], 0.0, 0.0};
   start.target = PlanarBodyState{0.0, 0.0, 0.0, u0_mps[1], 0.0, 0.0};
   PlanarOptions options;
+  options.refuse_second_contacts = false;  // the cars start at the origin, one over the other
   options.record_forces = samples && forces;
   options.recording = samples ? core::Recording::kSamples : core::Recording::kSummary;
   PlanarState end;
@@ -170,37 +172,7 @@ double StartSpeed_mps(const core::Scenario& a, const ImpactSetup& placed, int v,
 /// Corners of a vehicle's rectangle at a sample, inertial [m].
 std::array<core::PlanarVector, 4> Outline(const core::VehicleParams& p,
                                           const core::VehicleSample& s) {
-  std::array<core::PlanarVector, 4> c;
-  const double xs[4] = {p.FrontX_m(), p.FrontX_m(), p.RearX_m(), p.RearX_m()};
-  const double ys[4] = {0.5 * p.width_m, -0.5 * p.width_m, -0.5 * p.width_m, 0.5 * p.width_m};
-  for (int i = 0; i < 4; ++i) {
-    const core::PlanarVector r = core::BodyToInertial(s.psi_rad, xs[i], ys[i]);
-    c[i] = {s.x_m + r.x, s.y_m + r.y};
-  }
-  return c;
-}
-
-/// How deep two rectangles overlap (separating axes: the least overlap of their projections on
-/// the four edge directions) [m]; <= 0 when they are apart.
-double Penetration_m(const std::array<core::PlanarVector, 4>& a,
-                     const std::array<core::PlanarVector, 4>& b) {
-  double depth = std::numeric_limits<double>::infinity();
-  for (const auto* box : {&a, &b}) {
-    for (int e = 0; e < 2; ++e) {
-      const double dx = (*box)[e + 1].x - (*box)[e].x, dy = (*box)[e + 1].y - (*box)[e].y;
-      const double n = std::hypot(dx, dy);
-      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-      for (int k = 0; k < 2; ++k) {
-        for (const core::PlanarVector& c : k == 0 ? a : b) {
-          const double s = (c.x * dx + c.y * dy) / n;
-          lo[k] = std::min(lo[k], s);
-          hi[k] = std::max(hi[k], s);
-        }
-      }
-      depth = std::min(depth, std::min(hi[0], hi[1]) - std::max(lo[0], lo[1]));
-    }
-  }
-  return depth;
+  return InertialOutline(VehicleOutline::Of(p), s.x_m, s.y_m, s.psi_rad);
 }
 
 /// The cars must not pass through each other before they first touch.

@@ -31,6 +31,7 @@ struct ContactPairGeometry {
   double half_width_m = 0.0;  ///< Target half width [m].
   double side_front_x_m = 0.0;  ///< Target-frame x of the front end of the side [m].
   double side_rear_x_m = 0.0;   ///< Target-frame x of the rear end of the side [m].
+  bool operator==(const ContactPairGeometry&) const = default;
 };
 
 /// Contact kinematics at one instant.

@@ -63,4 +63,24 @@ double ContactLaw::PermanentSet_m() const {
   return d_max_m_ - Elastic_N(d_max_m_) / (ku_over_k_ * k1_N_per_m_);
 }
 
+double ContactLaw::StoredEnergy_J(double d_m, double force_N) const {
+  if (!(d_m > 0.0) || !(force_N > 0.0)) return 0.0;
+  if (Hysteresis()) return 0.5 * force_N * force_N / (ku_over_k_ * k1_N_per_m_);
+  const double quadratic_J = k2_N_per_m2_ * d_m * d_m * d_m / 3.0;
+  if (table_m_N_.empty()) return 0.5 * k1_N_per_m_ * d_m * d_m + quadratic_J;
+  // The table is piecewise linear: the trapezoid rule is its exact integral.
+  double energy_J = 0.0, d0 = 0.0, f0 = Table_N(0.0);
+  for (const auto& [d1, f1] : table_m_N_) {
+    if (d1 <= 0.0) continue;
+    const double d_end = std::min(d1, d_m);
+    const double f_end = Table_N(d_end);
+    energy_J += 0.5 * (f0 + f_end) * (d_end - d0);
+    d0 = d_end;
+    f0 = f_end;
+    if (d1 >= d_m) break;
+  }
+  if (d0 < d_m) energy_J += 0.5 * (f0 + Table_N(d_m)) * (d_m - d0);
+  return energy_J + quadratic_J;
+}
+
 }  // namespace sideswipe::analytic

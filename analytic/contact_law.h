@@ -68,6 +68,10 @@ class ContactLaw {
   double max_overlap_m() const { return d_max_m_; }
   /// Permanent set of the current memory, where the unloading line reaches zero [m].
   double PermanentSet_m() const;
+  /// The energy the contact would give back unloading from overlap `d_m` [m] with the force
+  /// `force_N` [N] it has there (the energy budget's stored part): with hysteresis down the
+  /// unloading line, F^2/(2 k_u); else the elastic law's integral from 0 to d [J].
+  double StoredEnergy_J(double d_m, double force_N) const;
 
  private:
   double Table_N(double d_m) const;

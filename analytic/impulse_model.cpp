@@ -43,6 +43,23 @@ double SpeedChange_mps(const ImpulseBody& before, const ImpulseVelocity& after) 
                     after.velocity_mps.y - before.velocity_mps.y);
 }
 
+double KineticEnergy_J(const ImpulseBody& b) {
+  return 0.5 * b.mass_kg *
+             (b.velocity_mps.x * b.velocity_mps.x + b.velocity_mps.y * b.velocity_mps.y) +
+         0.5 * b.yaw_inertia_kgm2 * b.yaw_rate_radps * b.yaw_rate_radps;
+}
+
+/// |velocity of the striking corner relative to the target's material point there| [m/s].
+double ClosingSpeed_mps(const ImpulseProblem& p) {
+  auto point_velocity = [&p](const ImpulseBody& b) {
+    // V + r x (P - CG) in the plane: r * (-(P_y - CG_y), P_x - CG_x).
+    return core::PlanarVector{b.velocity_mps.x - b.yaw_rate_radps * (p.centre_m.y - b.cg_m.y),
+                              b.velocity_mps.y + b.yaw_rate_radps * (p.centre_m.x - b.cg_m.x)};
+  };
+  const core::PlanarVector vb = point_velocity(p.bullet), vt = point_velocity(p.target);
+  return std::hypot(vb.x - vt.x, vb.y - vt.y);
+}
+
 }  // namespace
 
 ImpulseProblem ImpulseProblemAtFirstContact(const core::Scenario& scenario, ImpactSetup* setup) {
@@ -105,6 +122,25 @@ void SimulateImpulseFromInto(const core::Scenario& scenario, const ImpactSetup& 
   out.key.peak_overlap_m = 0.0;
   out.has_pulse = false;
   out.model = "impulse";
+  // The energy budget from before the impulse: the impulse's loss is the contact's, and its one
+  // episode is the instant t = 0 with the impulse on the struck car.
+  if (out.energy) {
+    const double before_J = KineticEnergy_J(problem.bullet) + KineticEnergy_J(problem.target);
+    out.energy->contact_J += before_J - out.energy->kinetic_before_J;
+    out.energy->kinetic_before_J = before_J;
+  }
+  core::ContactEpisode episode;
+  episode.ended = true;
+  episode.corner = std::string("bullet ") + (setup.geometry.corner_y_m > 0.0 ? "right " : "left ") +
+                   (setup.geometry.corner_x_m > 0.0 ? "front" : "rear");
+  episode.side = std::string("target ") + (setup.geometry.sigma > 0.0 ? "left" : "right");
+  episode.damage_length_m = 0.0;  // no sliding: the impulse model gives no damage length
+  episode.impulse_Ns = {
+      problem.target.mass_kg * (solution.target.velocity_mps.x - problem.target.velocity_mps.x),
+      problem.target.mass_kg * (solution.target.velocity_mps.y - problem.target.velocity_mps.y)};
+  episode.closing_speed_mps = ClosingSpeed_mps(problem);
+  episode.target_delta_v_mps = out.key.target_delta_v_common_mps;
+  out.contacts.insert(out.contacts.begin(), episode);
 }
 
 }  // namespace sideswipe::analytic

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -34,6 +35,10 @@ void RefuseContactLawEffects(const core::Scenario& scenario) {
 /// The response at tangential force `tangent_N` of a vehicle whose response is affine in it, from
 /// its responses at 0 and 1 N: each force and acceleration moves along the line through them;
 /// what the tangential force does not move (loads, limits, the driver-input events) is r0's.
+BodyWrench Sum(const BodyWrench& a, const BodyWrench& b) {
+  return {a.fx_N + b.fx_N, a.fy_N + b.fy_N, a.mz_Nm + b.mz_Nm};
+}
+
 VehicleResponse AffineResponse(const VehicleResponse& r0, const VehicleResponse& r1,
                                double tangent_N) {
   auto at = [tangent_N](double y0, double y1) { return y0 + tangent_N * (y1 - y0); };
@@ -47,6 +52,11 @@ VehicleResponse AffineResponse(const VehicleResponse& r0, const VehicleResponse&
   r.u_dot_mps2 = at(r0.u_dot_mps2, r1.u_dot_mps2);
   r.e_ddot_mps2 = at(r0.e_ddot_mps2, r1.e_ddot_mps2);
   r.rolling_force_N = at(r0.rolling_force_N, r1.rolling_force_N);
+  r.tire_x_force_N = at(r0.tire_x_force_N, r1.tire_x_force_N);
+  r.contact_power_W = at(r0.contact_power_W, r1.contact_power_W);
+  r.other_power_W = at(r0.other_power_W, r1.other_power_W);
+  r.contact_fx_N = at(r0.contact_fx_N, r1.contact_fx_N);
+  r.contact_fy_N = at(r0.contact_fy_N, r1.contact_fy_N);
   return r;
 }
 
@@ -103,6 +113,8 @@ PlanarDynamics::PlanarDynamics(const core::Scenario& scenario, const ContactPair
     smac_ = std::make_unique<SmacContact>(scenario, geometry);
   }
   const core::VehicleParams* vehicles[2] = {&scenario.bullet, &scenario.target};
+  outline_ = {VehicleOutline::Of(scenario.bullet), VehicleOutline::Of(scenario.target)};
+  striking_corner_ = NearestCorner(outline_[0], geometry.corner_x_m, geometry.corner_y_m);
   brush_ = scenario.tires.Brush();
   if (brush_) {
     RefuseSecondTireLaw(scenario);
@@ -205,6 +217,115 @@ BrushAxleForces PlanarDynamics::BrushAxles(int v, const PlanarState& state, doub
   return out;
 }
 
+CornerTouch PlanarDynamics::NearestTouch(const PlanarState& state, const PlanarMode& mode) const {
+  CornerMask skip{};
+  // The striking corner counts once its contact model has let it go for good.
+  skip[0][striking_corner_] = mode.contact != ContactMode::kEnded || striking_corner_always_out_;
+  for (const SecondContact& sc : mode.second) {
+    if (sc.active) skip[sc.corner_vehicle][sc.corner] = true;
+  }
+  const char* end_face = striking_corner_ < 2 ? "front" : "rear";
+  return NearestCornerTouch(outline_, Body(state, 0), Body(state, 1), skip,
+                            striking_corner_always_out_ ? "" : end_face, geometry_.sigma);
+}
+
+SecondContact PlanarDynamics::StartSecondContact(const CornerTouch& touch, const PlanarState& state,
+                                                 const PlanarMode& mode, double t_s) const {
+  static const char* kName[2] = {"bullet", "target"};
+  const int owner = touch.vehicle, struck = 1 - touch.vehicle;
+  const PlanarBodyState own = Body(state, owner), other = Body(state, struck);
+  const core::PlanarVector c = outline_[owner].Corner(touch.corner);
+  const core::PlanarVector r = core::BodyToInertial(own.psi_rad, c.x, c.y);
+  const std::string side = NearestSide(outline_[struck], other, {own.x_m + r.x, own.y_m + r.y});
+  std::ostringstream what;
+  what << "a second contact at t = " << t_s << " s: the " << kName[owner] << "'s "
+       << CornerName(touch.corner) << " corner enters the " << kName[struck] << "'s " << side;
+  auto refuse = [&](const std::string& why) {
+    const char* model = smac_                         ? "smac model"
+                        : striking_corner_always_out_ ? "impulse model's run-out"
+                                                      : "spring model";
+    throw core::ModelError(std::string(model) + ": " + what.str() + "; " + why +
+                           " (docs/model.md \"Contact episodes\"); the cars would pass through "
+                           "each other, so the run stops");
+  };
+  if (side == "front" || side == "rear") {
+    refuse(
+        "a second contact applies the contact law at a corner against a left or right side, "
+        "not a front or rear end");
+  }
+  if (striking_corner_always_out_) {
+    refuse(
+        "the impulse model has no contact force law to apply there; run --model spring or "
+        "--model smac");
+  }
+  bool free_slot = false;
+  for (const SecondContact& held : mode.second) free_slot = free_slot || !held.active;
+  if (!free_slot) {
+    refuse(std::to_string(kMaxSecondContacts) +
+           " second contacts are already held, and more at once are not modelled");
+  }
+  SecondContact sc;
+  sc.active = true;
+  sc.corner_vehicle = owner;
+  sc.corner = touch.corner;
+  sc.geometry.corner_x_m = c.x;
+  sc.geometry.corner_y_m = c.y;
+  sc.geometry.sigma = side == "left" ? 1.0 : -1.0;
+  sc.geometry.half_width_m = outline_[struck].half_width_m;
+  sc.geometry.side_front_x_m = outline_[struck].front_x_m;
+  sc.geometry.side_rear_x_m = outline_[struck].rear_x_m;
+  return sc;
+}
+
+ContactKinematics PlanarDynamics::SecondKinematics(const PlanarState& state,
+                                                   const SecondContact& second) const {
+  const int owner = second.corner_vehicle;
+  return ComputeContactKinematics(second.geometry, Body(state, owner), Body(state, 1 - owner));
+}
+
+void PlanarDynamics::AddSecondContact(const PlanarState& state, const PlanarMode& mode,
+                                      ContactFrames& frames, PlanarEvaluation& e) const {
+  for (int i = 0; i < kMaxSecondContacts; ++i) {
+    e.event[kSecondContactEnds + i] = 1.0;
+    if (mode.second[i].active) AddSecondContactIn(i, state, mode.second[i], frames, e);
+  }
+}
+
+void PlanarDynamics::AddSecondContactIn(int slot, const PlanarState& state, const SecondContact& sc,
+                                        ContactFrames& frames, PlanarEvaluation& e) const {
+  const int owner = sc.corner_vehicle, struck = 1 - owner;
+  const ContactKinematics kin = SecondKinematics(state, sc);
+  const ContactPairGeometry& g = sc.geometry;
+  e.second_kin[slot] = kin;
+  // The scene's law on its loading curve (no memory, no first-pair effects or terms).
+  const double normal_N =
+      std::max(contact_law_.Force_N(kin.overlap_m, kin.overlap_rate_mps, false), 0.0);
+  e.second_normal_N[slot] = normal_N;
+  const double slip = std::clamp(kin.tangential_slip_mps / kSecondFrictionSpeed_mps, -1.0, 1.0);
+  const double tangent_N = friction_.SlidingForce_N(normal_N, 1) * slip;
+  // As the first pair: (tangent, sigma*normal) on the side's owner at P, the third law at the
+  // corner.
+  BodyWrench on_struck{tangent_N, g.sigma * normal_N, 0.0};
+  on_struck.mz_Nm = kin.p_x_m * on_struck.fy_N - kin.contact_point_y_m * on_struck.fx_N;
+  BodyWrench on_owner;
+  TargetToBulletForce(kin.cos_theta, kin.sin_theta, on_struck.fx_N, on_struck.fy_N, on_owner.fx_N,
+                      on_owner.fy_N);
+  on_owner.mz_Nm = g.corner_x_m * on_owner.fy_N - g.corner_y_m * on_owner.fx_N;
+  frames.second_on[struck] = Sum(frames.second_on[struck], on_struck);
+  frames.second_on[owner] = Sum(frames.second_on[owner], on_owner);
+  e.second_force_N[slot] =
+      core::BodyToInertial(state[6 * struck + 2], on_struck.fx_N, on_struck.fy_N);
+  e.event[kSecondContactEnds + slot] =
+      std::min({kin.overlap_m, g.side_front_x_m - kin.p_x_m, kin.p_x_m - g.side_rear_x_m});
+}
+
+double PlanarDynamics::StrikingCornerClearance_m(const PlanarState& state) const {
+  const PlanarBodyState bullet = Body(state, 0);
+  const core::PlanarVector c = outline_[0].Corner(striking_corner_);
+  const core::PlanarVector r = core::BodyToInertial(bullet.psi_rad, c.x, c.y);
+  return Clearance_m(outline_[1], Body(state, 1), {bullet.x_m + r.x, bullet.y_m + r.y});
+}
+
 double PlanarDynamics::TireEnergy_J(const PlanarState& state) const {
   if (!brush_) return 0.0;
   double energy_J = 0.0;
@@ -282,7 +403,10 @@ void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMod
                                        const ContactFrames& frames, const BodyWrench& on_bullet,
                                        const BodyWrench& on_target,
                                        std::array<VehicleResponse, 2>& out) const {
-  BodyWrench bullet_total = on_bullet, target_total = on_target;  // + generic terms, truths
+  // The first pair's wrenches, a second contact's, then the generic terms and truths.
+  const BodyWrench contact_total[2] = {Sum(on_bullet, frames.second_on[0]),
+                                       Sum(on_target, frames.second_on[1])};
+  BodyWrench bullet_total = contact_total[0], target_total = contact_total[1];
   const RollInputs roll = RollTermInputs(state, frames);
   extra_.AddBodyWrenches(Body(state, 0), Body(state, 1), bullet_total, target_total, roll);
   // Body roll: the contact's body-y force acts at the contact height (body_roll.h), and the
@@ -296,6 +420,22 @@ void PlanarDynamics::RespondToWrenches(const PlanarState& state, const PlanarMod
   }
   out[0] = SolveVehicle(0, state, mode, t_s, bullet_total, frames.offset_m[0], roll_Nm[0]);
   out[1] = SolveVehicle(1, state, mode, t_s, target_total, frames.offset_m[1], roll_Nm[1]);
+  // The energy bookkeeping: each wrench's power on the twist of the body it acts on (the contact
+  // on the frames the contact sees, the generic terms on the bodies they were evaluated on).
+  const BodyWrench* first[2] = {&on_bullet, &on_target};
+  const BodyWrench* total[2] = {&bullet_total, &target_total};
+  const PlanarBodyState* contact_body[2] = {&frames.bullet, &frames.target};
+  for (int v = 0; v < 2; ++v) {
+    const BodyWrench& c = contact_total[v];
+    const PlanarBodyState& b = *contact_body[v];
+    out[v].contact_fx_N = first[v]->fx_N;
+    out[v].contact_fy_N = first[v]->fy_N;
+    out[v].contact_power_W = c.fx_N * b.u_mps + c.fy_N * b.v_mps + c.mz_Nm * b.r_radps;
+    const PlanarBodyState rigid = Body(state, v);
+    out[v].other_power_W = (total[v]->fx_N - c.fx_N) * rigid.u_mps +
+                           (total[v]->fy_N - c.fy_N) * rigid.v_mps +
+                           (total[v]->mz_Nm - c.mz_Nm) * rigid.r_radps;
+  }
 }
 
 VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
@@ -369,6 +509,8 @@ VehicleResponse PlanarDynamics::SolveVehicle(int v, const PlanarState& state,
       break;
   }
   out.u_dot_mps2 = out.ax_mps2 + vl * r;
+  out.tire_x_force_N =
+      (brush_ ? tire.fx_N : 0.0) + (mode.roll[v] != RollMode::kFree ? out.rolling_force_N : 0.0);
   if (sprung) {
     // Accelerometer on the body: body velocity (u - r*e, v + de/dt) in the rotating frame.
     out.ax_mps2 = out.u_dot_mps2 - out.r_dot_radps2 * e - r * e_rate - (vl + e_rate) * r;
@@ -501,6 +643,7 @@ VehicleResponse PlanarDynamics::SolveDrivenVehicle(int v, const PlanarState& sta
   if (mode.tire[v][0] == TireMode::kHeld) out.ax_mps2 = -vl * r;
   out.u_dot_mps2 = out.ax_mps2 + vl * r;
   out.rolling_force_N = fx[0] + fx[1];
+  out.tire_x_force_N = brush_ ? out.tire_fx_N : out.rolling_force_N;
   return out;
 }
 
@@ -508,7 +651,8 @@ PlanarEvaluation PlanarDynamics::Evaluate(const PlanarState& state, const Planar
                                           double t_s) const {
   if (smac_) return EvaluateSmac(state, mode, t_s);
   PlanarEvaluation e;
-  const ContactFrames frames = Frames(state);
+  ContactFrames frames = Frames(state);
+  AddSecondContact(state, mode, frames, e);
   const PlanarBodyState& bullet = frames.bullet;
   const PlanarBodyState& target = frames.target;
   e.height = frames.height;
@@ -629,6 +773,26 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
     e.derivative[kRigidStateSize + 2 * v + 1] = resp.e_ddot_mps2;
     e.derivative[DeflectionIndex(v, 0)] = resp.deflection_rate_mps[0];
     e.derivative[DeflectionIndex(v, 1)] = resp.deflection_rate_mps[1];
+    // The energy bookkeeping (docs/model.md "The energy budget"): the work the body does on each
+    // group of forces is minus their power on it.
+    const AxleModel& axles = axle_model_[v];
+    const double tire_power_W = resp.tire_x_force_N * u +
+                                resp.front_force_N * (vl + r * axles.a_m) +
+                                resp.rear_force_N * (vl - r * axles.b_m);
+    if (v == 0) {
+      e.derivative[kContactWorkIndex] = 0.0;
+      e.derivative[kTireWorkIndex] = 0.0;
+      e.derivative[kOtherWorkIndex] = 0.0;
+    }
+    e.derivative[kContactWorkIndex] -= resp.contact_power_W;
+    e.derivative[kTireWorkIndex] -= tire_power_W;
+    e.derivative[kOtherWorkIndex] -= resp.other_power_W;
+    if (v == 1) {
+      const core::PlanarVector impulse_rate =
+          core::BodyToInertial(c, s, resp.contact_fx_N, resp.contact_fy_N);
+      e.derivative[kImpulseIndex] = impulse_rate.x;
+      e.derivative[kImpulseIndex + 1] = impulse_rate.y;
+    }
     double& roll_event = e.event[kBulletRoll + v];
     switch (mode.roll[v]) {
       case RollMode::kForward:
@@ -662,6 +826,16 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
       e.event[kBulletFrontTire + 2 * v + a] = resp.tire_event[a];
     }
     e.event[kBulletStop + v] = resp.stop_event;
+    if (v == 1) {
+      // Second contacts (outline_contact.h): the striking corner counts once its contact model
+      // has let it go for good.
+      e.event[kOutlineTouch] =
+          outline_event_ ? NearestTouch(state, mode).clearance_m + kSecondContactDepth_m : 1.0;
+      for (int i = 0; i < kMaxSecondContacts; ++i) {
+        e.derivative[kSecondImpulseIndex + 2 * i] = e.second_force_N[i].x;
+        e.derivative[kSecondImpulseIndex + 2 * i + 1] = e.second_force_N[i].y;
+      }
+    }
     double& window = e.event[kBulletDriver + v];
     window = 1.0;
     if (DriverOn(v) && mode.driver_phase[v] == 0) window = driver_[v].start_s - t_s;
@@ -674,7 +848,8 @@ void PlanarDynamics::FinishVehicles(const PlanarState& state, const PlanarMode& 
 PlanarEvaluation PlanarDynamics::EvaluateSmac(const PlanarState& state, const PlanarMode& mode,
                                               double t_s) const {
   PlanarEvaluation e;
-  const ContactFrames frames = Frames(state);
+  ContactFrames frames = Frames(state);
+  AddSecondContact(state, mode, frames, e);
   const PlanarBodyState& bullet = frames.bullet;
   const PlanarBodyState& target = frames.target;
   e.height = frames.height;

@@ -32,6 +32,7 @@
 #include "analytic/contact_geometry.h"
 #include "analytic/contact_law.h"
 #include "analytic/generic_force_terms.h"
+#include "analytic/outline_contact.h"
 #include "analytic/rolling_resistance.h"
 #include "analytic/smac_contact.h"
 #include "analytic/sprung_mass.h"
@@ -43,15 +44,31 @@ namespace sideswipe::analytic {
 
 /// bullet (x, y, psi, u, v, r), target (same), then the body offsets (e, de/dt) of bullet, target
 /// (body roll: the roll angles and rates (phi, dphi/dt)), then the brush tires' lateral deflections
-/// (bullet front, rear, target front, rear; brush_tire.h; zero with the Coulomb tires).
-inline constexpr int kStateSize = 20;
-inline constexpr int kRigidStateSize = 12;  ///< States of the rigid-body model (no body offsets).
-inline constexpr int kBodyStateSize = 16;   ///< ... with the body offsets or roll.
+/// (bullet front, rear, target front, rear; brush_tire.h; zero with the Coulomb tires); then the
+/// run's bookkeeping, integrated with the rest but outside the error norm and read by nothing in
+/// the dynamics: the work the bodies did on the contact, on the tires and on the generic terms
+/// (docs/model.md "The energy budget") and the contact's impulse on the target (inertial x, y).
+inline constexpr int kDynamicStateSize = 20;  ///< The states the dynamics depend on.
+inline constexpr int kRigidStateSize = 12;    ///< States of the rigid-body model (no body offsets).
+inline constexpr int kBodyStateSize = 16;     ///< ... with the body offsets or roll.
+inline constexpr int kContactWorkIndex = 20;  ///< Work done on the contact [J].
+inline constexpr int kTireWorkIndex = 21;     ///< Work done on the tires [J].
+inline constexpr int kOtherWorkIndex = 22;    ///< Work done on the generic terms [J].
+inline constexpr int kImpulseIndex = 23;      ///< Contact impulse on the target, x then y [N s].
+/// A second contact's impulse on the car whose side it strikes, x then y [N s].
+/// Second contacts held at once beside the first pair.
+inline constexpr int kMaxSecondContacts = 2;
+inline constexpr int kSecondImpulseIndex = 25;  ///< Slot i's impulse at 25 + 2 i.
+inline constexpr int kStateSize = kSecondImpulseIndex + 2 * kMaxSecondContacts;
 /// Index of the tire deflection of `vehicle`'s `axle` (0 front, 1 rear).
 inline constexpr int DeflectionIndex(int vehicle, int axle) {
   return kBodyStateSize + 2 * vehicle + axle;
 }
 using PlanarState = Eigen::Matrix<double, kStateSize, 1>;
+
+/// How deep a corner must enter the other car's outline to count as a second contact [m]: one
+/// millimetre, far above the event location's error and far below any damage a contact leaves.
+inline constexpr double kSecondContactDepth_m = 1e-3;
 
 /// Which contact model couples the vehicles.
 enum class ContactModel {
@@ -71,6 +88,25 @@ inline bool IsActive(ContactMode m) {
 /// velocity), or held (the vehicle at rest on static friction; both axles together).
 enum class TireMode { kRolling = 0, kBraked, kSliding, kHeld };
 
+/// A second contact (docs/model.md "Contact episodes"): a corner of one car against a side of the
+/// other, beside the first pair. Its normal force is the scene's contact law (spring, without
+/// memory); its friction is Coulomb's at mu_slide, made linear below kSecondFrictionSpeed_mps so
+/// that it needs no stick mode of its own.
+struct SecondContact {
+  bool active = false;
+  int corner_vehicle = 1;  ///< Whose corner: 0 bullet, 1 target (the other owns the side).
+  int corner = 0;          ///< VehicleOutline::Corner index.
+  /// The pair in the corner owner's and the side owner's frames (contact_geometry.h with the
+  /// corner owner in the bullet's place).
+  ContactPairGeometry geometry;
+  bool operator==(const SecondContact&) const = default;
+};
+
+/// Slip speed below which a second contact's friction falls linearly to zero [m/s]: 5 cm/s, where
+/// a 1000 kg pair under 5 kN of normal force takes 0.02 s to lose it, slow enough for the error
+/// control and far below the slip speeds of a corner sweeping along a side.
+inline constexpr double kSecondFrictionSpeed_mps = 0.05;
+
 /// Discrete state of the run: [vehicle 0 bullet, 1 target][axle 0 front, 1 rear], and the contact.
 struct PlanarMode {
   std::array<std::array<AxleMode, 2>, 2> axle{};
@@ -85,6 +121,8 @@ struct PlanarMode {
   std::array<RollMode, 2> roll{RollMode::kFree, RollMode::kFree};
   /// Hysteresis: the contact unloads (or reloads) along the line below the deepest overlap.
   bool unloading = false;
+  /// Second contacts beside the first pair.
+  std::array<SecondContact, kMaxSecondContacts> second{};
   bool operator==(const PlanarMode&) const = default;
 };
 
@@ -109,6 +147,13 @@ enum EventIndex : int {
   kTargetStop,
   kBulletDriver,  ///< time to the next edge of the driver-input window
   kTargetDriver,
+  /// The least clearance of a corner from the other car's outline, leaving out the striking corner
+  /// while its contact model holds it, plus kSecondContactDepth_m: a second contact below 0.
+  kOutlineTouch,
+  /// A second contact: min(overlap, distance of its corner from the nearer end of its side); it
+  /// ends below 0 (1 without one). One per slot.
+  kSecondContactEnds,
+  kSecondContactEnds2,
   kEventCount
 };
 
@@ -129,6 +174,17 @@ struct VehicleResponse : AxleResponse {
   /// [N] (the steered wheel's lateral force has a body-x part).
   std::array<double, 2> deflection_rate_mps{0.0, 0.0};
   double tire_fx_N = 0.0;
+  /// Power of the forces on the body (docs/model.md "The energy budget"): of the contact, of the
+  /// tires (both axles' lateral and longitudinal forces and the rolling resistance) and of the
+  /// generic terms [W].
+  double contact_power_W = 0.0;
+  double tire_power_W = 0.0;
+  double other_power_W = 0.0;
+  /// Longitudinal force of all the tires, body x [N] (brush treads, brakes, drive, rolling
+  /// resistance).
+  double tire_x_force_N = 0.0;
+  /// The contact's force on the body, body x and y [N] (the impulse bookkeeping).
+  double contact_fx_N = 0.0, contact_fy_N = 0.0;
 };
 
 /// Brush tires: both axles' forces in the body frame and their deflection rates.
@@ -149,6 +205,11 @@ struct PlanarEvaluation {
   double contact_position_m = 0.0;  ///< Contact position along the side, target x [m].
   double contact_overlap_m = 0.0;   ///< Overlap (spring: d_lat; crush: largest ray overlap) [m].
   ContactHeight height;             ///< Contact height and trace drop (body roll; else zero).
+  /// A second contact: its kinematics (in the pair's frames), its normal force [N] and its force
+  /// on the car whose side it strikes, inertial [N].
+  std::array<ContactKinematics, kMaxSecondContacts> second_kin;
+  std::array<double, kMaxSecondContacts> second_normal_N{};
+  std::array<core::PlanarVector, kMaxSecondContacts> second_force_N;
   std::array<double, kEventCount> event{};
 };
 
@@ -159,6 +220,8 @@ struct ContactFrames {
   std::array<double, 2> offset_m{0.0, 0.0};    ///< Lateral shift at the contact [m].
   std::array<double, 2> roll_arm_m{0.0, 0.0};  ///< Body roll: (h_c - h_rc) cos(phi) [m].
   ContactHeight height;
+  /// A second contact's wrenches on the bullet and the target (zero without one).
+  std::array<BodyWrench, 2> second_on;
 };
 
 /// The fixed parts of a run: vehicles, contact pair, laws.
@@ -181,6 +244,35 @@ class PlanarDynamics {
   /// them (tire_axle.h). A further transfer (roll, lateral) belongs here.
   AxleLoads AxleLoadsAt(int vehicle, const PlanarState& state, double tire_fx_N) const;
   const ContactPairGeometry& geometry() const { return geometry_; }
+  const std::array<VehicleOutline, 2>& outlines() const { return outline_; }
+  /// The outline event leaves the striking corner out for the whole run (the impulse model's
+  /// run-out, whose contact has ended by assumption: its re-entry is a check, not an event).
+  void LeaveStrikingCornerOut() { striking_corner_always_out_ = true; }
+  /// No outline event at all (kOutlineTouch stays positive).
+  void TurnOutlineEventOff() { outline_event_ = false; }
+  /// The striking corner's clearance from the target's outline at `state` [m].
+  double StrikingCornerClearance_m(const PlanarState& state) const;
+  /// The corner nearest to entering the other car, of those no contact holds in `mode`.
+  CornerTouch NearestTouch(const PlanarState& state, const PlanarMode& mode) const;
+  /// The second contact that `touch` starts: the corner against the side it entered. Throws
+  /// core::ModelError (with `t_s`) when the model cannot apply it (a front or rear face, no free
+  /// slot, the impulse model's run-out).
+  SecondContact StartSecondContact(const CornerTouch& touch, const PlanarState& state,
+                                   const PlanarMode& mode, double t_s) const;
+  /// A second contact's kinematics at `state` (the corner owner in the bullet's place).
+  ContactKinematics SecondKinematics(const PlanarState& state, const SecondContact& second) const;
+
+ private:
+  /// The second contact of `mode` at `state`: its wrenches into `frames`, its kinematics, force
+  /// and event into `e`.
+  void AddSecondContact(const PlanarState& state, const PlanarMode& mode, ContactFrames& frames,
+                        PlanarEvaluation& e) const;
+  void AddSecondContactIn(int slot, const PlanarState& state, const SecondContact& second,
+                          ContactFrames& frames, PlanarEvaluation& e) const;
+
+ public:
+  /// The bullet's outline corner that the contact pair's striking corner stands at.
+  int striking_corner() const { return striking_corner_; }
   const StickSlipFriction& friction() const { return friction_; }
   const ContactLaw& contact_law() const { return contact_law_; }
   ContactModel contact_model() const { return smac_ ? ContactModel::kSmac : ContactModel::kSpring; }
@@ -200,7 +292,7 @@ class PlanarDynamics {
   /// State components the integrator's error norm counts (12 without body offsets or roll, all
   /// with the brush tires).
   int NormSize() const {
-    if (brush_) return kStateSize;
+    if (brush_) return kDynamicStateSize;
     return effects_.SprungOn() || effects_.BodyRollOn() ? kBodyStateSize : kRigidStateSize;
   }
   /// The brush tires are on (core::TireParams::kBrush).
@@ -268,6 +360,10 @@ class PlanarDynamics {
 
   std::array<AxleModel, 2> axle_model_;
   ContactPairGeometry geometry_;
+  std::array<VehicleOutline, 2> outline_;  ///< The undeformed outlines (outline_contact.h).
+  int striking_corner_ = 0;                ///< The outline corner at the striking corner.
+  bool striking_corner_always_out_ = false;
+  bool outline_event_ = true;
   StickSlipFriction friction_;
   ContactLaw contact_law_;
   std::unique_ptr<SmacContact> smac_;

@@ -26,9 +26,11 @@
 #include "analytic/dormand_prince.h"
 #include "analytic/illinois.h"
 #include "analytic/impact_setup.h"
+#include "analytic/outline_contact.h"
 #include "analytic/planar_dynamics.h"
 #include "core/body_velocity.h"
 #include "core/errors.h"
+#include "core/trajectory_summary.h"
 
 namespace sideswipe::analytic {
 namespace {
@@ -98,6 +100,8 @@ class PlanarRun {
     traj_.approach.clear();
     traj_.reduction.Clear();
     traj_.events.clear();
+    traj_.contacts.clear();
+    traj_.energy.reset();
     traj_.key = core::KeyInstants{};
     for (int v = 0; v < 2; ++v) {
       const PlanarBodyState& b = v == 0 ? setup.bullet : setup.target;
@@ -111,8 +115,8 @@ class PlanarRun {
       }
     }
     static_assert(std::tuple_size_v<decltype(setup.compliance_state)> ==
-                  kStateSize - kRigidStateSize);
-    for (int i = kRigidStateSize; i < kStateSize; ++i) {
+                  kDynamicStateSize - kRigidStateSize);
+    for (int i = kRigidStateSize; i < kDynamicStateSize; ++i) {
       y_[i] = setup.compliance_state[i - kRigidStateSize];
     }
     const ContactKinematics kin =
@@ -120,7 +124,10 @@ class PlanarRun {
     mode_.contact = kin.tangential_slip_mps > 0.0   ? ContactMode::kSlidePositive
                     : kin.tangential_slip_mps < 0.0 ? ContactMode::kSlideNegative
                                                     : ContactMode::kStuck;
+    if (!options.refuse_second_contacts) dyn_.TurnOutlineEventOff();
     if (!in_contact) StartWithoutContact(setup);
+    if (in_contact) OpenEpisode(0.0, kin);
+    y_start_ = y_;
     for (int v = 0; v < 2; ++v) {
       if (!dyn_.DriverOn(v)) continue;
       mode_.driver_phase[v] = dyn_.driver(v).start_s <= 0.0 ? 1 : 0;
@@ -233,6 +240,7 @@ class PlanarRun {
           traj_.key.bullet_delta_v_common_mps = DeltaV(0);
           traj_.key.target_delta_v_common_mps = DeltaV(1);
         }
+        if (stick_pending_ && mode_.contact == ContactMode::kStuck) KeepEpisodeDeltaV(kFirst);
         stick_pending_ = false;
         e0 = dyn_.Evaluate(y_, mode_, t);
         Track(t, e0);
@@ -276,6 +284,11 @@ class PlanarRun {
       traj_.target_crush = smac->TargetSideProfile();
       traj_.bullet_crush = smac->BulletCornerProfile();
     }
+    if (IsActive(mode_.contact)) CloseEpisode(t_, false);
+    for (int i = 0; i < kMaxSecondContacts; ++i) {
+      if (mode_.second[i].active) CloseEpisode(t_, false, kSecond + i);
+    }
+    KeepEnergy();
   }
 
   /// The state where the run ended.
@@ -284,6 +297,8 @@ class PlanarRun {
  private:
   void StartWithoutContact(const ImpactSetup& setup) {
     mode_.contact = ContactMode::kEnded;
+    dyn_.LeaveStrikingCornerOut();
+    free_run_ = true;
     traj_.key.separated = true;
     traj_.key.separation_t_s = 0.0;
     traj_.key.separation_reason = "impulse at t = 0";
@@ -379,6 +394,12 @@ class PlanarRun {
   /// Each vehicle's largest yaw change, and since when it has been at rest (run to rest: every
   /// point of it slower than kRunToRestSpeed_mps).
   void TrackMotion(double t) {
+    if (free_run_) {
+      // The impulse model's run-out: how deep the striking corner comes back into the struck car
+      // (its contact ended at t = 0 by assumption; physics_checks.h).
+      traj_.key.reentry_depth_m =
+          std::max(traj_.key.reentry_depth_m, -dyn_.StrikingCornerClearance_m(y_));
+    }
     for (int v = 0; v < 2; ++v) {
       max_yaw_change_rad_[v] = std::max(max_yaw_change_rad_[v], std::abs(y_[6 * v + 2] - psi0_[v]));
       const double speed_mps =
@@ -402,7 +423,7 @@ class PlanarRun {
   void CheckFinite(double t, const PlanarState& y) const {
     static const char* kNames[6] = {"x",       "y", "heading", "forward speed u", "lateral speed v",
                                     "yaw rate"};
-    for (int i = 0; i < kStateSize; ++i) {
+    for (int i = 0; i < kDynamicStateSize; ++i) {
       if (!std::isfinite(y[i])) {
         std::ostringstream msg;
         if (i < kRigidStateSize) {
@@ -472,11 +493,15 @@ class PlanarRun {
         traj_.key.separation_t_s = t;
         traj_.key.separation_reason = "overlap closed";
         KeepSeparationDeltaV();
+        // The crush contact's surfaces part and touch again while its crushed corner is still in
+        // the crush: one episode, closed at the last parting.
+        CloseEpisode(t, true, kFirst, /*provisional=*/dyn_.smac() != nullptr);
         AddEvent(t, "vehicles separate");
       } else if (mode_.contact == ContactMode::kOpen) {
         mode_.contact = e.kin.tangential_slip_mps >= 0.0 ? ContactMode::kSlidePositive
                                                          : ContactMode::kSlideNegative;
         traj_.key.separated = false;
+        if (episode_[kFirst].index < 0) OpenEpisode(t, e.kin);
         AddEvent(t, "contact closes again");
       }
       return;
@@ -537,6 +562,19 @@ class PlanarRun {
       }
       return;
     }
+    if (index == kOutlineTouch) {
+      StartSecondContact(t);
+      return;
+    }
+    if (index >= kSecondContactEnds && index < kSecondContactEnds + kMaxSecondContacts) {
+      const int slot = index - kSecondContactEnds;
+      if (!mode_.second[slot].active) return;
+      const std::string what = traj_.contacts[episode_[kSecond + slot].index].corner;
+      CloseEpisode(t, true, kSecond + slot);
+      mode_.second[slot].active = false;
+      AddEvent(t, "second contact ends (" + what + " corner)");
+      return;
+    }
     if (index == kOverlapPeak) {
       mode_.unloading = !mode_.unloading;
       AddEvent(t, mode_.unloading ? "overlap peaks: the contact unloads"
@@ -550,6 +588,8 @@ class PlanarRun {
         traj_.key.separation_reason = "corner passed the end of the side";
         KeepSeparationDeltaV();
       }
+      if (IsActive(mode_.contact)) CloseEpisode(t, true);
+      episode_[kFirst].index = -1;
       mode_.contact = ContactMode::kEnded;
       AddEvent(t, "corner passes the end of the target's side");
     }
@@ -619,6 +659,122 @@ class PlanarRun {
     }
   }
 
+  /// The first pair's contact episode begins at t (docs/model.md "Contact episodes"): the pair's
+  /// corner and side, the closing speed at the touch, and where the impulse and (crush model) the
+  /// crush stand.
+  void OpenEpisode(double t, const ContactKinematics& kin) {
+    const ContactPairGeometry& g = dyn_.geometry();
+    OpenEpisodeIn(kFirst, t, kin, std::string("bullet ") + CornerName(dyn_.striking_corner()),
+                  std::string("target ") + (g.sigma > 0.0 ? "left" : "right"), 1, kImpulseIndex);
+    if (const SmacContact* smac = dyn_.smac()) episode_crush_ = smac->TargetSideProfile();
+  }
+
+  /// A second contact's episode begins at t in `slot` (kSecond + i).
+  void OpenSecondEpisode(int slot, double t, const SecondContact& second,
+                         const ContactKinematics& kin) {
+    const int owner = second.corner_vehicle, struck = 1 - owner;
+    OpenEpisodeIn(
+        slot, t, kin, std::string(kVehicleName[owner]) + " " + CornerName(second.corner),
+        std::string(kVehicleName[struck]) + " " + (second.geometry.sigma > 0.0 ? "left" : "right"),
+        struck, kSecondImpulseIndex + 2 * (slot - kSecond));
+  }
+
+  void OpenEpisodeIn(int slot, double t, const ContactKinematics& kin, const std::string& corner,
+                     const std::string& side, int struck, int impulse_index) {
+    EpisodeSlot& e = episode_[slot];
+    e.index = static_cast<int>(traj_.contacts.size());
+    core::ContactEpisode& ep = traj_.contacts.emplace_back();
+    ep.start_s = ep.end_s = t;
+    ep.corner = corner;
+    ep.side = side;
+    ep.struck_is_target = struck == 1;
+    ep.closing_speed_mps = std::hypot(kin.tangential_slip_mps, kin.overlap_rate_mps);
+    e.min_m = e.max_m = kin.p_x_m;
+    e.struck = struck;
+    e.impulse_index = impulse_index;
+    e.impulse_Ns = {y_[impulse_index], y_[impulse_index + 1]};
+    e.v0 = core::BodyToInertial(y_[6 * struck + 2], y_[6 * struck + 3], y_[6 * struck + 4]);
+    e.delta_v_kept = false;
+  }
+
+  /// The open episode of `slot` ends at t: parted (`ended`) or cut by the end of the run.
+  /// `provisional`: the values are written but the episode stays open (the crush contact's
+  /// surfaces part and touch again while its crushed corner is still in the crush: one episode,
+  /// whose values are those of its last parting).
+  void CloseEpisode(double t, bool ended, int slot = kFirst, bool provisional = false) {
+    EpisodeSlot& e = episode_[slot];
+    if (e.index < 0) return;
+    core::ContactEpisode& ep = traj_.contacts[e.index];
+    ep.end_s = t;
+    ep.ended = ended;
+    ep.impulse_Ns = {y_[e.impulse_index] - e.impulse_Ns[0],
+                     y_[e.impulse_index + 1] - e.impulse_Ns[1]};
+    KeepEpisodeDeltaV(slot, provisional);
+    const SmacContact* smac = dyn_.smac();
+    if (smac && slot == kFirst) {
+      ep.damage_length_m = core::CrushedExtent_m(smac->TargetSideProfile(), episode_crush_);
+    } else {
+      ep.damage_length_m = e.max_m - e.min_m + core::DamagePatchWidth_m(sc_);
+    }
+    if (!provisional) e.index = -1;
+  }
+
+  /// The struck car's delta-V in the open episode of `slot`, at its first common velocity or its
+  /// end.
+  void KeepEpisodeDeltaV(int slot = kFirst, bool provisional = false) {
+    EpisodeSlot& e = episode_[slot];
+    if (e.index < 0 || e.delta_v_kept) return;
+    const int v = e.struck;
+    const core::PlanarVector now =
+        core::BodyToInertial(y_[6 * v + 2], y_[6 * v + 3], y_[6 * v + 4]);
+    traj_.contacts[e.index].target_delta_v_mps = std::hypot(now.x - e.v0.x, now.y - e.v0.y);
+    e.delta_v_kept = !provisional;
+  }
+
+  /// A corner other than the striking one has entered the other car's outline at t: a second
+  /// contact, applied from here with the contact law (PlanarDynamics::StartSecondContact refuses,
+  /// with core::ModelError, what it cannot apply).
+  void StartSecondContact(double t) {
+    const CornerTouch touch = dyn_.NearestTouch(y_, mode_);
+    const SecondContact started = dyn_.StartSecondContact(touch, y_, mode_, t);
+    int slot = 0;
+    while (mode_.second[slot].active) ++slot;  // StartSecondContact found one free
+    mode_.second[slot] = started;
+    OpenSecondEpisode(kSecond + slot, t, started, dyn_.SecondKinematics(y_, started));
+    AddEvent(t, "second contact: the " + traj_.contacts.back().corner + " corner on the " +
+                    traj_.contacts.back().side + " side");
+  }
+
+  /// Both cars' kinetic energy at `y` [J].
+  double KineticEnergy_J(const PlanarState& y) const {
+    double energy_J = 0.0;
+    for (int v = 0; v < 2; ++v) {
+      const core::VehicleParams& p = v == 0 ? sc_.bullet : sc_.target;
+      const int o = 6 * v;
+      energy_J += 0.5 * p.mass_kg * (y[o + 3] * y[o + 3] + y[o + 4] * y[o + 4]) +
+                  0.5 * p.yaw_inertia_kgm2 * y[o + 5] * y[o + 5];
+    }
+    return energy_J;
+  }
+
+  /// The energy budget of the run (docs/model.md "The energy budget").
+  void KeepEnergy() {
+    core::EnergyBudget b;
+    b.kinetic_before_J = KineticEnergy_J(y_start_);
+    b.kinetic_after_J = KineticEnergy_J(y_);
+    double contact_stored_J = 0.0;
+    if (IsActive(mode_.contact) && !dyn_.smac()) {
+      const PlanarEvaluation e = dyn_.Evaluate(y_, mode_, t_);
+      contact_stored_J = dyn_.contact_law().StoredEnergy_J(e.kin.overlap_m, e.normal_N);
+    }
+    const double treads_J = dyn_.TireEnergy_J(y_) - dyn_.TireEnergy_J(y_start_);
+    b.contact_J = y_[kContactWorkIndex] - contact_stored_J;
+    b.tires_J = y_[kTireWorkIndex] - treads_J;
+    b.other_J = y_[kOtherWorkIndex];
+    b.stored_J = contact_stored_J + treads_J;
+    traj_.energy = b;
+  }
+
   double DeltaV(int v) const {
     const core::PlanarVector now =
         core::BodyToInertial(y_[6 * v + 2], y_[6 * v + 3], y_[6 * v + 4]);
@@ -626,7 +782,16 @@ class PlanarRun {
   }
 
   void Track(double, const PlanarEvaluation& e) {
+    for (int i = 0; i < kMaxSecondContacts; ++i) {
+      EpisodeSlot& second = episode_[kSecond + i];
+      if (!mode_.second[i].active || second.index < 0) continue;
+      second.min_m = std::min(second.min_m, e.second_kin[i].p_x_m);
+      second.max_m = std::max(second.max_m, e.second_kin[i].p_x_m);
+    }
     if (!IsActive(mode_.contact)) return;
+    EpisodeSlot& first = episode_[kFirst];
+    first.min_m = std::min(first.min_m, e.contact_position_m);
+    first.max_m = std::max(first.max_m, e.contact_position_m);
     traj_.key.min_position_m = std::min(traj_.key.min_position_m, e.contact_position_m);
     traj_.key.max_position_m = std::max(traj_.key.max_position_m, e.contact_position_m);
     peak_normal_N_ = std::max(peak_normal_N_, e.normal_N);
@@ -734,9 +899,25 @@ class PlanarRun {
   long next_sample_ = 0;
   double t_ = 0.0;              // time of y_
   bool stick_pending_ = false;  // a slide-to-stick event waits for the consistency pass
+  bool free_run_ = false;       // started apart (the impulse model's run-out)
   double peak_normal_N_ = 0.0;
   double peak_overlap_m_ = 0.0;
-  double psi0_[2] = {0.0, 0.0};                         // headings at t = 0 [rad]
+  double psi0_[2] = {0.0, 0.0};  // headings at t = 0 [rad]
+  PlanarState y_start_;          // the state at t = 0
+  /// An open contact episode: where it is in traj_.contacts (-1: none open), its contact
+  /// positions, the impulse and the struck car's velocity at its start.
+  struct EpisodeSlot {
+    int index = -1;
+    double min_m = 0.0, max_m = 0.0;
+    int struck = 1;
+    int impulse_index = kImpulseIndex;
+    std::array<double, 2> impulse_Ns{0.0, 0.0};
+    core::PlanarVector v0;
+    bool delta_v_kept = false;
+  };
+  static constexpr int kFirst = 0, kSecond = 1;
+  std::array<EpisodeSlot, 1 + kMaxSecondContacts> episode_;  // the first pair's, the second ones'
+  std::vector<core::CrushPoint> episode_crush_;  // crush model: the crush at the first's start
   std::array<double, 2> max_yaw_change_rad_{0.0, 0.0};  // TrackMotion
   std::array<std::optional<double>, 2> rest_since_s_;   // TrackMotion: at rest since [s]
 };

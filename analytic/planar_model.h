@@ -28,6 +28,10 @@ struct PlanarOptions {
   /// (core::Trajectory::reduction), or only the key instants (no sampling at all; such a run also
   /// ends as soon as the corner has passed the end of the side, after which none can change).
   core::Recording recording = core::Recording::kSamples;
+  /// Stop with core::ModelError when a corner other than the striking one enters the other car's
+  /// outline (a second contact; outline_contact.h). Off only for the approach's runs, whose cars
+  /// are not yet placed against each other.
+  bool refuse_second_contacts = true;
 };
 
 /// Runs the planar model on `scenario` from first contact to the end condition of docs/model.md and

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
+
+#include "core/errors.h"
 
 namespace sideswipe::scenes {
 namespace {
@@ -14,6 +17,11 @@ constexpr double kSideNormalCosine = 0.9;
 /// A manifold point on the bullet farther than this from its striking corner's vertical edge is
 /// not the corner (box-box clipping of coplanar faces can report such points) [m].
 constexpr double kCornerEdgeTolerance_m = 0.01;
+/// A manifold point this far from the striking corner and this deep is a second contact [m]: the
+/// first contact's own points (the corner, and where the striking end's face leaves the struck
+/// side, a few overlaps from the corner) lie well within 0.3 m; 1 mm as the planar models.
+constexpr double kSecondContactDistance_m = 0.3;
+constexpr double kSecondContactDepth_m = 1e-3;
 
 }  // namespace
 
@@ -39,6 +47,28 @@ void VehicleContact::Open(double t, const std::string& reason) {
     separation_t_s_ = t;
     separation_reason_ = reason;
   }
+  CloseEpisode(t);
+}
+
+void VehicleContact::OpenEpisode(double t, double closing_speed_mps, double position_m) {
+  first_open_ = episodes_.size();
+  core::ContactEpisode& ep = episodes_.emplace_back();
+  ep.start_s = ep.end_s = t;
+  ep.corner = std::string("bullet ") + (geometry_.corner_y_m > 0.0 ? "right " : "left ") +
+              (geometry_.corner_x_m > 0.0 ? "front" : "rear");
+  ep.side = std::string("target ") + (geometry_.sigma > 0.0 ? "left" : "right");
+  ep.closing_speed_mps = closing_speed_mps;
+  episode_min_m_ = episode_max_m_ = position_m;
+  episode_open_ = true;
+}
+
+void VehicleContact::CloseEpisode(double t) {
+  if (!episode_open_) return;
+  core::ContactEpisode& ep = episodes_[first_open_];
+  ep.end_s = t;
+  ep.ended = true;
+  ep.damage_length_m = episode_max_m_ - episode_min_m_;
+  episode_open_ = false;
 }
 
 void VehicleContact::PreTick(double dt) {
@@ -78,10 +108,30 @@ void VehicleContact::PreTick(double dt) {
       if (!(pt.getDistance() < 0.0)) continue;
       const btVector3& c_point = target_is_b ? pt.m_positionWorldOnA : pt.m_positionWorldOnB;
       const btVector3 c_local = bullet_tf.invXform(c_point);
-      if (std::hypot(c_local.x() - geometry_.corner_x_m, c_local.z() - geometry_.corner_y_m) >
-          kCornerEdgeTolerance_m) {
-        continue;
+      const double from_corner_m =
+          std::hypot(c_local.x() - geometry_.corner_x_m, c_local.z() - geometry_.corner_y_m);
+      // A touch away from the striking corner is a second contact this callback has no law for
+      // (the world lets the pair pass through each other, physics_world.h). Once the corner has
+      // let go, the run ends there (scene3d_model.cpp); while it is held, the touch is listed as an
+      // episode not applied (a failed check) and the run goes on.
+      if (from_corner_m > kSecondContactDistance_m && -pt.getDistance() > kSecondContactDepth_m) {
+        const bool released = has_touched_ && (mode_ == Mode::kOpen || mode_ == Mode::kEnded);
+        if ((released && !second_contact_) || (!released && !unapplied_touch_)) {
+          std::ostringstream what;
+          what << "second contact at t = " << t << " s, " << from_corner_m
+               << " m from the striking corner (not modelled by the 3-D scene"
+               << (released ? ")" : "; the bodies pass through each other there)");
+          if (released) second_contact_ = what.str();
+          unapplied_touch_ = true;
+          core::ContactEpisode& ep = episodes_.emplace_back();
+          ep.start_s = ep.end_s = t;
+          ep.corner = "a point " + std::to_string(from_corner_m) + " m from the striking corner";
+          ep.side = "the other car";
+          ep.applied = false;
+          AddEvent(t, what.str());
+        }
       }
+      if (from_corner_m > kCornerEdgeTolerance_m) continue;
       p_sum += target_is_b ? pt.m_positionWorldOnB : pt.m_positionWorldOnA;
       c_sum += c_point;
       n_sum += target_is_b ? -pt.m_normalWorldOnB : pt.m_normalWorldOnB;
@@ -118,6 +168,7 @@ void VehicleContact::PreTick(double dt) {
     }
     mode_ = Mode::kEnded;
     ended_ = true;
+    CloseEpisode(t);
     AddEvent(t, "corner passes the end of the target's side");
     return;
   }
@@ -148,6 +199,7 @@ void VehicleContact::PreTick(double dt) {
   if (mode_ == Mode::kOpen) {
     mode_ = slip_mps >= 0.0 ? Mode::kSlidePositive : Mode::kSlideNegative;
     if (has_touched_) AddEvent(t, "contact closes again");
+    OpenEpisode(t, rel.length(), p_target.x());
     if (!has_touched_) min_position_m_ = max_position_m_ = p_target.x();
     has_touched_ = true;
     separated_ = false;
@@ -195,6 +247,16 @@ void VehicleContact::PreTick(double dt) {
   force_on_target_N_ = n_in * normal_N + tangent * tangent_N;
   tb.applyForce(force_on_target_N_, rp_t);
   bb.applyForce(-force_on_target_N_, rc_b);
+  // The energy budget and the episode's impulse (the force is held over the step; horizontal
+  // world axes x and z).
+  work_J_ += force_on_target_N_.dot(rel) * dt;
+  core::ContactEpisode& ep = episodes_[first_open_];
+  ep.impulse_Ns[0] += force_on_target_N_.x() * dt;
+  ep.impulse_Ns[1] += force_on_target_N_.z() * dt;
+  ep.end_s = t + dt;
+  episode_min_m_ = std::min(episode_min_m_, p_target.x());
+  episode_max_m_ = std::max(episode_max_m_, p_target.x());
+  ep.damage_length_m = episode_max_m_ - episode_min_m_;
 
   reading_.state =
       mode_ == Mode::kStuck ? core::ContactState::kStuck : core::ContactState::kSliding;

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,15 @@ class VehicleContact {
   double peak_overlap_m() const { return peak_overlap_m_; }
   /// The contact law with its memory.
   const analytic::ContactLaw& law() const { return law_; }
+  /// Work the bodies did on the contact so far (its force times the corner's velocity over the
+  /// side's material point, each step) [J]: the energy budget's contact term.
+  double work_J() const { return work_J_; }
+  /// Every contact episode so far (docs/model.md "Contact episodes"); damage_length_m holds the
+  /// sliding extent only (the recorder adds the patch width).
+  const std::vector<core::ContactEpisode>& episodes() const { return episodes_; }
+  /// Set when the bodies touched away from the striking corner (a second contact, which this
+  /// callback has no law for): what and when; the run ends there.
+  const std::optional<std::string>& second_contact() const { return second_contact_; }
   /// The last force applied to the target, world frame [N] (tests).
   const btVector3& last_force_on_target_N() const { return force_on_target_N_; }
 
@@ -101,6 +111,8 @@ class VehicleContact {
   void PreTick(double dt);
   void Open(double t, const std::string& reason);
   void AddEvent(double t, std::string what) { events_.push_back({t, std::move(what)}); }
+  void OpenEpisode(double t, double closing_speed_mps, double position_m);
+  void CloseEpisode(double t);
 
   PhysicsWorld& world_;
   SceneVehicle& bullet_;
@@ -126,6 +138,13 @@ class VehicleContact {
   double min_position_m_ = 0.0, max_position_m_ = 0.0;
   double peak_normal_N_ = 0.0, peak_overlap_m_ = 0.0;
   btVector3 force_on_target_N_{0.0, 0.0, 0.0};
+  double work_J_ = 0.0;
+  std::vector<core::ContactEpisode> episodes_;
+  double episode_min_m_ = 0.0, episode_max_m_ = 0.0;
+  bool episode_open_ = false;
+  std::optional<std::string> second_contact_;
+  bool unapplied_touch_ = false;  ///< A touch away from the corner is listed already.
+  std::size_t first_open_ = 0;    ///< The open first-pair episode in episodes_.
 };
 
 }  // namespace sideswipe::scenes

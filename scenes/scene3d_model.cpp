@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/trajectory_summary.h"
 #include "scenes/scene_builder.h"
 #include "scenes/scene_recorder.h"
 
@@ -41,6 +42,10 @@ void SimulateScene3dInto(const core::Scenario& scenario, core::Trajectory& out) 
     const double t_s = recorder.last_sample_t_s();
     if (t_s >= sp.end_time_s - 0.5 * sample_dt) break;
     const VehicleContact& contact = scene.contact();
+    if (contact.second_contact()) {
+      end_reason = "stopped at a " + *contact.second_contact();
+      break;
+    }
     const bool active = contact.reading().state != core::ContactState::kOpen;
     if (contact.separated() && !active && t_s - contact.separation_t_s() >= sp.separation_hold_s) {
       end_reason = "vehicles stayed apart for the separation hold time";
@@ -53,7 +58,8 @@ void SimulateScene3dInto(const core::Scenario& scenario, core::Trajectory& out) 
       break;
     }
   }
-  recorder.Finish(end_reason, static_cast<int>(scene.world().steps()));
+  recorder.Finish(end_reason, static_cast<int>(scene.world().steps()),
+                  core::DamagePatchWidth_m(scenario));
 }
 
 core::Trajectory SimulateScene3d(const core::Scenario& scenario) {

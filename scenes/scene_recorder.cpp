@@ -50,6 +50,9 @@ SceneRecorder::SceneRecorder(Scene3d& scene, double sample_hz, core::Trajectory&
   out_.key = core::KeyInstants{};
   out_.target_crush.clear();
   out_.bullet_crush.clear();
+  out_.contacts.clear();
+  out_.energy.reset();
+  kinetic_start_J_ = KineticEnergy_J();
   scene.world().AddPreTickHook([this](double) {
     if (scene_.world().steps() % steps_per_sample_ == 0) Sample(scene_.world().time_s());
   });
@@ -95,7 +98,7 @@ void SceneRecorder::Sample(double t) {
   last_t_s_ = t;
 }
 
-void SceneRecorder::Finish(const std::string& end_reason, int steps) {
+void SceneRecorder::Finish(const std::string& end_reason, int steps, double patch_width_m) {
   std::vector<core::Sample>& samples = out_.samples;
   const auto n = static_cast<long>(samples.size());
   const double dt = 1.0 / out_.sample_hz;
@@ -143,6 +146,48 @@ void SceneRecorder::Finish(const std::string& end_reason, int steps) {
   key.peak_overlap_m = contact.peak_overlap_m();
   key.end_reason = end_reason;
   key.steps = steps;
+  KeepEpisodesAndEnergy(patch_width_m);
+}
+
+void SceneRecorder::KeepEpisodesAndEnergy(double patch_width_m) {
+  const VehicleContact& contact = scene_.contact();
+  out_.contacts = contact.episodes();
+  for (core::ContactEpisode& ep : out_.contacts) {
+    if (ep.applied) ep.damage_length_m += patch_width_m;
+    // The struck car's delta-V up to the episode's common velocity, else its end.
+    const bool sticks = contact.reached_common_velocity() &&
+                        contact.common_velocity_t_s() >= ep.start_s &&
+                        contact.common_velocity_t_s() <= ep.end_s;
+    const double until_s = sticks ? contact.common_velocity_t_s() : ep.end_s;
+    ep.target_delta_v_mps = std::hypot(VelocityAt(inertial_v_, out_.sample_hz, until_s, 2) -
+                                           VelocityAt(inertial_v_, out_.sample_hz, ep.start_s, 2),
+                                       VelocityAt(inertial_v_, out_.sample_hz, until_s, 3) -
+                                           VelocityAt(inertial_v_, out_.sample_hz, ep.start_s, 3));
+  }
+  // The energy budget: the contact's work is measured; the tires', the ground's and the
+  // suspensions' (with the bodies' height and their springs) close it together.
+  core::EnergyBudget e;
+  e.kinetic_before_J = kinetic_start_J_;
+  e.kinetic_after_J = KineticEnergy_J();
+  const ContactReading& r = contact.reading();
+  e.stored_J = r.state != core::ContactState::kOpen
+                   ? contact.law().StoredEnergy_J(r.overlap_m, r.normal_force_N)
+                   : 0.0;
+  e.contact_J = contact.work_J() - e.stored_J;
+  e.tires_J = e.kinetic_before_J - e.kinetic_after_J - e.contact_J - e.stored_J;
+  e.closed_by_remainder = true;
+  out_.energy = e;
+}
+
+double SceneRecorder::KineticEnergy_J() const {
+  double energy_J = 0.0;
+  for (const SceneVehicle* v : {&scene_.bullet(), &scene_.target()}) {
+    const btRigidBody& b = v->body();
+    const btVector3 w = b.getAngularVelocity();
+    const btVector3 iw = b.getInvInertiaTensorWorld().inverse() * w;
+    energy_J += 0.5 * b.getLinearVelocity().length2() / b.getInvMass() + 0.5 * w.dot(iw);
+  }
+  return energy_J;
 }
 
 }  // namespace sideswipe::scenes

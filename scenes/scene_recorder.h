@@ -23,11 +23,16 @@ class SceneRecorder {
 
   /// Time of the latest sample [s] (-1 before the first).
   double last_sample_t_s() const { return last_t_s_; }
-  /// Fills accelerations, events and key instants; call once after the run.
-  void Finish(const std::string& end_reason, int steps);
+  /// Fills accelerations, events, key instants, the contact episodes (their damage with
+  /// `patch_width_m` [m]) and the energy budget; call once after the run.
+  void Finish(const std::string& end_reason, int steps, double patch_width_m);
 
  private:
   void Sample(double t);
+  /// The contact episodes and the energy budget at the end of the run.
+  void KeepEpisodesAndEnergy(double patch_width_m);
+  /// Both bodies' kinetic energy, translation and rotation [J].
+  double KineticEnergy_J() const;
 
   Scene3d& scene_;
   core::Trajectory& out_;
@@ -35,6 +40,7 @@ class SceneRecorder {
   double last_t_s_ = -1.0;
   std::array<std::array<bool, 2>, 2> slipping_{};  ///< [bullet, target][front, rear]
   std::vector<std::array<double, 4>> inertial_v_;  ///< bullet vx, vy, target vx, vy [m/s]
+  double kinetic_start_J_ = 0.0;                   ///< Kinetic energy at t = 0 [J].
 };
 
 }  // namespace sideswipe::scenes

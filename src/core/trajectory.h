@@ -104,6 +104,56 @@ struct KeyInstants {
   std::optional<std::array<double, 2>> delta_v_at_separation_mps;
   /// Normal contact force at the end of the run [N] (0 unless the run ends in contact).
   double end_normal_force_N = 0.0;
+  /// A run that starts apart (the impulse model's run-out): the deepest the striking corner came
+  /// back into the struck car's outline [m] (0: it stayed out).
+  double reentry_depth_m = 0.0;
+};
+
+/// Where the energy of a run went, from first contact to the end of the run (docs/model.md "The
+/// energy budget") [J]. Each term is measured on its own, from the power of its forces; the
+/// residual kinetic_before - kinetic_after - contact - tires - other - stored is what the
+/// integration and the model's bookkeeping leave, and the physics check `energy_budget` reads it.
+struct EnergyBudget {
+  double kinetic_before_J = 0.0;  ///< Both cars' kinetic energy at first contact.
+  double kinetic_after_J = 0.0;   ///< The same at the end of the run.
+  /// Dissipated by the contact forces (friction, crush, hysteresis, damping); what the contact
+  /// still holds elastically at the end is in stored_J.
+  double contact_J = 0.0;
+  /// Dissipated by the tires (sliding, braking, the brush treads' relaxation; a drive force
+  /// counts negative); what the treads hold at the end is in stored_J.
+  double tires_J = 0.0;
+  /// Taken by the diagnosis' generic terms and truth laws (0 without them).
+  double other_J = 0.0;
+  /// Stored at the end (tire treads, the contact's spring) minus what was stored at first
+  /// contact (the treads' deflection the approach hands over).
+  double stored_J = 0.0;
+  /// True when a term is not measured on its own but closes the budget (3-D scene: the tires',
+  /// ground's and suspensions' work together); the budget check is then not a check.
+  bool closed_by_remainder = false;
+  double Residual_J() const {
+    return kinetic_before_J - kinetic_after_J - contact_J - tires_J - other_J - stored_J;
+  }
+};
+
+/// One episode of contact between the two outlines (docs/model.md "Contact episodes"): a corner
+/// of one car against a side of the other, from the instant the outlines touch until they part.
+struct ContactEpisode {
+  double start_s = 0.0;          ///< First touch [s].
+  double end_s = 0.0;            ///< Parting, or the end of the run while still touching [s].
+  bool ended = false;            ///< The outlines parted within the run.
+  std::string corner;            ///< e.g. "bullet right front".
+  std::string side;              ///< e.g. "target left".
+  bool struck_is_target = true;  ///< The side is the target's (else the bullet's).
+  /// False when the model could not apply its contact law there and ended the run (3-D scene).
+  bool applied = true;
+  double damage_length_m = 0.0;  ///< Length of side the corner marked (with the patch width) [m].
+  /// The contact's impulse on the struck car over the episode, inertial x and y [N s].
+  std::array<double, 2> impulse_Ns{0.0, 0.0};
+  /// The struck car's |delta-V| over the episode, up to its first common velocity (else its end),
+  /// as the summary reads delta-V [m/s].
+  double target_delta_v_mps = 0.0;
+  /// |velocity of the corner relative to the side's material point| at first touch [m/s].
+  double closing_speed_mps = 0.0;
 };
 
 /// One ray of a crush profile (crush model): where on the undamaged outline, how deep the
@@ -150,6 +200,10 @@ struct Trajectory {
   SampleReduction reduction;
   std::vector<Event> events;
   KeyInstants key;
+  /// Where the energy went (every model fills it; unset only for a run that did not finish).
+  std::optional<EnergyBudget> energy;
+  /// Every contact episode in time order; the first is the first contact at t = 0.
+  std::vector<ContactEpisode> contacts;
   /// Crush profiles at the end of the run (crush model only; empty for the others): the target's
   /// struck side and the bullet's striking corner.
   std::vector<CrushPoint> target_crush;

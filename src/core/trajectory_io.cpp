@@ -304,6 +304,54 @@ json ApproachJson(const Trajectory& trajectory) {
   return {{"start_s", first.t_s}, {"bullet", car(first.bullet)}, {"target", car(first.target)}};
 }
 
+namespace {
+
+/// Where the energy went (docs/model.md "The energy budget"); null for a run without a budget.
+json EnergyJson(const Trajectory& trajectory) {
+  if (!trajectory.energy) return nullptr;
+  const EnergyBudget& e = *trajectory.energy;
+  return {{"kinetic_before_J", e.kinetic_before_J},
+          {"kinetic_after_J", e.kinetic_after_J},
+          {"contact_J", e.contact_J},
+          {"tires_J", e.tires_J},
+          {"other_J", e.other_J},
+          {"stored_J", e.stored_J},
+          {"residual_J", e.Residual_J()},
+          {"closed_by_remainder", e.closed_by_remainder}};
+}
+
+/// Every contact episode in time order (docs/model.md "Contact episodes").
+json ContactsJson(const Trajectory& trajectory) {
+  json list = json::array();
+  for (const ContactEpisode& ep : trajectory.contacts) {
+    list.push_back({{"start_s", ep.start_s},
+                    {"end_s", ep.end_s},
+                    {"ended", ep.ended},
+                    {"applied", ep.applied},
+                    {"corner", ep.corner},
+                    {"side", ep.side},
+                    {"damage_length_m", ep.damage_length_m},
+                    {"closing_speed_kph", ep.closing_speed_mps / kKph_mps},
+                    {"impulse_Ns", std::hypot(ep.impulse_Ns[0], ep.impulse_Ns[1])}});
+  }
+  return list;
+}
+
+json ChecksJson(const std::vector<PhysicsCheck>& checks) {
+  json list = json::array();
+  for (const PhysicsCheck& c : checks) {
+    list.push_back({{"name", c.name},
+                    {"value", c.value},
+                    {"bound", c.bound},
+                    {"unit", c.unit},
+                    {"passed", c.passed},
+                    {"what", c.what}});
+  }
+  return list;
+}
+
+}  // namespace
+
 std::string ResolvedScenarioJson(const Scenario& scenario) {
   return ScenarioJson(scenario).dump(2);
 }
@@ -346,6 +394,9 @@ std::string SummaryJson(const Summary& summary, const Scenario& scenario,
        Number(std::max(summary.bullet.max_yaw_change_rad, summary.target.max_yaw_change_rad) /
               kDeg_rad)},
       {"approach", ApproachJson(trajectory)},
+      {"contacts", ContactsJson(trajectory)},
+      {"energy", EnergyJson(trajectory)},
+      {"checks", ChecksJson(summary.checks)},
       {"end_time_s", Number(summary.end_time_s)},
       {"end_reason", summary.end_reason},
       {"steps", trajectory.key.steps},

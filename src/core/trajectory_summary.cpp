@@ -122,30 +122,42 @@ Summary SummarizeReduction(const SampleReduction& reduction, const Trajectory& t
   c.delta_t_s = PulseEnd_s(reduction, filtered, std::abs(summary.target.peak_ax_mps2));
   c.end_normal_force_N = key.end_normal_force_N;
   c.sliding_distance_m = key.max_position_m - key.min_position_m;
-  c.patch_width_m = scenario.measured.patch_width_m.value_or(kDefaultPatchWidth_m);
+  c.patch_width_m = DamagePatchWidth_m(scenario);
   c.damage_length_m = c.sliding_distance_m + c.patch_width_m;
-  // Crush model: the damage is the crushed extent of the target's side, each crushed ray standing
-  // for its width of outline (EDSMAC reads damage length off its crush profile the same way).
-  double crushed_lo_m = std::numeric_limits<double>::infinity();
-  double crushed_hi_m = -std::numeric_limits<double>::infinity();
-  for (const CrushPoint& p : trajectory.target_crush) {
-    if (!(p.crush_m > 0.0)) continue;
-    crushed_lo_m = std::min(crushed_lo_m, p.position_m - 0.5 * p.width_m);
-    crushed_hi_m = std::max(crushed_hi_m, p.position_m + 0.5 * p.width_m);
-  }
-  if (!trajectory.target_crush.empty()) {
-    c.damage_length_m = crushed_hi_m > crushed_lo_m ? crushed_hi_m - crushed_lo_m : 0.0;
-  }
+  // Crush model: the damage is the crushed extent of the target's side.
+  if (!trajectory.target_crush.empty())
+    c.damage_length_m = CrushedExtent_m(trajectory.target_crush);
   c.peak_normal_force_N = key.peak_normal_force_N;
   c.peak_overlap_m = key.peak_overlap_m;
   c.max_crush_m = reduction.max_crush_m();
   c.trace_drop_m = reduction.trace_drop_m();
   summary.end_time_s = last_t_s;
   summary.end_reason = key.end_reason;
+  summary.checks = PhysicsChecks(trajectory, scenario);
   return summary;
 }
 
 }  // namespace
+
+double DamagePatchWidth_m(const Scenario& scenario) {
+  return scenario.measured.patch_width_m.value_or(kDefaultPatchWidth_m);
+}
+
+double CrushedExtent_m(const std::vector<CrushPoint>& profile,
+                       const std::vector<CrushPoint>& before) {
+  // Each crushed ray stands for its width of outline (EDSMAC reads damage length off its crush
+  // profile the same way).
+  double lo_m = std::numeric_limits<double>::infinity();
+  double hi_m = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const CrushPoint& p = profile[i];
+    const double earlier_m = i < before.size() ? before[i].max_crush_m : 0.0;
+    if (!(p.crush_m > 0.0) || !(p.max_crush_m > earlier_m)) continue;
+    lo_m = std::min(lo_m, p.position_m - 0.5 * p.width_m);
+    hi_m = std::max(hi_m, p.position_m + 0.5 * p.width_m);
+  }
+  return hi_m > lo_m ? hi_m - lo_m : 0.0;
+}
 
 Summary Summarize(const Trajectory& trajectory, const Scenario& scenario) {
   if (trajectory.samples.empty()) {

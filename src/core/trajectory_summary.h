@@ -6,7 +6,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/physics_checks.h"
 #include "core/scenario.h"
 #include "core/trajectory.h"
 
@@ -60,7 +62,19 @@ struct Summary {
   ContactSummary contact;
   double end_time_s = 0.0;
   std::string end_reason;
+  /// The physics checks of the run (physics_checks.h).
+  std::vector<PhysicsCheck> checks;
 };
+
+/// The patch width the damage length adds to the sliding distance: the scene's measured
+/// patch_width_m, or 0.15 m (mid of 0.10-0.20 m) when none is given [m].
+double DamagePatchWidth_m(const Scenario& scenario);
+
+/// The crushed extent of a crush profile [m]: the span of the rays with permanent crush, each
+/// standing for its width of outline; with `before` (the same profile earlier), only the rays
+/// crushed deeper since then (one contact episode's damage).
+double CrushedExtent_m(const std::vector<CrushPoint>& profile,
+                       const std::vector<CrushPoint>& before = {});
 
 /// Derives the summary of `trajectory`; `scenario` supplies the sign of the push, the starting
 /// velocities and the patch width (measured, or 0.15 m when none is given).

@@ -147,7 +147,10 @@ TEST(BrushTire, SteeredCarTurnsAtTheNeutralSteerYawRate) {
                       "impact.target_speed_kph=36", "solver.run_to_rest=true"});
   const ImpactSetup start = PlaceVehicles(s);
   core::Trajectory t;
-  SimulatePlanarFreeInto(s, start, {}, t);  // no contact: the target alone on its tires
+  // No contact: the target alone on its tires (the bullet a bystander it may cross).
+  PlanarOptions alone;
+  alone.refuse_second_contacts = false;
+  SimulatePlanarFreeInto(s, start, alone, t);
   ASSERT_GT(t.samples.size(), 3000u);
   const core::VehicleSample& at = t.samples[3000].target;  // 3 s: many time constants sigma/u
   const double expected = at.u_mps * delta_rad / s.target.wheelbase_m;

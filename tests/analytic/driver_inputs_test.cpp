@@ -54,7 +54,10 @@ TEST(DriverInputs, DriveForceOnAnIsolatedCarGivesFOverM) {
   const core::Scenario s = LoadTest("O3", {"target.driver.drive_force_N=1500"});
   const ImpactSetup start = PlaceVehicles(s);
   core::Trajectory t;
-  SimulatePlanarFreeInto(s, start, {}, t);  // no contact: the target alone on its tires
+  // No contact: the target alone on its tires (the bullet a bystander it may cross).
+  PlanarOptions alone;
+  alone.refuse_second_contacts = false;
+  SimulatePlanarFreeInto(s, start, alone, t);
   ASSERT_GT(t.samples.size(), 100u);
   for (std::size_t i = 0; i < 100; ++i) {
     EXPECT_NEAR(t.samples[i].target.ax_mps2, drive_N / s.target.mass_kg, 1e-9) << i;

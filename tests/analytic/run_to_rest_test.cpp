@@ -37,7 +37,9 @@ TEST(RunToRest, BrakedCarStopsAtTheStoppingDistance) {
         LoadTest("O3", {tires, "solver.run_to_rest=true", "impact.target_speed_kph=72",
                         "impact.approach_speed_kph=75", "target.driver.brake_g=0.5"});
     core::Trajectory t;
-    SimulatePlanarFreeInto(s, PlaceVehicles(s), {}, t);
+    PlanarOptions alone;  // each car on its own tires: the other is a bystander it may cross
+    alone.refuse_second_contacts = false;
+    SimulatePlanarFreeInto(s, PlaceVehicles(s), alone, t);
     ASSERT_TRUE(t.key.rest[1].has_value()) << t.key.end_reason;
     const core::RestPose& rest = *t.key.rest[1];
     const double a = 0.5 * kG, u = 20.0;
@@ -75,8 +77,11 @@ TEST(RunToRest, RoadSpeedSideswipeWithBrakingEndsWithBothAtRest) {
 }
 
 TEST(RunToRest, CoastingCarsEndAtTheTimeLimitWithNoRest) {
-  // Against 0.012 g of rolling resistance a car at 50 km/h coasts for about 2 minutes.
-  const core::Scenario s = Overtaking({"solver.rest_time_limit_s=5"});
+  // Against 0.012 g of rolling resistance a car at 50 km/h coasts for about 2 minutes. The contact
+  // on the front door (0.5 m ahead of the Civic's CG, not the case's rear door) lets the cars part
+  // after their second contacts; on the rear door they rub side by side to the end time.
+  const core::Scenario s =
+      Overtaking({"solver.rest_time_limit_s=5", "impact.contact_point_x_m=0.5"});
   const core::Trajectory t = SimulatePlanar(s);
   const core::Summary sum = core::Summarize(t, s);
   EXPECT_EQ(sum.end_reason, "time limit");
