@@ -13,6 +13,7 @@
 #include "analytic/tire_slip_law.h"
 #include "core/text_format.h"
 #include "core/units.h"
+#include "diagnose/carry_over.h"
 
 namespace sideswipe::diagnose {
 namespace {
@@ -318,6 +319,48 @@ std::string InterpretTerms(const Discovered& d, const core::Scenario& scene) {
   return out.str();
 }
 
+namespace {
+
+/// `c` as the carry-over scores it: the starting model's effects, k from the case's own scene
+/// within `k_span` either side.
+CarryOverCase CarryOverCaseOf(const DiscoveryCase& c, const core::Scenario& start,
+                              const FitParam& stiffness, double k_span) {
+  CarryOverCase out{c.data, c.grid, c.scene, stiffness};
+  out.scene.effects = start.effects;
+  out.k.start = c.scene.contact.law.stiffness_N_per_m;
+  out.k.lo = out.k.start / k_span;
+  out.k.hi = out.k.start * k_span;
+  return out;
+}
+
+/// A second case during the selection: its score with the terms chosen so far.
+struct SecondCase {
+  CarryOverCase c;
+  CarryOverScore now;  ///< With the terms chosen so far.
+};
+
+/// The second cases at the start of the selection, k calibrated once on each (then refitted
+/// near that calibration, within kRefitSpanK).
+std::vector<SecondCase> StartSecondCases(const std::vector<DiscoveryCase>& second,
+                                         const core::Scenario& start, const FitParam& stiffness,
+                                         const DiscoveryOptions& options, std::atomic<int>& runs) {
+  constexpr double kCalibrationSpanK = 3.0, kRefitSpanK = 1.6;
+  std::vector<SecondCase> out;
+  for (const DiscoveryCase& c2 : second) {
+    SecondCase sc;
+    sc.c = CarryOverCaseOf(c2, start, stiffness, kCalibrationSpanK);
+    sc.now = ScoreCarryOverCase(sc.c, {}, options.carry_over_evaluations);
+    runs += sc.now.evaluations;
+    sc.c.k.start = sc.now.k_N_per_m;
+    sc.c.k.lo = sc.c.k.start / kRefitSpanK;
+    sc.c.k.hi = sc.c.k.start * kRefitSpanK;
+    out.push_back(std::move(sc));
+  }
+  return out;
+}
+
+}  // namespace
+
 DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& current,
                          int start_parameters, const DiscoveryReference& reference,
                          const FitParam& stiffness, const std::vector<DiscoveryCase>& second,
@@ -351,41 +394,7 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
 
   // The second cases: the starting model's effects, k calibrated once; a candidate is scored
   // there with its coefficients fixed and only k refitted (the carry-over, used in the selection).
-  struct SecondCase {
-    const DiscoveryCase* c = nullptr;
-    core::Scenario scene;
-    FitParam k;
-    double ln_n = 0.0;
-    double chi2_now = 0.0;  ///< With the terms chosen so far.
-  };
-  std::vector<SecondCase> seconds;
-  for (const DiscoveryCase& c2 : second) {
-    SecondCase sc;
-    sc.c = &c2;
-    sc.scene = c2.scene;
-    sc.scene.effects = current.effects;
-    sc.k = stiffness;
-    sc.k.start = c2.scene.contact.law.stiffness_N_per_m;
-    sc.k.lo = sc.k.start / 3.0;
-    sc.k.hi = sc.k.start * 3.0;
-    sc.ln_n = std::log(std::max(EffectiveCount(*c2.data), 2.0));
-    seconds.push_back(sc);
-  }
-  auto second_score = [&](SecondCase& sc, const std::vector<GenericTerm>& terms, int evaluations) {
-    const Objective chi2_2 = [&sc](const core::Scenario& s) {
-      return Chi2(*sc.c->data, sc.c->grid(s));
-    };
-    const FitOutcome f = FitParameters(with_terms(sc.scene, terms), {sc.k}, chi2_2, evaluations);
-    runs += f.evaluations;
-    return f;
-  };
-  for (SecondCase& sc : seconds) {
-    const FitOutcome f = second_score(sc, {}, options.carry_over_evaluations);
-    sc.chi2_now = f.objective;
-    sc.k.start = f.values[0];  // the selection refits k near the library's calibration
-    sc.k.lo = sc.k.start / 1.6;
-    sc.k.hi = sc.k.start * 1.6;
-  }
+  std::vector<SecondCase> seconds = StartSecondCases(second, current, stiffness, options, runs);
   std::string selection_note;
 
   double chi2_model = chi2_of(current);
@@ -628,10 +637,11 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       terms.push_back(verified[i].scenario.effects.terms.back());
       bool all = true;
       double gain = 0.0;
-      for (SecondCase sc : seconds) {  // a copy per thread
-        const double c2 = second_score(sc, terms, options.selection_evaluations).objective;
-        all = all && sc.chi2_now - c2 > sc.ln_n;
-        gain += (sc.chi2_now - c2) / std::max(sc.chi2_now, 1e-300);
+      for (const SecondCase& sc : seconds) {
+        const CarryOverScore s2 = ScoreCarryOverCase(sc.c, terms, options.selection_evaluations);
+        runs += s2.evaluations;
+        all = all && JudgeCarryOver(sc.now, s2, 1).passed;
+        gain += (sc.now.chi2 - s2.chi2) / std::max(sc.now.chi2, 1e-300);
       }
       carries[i] = all;
       carried[i] = gain / static_cast<double>(seconds.size());
@@ -690,7 +700,8 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       }
     }
     for (SecondCase& sc : seconds) {
-      sc.chi2_now = second_score(sc, chosen_terms, options.selection_evaluations).objective;
+      sc.now = ScoreCarryOverCase(sc.c, chosen_terms, options.selection_evaluations);
+      runs += sc.now.evaluations;
     }
   }
   if (chosen_terms.empty()) {
@@ -702,52 +713,27 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
     return out;
   }
 
-  // Carry-over on the second cases: k refitted, the terms fixed.
-  std::vector<GenericTerm> kept = chosen_terms;
-  int passed = 0;
-  std::string carry;
+  // Carry-over on the second cases: k refitted, the terms fixed (carry_over.h).
+  std::vector<CarryOverCase> carry_cases;
   for (const DiscoveryCase& c2 : second) {
-    const Objective chi2_2 = [&](const core::Scenario& s) { return Chi2(*c2.data, c2.grid(s)); };
-    core::Scenario scene2 = c2.scene;  // with the library effects of the starting model
-    scene2.effects = current.effects;
-    FitParam k2 = stiffness;
-    k2.start = c2.scene.contact.law.stiffness_N_per_m;
-    k2.lo = k2.start / 3.0;
-    k2.hi = k2.start * 3.0;
-    auto score = [&](const std::vector<GenericTerm>& terms) {
-      const FitOutcome f = FitParameters(with_terms(scene2, terms), {k2}, chi2_2, 40);
-      runs += f.evaluations;
-      return f.objective;
-    };
-    const double lib = score({});
-    const double all = score(kept);
-    const double n2 = std::log(std::max(EffectiveCount(*c2.data), 2.0));
-    // Drop the terms whose removal predicts this case better.
-    if (kept.size() > 1) {
-      for (std::size_t i = kept.size(); i-- > 0;) {
-        std::vector<GenericTerm> without = kept;
-        without.erase(without.begin() + static_cast<long>(i));
-        if (score(without) < all - n2) {
-          out.dropped.push_back(PlaceName(kept[i].place) + " " +
-                                std::string(features[kept[i].feature].name));
-          kept = without;
-        }
-      }
-    }
-    const double best = kept.size() == chosen_terms.size() ? all : score(kept);
-    const bool ok = !kept.empty() && lib - best > static_cast<double>(kept.size()) * n2;
-    passed += ok ? 1 : 0;
-    carry += (carry.empty() ? "" : "; ") + c2.scene.id + ": chi2 " + Fixed(lib, 0) +
-             " (library) -> " + Fixed(best, 0) + " (with the terms fixed)" +
-             (ok ? "" : ", not better by the terms' BIC price");
+    carry_cases.push_back(CarryOverCaseOf(c2, current, stiffness, 3.0));
+  }
+  const CarryOverOutcome carry =
+      CheckCarryOver(carry_cases, chosen_terms, options.carry_over_evaluations);
+  runs += carry.model_runs;
+  std::vector<GenericTerm> kept = carry.kept;
+  const int passed = carry.passed;
+  for (const GenericTerm& t : carry.dropped) {
+    out.dropped.push_back(PlaceName(t.place) + " " + std::string(features[t.feature].name));
   }
   if (second.empty()) {
     out.carry_over = "not checked: no second case with the same hidden effect was given";
   } else {
-    out.carry_over = (passed == static_cast<int>(second.size()) ? "passed: " : "failed: ") + carry;
+    out.carry_over =
+        (passed == static_cast<int>(second.size()) ? "passed: " : "failed: ") + carry.summary;
   }
   if (kept.empty()) {
-    out.reason = "every term was rejected by the carry-over (" + carry + ")";
+    out.reason = "every term was rejected by the carry-over (" + carry.summary + ")";
     out.model_runs = runs;
     return out;
   }

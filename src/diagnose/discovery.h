@@ -17,9 +17,10 @@
 //     score (even/odd 0.1 s blocks) improves, the gap shrinks by kMinGapReduction, and the terms
 //     carry over: on every second case given (the same hidden effect, another test or speed),
 //     the terms with their coefficients fixed and only k refitted must predict better than the
-//     library alone by the BIC price of the terms; a term whose removal predicts the second case
-//     better is dropped (a term that acts as a time basis of the first case fails that). With no
-//     second case the carry-over is reported as not checked.
+//     library alone by more than noise could give, a likelihood-ratio test on that case's own
+//     residual (carry_over.h); a term without which the second case is not significantly worse
+//     is dropped (a term that acts as a time basis of the first case fails that). With no second
+//     case the carry-over is reported as not checked.
 #pragma once
 
 #include <functional>
