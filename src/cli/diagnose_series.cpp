@@ -141,7 +141,8 @@ json SeriesJson(const diagnose::SeriesResult& r) {
                        {"unit", t.unit},
                        {"std_error", t.std_error}});
     }
-    discovered.push_back({{"acts_on", d.acts_on},
+    discovered.push_back({{"kind", d.kind},
+                          {"acts_on", d.acts_on},
                           {"direction", d.direction},
                           {"terms", terms},
                           {"gap_before", d.gap_before},

@@ -42,6 +42,8 @@ Eigen::VectorXd WeightedResidual(const SeriesData& data, const ChannelGrid& grid
 
 }  // namespace
 
+std::string TermKind(core::TermPlace place) { return core::IsLawPlace(place) ? "law" : "force"; }
+
 std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory) {
   std::vector<analytic::TermInputs> out;
   const std::vector<core::Sample>& s = trajectory.samples;
@@ -818,6 +820,7 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
   double gap_prev = gap_current;
   for (TermPlace p : order) {
     Discovered d;
+    d.kind = TermKind(p);
     d.acts_on = std::string(core::PlaceBody(p));
     d.direction = std::string(core::PlaceDirection(p));
     for (std::size_t i = 0; i < kept.size(); ++i) {

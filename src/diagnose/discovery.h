@@ -74,8 +74,14 @@ struct DiscoveredTerm {
   core::GenericTerm term;
 };
 
+/// What a discovered term at `place` is: "law" at a law place (a vehicle's tire lateral law, the
+/// contact's friction law), "force" elsewhere (a force or moment added to the equations of
+/// motion). Issue 29's contract; "measurement" is for the places of the instruments.
+std::string TermKind(core::TermPlace place);
+
 /// One place where discovered terms act (diagnosis.json "discovered").
 struct Discovered {
+  std::string kind;       ///< TermKind of the place.
   std::string acts_on;    ///< "bullet", "target" or "contact".
   std::string direction;  ///< "x", "y", "yaw", "normal" or "tangential".
   std::vector<DiscoveredTerm> terms;

@@ -1193,6 +1193,7 @@ SeriesResult SearchSeries(const std::vector<MeasuredCase>& given, const SeriesOp
     });
     if (it == r.discovered.end()) {
       Discovered d;
+      d.kind = TermKind(place);
       d.acts_on = core::PlaceBody(place);
       d.direction = core::PlaceDirection(place);
       const double n_data = std::max(1.0, r.data_count);

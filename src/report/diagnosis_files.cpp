@@ -139,7 +139,7 @@ std::string DiagnosisJson(const DiagnosisResult& r) {
     << ",\n  \"verdict_detail\": " << AdequacyJson(r.adequacy) << ",\n  \"discovered\": [";
   for (std::size_t i = 0; i < r.discovered.size(); ++i) {
     const Discovered& d = r.discovered[i];
-    o << (i ? "," : "") << "\n    {\"acts_on\": " << Str(d.acts_on)
+    o << (i ? "," : "") << "\n    {\"kind\": " << Str(d.kind) << ", \"acts_on\": " << Str(d.acts_on)
       << ", \"direction\": " << Str(d.direction) << ", \"terms\": [";
     for (std::size_t j = 0; j < d.terms.size(); ++j) {
       const DiscoveredTerm& t = d.terms[j];

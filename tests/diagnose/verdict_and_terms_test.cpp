@@ -19,6 +19,7 @@
 #include "diagnose/gap.h"
 #include "diagnose/synthetic_data.h"
 #include "models/model_run.h"
+#include "report/diagnosis_files.h"
 
 namespace sideswipe::diagnose {
 namespace {
@@ -169,6 +170,28 @@ TEST(GenericTerms, LawPlacesTakeTheirOwnFeatures) {
   EXPECT_THROW(models::RequireCanRun(law, models::ModelKind::kScene3d), core::InputError);
   const core::Scenario friction = LoadTest("O4", {"effects.term_contact_friction=\"-0.3*abs_vs\""});
   EXPECT_THROW(models::RequireCanRun(friction, models::ModelKind::kSmac), core::InputError);
+}
+
+TEST(GenericTerms, EachDiscoveredPlaceIsAForceOrALawInDiagnosisJson) {
+  // Issue 29's contract: "kind" is "law" on the tire and friction laws, "force" on every place
+  // that adds a force or moment (x, y, yaw, normal, tangential, roll).
+  int laws = 0;
+  for (int p = 0; p < core::kTermPlaceCount; ++p) {
+    const auto place = static_cast<core::TermPlace>(p);
+    const std::string_view direction = core::PlaceDirection(place);
+    const bool law = direction == "tires" || direction == "friction";
+    laws += law ? 1 : 0;
+    EXPECT_EQ(TermKind(place), law ? "law" : "force") << core::PlaceKey(place);
+  }
+  EXPECT_EQ(laws, 3);  // two tire laws and the contact's friction law
+  DiagnosisResult r;
+  Discovered d;
+  d.kind = TermKind(core::TermPlace::kContactFriction);
+  d.acts_on = "contact";
+  d.direction = "friction";
+  r.discovered.push_back(d);
+  EXPECT_NE(report::DiagnosisJson(r).find("{\"kind\": \"law\", \"acts_on\": \"contact\""),
+            std::string::npos);
 }
 
 TEST(GenericTerms, TireLawTermsAreTheCorneringTireTruth) {
