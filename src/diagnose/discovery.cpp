@@ -361,6 +361,101 @@ std::vector<SecondCase> StartSecondCases(const std::vector<DiscoveryCase>& secon
   return out;
 }
 
+/// The covariance of k and the `kept` coefficients of `model` (its terms from `first_new` on)
+/// from the Jacobian of the weighted residual at `final_grid` (probe runs as in
+/// the screening), times `scale` (chi2 per degree of freedom, at least 1).
+Eigen::MatrixXd TermCovariance(const DiscoveryCase& first, const core::Scenario& model,
+                               const ChannelGrid& final_grid, std::size_t first_new,
+                               const std::vector<GenericTerm>& kept, const FitParam& stiffness,
+                               double scale, std::atomic<int>& runs) {
+  const std::size_t count = kept.size();
+  const SeriesData& data = *first.data;
+  const Eigen::VectorXd base_w = WeightedResidual(data, final_grid, false);
+  Eigen::MatrixXd jac(base_w.size(), static_cast<Eigen::Index>(count + 1));
+  {
+    const double k_now = model.contact.law.stiffness_N_per_m, dk = 0.01 * k_now;
+    core::Scenario s = model;
+    stiffness.set(s, k_now + dk);
+    jac.col(0) = (WeightedResidual(data, first.grid(s), false) - base_w) / dk;
+    ++runs;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    core::Scenario s = model;
+    const double h = 0.02 * std::abs(kept[i].coefficient) + 1e-9;
+    s.effects.terms[first_new + i].coefficient += h;
+    jac.col(static_cast<Eigen::Index>(i + 1)) =
+        (WeightedResidual(data, first.grid(s), false) - base_w) / h;
+    ++runs;
+  }
+  return (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse() * scale;
+}
+
+/// The `kept` terms of `model` grouped by place in the order chosen, each with its standard
+/// error from `cov`, its largest force along `along`, and the gap before and after it
+/// cumulatively (from `gap_current` to `gap_new`).
+std::vector<Discovered> GroupByPlace(const DiscoveryCase& first, const core::Scenario& model,
+                                     std::size_t first_new, const std::vector<GenericTerm>& kept,
+                                     const Eigen::MatrixXd& cov,
+                                     const std::vector<analytic::TermInputs>& along,
+                                     double gap_current, double gap_new) {
+  const std::vector<core::TermFeature>& features = core::TermFeatures();
+  std::vector<TermPlace> order;
+  for (const GenericTerm& t : kept) {
+    if (std::find(order.begin(), order.end(), t.place) == order.end()) order.push_back(t.place);
+  }
+  std::vector<Discovered> out;
+  std::vector<GenericTerm> so_far;
+  double gap_prev = gap_current;
+  for (TermPlace p : order) {
+    Discovered d;
+    d.kind = TermKind(p);
+    d.acts_on = std::string(core::PlaceBody(p));
+    d.direction = std::string(core::PlaceDirection(p));
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      if (kept[i].place != p) continue;
+      DiscoveredTerm t;
+      t.term = kept[i];
+      t.name = std::string(features[kept[i].feature].name);
+      t.unit = core::CoefficientUnit(p, kept[i].feature);
+      t.coefficient = kept[i].coefficient;
+      t.std_error = std::sqrt(
+          std::max(cov(static_cast<Eigen::Index>(i + 1), static_cast<Eigen::Index>(i + 1)), 0.0));
+      d.terms.push_back(t);
+      so_far.push_back(kept[i]);
+    }
+    const bool tires = p == TermPlace::kBulletTires || p == TermPlace::kTargetTires;
+    std::vector<GenericTerm> at_place;
+    for (const DiscoveredTerm& t : d.terms) at_place.push_back(t.term);
+    const analytic::TireLaw law = tires ? TireLawOf(model, p, at_place) : analytic::TireLaw{};
+    for (const analytic::TermInputs& in : along) {
+      double sum = 0.0;
+      if (tires) {
+        for (int axle = 0; axle < 2; ++axle) {
+          sum = std::max(sum, std::abs(law.AxleForce_N(axle, in.body[TireVehicle(p)])));
+        }
+      } else {
+        for (const DiscoveredTerm& t : d.terms) {
+          sum += t.coefficient * analytic::FeatureValue(t.term.feature, in, VehicleOf(p));
+        }
+      }
+      d.peak_force = std::max(d.peak_force, std::abs(sum));
+    }
+    d.gap_before = gap_prev;
+    if (so_far.size() == kept.size()) {
+      d.gap_after = gap_new;
+    } else {
+      core::Scenario partial = model;
+      partial.effects.terms.resize(first_new);
+      for (const GenericTerm& t : so_far) partial.effects.terms.push_back(t);
+      d.gap_after = MeanGap(ChannelGaps(*first.data, first.grid(partial)));
+    }
+    gap_prev = d.gap_after;
+    d.interpretation = InterpretTerms(d, model);
+    out.push_back(d);
+  }
+  return out;
+}
+
 }  // namespace
 
 DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& current,
@@ -784,82 +879,17 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
     return out;
   }
 
-  // Standard errors from the Jacobian at the final model (probe runs as in the screening).
+  // Standard errors from the Jacobian at the final model; the terms grouped by place.
   core::Trajectory final_run;
   ModelChannelOptions final_options = data.grid;
   final_options.record_forces = true;
   const ChannelGrid final_grid = ModelChannels(model, final_options, final_run);
   ++runs;
-  const Eigen::VectorXd base_w = WeightedResidual(data, final_grid, false);
-  Eigen::MatrixXd jac(base_w.size(), static_cast<Eigen::Index>(kept.size() + 1));
-  {
-    const double k_now = model.contact.law.stiffness_N_per_m, dk = 0.01 * k_now;
-    core::Scenario s = model;
-    stiffness.set(s, k_now + dk);
-    jac.col(0) = (WeightedResidual(data, grid(s), false) - base_w) / dk;
-    ++runs;
-  }
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    core::Scenario s = model;
-    const double h = 0.02 * std::abs(kept[i].coefficient) + 1e-9;
-    s.effects.terms[first_new + i].coefficient += h;
-    jac.col(static_cast<Eigen::Index>(i + 1)) =
-        (WeightedResidual(data, grid(s), false) - base_w) / h;
-    ++runs;
-  }
   const double scale = std::max(1.0, chi2_new / std::max(n_eff - p_new, 1.0));
   const Eigen::MatrixXd cov =
-      (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse() * scale;
-  // Group the terms by place, in the order chosen; gap before/after cumulatively.
-  const std::vector<analytic::TermInputs> along = InputsAlong(final_run);
-  std::vector<TermPlace> order;
-  for (const GenericTerm& t : kept) {
-    if (std::find(order.begin(), order.end(), t.place) == order.end()) order.push_back(t.place);
-  }
-  std::vector<GenericTerm> so_far;
-  double gap_prev = gap_current;
-  for (TermPlace p : order) {
-    Discovered d;
-    d.kind = TermKind(p);
-    d.acts_on = std::string(core::PlaceBody(p));
-    d.direction = std::string(core::PlaceDirection(p));
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      if (kept[i].place != p) continue;
-      DiscoveredTerm t;
-      t.term = kept[i];
-      t.name = std::string(features[kept[i].feature].name);
-      t.unit = core::CoefficientUnit(p, kept[i].feature);
-      t.coefficient = kept[i].coefficient;
-      t.std_error = std::sqrt(
-          std::max(cov(static_cast<Eigen::Index>(i + 1), static_cast<Eigen::Index>(i + 1)), 0.0));
-      d.terms.push_back(t);
-      so_far.push_back(kept[i]);
-    }
-    const bool tires = p == TermPlace::kBulletTires || p == TermPlace::kTargetTires;
-    std::vector<GenericTerm> at_place;
-    for (const DiscoveredTerm& t : d.terms) at_place.push_back(t.term);
-    const analytic::TireLaw law = tires ? TireLawOf(model, p, at_place) : analytic::TireLaw{};
-    for (const analytic::TermInputs& in : along) {
-      double sum = 0.0;
-      if (tires) {
-        for (int axle = 0; axle < 2; ++axle) {
-          sum = std::max(sum, std::abs(law.AxleForce_N(axle, in.body[TireVehicle(p)])));
-        }
-      } else {
-        for (const DiscoveredTerm& t : d.terms) {
-          sum += t.coefficient * analytic::FeatureValue(t.term.feature, in, VehicleOf(p));
-        }
-      }
-      d.peak_force = std::max(d.peak_force, std::abs(sum));
-    }
-    d.gap_before = gap_prev;
-    d.gap_after = so_far.size() == kept.size()
-                      ? gap_new
-                      : MeanGap(ChannelGaps(data, grid(with_terms(model, so_far))));
-    gap_prev = d.gap_after;
-    d.interpretation = InterpretTerms(d, model);
-    out.discovered.push_back(d);
-  }
+      TermCovariance(first, model, final_grid, first_new, kept, stiffness, scale, runs);
+  out.discovered = GroupByPlace(first, model, first_new, kept, cov, InputsAlong(final_run),
+                                gap_current, gap_new);
   out.model = model;
   out.chi2 = chi2_new;
   out.gap = gap_new;
