@@ -155,6 +155,37 @@ INSTANTIATE_TEST_SUITE_P(Unseen, OutsideLibrary,
                            return info.param.name;
                          });
 
+// Truths that act at the contact keep their discovered terms at the contact (issue 29 item 3):
+// the carry-over test on M6 (diagnose/carry_over.h) rejects what the rule before it (a chi2 drop
+// of ln n_eff on M6) let through. Measured 2026-12-22 with that comparison put back in place of
+// JudgeCarryOver's (then this test fails): load friction kept a force on the bullet's x, -0.0171
+// (m/s)^-1 fn*vs, beside its friction law and normal force; rebound push kept -0.0608 (m/s)^-1
+// fn*vs on the bullet's x beside -0.472 fn*dd on the normal force (M6's chi2 falling 95.8 % and
+// 80.5 % with the terms together). With the test every term acts at the contact: fn*d on the
+// friction law and +201 N/(m/s) vs on the normal force, and -0.313 fn*sgn_vs on the normal force.
+TEST(OutsideLibrary, ContactTruthsKeepNoForceOnAVehicle) {
+  const std::vector<TruthCase> truths{{"load_friction",
+                                       "load_friction",
+                                       {{"friction_load_slope_per_kN", -0.1}},
+                                       {},
+                                       models::ModelKind::kSpring,
+                                       {"contact"}},
+                                      {"rebound_push",
+                                       "rebound_push",
+                                       {{"rebound_push_share", 0.5}},
+                                       {},
+                                       models::ModelKind::kSpring,
+                                       {"contact"}}};
+  for (const TruthCase& c : truths) {
+    const DiagnosisResult r = Diagnose(MakeCase(c, "O4", 101), {}, {MakeCase(c, "M6", 102)});
+    ASSERT_FALSE(r.discovered.empty()) << c.name << ": " << r.discovery.reason;
+    for (const Discovered& d : r.discovered) {
+      EXPECT_EQ(d.acts_on, "contact") << c.name << ": a term on the " << d.acts_on << " "
+                                      << d.direction << "; " << r.discovery.carry_over;
+    }
+  }
+}
+
 /// The 3-D scene in suspension mode as the truth: its bodies roll, heave and pitch on their
 /// suspensions, so it acts on both vehicles' lateral, yaw and roll motion and on the contact.
 TruthCase Scene3dSuspensionTruth() {
