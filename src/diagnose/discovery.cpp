@@ -13,6 +13,7 @@
 #include "analytic/tire_slip_law.h"
 #include "core/text_format.h"
 #include "core/units.h"
+#include "diagnose/carry_over.h"
 
 namespace sideswipe::diagnose {
 namespace {
@@ -40,6 +41,8 @@ Eigen::VectorXd WeightedResidual(const SeriesData& data, const ChannelGrid& grid
 }
 
 }  // namespace
+
+std::string TermKind(core::TermPlace place) { return core::IsLawPlace(place) ? "law" : "force"; }
 
 std::vector<analytic::TermInputs> InputsAlong(const core::Trajectory& trajectory) {
   std::vector<analytic::TermInputs> out;
@@ -318,6 +321,143 @@ std::string InterpretTerms(const Discovered& d, const core::Scenario& scene) {
   return out.str();
 }
 
+namespace {
+
+/// `c` as the carry-over scores it: the starting model's effects, k from the case's own scene
+/// within `k_span` either side.
+CarryOverCase CarryOverCaseOf(const DiscoveryCase& c, const core::Scenario& start,
+                              const FitParam& stiffness, double k_span) {
+  CarryOverCase out{c.data, c.grid, c.scene, stiffness};
+  out.scene.effects = start.effects;
+  out.k.start = c.scene.contact.law.stiffness_N_per_m;
+  out.k.lo = out.k.start / k_span;
+  out.k.hi = out.k.start * k_span;
+  return out;
+}
+
+/// A second case during the selection: its score with the terms chosen so far.
+struct SecondCase {
+  CarryOverCase c;
+  CarryOverScore now;  ///< With the terms chosen so far.
+};
+
+/// The second cases at the start of the selection, k calibrated once on each (then refitted
+/// near that calibration, within kRefitSpanK).
+std::vector<SecondCase> StartSecondCases(const std::vector<DiscoveryCase>& second,
+                                         const core::Scenario& start, const FitParam& stiffness,
+                                         const DiscoveryOptions& options, std::atomic<int>& runs) {
+  constexpr double kCalibrationSpanK = 3.0, kRefitSpanK = 1.6;
+  std::vector<SecondCase> out;
+  for (const DiscoveryCase& c2 : second) {
+    SecondCase sc;
+    sc.c = CarryOverCaseOf(c2, start, stiffness, kCalibrationSpanK);
+    sc.now = ScoreCarryOverCase(sc.c, {}, options.carry_over_evaluations);
+    runs += sc.now.evaluations;
+    sc.c.k.start = sc.now.k_N_per_m;
+    sc.c.k.lo = sc.c.k.start / kRefitSpanK;
+    sc.c.k.hi = sc.c.k.start * kRefitSpanK;
+    out.push_back(std::move(sc));
+  }
+  return out;
+}
+
+/// The covariance of k and the `kept` coefficients of `model` (its terms from `first_new` on)
+/// from the Jacobian of the weighted residual at `final_grid` (probe runs as in
+/// the screening), times `scale` (chi2 per degree of freedom, at least 1).
+Eigen::MatrixXd TermCovariance(const DiscoveryCase& first, const core::Scenario& model,
+                               const ChannelGrid& final_grid, std::size_t first_new,
+                               const std::vector<GenericTerm>& kept, const FitParam& stiffness,
+                               double scale, std::atomic<int>& runs) {
+  const std::size_t count = kept.size();
+  const SeriesData& data = *first.data;
+  const Eigen::VectorXd base_w = WeightedResidual(data, final_grid, false);
+  Eigen::MatrixXd jac(base_w.size(), static_cast<Eigen::Index>(count + 1));
+  {
+    const double k_now = model.contact.law.stiffness_N_per_m, dk = 0.01 * k_now;
+    core::Scenario s = model;
+    stiffness.set(s, k_now + dk);
+    jac.col(0) = (WeightedResidual(data, first.grid(s), false) - base_w) / dk;
+    ++runs;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    core::Scenario s = model;
+    const double h = 0.02 * std::abs(kept[i].coefficient) + 1e-9;
+    s.effects.terms[first_new + i].coefficient += h;
+    jac.col(static_cast<Eigen::Index>(i + 1)) =
+        (WeightedResidual(data, first.grid(s), false) - base_w) / h;
+    ++runs;
+  }
+  return (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse() * scale;
+}
+
+/// The `kept` terms of `model` grouped by place in the order chosen, each with its standard
+/// error from `cov`, its largest force along `along`, and the gap before and after it
+/// cumulatively (from `gap_current` to `gap_new`).
+std::vector<Discovered> GroupByPlace(const DiscoveryCase& first, const core::Scenario& model,
+                                     std::size_t first_new, const std::vector<GenericTerm>& kept,
+                                     const Eigen::MatrixXd& cov,
+                                     const std::vector<analytic::TermInputs>& along,
+                                     double gap_current, double gap_new) {
+  const std::vector<core::TermFeature>& features = core::TermFeatures();
+  std::vector<TermPlace> order;
+  for (const GenericTerm& t : kept) {
+    if (std::find(order.begin(), order.end(), t.place) == order.end()) order.push_back(t.place);
+  }
+  std::vector<Discovered> out;
+  std::vector<GenericTerm> so_far;
+  double gap_prev = gap_current;
+  for (TermPlace p : order) {
+    Discovered d;
+    d.kind = TermKind(p);
+    d.acts_on = std::string(core::PlaceBody(p));
+    d.direction = std::string(core::PlaceDirection(p));
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      if (kept[i].place != p) continue;
+      DiscoveredTerm t;
+      t.term = kept[i];
+      t.name = std::string(features[kept[i].feature].name);
+      t.unit = core::CoefficientUnit(p, kept[i].feature);
+      t.coefficient = kept[i].coefficient;
+      t.std_error = std::sqrt(
+          std::max(cov(static_cast<Eigen::Index>(i + 1), static_cast<Eigen::Index>(i + 1)), 0.0));
+      d.terms.push_back(t);
+      so_far.push_back(kept[i]);
+    }
+    const bool tires = p == TermPlace::kBulletTires || p == TermPlace::kTargetTires;
+    std::vector<GenericTerm> at_place;
+    for (const DiscoveredTerm& t : d.terms) at_place.push_back(t.term);
+    const analytic::TireLaw law = tires ? TireLawOf(model, p, at_place) : analytic::TireLaw{};
+    for (const analytic::TermInputs& in : along) {
+      double sum = 0.0;
+      if (tires) {
+        for (int axle = 0; axle < 2; ++axle) {
+          sum = std::max(sum, std::abs(law.AxleForce_N(axle, in.body[TireVehicle(p)])));
+        }
+      } else {
+        for (const DiscoveredTerm& t : d.terms) {
+          sum += t.coefficient * analytic::FeatureValue(t.term.feature, in, VehicleOf(p));
+        }
+      }
+      d.peak_force = std::max(d.peak_force, std::abs(sum));
+    }
+    d.gap_before = gap_prev;
+    if (so_far.size() == kept.size()) {
+      d.gap_after = gap_new;
+    } else {
+      core::Scenario partial = model;
+      partial.effects.terms.resize(first_new);
+      for (const GenericTerm& t : so_far) partial.effects.terms.push_back(t);
+      d.gap_after = MeanGap(ChannelGaps(*first.data, first.grid(partial)));
+    }
+    gap_prev = d.gap_after;
+    d.interpretation = InterpretTerms(d, model);
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace
+
 DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& current,
                          int start_parameters, const DiscoveryReference& reference,
                          const FitParam& stiffness, const std::vector<DiscoveryCase>& second,
@@ -351,41 +491,7 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
 
   // The second cases: the starting model's effects, k calibrated once; a candidate is scored
   // there with its coefficients fixed and only k refitted (the carry-over, used in the selection).
-  struct SecondCase {
-    const DiscoveryCase* c = nullptr;
-    core::Scenario scene;
-    FitParam k;
-    double ln_n = 0.0;
-    double chi2_now = 0.0;  ///< With the terms chosen so far.
-  };
-  std::vector<SecondCase> seconds;
-  for (const DiscoveryCase& c2 : second) {
-    SecondCase sc;
-    sc.c = &c2;
-    sc.scene = c2.scene;
-    sc.scene.effects = current.effects;
-    sc.k = stiffness;
-    sc.k.start = c2.scene.contact.law.stiffness_N_per_m;
-    sc.k.lo = sc.k.start / 3.0;
-    sc.k.hi = sc.k.start * 3.0;
-    sc.ln_n = std::log(std::max(EffectiveCount(*c2.data), 2.0));
-    seconds.push_back(sc);
-  }
-  auto second_score = [&](SecondCase& sc, const std::vector<GenericTerm>& terms, int evaluations) {
-    const Objective chi2_2 = [&sc](const core::Scenario& s) {
-      return Chi2(*sc.c->data, sc.c->grid(s));
-    };
-    const FitOutcome f = FitParameters(with_terms(sc.scene, terms), {sc.k}, chi2_2, evaluations);
-    runs += f.evaluations;
-    return f;
-  };
-  for (SecondCase& sc : seconds) {
-    const FitOutcome f = second_score(sc, {}, options.carry_over_evaluations);
-    sc.chi2_now = f.objective;
-    sc.k.start = f.values[0];  // the selection refits k near the library's calibration
-    sc.k.lo = sc.k.start / 1.6;
-    sc.k.hi = sc.k.start * 1.6;
-  }
+  std::vector<SecondCase> seconds = StartSecondCases(second, current, stiffness, options, runs);
   std::string selection_note;
 
   double chi2_model = chi2_of(current);
@@ -628,10 +734,11 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       terms.push_back(verified[i].scenario.effects.terms.back());
       bool all = true;
       double gain = 0.0;
-      for (SecondCase sc : seconds) {  // a copy per thread
-        const double c2 = second_score(sc, terms, options.selection_evaluations).objective;
-        all = all && sc.chi2_now - c2 > sc.ln_n;
-        gain += (sc.chi2_now - c2) / std::max(sc.chi2_now, 1e-300);
+      for (const SecondCase& sc : seconds) {
+        const CarryOverScore s2 = ScoreCarryOverCase(sc.c, terms, options.selection_evaluations);
+        runs += s2.evaluations;
+        all = all && JudgeCarryOver(sc.now, s2, 1).passed;
+        gain += (sc.now.chi2 - s2.chi2) / std::max(sc.now.chi2, 1e-300);
       }
       carries[i] = all;
       carried[i] = gain / static_cast<double>(seconds.size());
@@ -690,7 +797,8 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
       }
     }
     for (SecondCase& sc : seconds) {
-      sc.chi2_now = second_score(sc, chosen_terms, options.selection_evaluations).objective;
+      sc.now = ScoreCarryOverCase(sc.c, chosen_terms, options.selection_evaluations);
+      runs += sc.now.evaluations;
     }
   }
   if (chosen_terms.empty()) {
@@ -702,52 +810,27 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
     return out;
   }
 
-  // Carry-over on the second cases: k refitted, the terms fixed.
-  std::vector<GenericTerm> kept = chosen_terms;
-  int passed = 0;
-  std::string carry;
+  // Carry-over on the second cases: k refitted, the terms fixed (carry_over.h).
+  std::vector<CarryOverCase> carry_cases;
   for (const DiscoveryCase& c2 : second) {
-    const Objective chi2_2 = [&](const core::Scenario& s) { return Chi2(*c2.data, c2.grid(s)); };
-    core::Scenario scene2 = c2.scene;  // with the library effects of the starting model
-    scene2.effects = current.effects;
-    FitParam k2 = stiffness;
-    k2.start = c2.scene.contact.law.stiffness_N_per_m;
-    k2.lo = k2.start / 3.0;
-    k2.hi = k2.start * 3.0;
-    auto score = [&](const std::vector<GenericTerm>& terms) {
-      const FitOutcome f = FitParameters(with_terms(scene2, terms), {k2}, chi2_2, 40);
-      runs += f.evaluations;
-      return f.objective;
-    };
-    const double lib = score({});
-    const double all = score(kept);
-    const double n2 = std::log(std::max(EffectiveCount(*c2.data), 2.0));
-    // Drop the terms whose removal predicts this case better.
-    if (kept.size() > 1) {
-      for (std::size_t i = kept.size(); i-- > 0;) {
-        std::vector<GenericTerm> without = kept;
-        without.erase(without.begin() + static_cast<long>(i));
-        if (score(without) < all - n2) {
-          out.dropped.push_back(PlaceName(kept[i].place) + " " +
-                                std::string(features[kept[i].feature].name));
-          kept = without;
-        }
-      }
-    }
-    const double best = kept.size() == chosen_terms.size() ? all : score(kept);
-    const bool ok = !kept.empty() && lib - best > static_cast<double>(kept.size()) * n2;
-    passed += ok ? 1 : 0;
-    carry += (carry.empty() ? "" : "; ") + c2.scene.id + ": chi2 " + Fixed(lib, 0) +
-             " (library) -> " + Fixed(best, 0) + " (with the terms fixed)" +
-             (ok ? "" : ", not better by the terms' BIC price");
+    carry_cases.push_back(CarryOverCaseOf(c2, current, stiffness, 3.0));
+  }
+  const CarryOverOutcome carry =
+      CheckCarryOver(carry_cases, chosen_terms, options.carry_over_evaluations);
+  runs += carry.model_runs;
+  std::vector<GenericTerm> kept = carry.kept;
+  const int passed = carry.passed;
+  for (const GenericTerm& t : carry.dropped) {
+    out.dropped.push_back(PlaceName(t.place) + " " + std::string(features[t.feature].name));
   }
   if (second.empty()) {
     out.carry_over = "not checked: no second case with the same hidden effect was given";
   } else {
-    out.carry_over = (passed == static_cast<int>(second.size()) ? "passed: " : "failed: ") + carry;
+    out.carry_over =
+        (passed == static_cast<int>(second.size()) ? "passed: " : "failed: ") + carry.summary;
   }
   if (kept.empty()) {
-    out.reason = "every term was rejected by the carry-over (" + carry + ")";
+    out.reason = "every term was rejected by the carry-over (" + carry.summary + ")";
     out.model_runs = runs;
     return out;
   }
@@ -796,81 +879,17 @@ DiscoveryResult Discover(const DiscoveryCase& first, const core::Scenario& curre
     return out;
   }
 
-  // Standard errors from the Jacobian at the final model (probe runs as in the screening).
+  // Standard errors from the Jacobian at the final model; the terms grouped by place.
   core::Trajectory final_run;
   ModelChannelOptions final_options = data.grid;
   final_options.record_forces = true;
   const ChannelGrid final_grid = ModelChannels(model, final_options, final_run);
   ++runs;
-  const Eigen::VectorXd base_w = WeightedResidual(data, final_grid, false);
-  Eigen::MatrixXd jac(base_w.size(), static_cast<Eigen::Index>(kept.size() + 1));
-  {
-    const double k_now = model.contact.law.stiffness_N_per_m, dk = 0.01 * k_now;
-    core::Scenario s = model;
-    stiffness.set(s, k_now + dk);
-    jac.col(0) = (WeightedResidual(data, grid(s), false) - base_w) / dk;
-    ++runs;
-  }
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    core::Scenario s = model;
-    const double h = 0.02 * std::abs(kept[i].coefficient) + 1e-9;
-    s.effects.terms[first_new + i].coefficient += h;
-    jac.col(static_cast<Eigen::Index>(i + 1)) =
-        (WeightedResidual(data, grid(s), false) - base_w) / h;
-    ++runs;
-  }
   const double scale = std::max(1.0, chi2_new / std::max(n_eff - p_new, 1.0));
   const Eigen::MatrixXd cov =
-      (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse() * scale;
-  // Group the terms by place, in the order chosen; gap before/after cumulatively.
-  const std::vector<analytic::TermInputs> along = InputsAlong(final_run);
-  std::vector<TermPlace> order;
-  for (const GenericTerm& t : kept) {
-    if (std::find(order.begin(), order.end(), t.place) == order.end()) order.push_back(t.place);
-  }
-  std::vector<GenericTerm> so_far;
-  double gap_prev = gap_current;
-  for (TermPlace p : order) {
-    Discovered d;
-    d.acts_on = std::string(core::PlaceBody(p));
-    d.direction = std::string(core::PlaceDirection(p));
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      if (kept[i].place != p) continue;
-      DiscoveredTerm t;
-      t.term = kept[i];
-      t.name = std::string(features[kept[i].feature].name);
-      t.unit = core::CoefficientUnit(p, kept[i].feature);
-      t.coefficient = kept[i].coefficient;
-      t.std_error = std::sqrt(
-          std::max(cov(static_cast<Eigen::Index>(i + 1), static_cast<Eigen::Index>(i + 1)), 0.0));
-      d.terms.push_back(t);
-      so_far.push_back(kept[i]);
-    }
-    const bool tires = p == TermPlace::kBulletTires || p == TermPlace::kTargetTires;
-    std::vector<GenericTerm> at_place;
-    for (const DiscoveredTerm& t : d.terms) at_place.push_back(t.term);
-    const analytic::TireLaw law = tires ? TireLawOf(model, p, at_place) : analytic::TireLaw{};
-    for (const analytic::TermInputs& in : along) {
-      double sum = 0.0;
-      if (tires) {
-        for (int axle = 0; axle < 2; ++axle) {
-          sum = std::max(sum, std::abs(law.AxleForce_N(axle, in.body[TireVehicle(p)])));
-        }
-      } else {
-        for (const DiscoveredTerm& t : d.terms) {
-          sum += t.coefficient * analytic::FeatureValue(t.term.feature, in, VehicleOf(p));
-        }
-      }
-      d.peak_force = std::max(d.peak_force, std::abs(sum));
-    }
-    d.gap_before = gap_prev;
-    d.gap_after = so_far.size() == kept.size()
-                      ? gap_new
-                      : MeanGap(ChannelGaps(data, grid(with_terms(model, so_far))));
-    gap_prev = d.gap_after;
-    d.interpretation = InterpretTerms(d, model);
-    out.discovered.push_back(d);
-  }
+      TermCovariance(first, model, final_grid, first_new, kept, stiffness, scale, runs);
+  out.discovered = GroupByPlace(first, model, first_new, kept, cov, InputsAlong(final_run),
+                                gap_current, gap_new);
   out.model = model;
   out.chi2 = chi2_new;
   out.gap = gap_new;
