@@ -204,6 +204,33 @@ std::string HtmlEscape(const std::string& text) {
   return out;
 }
 
+/// How the speed was weighed: the speed scan's resolution and its half-resolution check (or the
+/// root solve, for an exact damage length).
+std::string ScanParagraph(const studies::PosteriorResult& r) {
+  if (r.options.method != studies::PosteriorMethod::kSpeedScan) {
+    return "<p>The striking car's speed was solved per draw (an exact damage length: the root "
+           "solve, weighted by the prior over the damage's slope).</p>\n";
+  }
+  std::string h =
+      "<p>The striking car's speed is weighed by quadrature on a scan of the damage against "
+      "speed over the whole prior, per draw of the other inputs (no rise of the damage with "
+      "speed assumed): a base step of " +
+      Num(r.scan_base_step_mps, kKph_mps, "%.1f") +
+      " km/h, halved where the damage changes by more than " +
+      Num(studies::kScanRefineSd, 1.0, "%.0f") + " sd between neighbouring points, " +
+      Num(r.mean_scan_points, 1.0, "%.1f") + " points per draw on average. ";
+  const auto& half = r.half_resolution;
+  if (half.ran) {
+    h += "At half that resolution (base step " + Num(half.base_step_mps, kKph_mps, "%.1f") +
+         " km/h) the same draws give the striking car " +
+         Interval(half.bullet_speed_mps, kKph_mps, "%.1f") + " km/h and the closing speed " +
+         Interval(half.closing_speed_mps, kKph_mps, "%.1f") + " km/h.";
+  } else {
+    h += "The half-resolution check gave no weighted sample.";
+  }
+  return h + "</p>\n";
+}
+
 CaseReportFiles BuildCaseReport(const CaseReportInput& input,
                                 const std::filesystem::path& plot_dir) {
   const CaseStudy& c = *input.study;
@@ -269,7 +296,11 @@ CaseReportFiles BuildCaseReport(const CaseReportInput& input,
            "step (the first: " +
            HtmlEscape(r.first_failure) + ").</p>\n";
     }
+    h += ScanParagraph(r);
     h += "</div>\n";
+  }
+  if (!c.prior_excludes.empty()) {
+    h += "<p class=\"warn\">" + HtmlEscape(c.prior_excludes) + ".</p>\n";
   }
 
   // Evidence.

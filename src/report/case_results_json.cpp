@@ -134,7 +134,7 @@ std::string CaseResultsJson(const CaseReportInput& input) {
     const studies::PosteriorSample& s = r.samples[i];
     const bool ran = s.run.solved;
     samples.push_back(
-        {{"draw", i},
+        {{"draw", s.draw},
          {"bullet_speed_kph", ran ? Number(s.run.approach_speed_mps / kKph_mps) : json()},
          {"target_speed_kph", ran ? Number(s.run.target_speed_mps / kKph_mps) : json()},
          {"closing_speed_kph", ran ? Number(s.run.closing_speed_mps / kKph_mps) : json()},
@@ -148,6 +148,32 @@ std::string CaseResultsJson(const CaseReportInput& input) {
   j["first_failure"] = r.first_failure;
   j["reconstruction"]["no_solution"] = c.no_solution;
   j["reconstruction"]["few_samples"] = c.few_samples;
+  // The prior's exclusion of a family of configurations (a slower or a faster striker), or "".
+  j["prior_excludes"] = c.prior_excludes;
+  j["reconstruction"]["prior_excludes"] = c.prior_excludes;
+  j["reconstruction"]["draws"] = r.draws;
+  if (r.options.method == studies::PosteriorMethod::kSpeedScan) {
+    // The speed scan's resolution and its half-resolution check (docs/case.md "results.json").
+    json scan = {{"base_step_kph", Number(r.scan_base_step_mps / kKph_mps)},
+                 {"base_step_mps", Number(r.scan_base_step_mps)},
+                 {"refine_sd", Number(studies::kScanRefineSd)},
+                 {"speeds_per_draw", r.options.speeds_per_draw},
+                 {"mean_points_per_draw", Number(r.mean_scan_points)}};
+    const auto& h = r.half_resolution;
+    if (h.ran) {
+      scan["half_resolution"] = {{"base_step_kph", Number(h.base_step_mps / kKph_mps)},
+                                 {"base_step_mps", Number(h.base_step_mps)},
+                                 {"bullet_speed_mps", PercentilesJson(h.bullet_speed_mps)},
+                                 {"closing_speed_mps", PercentilesJson(h.closing_speed_mps)},
+                                 {"mean_points_per_draw", Number(h.mean_scan_points)},
+                                 {"bullet_speed_kph", kph(h.bullet_speed_mps)},
+                                 {"closing_speed_kph", kph(h.closing_speed_mps)},
+                                 {"effective_sample_size", Number(h.effective_samples)}};
+    } else {
+      scan["half_resolution"] = nullptr;
+    }
+    j["reconstruction"]["scan"] = scan;
+  }
   j["reconstruction"]["damage_length_m"] =
       Number(c.evidence[core::EvidenceKind::kDamageLength]->value);
 

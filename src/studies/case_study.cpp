@@ -230,6 +230,28 @@ std::array<double, 2> CaseSpeedPrior_mps(const core::Scenario& scenario) {
   return {v_target_mps + defaults.speed_min_mps, v_target_mps + core::kMaxClosingSpeed_mps};
 }
 
+std::string PriorExclusion(const std::array<double, 2>& prior_mps, double target_speed_mps,
+                           bool default_prior) {
+  if (!(target_speed_mps > 0.0)) return "";
+  const std::string range =
+      core::Format("%.1f to %.1f km/h", prior_mps[0] / kKph_mps, prior_mps[1] / kKph_mps);
+  const std::string whose = default_prior ? "the case default, " : "";
+  const std::string target = core::Format("%.1f km/h", target_speed_mps / kKph_mps);
+  if (prior_mps[0] >= target_speed_mps) {
+    return "The prior on the striking car's speed (" + whose + range +
+           ") lies above the struck car's " + target +
+           ": it rules out a slower striker merging beside the struck car; state "
+           "approach_speed_prior_kph in [evidence] to include one";
+  }
+  if (prior_mps[1] <= target_speed_mps) {
+    return "The prior on the striking car's speed (" + whose + range +
+           ") lies below the struck car's " + target +
+           ": it rules out a striker faster than the struck car; state approach_speed_prior_kph "
+           "in [evidence] to include one";
+  }
+  return "";
+}
+
 std::string BayesFactorWords(double k) {
   if (k < 3.0) return "not worth more than a bare mention";
   if (k < 20.0) return "positive";
@@ -271,7 +293,11 @@ CaseStudy RunCaseStudy(const core::Scenario& scenario, const CaseOptions& option
   po.threads = options.threads;
   po.progress = options.progress;
   po.solve = CaseSolve(base, models::ModelKind::kSpring);
-  po.method = PosteriorMethod::kRootSolve;
+  // Quadrature on a speed scan: the damage need not rise with speed (a slower striker); an exact
+  // damage length has no width to integrate over and keeps the root solve.
+  po.method = damage.form == EvidenceSpread::kExact ? PosteriorMethod::kRootSolve
+                                                    : PosteriorMethod::kSpeedScan;
+  po.half_resolution_check = po.method == PosteriorMethod::kSpeedScan;
   po.min_effective_samples = 1.0;  // a small ESS is said in the answer, not refused
   po.evidence = spring_evidence;
   if (!po.evidence->approach_speed_prior_mps) {
@@ -279,6 +305,8 @@ CaseStudy RunCaseStudy(const core::Scenario& scenario, const CaseOptions& option
     po.evidence->prior_written = "the struck car's speed + 0.5 to + 60 km/h (the case default)";
   }
   const std::array<double, 2> prior_mps = *po.evidence->approach_speed_prior_mps;
+  c.prior_excludes = PriorExclusion(prior_mps, base.impact.target_speed_mps,
+                                    !scenario.evidence.approach_speed_prior_mps.has_value());
 
   Attempt chosen;
   const core::BrakingQuestion& question = scenario.braking_question;

@@ -93,6 +93,10 @@ struct CaseStudy {
   bool evidence_unmatched = false;
   /// Non-empty when the posterior's effective sample size is below kCaseMinEffectiveSamples.
   std::string few_samples;
+  /// Non-empty when the prior on the striking car's speed rules out a whole family of
+  /// configurations: a striker slower than the moving struck car (or faster), one sentence.
+  std::string prior_excludes;
+
   int median_sample = -1;                       ///< Index of the median case's sample; -1: none.
   std::optional<SceneRun> median;               ///< The median case, spring model, forces recorded.
   std::optional<SensitivityStudy> sensitivity;  ///< Around the median case.
@@ -113,6 +117,12 @@ core::Scenario SampleScenario(const core::Scenario& scenario, const PosteriorRes
 /// The uniform prior on the striking car's approach speed a case states [m/s]: [evidence]
 /// approach_speed_prior, else the struck car's speed + 0.5 to + 60 km/h.
 std::array<double, 2> CaseSpeedPrior_mps(const core::Scenario& scenario);
+
+/// The sentence that says which family of configurations `prior_mps` rules out for a struck car
+/// moving at `target_speed_mps` (a striker slower than it, or faster); "" when the prior spans
+/// the struck car's speed or the struck car stood still.
+std::string PriorExclusion(const std::array<double, 2>& prior_mps, double target_speed_mps,
+                           bool default_prior);
 
 /// The words of a Bayes factor `k` >= 1 on Kass and Raftery's scale ("not worth more than a bare
 /// mention" below 3, "positive" to 20, "strong" to 150, "very strong" above).

@@ -15,6 +15,7 @@
 #include "studies/damage_match.h"
 #include "studies/indexed_workers.h"
 #include "studies/input_draws.h"
+#include "studies/speed_scan.h"
 #include "studies/study_run.h"
 
 namespace sideswipe::studies {
@@ -31,6 +32,18 @@ constexpr double kZeroLogWeight = -1e300;
 /// Relative step of the central difference d damage / d v [-], and its floor [m/s].
 constexpr double kSlopeStepFraction = 5e-3;
 constexpr double kSlopeStepFloor_mps = 1e-3;
+/// The damage scan (kSpeedScan): an interval is refined (kScanRefineSd, posterior.h) where the
+/// measured value lies within this many sd of it. Beyond 2 sd the likelihood is below 0.14 of its
+/// peak, and the coarser interpolant there only makes the draws' weights vary a little more:
+/// each speed drawn is weighed by its own run, not by the interpolant [-].
+constexpr double kScanReachSd = 2.0;
+/// kSpeedScan: a damage further than this many sd from the measured value does not reproduce it
+/// (its likelihood, below 4e-6 of the peak, is taken as zero), so that a draw whose damage never
+/// comes near the measured value weighs nothing and a case whose draws all miss says so [-].
+constexpr double kReproduceSd = 5.0;
+/// The scan's refinement stops at intervals of 0.02 km/h: a likelihood narrower than that in
+/// speed needs a damage sd below 2 mm at the steepest slopes seen (0.1 m per km/h) [m/s].
+constexpr double kScanMinStep_mps = 0.02 * kKph_mps;
 /// Normal patch-width evidence becomes a normal truncated to value +/- this many sd [-].
 constexpr double kPatchTruncationSd = 4.0;
 
@@ -205,27 +218,174 @@ PosteriorSample EvaluateSample(const Setup& setup, std::uint64_t index, double s
   return s;
 }
 
-/// One sample: as drawn, and once more with a smaller step if its run fails; a sample that fails
-/// twice is dropped and says why (the same draws both times: the stream is the index's).
-PosteriorSample RunSample(const Setup& setup, std::uint64_t index, core::Trajectory& scratch) {
+/// The speeds the scan covers: the prior's, from the slowest speed a solve searches (a prior from
+/// 0 km/h starts where a collision still happens; below it the likelihood is nil) [m/s].
+std::array<double, 2> ScanRange_mps(const PosteriorResult& r) {
+  return {std::max(r.prior_mps[0], kSlowestSearchedSpeed_mps), r.prior_mps[1]};
+}
+
+/// The scan's settings for damage evidence `damage` at `coarsening` (1, or 2 for the
+/// half-resolution check: half the intervals, twice the threshold and the smallest step).
+SpeedScanSettings ScanSettingsOf(const PosteriorResult& r, const EvidenceItem& damage,
+                                 int coarsening) {
+  const std::array<double, 2> range = ScanRange_mps(r);
+  const double range_mps = range[1] - range[0];
+  const int half_intervals =
+      std::max(1, static_cast<int>(std::ceil(range_mps / (2.0 * r.options.scan_step_mps))));
+  SpeedScanSettings s;
+  const bool normal = damage.form == EvidenceSpread::kStandardDeviation;
+  s.intervals = coarsening == 1 ? 2 * half_intervals : half_intervals;
+  s.min_step_mps = kScanMinStep_mps * coarsening;
+  s.refine_m = (normal ? kScanRefineSd : 1.0) * damage.spread * coarsening;
+  s.reach_m = (normal ? kScanReachSd : 1.0) * damage.spread;
+  s.max_points = std::max(s.max_points, s.intervals + 1);
+  return s;
+}
+
+/// One draw's samples at one resolution from its `scan`: the options' number of speeds drawn
+/// (stratified by `u0`) from the scan's density of prior * L, each run as `trial` says and
+/// weighed by the draw's integral over the speeds drawn, times its own run's likelihood over the
+/// scan's interpolant there, times the other items' likelihoods.
+void SamplesFromScan(const Setup& setup, const std::vector<ScanPoint>& scan,
+                     const PosteriorSample& base, double u0, core::Scenario& trial,
+                     core::Trajectory& scratch, std::vector<PosteriorSample>& out) {
+  const PosteriorResult& r = *setup.result;
+  const PosteriorOptions& o = r.options;
+  const EvidenceItem& damage = *r.evidence[EvidenceKind::kDamageLength];
+  std::vector<double> speeds_mps, log_l;
+  for (const ScanPoint& p : scan) {
+    speeds_mps.push_back(p.speed_mps);
+    log_l.push_back(LogLikelihood(damage, p.damage_m));
+  }
+  const double log_max = *std::max_element(log_l.begin(), log_l.end());
+  // No speed of the prior comes near the damage with these inputs: the draw weighs nothing.
+  const double log_floor = -0.5 * kReproduceSd * kReproduceSd;
+  if (!(log_max > kZeroLogWeight / 2) || !(log_max >= log_floor)) {
+    out.push_back(base);
+    return;
+  }
+  std::vector<double> f;
+  for (const double l : log_l) f.push_back(std::exp(l - log_max));
+  const ScanDensity density(speeds_mps, f);
+  const int k = o.speeds_per_draw;
+  const double log_share = log_max + std::log(density.Integral()) -
+                           std::log(r.prior_mps[1] - r.prior_mps[0]) - std::log(k);
+  for (int j = 0; j < k; ++j) {
+    PosteriorSample s = base;
+    if (j > 0) s.run.evaluations = s.scan_points = 0;  // the scan is the first sample's
+    const double v_mps = density.Draw((j + u0) / k);
+    trial.impact.approach_speed_mps = v_mps;
+    s.damage_m = SimulateDamage_m(trial, o.solve.model, scratch, core::Recording::kSummary) +
+                 base.run.patch_width_m;
+    ++s.run.evaluations;
+    s.run.approach_speed_mps = v_mps;
+    s.run.closing_speed_mps = ClosingSpeed_mps(trial);
+    Record(scratch, trial, setup.need_rest, s);
+    const double f_v = density.At(v_mps);
+    double log_w = kZeroLogWeight;
+    const double log_l_run = LogLikelihood(damage, s.damage_m);
+    if (f_v > 0.0 && log_l_run >= log_floor) {
+      log_w = log_share + log_l_run - log_max - std::log(f_v);
+      for (const EvidenceKind kind : setup.likelihoods) {
+        log_w += LogLikelihood(*r.evidence[kind], EvidenceValue(s, kind));
+      }
+    }
+    if (log_w > kZeroLogWeight / 2) {
+      s.run.solved = true;
+      s.log_weight = log_w;
+    }
+    out.push_back(s);
+  }
+}
+
+/// Two speeds within this of each other are the same point of a scan [m/s].
+constexpr double kSameScanSpeed_mps = 1e-9;
+
+/// One draw by quadrature on a scan of the damage against speed (kSpeedScan; posterior.h, and
+/// docs/reconstruction.md "Quadrature on a speed scan"), its runs' largest step scaled by
+/// `step_scale`. The scan's runs end shortly after separation (the damage is made in the
+/// contact); each speed drawn from the scan is run as the scene says, and weighed by its own run's
+/// damage, so a scan that misjudges the damage costs variance, not bias. With the half-resolution
+/// check, its samples follow, from the coarser scan (whose points the first scan already ran).
+std::vector<PosteriorSample> EvaluateScanDraw(const Setup& setup, std::uint64_t index,
+                                              double step_scale, core::Trajectory& scratch) {
+  const PosteriorResult& r = *setup.result;
+  const PosteriorOptions& o = r.options;
+  std::mt19937_64 rng = SampleStream(o.seed, index);
+  core::Scenario trial = *setup.scenario;
+  trial.solver.max_step_s *= step_scale;
+  if (setup.need_rest) trial.solver.run_to_rest = true;
+  const std::vector<double> x = setup.sampler->Draw(rng);
+  for (std::size_t i = 0; i < r.inputs.size(); ++i) SetInput(trial, r.inputs[i].path, x[i]);
+  PosteriorSample base;
+  base.draw = static_cast<int>(index);
+  base.run = SampleInputs(trial);
+  const EvidenceItem& damage = *r.evidence[EvidenceKind::kDamageLength];
+  const double u0 = Uniform01(rng);
+
+  core::Scenario scan_trial = trial;
+  scan_trial.solver.run_to_rest = false;
+  std::vector<ScanPoint> ran;  // every point run, for the half-resolution scan
+  auto damage_at = [&](double v_mps) {
+    for (const ScanPoint& p : ran) {
+      if (std::abs(p.speed_mps - v_mps) <= kSameScanSpeed_mps) return p.damage_m;
+    }
+    scan_trial.impact.approach_speed_mps = v_mps;
+    const double d_m =
+        SimulateDamage_m(scan_trial, o.solve.model, scratch) + base.run.patch_width_m;
+    ran.push_back({v_mps, d_m});
+    return d_m;
+  };
+  std::vector<PosteriorSample> out;
+  for (int coarsening = 1; coarsening <= (o.half_resolution_check ? 2 : 1); ++coarsening) {
+    const std::size_t runs_before = ran.size();
+    const std::vector<ScanPoint> scan =
+        ScanDamage(damage_at, ScanRange_mps(r)[0], r.prior_mps[1], damage.value,
+                   ScanSettingsOf(r, damage, coarsening));
+    PosteriorSample first = base;
+    first.half_resolution = coarsening == 2;
+    first.scan_points = static_cast<int>(scan.size());
+    first.run.evaluations = static_cast<int>(ran.size() - runs_before);
+    SamplesFromScan(setup, scan, first, u0, trial, scratch, out);
+  }
+  return out;
+}
+
+/// One draw's samples by the options' method.
+std::vector<PosteriorSample> EvaluateDraw(const Setup& setup, std::uint64_t index,
+                                          double step_scale, core::Trajectory& scratch) {
+  if (setup.result->options.method == PosteriorMethod::kSpeedScan) {
+    return EvaluateScanDraw(setup, index, step_scale, scratch);
+  }
+  PosteriorSample s = EvaluateSample(setup, index, step_scale, scratch);
+  s.draw = static_cast<int>(index);
+  return {s};
+}
+
+/// One draw: as drawn, and once more with a smaller step if a run fails; a draw that fails twice
+/// is dropped (one sample, failed) and says why (the same draws both times: the stream is the
+/// index's).
+std::vector<PosteriorSample> RunSample(const Setup& setup, std::uint64_t index,
+                                       core::Trajectory& scratch) {
   try {
-    return EvaluateSample(setup, index, 1.0, scratch);
+    return EvaluateDraw(setup, index, 1.0, scratch);
   } catch (const core::ModelError&) {
   }
   try {
-    return EvaluateSample(setup, index, kRetryStepScale, scratch);
+    return EvaluateDraw(setup, index, kRetryStepScale, scratch);
   } catch (const core::ModelError& e) {
     PosteriorSample s;
+    s.draw = static_cast<int>(index);
     s.failed = true;
     s.failure = e.what();
-    return s;
+    return {s};
   }
 }
 
 /// Counts the dropped samples into `result` (failures, first_failure); throws RunFailure when
 /// more than the options' share of them, or all, failed.
 void CountFailures(const std::string& scene_id, const std::string& model, PosteriorResult& result) {
-  const int n = static_cast<int>(result.samples.size());
+  const int n = result.draws;
   for (const PosteriorSample& s : result.samples) {
     if (!s.failed) continue;
     if (result.failures++ == 0) result.first_failure = s.failure;
@@ -237,9 +397,40 @@ void CountFailures(const std::string& scene_id, const std::string& model, Poster
   throw RunFailure(core::Format(
       "%s: a model run failed in %d of %d samples (%.1f %%, more than the %.0f %% a posterior "
       "may drop), each also retried with a tenth of the step; the first, sample %d (model %s): %s",
-      scene_id.c_str(), result.failures, n, 100.0 * result.failures / n, 100.0 * share,
-      static_cast<int>(first - result.samples.begin()), model.c_str(),
-      result.first_failure.c_str()));
+      scene_id.c_str(), result.failures, n, 100.0 * result.failures / n, 100.0 * share, first->draw,
+      model.c_str(), result.first_failure.c_str()));
+}
+
+/// Normalises the samples' weights (sum 1), and sets the evidence, its error, the effective
+/// sample size over the draws and the count of weighted samples.
+void WeighSamples(PosteriorResult& result) {
+  const int n = result.draws;
+  double max_log = kZeroLogWeight;
+  for (const PosteriorSample& s : result.samples) {
+    result.evaluations += s.run.evaluations;
+    if (s.run.solved) max_log = std::max(max_log, s.log_weight);
+  }
+  // Each draw's weight W, the sum of its samples' (samples come in draw order).
+  std::vector<double> draw_w(static_cast<std::size_t>(n), 0.0);
+  double sum = 0.0;
+  for (PosteriorSample& s : result.samples) {
+    s.weight = s.run.solved ? std::exp(s.log_weight - max_log) : 0.0;
+    draw_w[static_cast<std::size_t>(s.draw)] += s.weight;
+    sum += s.weight;
+  }
+  double sum2 = 0.0;
+  for (const double w : draw_w) sum2 += w * w;
+  // Mean weight and its standard error over the draws, both scaled by exp(-max_log) (see
+  // log_evidence).
+  const double mean_w = sum / n;
+  const double var_w = std::max(0.0, sum2 / n - mean_w * mean_w);
+  result.log_evidence = sum > 0.0 ? max_log + std::log(mean_w) : kZeroLogWeight;
+  result.log_evidence_se = sum > 0.0 ? std::sqrt(var_w / n) / mean_w : 0.0;
+  for (PosteriorSample& s : result.samples) {
+    if (sum > 0.0) s.weight /= sum;
+    if (s.weight > 0.0) ++result.solved;
+  }
+  result.effective_samples = sum > 0.0 ? sum * sum / sum2 : 0.0;
 }
 
 Percentiles WeightedPercentilesOf(const std::vector<PosteriorSample>& samples,
@@ -252,6 +443,52 @@ Percentiles WeightedPercentilesOf(const std::vector<PosteriorSample>& samples,
   }
   return {WeightedPercentile(values, weights, 0.05), WeightedPercentile(values, weights, 0.50),
           WeightedPercentile(values, weights, 0.95)};
+}
+
+/// Runs every draw of `setup`, returning each draw's samples in draw order.
+std::vector<std::vector<PosteriorSample>> RunDraws(const Setup& setup,
+                                                   const std::function<void(int, int)>& progress) {
+  const PosteriorOptions& o = setup.result->options;
+  std::vector<std::vector<PosteriorSample>> per_draw(static_cast<std::size_t>(o.samples));
+  RunIndexed(
+      o.samples, o.threads,
+      [&](int i, core::Trajectory& scratch) {
+        per_draw[static_cast<std::size_t>(i)] =
+            RunSample(setup, static_cast<std::uint64_t>(i), scratch);
+      },
+      progress);
+  return per_draw;
+}
+
+/// Moves the draws' samples into `result`, and those of the half-resolution check into the
+/// result returned (its samples only, with its draws and mean scan points).
+PosteriorResult GatherSamples(const std::vector<std::vector<PosteriorSample>>& per_draw,
+                              PosteriorResult& result) {
+  PosteriorResult half;
+  half.draws = result.draws;
+  for (const std::vector<PosteriorSample>& draw : per_draw) {
+    for (const PosteriorSample& s : draw) {
+      PosteriorResult& into = s.half_resolution ? half : result;
+      into.mean_scan_points += s.scan_points / static_cast<double>(result.draws);
+      into.samples.push_back(s);
+    }
+  }
+  return half;
+}
+
+/// Weighs the half-resolution check's samples in `half` and summarises them into `result`.
+void SummariseHalfResolution(PosteriorResult& half, PosteriorResult& result) {
+  WeighSamples(half);
+  result.evaluations += half.evaluations;
+  PosteriorResult::ScanCheck& check = result.half_resolution;
+  check.ran = half.solved > 0;
+  check.base_step_mps = 2.0 * result.scan_base_step_mps;
+  check.mean_scan_points = half.mean_scan_points;
+  check.effective_samples = half.effective_samples;
+  check.bullet_speed_mps = WeightedPercentilesOf(
+      half.samples, [](const PosteriorSample& s) { return s.run.approach_speed_mps; });
+  check.closing_speed_mps = WeightedPercentilesOf(
+      half.samples, [](const PosteriorSample& s) { return s.run.closing_speed_mps; });
 }
 
 }  // namespace
@@ -297,16 +534,19 @@ std::string PosteriorMethodName(PosteriorMethod method) {
       return "root-solve";
     case PosteriorMethod::kPriorSampling:
       return "prior-sampling";
+    case PosteriorMethod::kSpeedScan:
+      return "speed-scan";
   }
   return "";
 }
 
 PosteriorMethod ParsePosteriorMethod(const std::string& text, const std::string& flag) {
-  for (PosteriorMethod m :
-       {PosteriorMethod::kAuto, PosteriorMethod::kRootSolve, PosteriorMethod::kPriorSampling}) {
+  for (PosteriorMethod m : {PosteriorMethod::kAuto, PosteriorMethod::kRootSolve,
+                            PosteriorMethod::kPriorSampling, PosteriorMethod::kSpeedScan}) {
     if (text == PosteriorMethodName(m)) return m;
   }
-  throw core::InputError(flag, "\"" + text + "\"", "auto, root-solve or prior-sampling");
+  throw core::InputError(flag, "\"" + text + "\"",
+                         "auto, root-solve, prior-sampling or speed-scan");
 }
 
 void PosteriorOptions::Validate() const {
@@ -315,6 +555,11 @@ void PosteriorOptions::Validate() const {
   if (!(min_effective_samples >= 1.0) || !(min_effective_samples <= samples)) {
     throw core::InputError("--min-ess", core::Format("%g", min_effective_samples),
                            "at least 1 and at most --samples (" + std::to_string(samples) + ")");
+  }
+  if (!(scan_step_mps > 0.0) || speeds_per_draw < 1) {
+    throw core::InputError(
+        "speed scan", core::Format("step %g m/s, %d speeds a draw", scan_step_mps, speeds_per_draw),
+        "a positive step and at least 1 speed a draw");
   }
   if (!(max_failed_share >= 0.0 && max_failed_share <= 1.0)) {
     throw core::InputError("max_failed_share", core::Format("%g", max_failed_share),
@@ -412,6 +657,17 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
                            "prior-sampling (the crushed extent is a staircase in speed: it has "
                            "no slope to weigh a root by)");
   }
+  if (o.method == PosteriorMethod::kSpeedScan && model == models::ModelKind::kSmac) {
+    throw core::InputError("--method", "speed-scan with --model smac",
+                           "prior-sampling (the crushed extent is a staircase in speed, which "
+                           "prior sampling weighs within half a ray's width)");
+  }
+  if (o.method == PosteriorMethod::kSpeedScan && damage.form == EvidenceSpread::kExact) {
+    throw core::InputError(damage.origin + ": " + damage.written, "an exact damage length",
+                           "{ value = x, sd = s } or { value = x, half_range = h } in [evidence]: "
+                           "the speed scan integrates the damage's likelihood over the speeds "
+                           "(or --method root-solve)");
+  }
   if (o.method == PosteriorMethod::kPriorSampling && damage.form == EvidenceSpread::kExact) {
     throw core::InputError(damage.origin + ": " + damage.written, "an exact damage length",
                            "{ value = x, sd = s } or { value = x, half_range = h } in [evidence]: "
@@ -458,38 +714,16 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
   setup.need_rest = std::any_of(setup.likelihoods.begin(), setup.likelihoods.end(), IsRest);
 
   const int n = options.samples;
-  result.samples.resize(static_cast<std::size_t>(n));
-  RunIndexed(
-      n, options.threads,
-      [&](int i, core::Trajectory& scratch) {
-        result.samples[static_cast<std::size_t>(i)] =
-            RunSample(setup, static_cast<std::uint64_t>(i), scratch);
-      },
-      options.progress);
-
+  result.draws = n;
+  const std::vector<std::vector<PosteriorSample>> per_draw = RunDraws(setup, options.progress);
+  PosteriorResult half = GatherSamples(per_draw, result);
+  if (o.method == PosteriorMethod::kSpeedScan) {
+    const std::array<double, 2> range = ScanRange_mps(result);
+    result.scan_base_step_mps = (range[1] - range[0]) / ScanSettingsOf(result, damage, 1).intervals;
+  }
   CountFailures(scenario.id, models::ModelName(model), result);
-  double max_log = kZeroLogWeight;
-  for (const PosteriorSample& s : result.samples) {
-    result.evaluations += s.run.evaluations;
-    if (s.run.solved) max_log = std::max(max_log, s.log_weight);
-  }
-  double sum = 0.0, sum2 = 0.0;
-  for (PosteriorSample& s : result.samples) {
-    s.weight = s.run.solved ? std::exp(s.log_weight - max_log) : 0.0;
-    sum += s.weight;
-    sum2 += s.weight * s.weight;
-  }
-  // Mean weight and its standard error, both scaled by exp(-max_log) (see log_evidence).
-  const double mean_w = sum / n;
-  const double var_w = std::max(0.0, sum2 / n - mean_w * mean_w);
-  result.log_evidence = sum > 0.0 ? max_log + std::log(mean_w) : kZeroLogWeight;
-  result.log_evidence_se = sum > 0.0 ? std::sqrt(var_w / n) / mean_w : 0.0;
-  sum2 = 0.0;
-  for (PosteriorSample& s : result.samples) {
-    if (sum > 0.0) s.weight /= sum;
-    sum2 += s.weight * s.weight;
-    if (s.weight > 0.0) ++result.solved;
-  }
+  WeighSamples(result);
+  if (!half.samples.empty()) SummariseHalfResolution(half, result);
   if (result.solved == 0) {
     throw NoPosteriorSolution(core::Format(
         "%s: no approach speed in %.1f-%.1f km/h (the prior) reproduces %.2f m of damage with "
@@ -500,7 +734,6 @@ PosteriorResult ReconstructPosterior(const core::Scenario& scenario,
             ? core::Format("; %d dropped after a failed run", result.failures).c_str()
             : ""));
   }
-  result.effective_samples = 1.0 / sum2;
   if (result.effective_samples < o.min_effective_samples) {
     throw core::ModelError(core::Format(
         "%s: the effective sample size is %.1f of %d samples, below the %.0f needed: the evidence "

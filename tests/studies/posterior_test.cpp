@@ -111,6 +111,35 @@ TEST(Posterior, RootSolveAndPriorSamplingAgree) {
   EXPECT_GT(root.closing_speed_mps.p95, ClosingSpeed_mps(o4));
 }
 
+TEST(Posterior, SpeedScanAgreesWithTheRootSolveWhereTheDamageRises) {
+  // O4's sliding distance rises with speed over 4-9 km/h: its one root is every root, so the
+  // quadrature over a scan and the root solve weigh the same posterior.
+  const core::Scenario o4 = testing::LoadTest("O4");
+  PosteriorOptions options;
+  options.evidence = O4Evidence();
+  options.samples = kRootSamples;
+  options.method = PosteriorMethod::kRootSolve;
+  const PosteriorResult root = ReconstructPosterior(o4, options);
+  options.method = PosteriorMethod::kSpeedScan;
+  options.half_resolution_check = true;
+  const PosteriorResult scan = ReconstructPosterior(o4, options);
+  EXPECT_NEAR(root.closing_speed_mps.p50 / kKph_mps, scan.closing_speed_mps.p50 / kKph_mps,
+              kMethodAgreement_kph);
+  EXPECT_NEAR(root.closing_speed_mps.p95 / kKph_mps, scan.closing_speed_mps.p95 / kKph_mps,
+              kMethodAgreement_kph);
+  // One sample per draw, every draw weighed, with the half-resolution check beside it.
+  EXPECT_EQ(scan.samples.size(), static_cast<std::size_t>(kRootSamples));
+  EXPECT_GT(scan.effective_samples, 0.8 * kRootSamples);
+  ASSERT_TRUE(scan.half_resolution.ran);
+  EXPECT_NEAR(scan.half_resolution.closing_speed_mps.p50 / kKph_mps,
+              scan.closing_speed_mps.p50 / kKph_mps, kMethodAgreement_kph);
+  // The quadrature needs a likelihood width: an exact damage length is refused.
+  core::EvidenceParams exact = O4Evidence();
+  exact[EvidenceKind::kDamageLength] = Item(0.99, 0.0, EvidenceSpread::kExact);
+  options.evidence = exact;
+  EXPECT_THROW(ReconstructPosterior(o4, options), core::InputError);
+}
+
 TEST(Posterior, DeltaVEvidenceNarrowsTheInterval) {
   const core::Scenario o4 = testing::LoadTest("O4");
   PosteriorOptions options;
