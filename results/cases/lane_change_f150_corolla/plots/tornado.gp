@@ -11,7 +11,7 @@ bar(c) = column(c)
 lo(c) = (column(c) < 0 ? column(c) : 0)
 hi(c) = (column(c) > 0 ? column(c) : 0)
 set tmargin 4
-set multiplot layout 2,2 title 'Sensitivity of lane-change-f150-corolla (tuned k 129 lbf/in)'
+set multiplot layout 2,2 title 'Sensitivity of lane-change-f150-corolla (tuned k 149 lbf/in)'
 set title 'target peak a\_x'
 set autoscale x
 set key at screen 0.5, 0.955 center top horizontal font ',9'
