@@ -97,23 +97,38 @@ CornerTouch NearestCornerTouch(const std::array<VehicleOutline, 2>& outlines,
                                const PlanarBodyState& bullet, const PlanarBodyState& target,
                                const CornerMask& skip, const std::string& end_face,
                                double struck_sigma) {
+  // Every evaluation of the planar model asks this: each heading's cosine and sine once, each
+  // corner in the other's frame by one relative rotation (the same values as InertialOutline and
+  // Clearance_m, without their 16 trigonometric calls).
   CornerTouch best{0, 0, std::numeric_limits<double>::infinity()};
   const PlanarBodyState* body[2] = {&bullet, &target};
+  const double c[2] = {std::cos(bullet.psi_rad), std::cos(target.psi_rad)};
+  const double s[2] = {std::sin(bullet.psi_rad), std::sin(target.psi_rad)};
   for (int v = 0; v < 2; ++v) {
+    const int o = 1 - v;
     const PlanarBodyState& own = *body[v];
-    const PlanarBodyState& other = *body[1 - v];
-    const std::array<core::PlanarVector, 4> corners =
-        InertialOutline(outlines[v], own.x_m, own.y_m, own.psi_rad);
+    const PlanarBodyState& other = *body[o];
+    const VehicleOutline& them = outlines[o];
+    // The other's frame: rotation by psi_own - psi_other, offset of the CGs.
+    const double cr = c[v] * c[o] + s[v] * s[o], sr = s[v] * c[o] - c[v] * s[o];
+    const double dx = own.x_m - other.x_m, dy = own.y_m - other.y_m;
+    const double off_x = c[o] * dx + s[o] * dy, off_y = -s[o] * dx + c[o] * dy;
+    const double centre_x_m = 0.5 * (them.front_x_m + them.rear_x_m);
+    const double half_length_m = 0.5 * (them.front_x_m - them.rear_x_m);
     for (int i = 0; i < 4; ++i) {
       if (skip[v][i]) continue;
+      const core::PlanarVector k = outlines[v].Corner(i);
+      const double x = off_x + cr * k.x - sr * k.y - centre_x_m;
+      const double y = off_y + sr * k.x + cr * k.y;
+      const double qx = std::abs(x) - half_length_m, qy = std::abs(y) - them.half_width_m;
       // Body y is positive to the right: the struck left side (sigma +1) holds the corners with
-      // y < 0.
-      const bool on_struck_side = v == 1 && outlines[1].Corner(i).y * struck_sigma < 0.0;
-      if (on_struck_side && !end_face.empty() &&
-          NearestSide(outlines[0], other, corners[i]) == end_face) {
-        continue;
+      // y < 0. Such a corner facing the bullet's striking end is the first contact rounding it.
+      if (v == 1 && !end_face.empty() && k.y * struck_sigma < 0.0) {
+        const char* facing = qx > qy ? (x > 0.0 ? "front" : "rear") : "";
+        if (end_face == facing) continue;
       }
-      const double clearance_m = Clearance_m(outlines[1 - v], other, corners[i]);
+      const double clearance_m =
+          std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
       if (clearance_m < best.clearance_m) best = {v, i, clearance_m};
     }
   }
