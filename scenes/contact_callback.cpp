@@ -50,6 +50,27 @@ void VehicleContact::Open(double t, const std::string& reason) {
   CloseEpisode(t);
 }
 
+void VehicleContact::NoteTouchAwayFromCorner(double t, double from_corner_m) {
+  // A second contact this callback has no law for (the world lets the pair pass through each
+  // other, physics_world.h). Once the corner has let go, the run ends there (scene3d_model.cpp);
+  // while it is held, the touch is listed as an episode not applied (a failed check) and the run
+  // goes on.
+  const bool released = has_touched_ && (mode_ == Mode::kOpen || mode_ == Mode::kEnded);
+  if ((released && second_contact_) || (!released && unapplied_touch_)) return;
+  std::ostringstream what;
+  what << "second contact at t = " << t << " s, " << from_corner_m
+       << " m from the striking corner (not modelled by the 3-D scene"
+       << (released ? ")" : "; the bodies pass through each other there)");
+  if (released) second_contact_ = what.str();
+  unapplied_touch_ = true;
+  core::ContactEpisode& ep = episodes_.emplace_back();
+  ep.start_s = ep.end_s = t;
+  ep.corner = "a point " + std::to_string(from_corner_m) + " m from the striking corner";
+  ep.side = "the other car";
+  ep.applied = false;
+  AddEvent(t, what.str());
+}
+
 void VehicleContact::OpenEpisode(double t, double closing_speed_mps, double position_m) {
   first_open_ = episodes_.size();
   core::ContactEpisode& ep = episodes_.emplace_back();
@@ -110,26 +131,8 @@ void VehicleContact::PreTick(double dt) {
       const btVector3 c_local = bullet_tf.invXform(c_point);
       const double from_corner_m =
           std::hypot(c_local.x() - geometry_.corner_x_m, c_local.z() - geometry_.corner_y_m);
-      // A touch away from the striking corner is a second contact this callback has no law for
-      // (the world lets the pair pass through each other, physics_world.h). Once the corner has
-      // let go, the run ends there (scene3d_model.cpp); while it is held, the touch is listed as an
-      // episode not applied (a failed check) and the run goes on.
       if (from_corner_m > kSecondContactDistance_m && -pt.getDistance() > kSecondContactDepth_m) {
-        const bool released = has_touched_ && (mode_ == Mode::kOpen || mode_ == Mode::kEnded);
-        if ((released && !second_contact_) || (!released && !unapplied_touch_)) {
-          std::ostringstream what;
-          what << "second contact at t = " << t << " s, " << from_corner_m
-               << " m from the striking corner (not modelled by the 3-D scene"
-               << (released ? ")" : "; the bodies pass through each other there)");
-          if (released) second_contact_ = what.str();
-          unapplied_touch_ = true;
-          core::ContactEpisode& ep = episodes_.emplace_back();
-          ep.start_s = ep.end_s = t;
-          ep.corner = "a point " + std::to_string(from_corner_m) + " m from the striking corner";
-          ep.side = "the other car";
-          ep.applied = false;
-          AddEvent(t, what.str());
-        }
+        NoteTouchAwayFromCorner(t, from_corner_m);
       }
       if (from_corner_m > kCornerEdgeTolerance_m) continue;
       p_sum += target_is_b ? pt.m_positionWorldOnB : pt.m_positionWorldOnA;

@@ -112,6 +112,8 @@ class VehicleContact {
   void Open(double t, const std::string& reason);
   void AddEvent(double t, std::string what) { events_.push_back({t, std::move(what)}); }
   void OpenEpisode(double t, double closing_speed_mps, double position_m);
+  /// The bodies touch `from_corner_m` [m] away from the striking corner at t: a second contact.
+  void NoteTouchAwayFromCorner(double t, double from_corner_m);
   void CloseEpisode(double t);
 
   PhysicsWorld& world_;
